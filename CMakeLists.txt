@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(nxtmap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(NXTMAP_WERROR "Treat warnings as errors" OFF)
+option(NXTMAP_BUILD_GUI "Build the Qt5 desktop GUI" ON)
+option(NXTMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(NXTMAP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(NXTMAP_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+include(GNUInstallDirs)
+include(CTest)
+include(GoogleTest)
+
+find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+if(NXTMAP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+if(NXTMAP_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+endif()
+
+# Adds a GoogleTest executable discovered by ctest. Usage:
+#   nxtmap_add_test(NAME name SOURCES a_test.cpp ... LIBS lib ...)
+function(nxtmap_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock)
+  if(NOT "GTest::gtest_main" IN_LIST T_LIBS AND NOT "nxtmap_qt_test_main" IN_LIST T_LIBS)
+    target_link_libraries(${T_NAME} PRIVATE GTest::gtest_main)
+  endif()
+  set(props TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;NXTMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(T_LABELS)
+    list(APPEND props LABELS "${T_LABELS}")
+  endif()
+  gtest_discover_tests(${T_NAME}
+    DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 30
+    PROPERTIES ${props})
+endfunction()
+
+# Layers, in dependency order (see DEVELOPERS.md): common <- protocol <- transport;
+# common <- server core; robot-client on protocol + common; gui on server.
+add_subdirectory(common)
+add_subdirectory(protocol)
+add_subdirectory(server)
+add_subdirectory(robot-client)
+if(NXTMAP_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
+add_subdirectory(tools)
+add_subdirectory(tests)

@@ -1,0 +1,28 @@
+#pragma once
+// A differential drive as the robot's command loop sees it. Two implementations: the
+// NXT over direct commands (robot-client/nxt/) and the simulated robot (robot-client/sim/).
+// Motions are started, then advanced by Update() until done, so the loop can poll the
+// sonar and the link while the robot moves.
+
+#include "common/pose2.h"
+#include "common/result.h"
+
+namespace nxtmap::robot {
+
+class Drive {
+ public:
+  virtual ~Drive() = default;
+  // Turn in place by `angle_rad` (positive: counter-clockwise). Returns at once.
+  virtual Status StartRotate(double angle_rad) = 0;
+  // Drive straight by `distance_m` (negative: backwards). Returns at once.
+  virtual Status StartTravel(double distance_m) = 0;
+  // Advances the current motion to the present time; true while it is still in progress.
+  virtual Result<bool> Update() = 0;
+  // Stops the motors now (also used by the watchdog); the odometry keeps what was driven.
+  virtual Status Stop() = 0;
+  // The odometry pose (dead reckoning from the wheels).
+  virtual Result<Pose2> OdometryPose() = 0;
+  virtual Status SetOdometryPose(const Pose2& pose) = 0;
+};
+
+}  // namespace nxtmap::robot

@@ -1,0 +1,8 @@
+# tests/: integration and conformance tests, fakes and golden data (unit tests sit beside
+# the code they test).
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS test_dirs)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
