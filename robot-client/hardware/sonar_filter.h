@@ -1,0 +1,44 @@
+#pragma once
+// Sonar filtering (seed 4.1): "The sensor is polled multiple times, and a mean average
+// reading is calculated. Out-of-character readings (those which deviate greatly from the
+// average) are disregarded. The mean is recalculated and returned." No echo stays no echo:
+// the no-echo pings take no part in the mean, and when fewer than `min_echo_fraction` of
+// the pings answered the reading is no echo.
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "robot-client/hardware/range_sensor.h"
+
+namespace nxtmap::robot {
+
+struct SonarFilterOptions {
+  int pings = 5;                     // pings per reading, >= 1
+  double outlier_threshold_m = 0.08; // a ping farther than this from the mean is discarded
+  double min_echo_fraction = 0.5;    // in (0, 1]: fewer echoes than this fraction: no echo
+};
+
+// The filtered reading of `pings`. When every echo is out of character (two clusters
+// equally far from the mean), the nearest echo is returned: a departure from the seed,
+// which does not say; the nearer surface is the safe one for the obstacle stop.
+std::optional<double> FilterPings(std::span<const std::optional<double>> pings,
+                                  const SonarFilterOptions& options);
+
+// A RangeSensor that pings `inner` options.pings times and filters. An error from `inner`
+// is returned at once.
+class FilteredRangeSensor final : public RangeSensor {
+ public:
+  // Aborts (NXTMAP_CHECK) on invalid options; validate them where they are loaded.
+  FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions options);
+  Result<std::optional<double>> Ping() override;
+
+ private:
+  RangeSensor& inner_;
+  SonarFilterOptions options_;
+};
+
+// "" when `options` are valid, else what is wrong ("pings must be >= 1").
+std::string ValidateSonarFilterOptions(const SonarFilterOptions& options);
+
+}  // namespace nxtmap::robot
