@@ -3,10 +3,12 @@
 // reconstructed), as pure functions of a cell's distance and angle off the acoustic axis.
 // Grid mutation lives in sonar_inserter.h (style.md rule 4).
 
+#include <cmath>
 #include <optional>
 
 #include "common/angle.h"
 #include "common/pose2.h"
+#include "common/vec2.h"
 
 namespace nxtmap {
 
@@ -44,6 +46,19 @@ ConeRegion ClassifyConePoint(double distance_m, double angle_off_axis_rad,
 // 0 outside the cone.
 double ConeLogOddsUpdate(double distance_m, double angle_off_axis_rad,
                          const std::optional<double>& range_m, const SonarOptions& options);
+
+// A point as the sensor sees it: its distance from the sensor and its unsigned angle off
+// the acoustic axis, in [0, pi] (seed Algorithm 4, lines 5-6).
+struct ConePoint {
+  double distance_m = 0.0;
+  double angle_off_axis_rad = 0.0;
+};
+inline ConePoint ToConePoint(const Pose2& sensor_pose, Vec2 point) {
+  const double dx = point.x - sensor_pose.x;
+  const double dy = point.y - sensor_pose.y;
+  return {std::sqrt(dx * dx + dy * dy),
+          std::abs(AngleDiff(std::atan2(dy, dx), sensor_pose.theta))};
+}
 
 // The pose of a sensor mounted at the robot's centre, turned by `bearing_rad` from the
 // robot's heading: robot_pose (+) (0, 0, bearing).

@@ -1,0 +1,46 @@
+#include "server/mapping/grid_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/check.h"
+
+namespace nxtmap {
+namespace {
+
+// Keeps the floor of a far-away coordinate inside int range; such a cell is outside any
+// grid anyway.
+constexpr double kMaxCellCoordinate = 1 << 30;
+
+int FloorToCell(double cells) {
+  return static_cast<int>(std::clamp(std::floor(cells), -kMaxCellCoordinate, kMaxCellCoordinate));
+}
+
+// Cells needed to cover `length_m`; a length that is a whole number of cells up to
+// rounding (1.6 / 0.02 = 80.00000000000001) is not rounded up.
+int CellsCovering(double length_m, double resolution_m) {
+  return static_cast<int>(std::ceil(length_m / resolution_m - 1e-9));
+}
+
+}  // namespace
+
+GridGeometry::GridGeometry(Vec2 origin, double resolution_m, int width_cells, int height_cells)
+    : origin_(origin), resolution_m_(resolution_m), width_(width_cells), height_(height_cells) {
+  NXTMAP_CHECK(resolution_m > 0.0, "grid resolution must be positive");
+  NXTMAP_CHECK(width_cells > 0 && height_cells > 0, "grid must have cells");
+}
+
+GridGeometry GridGeometry::Centred(Vec2 centre, const GridOptions& options) {
+  const int w = CellsCovering(options.width_m, options.resolution_m);
+  const int h = CellsCovering(options.height_m, options.resolution_m);
+  const Vec2 origin{centre.x - 0.5 * w * options.resolution_m,
+                    centre.y - 0.5 * h * options.resolution_m};
+  return GridGeometry(origin, options.resolution_m, w, h);
+}
+
+CellIndex GridGeometry::WorldToCell(Vec2 p) const {
+  return {FloorToCell((p.x - origin_.x) / resolution_m_),
+          FloorToCell((p.y - origin_.y) / resolution_m_)};
+}
+
+}  // namespace nxtmap

@@ -1,0 +1,128 @@
+#include "server/mapping/particle_set.h"
+
+#include <cmath>
+#include <utility>
+
+#include "common/check.h"
+#include "server/mapping/parallel_for.h"
+#include "server/mapping/sonar_inserter.h"
+
+namespace nxtmap {
+
+ParticleSet::ParticleSet(const GridGeometry& geometry, const Pose2& start_pose,
+                         const Pose2& start_odom, const ParticleSetOptions& options)
+    : geometry_(geometry), options_(options), odom_reference_(start_odom) {
+  NXTMAP_CHECK(options.map_count > 0, "a particle set needs at least one map");
+  particles_.assign(static_cast<std::size_t>(options.map_count),
+                    Particle{OccupancyGrid(geometry), start_pose, 0.0});
+}
+
+// Seed Algorithm 1, motion step. The per-map seeds come from `rng` in map order, so map i
+// gets the same noise whichever thread runs it.
+void ParticleSet::ApplyMotion(const Pose2& odom_last, const Pose2& odom_current, Rng& rng) {
+  std::vector<std::uint64_t> seeds(particles_.size());
+  for (auto& seed : seeds) seed = rng();
+  ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
+    Rng map_rng(seeds[i]);
+    particles_[i].pose =
+        SampleMotion(particles_[i].pose, odom_last, odom_current, options_.motion, map_rng);
+  });
+  odom_reference_ = odom_current;
+}
+
+void ParticleSet::ApplyMotion(const Pose2& odom_current, Rng& rng) {
+  const Pose2 odom_last = odom_reference_;
+  ApplyMotion(odom_last, odom_current, rng);
+}
+
+Pose2 ParticleSet::ReadingSensorPose(std::size_t index, const SonarReading& reading) const {
+  const Pose2 robot = Compose(particles_[index].pose, Between(odom_reference_, reading.odom_pose));
+  return SensorPose(robot, reading.bearing_rad);
+}
+
+// algorithms.md "Mapping loop": the sweep weight is the mean of the reading weights, each
+// against the grid before the sweep (this runs before ApplySweep).
+void ParticleSet::WeightSweep(std::span<const SonarReading> readings) {
+  ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
+    double sum = 0.0;
+    int weighted = 0;
+    for (const SonarReading& reading : readings) {
+      if (IsNoEcho(reading.range_m, options_.sonar)) continue;  // no endpoint, no evidence
+      sum += WeightReading(particles_[i].grid, ReadingSensorPose(i, reading), *reading.range_m,
+                           options_.weighting);
+      ++weighted;
+    }
+    particles_[i].weight = weighted > 0 ? sum / weighted : 0.0;
+  });
+}
+
+void ParticleSet::ApplySweep(std::span<const SonarReading> readings) {
+  ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
+    for (const SonarReading& reading : readings) {
+      InsertReading(particles_[i].grid, ReadingSensorPose(i, reading), reading.range_m,
+                    options_.sonar);
+    }
+  });
+}
+
+ResampleResult ParticleSet::Resample(Rng& rng) {
+  std::vector<double> weights(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) weights[i] = particles_[i].weight;
+  ResampleResult result = nxtmap::Resample(weights, options_.resampling, rng);
+  // Copies share tiles (copy-on-write); a map's last use is moved rather than copied.
+  std::vector<std::size_t> uses_left(particles_.size(), 0);
+  for (std::size_t s : result.source) ++uses_left[s];
+  std::vector<Particle> next;
+  next.reserve(particles_.size());
+  for (std::size_t s : result.source) {
+    if (--uses_left[s] == 0) {
+      next.push_back(std::move(particles_[s]));
+    } else {
+      next.push_back(particles_[s]);
+    }
+  }
+  particles_ = std::move(next);
+  return result;
+}
+
+ResampleResult ParticleSet::ProcessSweep(std::span<const SonarReading> readings, Rng& rng) {
+  WeightSweep(readings);
+  ApplySweep(readings);
+  return Resample(rng);
+}
+
+std::size_t ParticleSet::BestIndex() const {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < particles_.size(); ++i) {
+    if (particles_[i].weight > particles_[best].weight) best = i;
+  }
+  return best;
+}
+
+Pose2 ParticleSet::WeightedMeanPose() const {
+  double total = 0.0;
+  for (const Particle& p : particles_) total += p.weight;
+  const bool uniform = !(total > 0.0);
+  double x = 0.0, y = 0.0, c = 0.0, s = 0.0, sum = 0.0;
+  for (const Particle& p : particles_) {
+    const double w = uniform ? 1.0 : p.weight;
+    x += w * p.pose.x;
+    y += w * p.pose.y;
+    c += w * std::cos(p.pose.theta);
+    s += w * std::sin(p.pose.theta);
+    sum += w;
+  }
+  return MakePose(x / sum, y / sum, std::atan2(s, c));
+}
+
+double ParticleSet::EffectiveSampleSize() const {
+  std::vector<double> weights(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) weights[i] = particles_[i].weight;
+  return nxtmap::EffectiveSampleSize(weights);
+}
+
+void ParticleSet::SetAllPoses(const Pose2& pose) {
+  for (Particle& p : particles_) p.pose = pose;
+}
+
+}  // namespace nxtmap
