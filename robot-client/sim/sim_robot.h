@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/pose2.h"
+#include "common/result.h"
 #include "common/rng.h"
 #include "robot-client/sim/motion_noise.h"
 #include "robot-client/sim/world.h"
@@ -19,6 +20,10 @@ struct SimRobotOptions {
   double radius_m = 0.08;  // the NXT tribot's footprint, as a disc
   MotionNoiseOptions noise;
 };
+
+// Ok when a disc of `radius_m` at the world's start pose overlaps no surface; else
+// kInvalidArgument naming the world. Check a loaded world with it before making a SimRobot.
+Status CheckStartClear(const World& world, double radius_m);
 
 class SimRobot {
  public:
