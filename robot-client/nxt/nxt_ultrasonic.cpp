@@ -1,0 +1,99 @@
+#include "robot-client/nxt/nxt_ultrasonic.h"
+
+#include "common/units.h"
+#include "robot-client/nxt/direct_command.h"
+
+namespace nxtmap::nxt {
+
+std::string ValidateNxtUltrasonicConfig(const NxtUltrasonicConfig& c) {
+  if (c.port >= kInputPortCount) return "port must be 0-3 (sensor ports 1-4)";
+  if (c.max_polls < 1) return "max_polls must be >= 1";
+  if (c.poll_delay < Duration::zero()) return "poll_delay must be >= 0";
+  if (c.settle_after_mode < Duration::zero()) return "settle_after_mode must be >= 0";
+  if (c.ping_delay < Duration::zero()) return "ping_delay must be >= 0";
+  return {};
+}
+
+Result<std::unique_ptr<NxtUltrasonic>> NxtUltrasonic::Create(NxtBrick& brick, Clock& clock,
+                                                             NxtUltrasonicConfig config) {
+  if (auto problem = ValidateNxtUltrasonicConfig(config); !problem.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument, "NXT ultrasonic config: " + problem);
+  }
+  std::unique_ptr<NxtUltrasonic> sensor(new NxtUltrasonic(brick, clock, config));
+  auto mode = brick.SetInputMode({config.port, kSensorLowSpeed9V, kSensorModeRaw},
+                                 ReplyMode::kWanted);
+  if (!mode) return mode.error();
+  clock.SleepFor(config.settle_after_mode);
+  if (config.single_shot) {
+    auto shot_mode = sensor->Query(
+        {kUltrasonicAddress, kUltrasonicCommandRegister, kUltrasonicCommandSingleShot}, 0);
+    if (!shot_mode) return shot_mode.error();
+  }
+  return sensor;
+}
+
+NxtUltrasonic::NxtUltrasonic(NxtBrick& brick, Clock& clock, NxtUltrasonicConfig config)
+    : brick_(brick), clock_(clock), config_(config) {}
+
+std::string NxtUltrasonic::Where() const {
+  return "ultrasonic sensor on port " + std::to_string(config_.port + 1);
+}
+
+Result<std::vector<std::uint8_t>> NxtUltrasonic::Query(std::vector<std::uint8_t> tx,
+                                                       std::uint8_t rx_length) {
+  if (auto written = brick_.LsWrite({config_.port, std::move(tx), rx_length}); !written) {
+    return MakeError(written.error().code, Where() + ": " + written.error().message);
+  }
+  // nxt-python _i2c_query: LSGETSTATUS until bytesReady >= rx_length, 0x20 meaning
+  // "retry"; then LSREAD (always, to clear the buffer), which may itself still be pending.
+  // A write with nothing to read back waits only for the transaction to finish.
+  int polls = 0;
+  for (;;) {
+    if (polls++ >= config_.max_polls) {
+      return MakeError(ErrorCode::kTimeout, Where() + ": no data after " +
+                                                std::to_string(config_.max_polls) +
+                                                " LSGETSTATUS polls");
+    }
+    clock_.SleepFor(config_.poll_delay);
+    auto status = brick_.LsGetStatus(config_.port);
+    if (!status) return MakeError(status.error().code, Where() + ": " + status.error().message);
+    if (!status->has_value()) continue;  // pending
+    if (rx_length == 0) return std::vector<std::uint8_t>{};
+    if (**status >= rx_length) break;
+  }
+  for (;;) {
+    auto data = brick_.LsRead(config_.port);
+    if (!data) return MakeError(data.error().code, Where() + ": " + data.error().message);
+    if (data->has_value()) return std::move(**data);
+    if (polls++ >= config_.max_polls) {
+      return MakeError(ErrorCode::kTimeout, Where() + ": LSREAD still pending after " +
+                                                std::to_string(config_.max_polls) + " polls");
+    }
+    clock_.SleepFor(config_.poll_delay);
+  }
+}
+
+Result<std::uint8_t> NxtUltrasonic::ReadCentimetres() {
+  if (config_.single_shot) {
+    auto shot = Query(
+        {kUltrasonicAddress, kUltrasonicCommandRegister, kUltrasonicCommandSingleShot}, 0);
+    if (!shot) return shot.error();
+    clock_.SleepFor(config_.ping_delay);
+  }
+  auto data = Query({kUltrasonicAddress, kUltrasonicMeasurementRegister}, 1);
+  if (!data) return data.error();
+  if (data->empty()) {
+    return MakeError(ErrorCode::kProtocol, Where() + ": LSREAD returned no measurement byte");
+  }
+  // nxt-python returns the last `size` bytes of what was read.
+  return data->back();
+}
+
+Result<std::optional<double>> NxtUltrasonic::Ping() {
+  auto cm = ReadCentimetres();
+  if (!cm) return cm.error();
+  if (*cm == kUltrasonicNoEcho) return std::optional<double>{};
+  return std::optional<double>{*cm * units::kMetresPerCentimetre};
+}
+
+}  // namespace nxtmap::nxt
