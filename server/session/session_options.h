@@ -1,0 +1,31 @@
+#pragma once
+// Options of a mapping session (algorithms.md "Session flow"; seed Figure 4.2): the map set,
+// the exploration and the sweep. Loaded from YAML by options_yaml.h; defaults are the
+// seed's evaluation (seed 5).
+
+#include <cstdint>
+
+#include "server/explore/explore_options.h"
+#include "server/mapping/particle_set.h"
+#include "server/session/robot.h"
+
+namespace nxtmap {
+
+// How often the session re-orders the move back to the previous node after a blocked move
+// (seed 3.3 "Route Traversal") before it gives up: the way back was free a moment ago, so
+// a second block means the robot is stuck.
+inline constexpr int kDefaultBackOffAttempts = 3;
+
+struct SessionOptions {
+  ParticleSetOptions mapping;
+  // The mapping grid is centred on explore.area.centre, where the robot starts.
+  ExploreOptions explore;
+  // Seed 4.3: 23 readings 15 degrees apart.
+  SweepSpec sweep{kSweepReadings, kSweepStepRad};
+  // The seed of the Rng the caller builds for the session; kept here so the effective
+  // options written to a session log reproduce the run.
+  std::uint64_t seed = 1;
+  int max_back_off_attempts = kDefaultBackOffAttempts;
+};
+
+}  // namespace nxtmap
