@@ -21,3 +21,11 @@ target_link_libraries(nxtmap_transport
   PRIVATE Boost::system Threads::Threads)
 # Only BlueZ's headers (sockaddr_rc, BTPROTO_RFCOMM) are used; nothing from libbluetooth.
 target_include_directories(nxtmap_transport PRIVATE ${BLUEZ_INCLUDE_DIRS})
+
+if(BUILD_TESTING)
+  nxtmap_add_test(NAME transport_test
+    SOURCES endpoint_uri_test.cpp bluetooth_address_test.cpp stream_conformance_test.cpp
+            tcp_stream_test.cpp serial_stream_test.cpp rfcomm_stream_test.cpp open_test.cpp
+    LIBS nxtmap_transport PkgConfig::BLUEZ util
+    TIMEOUT 60)
+endif()

@@ -27,6 +27,9 @@ Result<std::unique_ptr<ByteStream>> OpenSerial(const std::string& device, unsign
     if (system && ec.value() == ENOENT) {
       return MakeError(ErrorCode::kNotFound, name + ": no such device " + device);
     }
+    if (system && ec.value() == ENOTTY) {  // open() already applies termios settings
+      return MakeError(ErrorCode::kIo, name + ": " + device + " is not a serial device");
+    }
     if (system && ec.value() == EACCES) {
       return MakeError(ErrorCode::kIo, name + ": permission denied opening " + device +
                                            " (is the user in group 'dialout'?)");
