@@ -13,3 +13,13 @@ add_library(nxtmap_mapping
   particle_set.cpp
 )
 target_link_libraries(nxtmap_mapping PUBLIC nxtmap_common)
+
+if(BUILD_TESTING)
+  # Unit tests beside the code, and the fast-versus-literal-seed property tests
+  # (testing/reference_models.h).
+  nxtmap_add_test(NAME mapping_test
+    SOURCES grid_geometry_test.cpp occupancy_grid_test.cpp motion_model_test.cpp
+            perception_model_test.cpp sonar_inserter_test.cpp map_weighting_test.cpp
+            resampling_test.cpp parallel_for_test.cpp particle_set_test.cpp
+    LIBS nxtmap_mapping)
+endif()

@@ -105,6 +105,8 @@ class ParticleSet {
 
   std::size_t size() const { return particles_.size(); }
   const Particle& operator[](std::size_t i) const { return particles_[i]; }
+  // Direct access to one map (tests, restoring a saved set); keep the grid's geometry.
+  Particle& mutable_particle(std::size_t i) { return particles_[i]; }
   const std::vector<Particle>& particles() const { return particles_; }
   const GridGeometry& geometry() const { return geometry_; }
   const ParticleSetOptions& options() const { return options_; }

@@ -52,7 +52,8 @@ ResampleResult SystematicResample(std::span<const double> weights, double min_ef
   double cumulative = weights[0] / total;
   for (std::size_t i = 0; i < n; ++i) {
     const double u = r + static_cast<double>(i) * step;
-    while (u > cumulative && j + 1 < n) cumulative += weights[++j] / total;
+    // Zero-weight maps are never chosen, even for u = 0.
+    while (j + 1 < n && (u > cumulative || weights[j] <= 0.0)) cumulative += weights[++j] / total;
     result.source[i] = j;
   }
   result.resampled = true;
