@@ -9,10 +9,12 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "common/byte_stream.h"
 #include "common/clock.h"
 #include "common/result.h"
+#include "protocol/link_monitor.h"
 #include "protocol/messages.h"
 
 namespace nxtmap::protocol {
@@ -25,10 +27,11 @@ struct ConnectionOptions {
   std::chrono::milliseconds heartbeat_interval{1000};  // sent when the link is idle
   std::chrono::milliseconds stale_after{2000};  // no valid frame for this long: stale
   std::chrono::milliseconds lost_after{5000};   // ...and for this long: lost
+  std::chrono::milliseconds write_timeout{1000};  // for each frame written
 };
 
-enum class LinkState { kConnecting, kConnected, kStale, kLost };
-const char* ToString(LinkState state);
+// LinkState {kConnecting, kConnected, kStale, kLost} and its ToString are in
+// protocol/link_monitor.h.
 
 struct LinkStats {
   std::uint64_t frames_sent = 0;
@@ -41,6 +44,7 @@ struct LinkStats {
   std::uint64_t duplicates = 0;       // retransmitted frames received again (not delivered)
   std::uint64_t unknown_types = 0;
   std::uint64_t version_errors = 0;
+  std::uint64_t bad_payloads = 0;     // valid frames whose payload did not decode
   double smoothed_rtt_s = 0.0;        // 0 until measured
 };
 
@@ -80,6 +84,9 @@ class Connection {
   using FrameTap = std::function<void(FrameDirection, TimePoint, std::span<const std::uint8_t>)>;
   void SetFrameTap(FrameTap tap);
 
+  // The connection's clock's time (for callers that keep deadlines across calls).
+  TimePoint now() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -95,6 +102,9 @@ Result<Message> Request(Connection& connection, const Message& command, MessageT
 // in (in index order), or fails on timeout / error / inconsistent frames.
 Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
                                                const SweepRequest& request, Duration timeout);
+
+// Robot side of a sweep: sends `readings` reliably as SweepReadings frames (SplitSweep).
+Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings);
 
 // Server side of the handshake: sends Hello, returns the robot's HelloAck; a major-version
 // mismatch is a kProtocol error naming both versions.

@@ -46,7 +46,11 @@ enum class MessageType : std::uint8_t {
   kStop = 0x19,
 };
 
+// The names used in the spec and in errors: "HELLO", "MOVE_TO", ...
 const char* ToString(MessageType type);
+
+// The MessageType with wire id `id`, or nullopt for an id this version does not know.
+std::optional<MessageType> ToMessageType(std::uint8_t id);
 
 // Server -> robot, first frame of a session.
 struct Hello {
@@ -94,6 +98,8 @@ enum class ErrorKind : std::uint8_t {
   kBusy = 5,
   kNotSupported = 6,
 };
+
+const char* ToString(ErrorKind kind);
 
 struct ErrorMessage {
   ErrorKind kind = ErrorKind::kHardware;

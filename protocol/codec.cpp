@@ -1,0 +1,350 @@
+#include "protocol/codec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <type_traits>
+
+#include "common/angle.h"
+#include "common/check.h"
+#include "common/units.h"
+#include "protocol/frame.h"
+
+namespace nxtmap::protocol {
+namespace {
+
+constexpr double kDecidegreesPerRadian = 1800.0 / kPi;
+constexpr std::uint8_t kCapabilityCanMove = 0x01;
+constexpr std::uint8_t kMoveOutcomeMax = static_cast<std::uint8_t>(MoveOutcome::kBlocked);
+
+// Rounds to the nearest integer of type T, saturating at its limits (NaN becomes 0).
+template <typename T>
+T Saturate(double value) {
+  if (std::isnan(value)) return 0;
+  const double lo = static_cast<double>(std::numeric_limits<T>::min());
+  const double hi = static_cast<double>(std::numeric_limits<T>::max());
+  return static_cast<T>(std::clamp(std::round(value), lo, hi));
+}
+
+std::int32_t ToMm(double metres) { return Saturate<std::int32_t>(metres * units::kMillimetresPerMetre); }
+double FromMm(double mm) { return mm / units::kMillimetresPerMetre; }
+std::int16_t ToDecidegrees(double rad) { return Saturate<std::int16_t>(rad * kDecidegreesPerRadian); }
+double FromDecidegrees(double ddeg) { return ddeg / kDecidegreesPerRadian; }
+
+// A heading in 0.1 degree within (-1800, 1800]: -180 degrees is sent as +180, like
+// NormaliseAngle's (-pi, pi].
+constexpr std::int16_t kHalfTurnDecidegrees = 1800;
+std::int16_t PoseTheta(double theta_rad) {
+  const std::int16_t ddeg = ToDecidegrees(NormaliseAngle(theta_rad));
+  return ddeg == -kHalfTurnDecidegrees ? kHalfTurnDecidegrees : ddeg;
+}
+
+std::uint8_t ToRangeCm(const std::optional<double>& range_m) {
+  if (!range_m) return kNoEchoCm;
+  return std::min(Saturate<std::uint8_t>(*range_m * units::kCentimetresPerMetre),
+                  static_cast<std::uint8_t>(kNoEchoCm - 1));
+}
+
+class Writer {
+ public:
+  void U8(std::uint8_t v) { bytes_.push_back(v); }
+  void U16(std::uint16_t v) {
+    U8(static_cast<std::uint8_t>(v & 0xFF));
+    U8(static_cast<std::uint8_t>(v >> 8));
+  }
+  void I16(std::int16_t v) { U16(static_cast<std::uint16_t>(v)); }
+  void U32(std::uint32_t v) {
+    U16(static_cast<std::uint16_t>(v & 0xFFFF));
+    U16(static_cast<std::uint16_t>(v >> 16));
+  }
+  void I32(std::int32_t v) { U32(static_cast<std::uint32_t>(v)); }
+  void String(const std::string& s, std::size_t max) {
+    const std::size_t n = std::min(s.size(), max);
+    U8(static_cast<std::uint8_t>(n));
+    for (std::size_t i = 0; i < n; ++i) U8(static_cast<std::uint8_t>(s[i]));
+  }
+  // x, y in mm (int32), theta in 0.1 degree (int16) normalised to [-1800, 1800].
+  void Pose(const Pose2& p) {
+    I32(ToMm(p.x));
+    I32(ToMm(p.y));
+    I16(PoseTheta(p.theta));
+  }
+  // bearing 0.1 degree (int16), range cm (uint8, 255 = no echo), odometry pose.
+  void Reading(const SonarReading& r) {
+    I16(ToDecidegrees(r.bearing_rad));
+    U8(ToRangeCm(r.range_m));
+    Pose(r.odom_pose);
+  }
+  std::vector<std::uint8_t> Take() { return std::move(bytes_); }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+// Reads little-endian fields; a read past the end sets failed() and returns 0.
+class Reader {
+ public:
+  explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
+  std::uint8_t U8() {
+    if (pos_ >= bytes_.size()) {
+      failed_ = true;
+      return 0;
+    }
+    return bytes_[pos_++];
+  }
+  std::uint16_t U16() {
+    const std::uint16_t lo = U8();
+    return static_cast<std::uint16_t>(lo | (U8() << 8));
+  }
+  std::int16_t I16() { return static_cast<std::int16_t>(U16()); }
+  std::uint32_t U32() {
+    const std::uint32_t lo = U16();
+    return lo | (static_cast<std::uint32_t>(U16()) << 16);
+  }
+  std::int32_t I32() { return static_cast<std::int32_t>(U32()); }
+  // A length-prefixed string of at most `max` bytes.
+  std::string String(std::size_t max) {
+    const std::size_t n = U8();
+    if (n > max) failed_ = true;
+    std::string s;
+    for (std::size_t i = 0; i < n && !failed_; ++i) s.push_back(static_cast<char>(U8()));
+    return s;
+  }
+  Pose2 Pose() {
+    const double x = FromMm(I32());
+    const double y = FromMm(I32());
+    const std::int16_t theta = I16();
+    if (theta <= -kHalfTurnDecidegrees || theta > kHalfTurnDecidegrees) failed_ = true;
+    return MakePose(x, y, FromDecidegrees(theta));
+  }
+  SonarReading Reading() {
+    SonarReading r;
+    r.bearing_rad = FromDecidegrees(I16());
+    const std::uint8_t cm = U8();
+    if (cm != kNoEchoCm) r.range_m = cm / units::kCentimetresPerMetre;
+    r.odom_pose = Pose();
+    return r;
+  }
+  void Fail() { failed_ = true; }
+  // True when every byte was read and nothing was invalid.
+  bool Done() const { return !failed_ && pos_ == bytes_.size(); }
+
+ private:
+  std::span<const std::uint8_t> bytes_;
+  std::size_t pos_ = 0;
+  bool failed_ = false;
+};
+
+bool SweepShapeValid(int first_index, int total, std::size_t count) {
+  return first_index >= 0 && total >= 0 && total <= 255 && count <= kMaxReadingsPerFrame &&
+         first_index + static_cast<int>(count) <= total;
+}
+
+Error Invalid(MessageType type, const std::string& what) {
+  return MakeError(ErrorCode::kInvalidArgument, std::string(ToString(type)) + ": " + what);
+}
+
+}  // namespace
+
+Status CheckEncodable(const Message& message) {
+  if (const auto* s = std::get_if<SweepRequest>(&message)) {
+    if (s->count < 0 || s->count > 255) {
+      return Invalid(MessageType::kSweepRequest,
+                     "count " + std::to_string(s->count) + " is outside 0..255");
+    }
+  }
+  if (const auto* s = std::get_if<SweepReadings>(&message)) {
+    if (!SweepShapeValid(s->first_index, s->total, s->readings.size())) {
+      return Invalid(MessageType::kSweepReadings,
+                     "readings [" + std::to_string(s->first_index) + ", +" +
+                         std::to_string(s->readings.size()) + ") of " + std::to_string(s->total) +
+                         " do not fit one frame (at most 3 readings, indices within 0..255)");
+    }
+  }
+  return Status::Ok();
+}
+
+std::vector<std::uint8_t> Encode(const Message& message) {
+  NXTMAP_CHECK(CheckEncodable(message).ok(), "Encode of a message CheckEncodable refuses");
+  Writer w;
+  std::visit(
+      [&w](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, Hello>) {
+          w.U8(m.major);
+          w.U8(m.minor);
+          w.String(m.name, kMaxNameLength);
+        } else if constexpr (std::is_same_v<T, HelloAck>) {
+          const Capabilities& c = m.capabilities;
+          w.U8(m.major);
+          w.U8(m.minor);
+          w.U16(Saturate<std::uint16_t>(c.wheel_diameter_m * units::kMillimetresPerMetre));
+          w.U16(Saturate<std::uint16_t>(c.track_width_m * units::kMillimetresPerMetre));
+          w.U16(Saturate<std::uint16_t>(c.sonar_range_m * units::kMillimetresPerMetre));
+          w.U16(Saturate<std::uint16_t>(c.sonar_half_angle_rad * kDecidegreesPerRadian));
+          w.U16(Saturate<std::uint16_t>(c.sonar_error_m * units::kMillimetresPerMetre));
+          w.U8(Saturate<std::uint8_t>(c.max_sweep_count));
+          w.U8(c.can_move ? kCapabilityCanMove : 0);
+          w.String(m.name, kMaxNameLength);
+        } else if constexpr (std::is_same_v<T, Heartbeat>) {
+          w.U32(m.uptime_ms);
+        } else if constexpr (std::is_same_v<T, ErrorMessage>) {
+          w.U8(static_cast<std::uint8_t>(m.kind));
+          w.String(m.text, kMaxErrorTextLength);
+        } else if constexpr (std::is_same_v<T, MoveTo>) {
+          w.Pose(m.target);
+        } else if constexpr (std::is_same_v<T, MoveResult>) {
+          w.U8(static_cast<std::uint8_t>(m.outcome));
+          w.Pose(m.odom_pose);
+        } else if constexpr (std::is_same_v<T, PoseReport>) {
+          w.Pose(m.odom_pose);
+        } else if constexpr (std::is_same_v<T, SetPose>) {
+          w.Pose(m.pose);
+        } else if constexpr (std::is_same_v<T, SweepRequest>) {
+          w.U8(static_cast<std::uint8_t>(m.count));
+          w.I16(ToDecidegrees(m.step_rad));
+        } else if constexpr (std::is_same_v<T, SweepReadings>) {
+          w.U8(static_cast<std::uint8_t>(m.first_index));
+          w.U8(static_cast<std::uint8_t>(m.total));
+          w.U8(static_cast<std::uint8_t>(m.readings.size()));
+          for (const SonarReading& r : m.readings) w.Reading(r);
+        } else if constexpr (std::is_same_v<T, Reading>) {
+          w.Reading(m.reading);
+        } else {
+          // Ack, GetPose, ReadingRequest, Stop: empty payloads.
+          static_assert(std::is_empty_v<T>, "a message without fields");
+        }
+      },
+      message);
+  std::vector<std::uint8_t> bytes = w.Take();
+  NXTMAP_CHECK(bytes.size() <= kMaxPayloadSize, "an encoded payload over 48 bytes");
+  return bytes;
+}
+
+Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) {
+  Reader r(payload);
+  Message message;
+  switch (type) {
+    case MessageType::kHello: {
+      Hello m;
+      m.major = r.U8();
+      m.minor = r.U8();
+      m.name = r.String(kMaxNameLength);
+      message = std::move(m);
+      break;
+    }
+    case MessageType::kHelloAck: {
+      HelloAck m;
+      Capabilities& c = m.capabilities;
+      m.major = r.U8();
+      m.minor = r.U8();
+      c.wheel_diameter_m = FromMm(r.U16());
+      c.track_width_m = FromMm(r.U16());
+      c.sonar_range_m = FromMm(r.U16());
+      c.sonar_half_angle_rad = FromDecidegrees(r.U16());
+      c.sonar_error_m = FromMm(r.U16());
+      c.max_sweep_count = r.U8();
+      const std::uint8_t flags = r.U8();
+      if ((flags & ~kCapabilityCanMove) != 0) r.Fail();
+      c.can_move = (flags & kCapabilityCanMove) != 0;
+      m.name = r.String(kMaxNameLength);
+      message = std::move(m);
+      break;
+    }
+    case MessageType::kHeartbeat:
+      message = Heartbeat{r.U32()};
+      break;
+    case MessageType::kAck:
+      message = Ack{};
+      break;
+    case MessageType::kError: {
+      ErrorMessage m;
+      const std::uint8_t kind = r.U8();
+      if (kind < static_cast<std::uint8_t>(ErrorKind::kVersionMismatch) ||
+          kind > static_cast<std::uint8_t>(ErrorKind::kNotSupported)) {
+        r.Fail();
+      }
+      m.kind = static_cast<ErrorKind>(kind);
+      m.text = r.String(kMaxErrorTextLength);
+      message = std::move(m);
+      break;
+    }
+    case MessageType::kMoveTo:
+      message = MoveTo{r.Pose()};
+      break;
+    case MessageType::kMoveResult: {
+      MoveResult m;
+      const std::uint8_t outcome = r.U8();
+      if (outcome > kMoveOutcomeMax) r.Fail();
+      m.outcome = static_cast<MoveOutcome>(outcome);
+      m.odom_pose = r.Pose();
+      message = m;
+      break;
+    }
+    case MessageType::kGetPose:
+      message = GetPose{};
+      break;
+    case MessageType::kPoseReport:
+      message = PoseReport{r.Pose()};
+      break;
+    case MessageType::kSetPose:
+      message = SetPose{r.Pose()};
+      break;
+    case MessageType::kSweepRequest: {
+      SweepRequest m;
+      m.count = r.U8();
+      m.step_rad = FromDecidegrees(r.I16());
+      message = m;
+      break;
+    }
+    case MessageType::kSweepReadings: {
+      SweepReadings m;
+      m.first_index = r.U8();
+      m.total = r.U8();
+      const std::size_t n = r.U8();
+      if (!SweepShapeValid(m.first_index, m.total, n)) r.Fail();
+      for (std::size_t i = 0; i < n && i < kMaxReadingsPerFrame; ++i) {
+        m.readings.push_back(r.Reading());
+      }
+      message = std::move(m);
+      break;
+    }
+    case MessageType::kReadingRequest:
+      message = ReadingRequest{};
+      break;
+    case MessageType::kReading:
+      message = Reading{r.Reading()};
+      break;
+    case MessageType::kStop:
+      message = Stop{};
+      break;
+    default:
+      return MakeError(ErrorCode::kProtocol, "unknown message type " +
+                                                 std::to_string(static_cast<int>(type)));
+  }
+  if (!r.Done()) {
+    return MakeError(ErrorCode::kProtocol, std::string("malformed ") + ToString(type) +
+                                               " payload (" + std::to_string(payload.size()) +
+                                               " bytes)");
+  }
+  return message;
+}
+
+std::vector<SweepReadings> SplitSweep(const std::vector<SonarReading>& readings) {
+  std::vector<SweepReadings> frames;
+  const int total = static_cast<int>(readings.size());
+  for (std::size_t first = 0; first < readings.size() || frames.empty();
+       first += kMaxReadingsPerFrame) {
+    SweepReadings f;
+    f.first_index = static_cast<int>(first);
+    f.total = total;
+    const std::size_t end = std::min(readings.size(), first + kMaxReadingsPerFrame);
+    f.readings.assign(readings.begin() + static_cast<std::ptrdiff_t>(first),
+                      readings.begin() + static_cast<std::ptrdiff_t>(end));
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+}  // namespace nxtmap::protocol

@@ -1,0 +1,37 @@
+#pragma once
+// Messages to payload bytes and back (protocol/README.md, "Messages"): the one place where
+// SI units become wire integers (mm, 0.1 degree, cm, ms) and back, and where the sonar's
+// 255 "no echo" becomes std::nullopt. Pure functions, no framing.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/result.h"
+#include "protocol/messages.h"
+
+namespace nxtmap::protocol {
+
+// Readings per SweepReadings frame: 3 + 3 x 13 = 42 payload bytes <= 48.
+inline constexpr std::size_t kMaxReadingsPerFrame = 3;
+inline constexpr std::uint8_t kNoEchoCm = 255;
+
+// Whether Encode can represent `message`: counts and indices fit their bytes and a
+// SweepReadings holds at most kMaxReadingsPerFrame consistent readings. (Out-of-range
+// distances and angles are saturated, names and texts truncated: those are not errors.)
+Status CheckEncodable(const Message& message);
+
+// The payload bytes of `message` (at most kMaxPayloadSize). CheckEncodable(message) must
+// hold (checked).
+std::vector<std::uint8_t> Encode(const Message& message);
+
+// The message of `type` in `payload`; a kProtocol error naming the type when the length,
+// an enum value, a flag bit or an index is not valid. Never throws.
+Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload);
+
+// Splits a whole sweep into SweepReadings frames of at most kMaxReadingsPerFrame readings
+// each, in index order (one empty frame for an empty sweep).
+std::vector<SweepReadings> SplitSweep(const std::vector<SonarReading>& readings);
+
+}  // namespace nxtmap::protocol

@@ -1,0 +1,179 @@
+#include "protocol/codec.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "common/rng.h"
+#include "protocol/frame.h"
+#include "protocol/test_messages.h"
+
+namespace nxtmap::protocol {
+namespace {
+
+using testing::Ddeg;
+using testing::SampleMessages;
+using testing::WirePose;
+
+TEST(CodecTest, EveryMessageRoundTripsExactly) {
+  std::set<MessageType> seen;
+  for (const Message& m : SampleMessages()) {
+    const MessageType type = TypeOf(m);
+    seen.insert(type);
+    const std::vector<std::uint8_t> payload = Encode(m);
+    EXPECT_LE(payload.size(), kMaxPayloadSize) << ToString(type);
+    Result<Message> back = Decode(type, payload);
+    ASSERT_TRUE(back.ok()) << ToString(type) << ": " << back.error().ToString();
+    EXPECT_TRUE(*back == m) << ToString(type);
+    EXPECT_EQ(Encode(*back), payload) << ToString(type);
+  }
+  EXPECT_EQ(seen.size(), std::variant_size_v<Message>);
+}
+
+TEST(CodecTest, OffGridValuesRoundTripWithinWireResolution) {
+  Rng rng(11);
+  for (int i = 0; i < 1000; ++i) {
+    const Pose2 pose = MakePose(rng.Uniform(-50, 50), rng.Uniform(-50, 50), rng.Uniform(-4, 4));
+    SonarReading reading;
+    reading.bearing_rad = rng.Uniform(-3, 6);
+    reading.range_m = rng.Uniform(0, 2.5);
+    reading.odom_pose = pose;
+    const Message m = Reading{reading};
+    Result<Message> back = Decode(MessageType::kReading, Encode(m));
+    ASSERT_TRUE(back.ok());
+    const SonarReading& r = std::get<Reading>(*back).reading;
+    EXPECT_NEAR(r.odom_pose.x, pose.x, 0.0005);
+    EXPECT_NEAR(r.odom_pose.y, pose.y, 0.0005);
+    EXPECT_NEAR(AngleDiff(r.odom_pose.theta, pose.theta), 0.0, Ddeg(1) / 2 + 1e-12);
+    EXPECT_GT(r.odom_pose.theta, -kPi);
+    EXPECT_LE(r.odom_pose.theta, kPi);
+    EXPECT_NEAR(r.bearing_rad, reading.bearing_rad, Ddeg(1) / 2 + 1e-12);
+    ASSERT_TRUE(r.range_m.has_value());
+    EXPECT_NEAR(*r.range_m, *reading.range_m, 0.005 + 1e-12);
+    EXPECT_EQ(Encode(*back), Encode(m));  // decoding is canonical
+  }
+}
+
+TEST(CodecTest, NoEchoIs255OnTheWireAndNulloptInside) {
+  SonarReading r;
+  r.range_m = std::nullopt;
+  const std::vector<std::uint8_t> payload = Encode(Reading{r});
+  EXPECT_EQ(payload[2], kNoEchoCm);
+  Result<Message> back = Decode(MessageType::kReading, payload);
+  ASSERT_TRUE(back.ok());
+  EXPECT_FALSE(std::get<Reading>(*back).reading.range_m.has_value());
+}
+
+TEST(CodecTest, FarRangesSaturateBelowNoEcho) {
+  SonarReading r;
+  r.range_m = 7.0;
+  EXPECT_EQ(Encode(Reading{r})[2], 254);
+  r.range_m = -1.0;
+  EXPECT_EQ(Encode(Reading{r})[2], 0);
+}
+
+TEST(CodecTest, MinusHalfTurnIsSentAsPlusHalfTurn) {
+  const std::vector<std::uint8_t> payload = Encode(PoseReport{Pose2{0, 0, -kPi + 1e-6}});
+  EXPECT_EQ(payload[8] | (payload[9] << 8), 1800);
+  std::vector<std::uint8_t> minus = payload;
+  const auto m1800 = static_cast<std::uint16_t>(-1800);
+  minus[8] = static_cast<std::uint8_t>(m1800 & 0xFF);
+  minus[9] = static_cast<std::uint8_t>(m1800 >> 8);
+  EXPECT_FALSE(Decode(MessageType::kPoseReport, minus).ok());
+}
+
+TEST(CodecTest, NamesAndTextsAreTruncated) {
+  const Hello hello{1, 0, "a-name-much-longer-than-sixteen-bytes"};
+  Result<Message> back = Decode(MessageType::kHello, Encode(hello));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(std::get<Hello>(*back).name, "a-name-much-long");
+  const ErrorMessage e{ErrorKind::kHardware, std::string(100, 'x')};
+  back = Decode(MessageType::kError, Encode(e));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(std::get<ErrorMessage>(*back).text.size(), kMaxErrorTextLength);
+}
+
+TEST(CodecTest, LongestMessagesFitOnePayload) {
+  HelloAck ack;
+  ack.name = std::string(kMaxNameLength, 'n');
+  EXPECT_LE(Encode(ack).size(), kMaxPayloadSize);
+  EXPECT_LE(Encode(ErrorMessage{ErrorKind::kBusy, std::string(kMaxErrorTextLength, 't')}).size(),
+            kMaxPayloadSize);
+  SweepReadings sweep{0, 3, std::vector<SonarReading>(kMaxReadingsPerFrame)};
+  EXPECT_EQ(Encode(sweep).size(), 3 + 3 * 13u);
+}
+
+TEST(CodecTest, WrongLengthsAndValuesAreRefused) {
+  for (const Message& m : SampleMessages()) {
+    const MessageType type = TypeOf(m);
+    std::vector<std::uint8_t> payload = Encode(m);
+    payload.push_back(0);
+    EXPECT_FALSE(Decode(type, payload).ok()) << ToString(type) << " with a byte too many";
+    payload.pop_back();
+    if (!payload.empty()) {
+      payload.pop_back();
+      Result<Message> shorter = Decode(type, payload);
+      EXPECT_FALSE(shorter.ok()) << ToString(type) << " with a byte too few";
+      if (!shorter.ok()) {
+        EXPECT_EQ(shorter.error().code, ErrorCode::kProtocol);
+      }
+    }
+  }
+  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{0, 0}).ok());    // kind 0
+  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{7, 0}).ok());    // kind 7
+  std::vector<std::uint8_t> move_result = Encode(MoveResult{});
+  move_result[0] = 2;
+  EXPECT_FALSE(Decode(MessageType::kMoveResult, move_result).ok());
+  std::vector<std::uint8_t> sweep = Encode(SweepReadings{21, 23, {SonarReading{}, SonarReading{}}});
+  sweep[0] = 22;  // 22 + 2 > 23
+  EXPECT_FALSE(Decode(MessageType::kSweepReadings, sweep).ok());
+  std::vector<std::uint8_t> hello_ack = Encode(HelloAck{});
+  hello_ack[13] |= 0x80;  // a reserved capability bit
+  EXPECT_FALSE(Decode(MessageType::kHelloAck, hello_ack).ok());
+}
+
+TEST(CodecTest, CheckEncodableRefusesWhatCannotBeSent) {
+  EXPECT_TRUE(CheckEncodable(SweepRequest{}).ok());
+  EXPECT_FALSE(CheckEncodable(SweepRequest{256, 0.1}).ok());
+  EXPECT_FALSE(CheckEncodable(SweepRequest{-1, 0.1}).ok());
+  EXPECT_FALSE(CheckEncodable(SweepReadings{0, 23, std::vector<SonarReading>(4)}).ok());
+  EXPECT_FALSE(CheckEncodable(SweepReadings{22, 23, std::vector<SonarReading>(2)}).ok());
+  EXPECT_EQ(CheckEncodable(SweepReadings{0, 300, {}}).error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST(CodecTest, SplitSweepCoversEveryReadingInOrder) {
+  std::vector<SonarReading> readings;
+  for (int i = 0; i < kDefaultSweepCount; ++i) {
+    readings.push_back(testing::WireReading(150 * i, i, WirePose(i, 0, 0)));
+  }
+  const std::vector<SweepReadings> parts = SplitSweep(readings);
+  ASSERT_EQ(parts.size(), 8u);  // 23 = 7 x 3 + 2
+  std::vector<SonarReading> joined;
+  for (const SweepReadings& p : parts) {
+    EXPECT_EQ(p.total, kDefaultSweepCount);
+    EXPECT_EQ(p.first_index, static_cast<int>(joined.size()));
+    EXPECT_TRUE(CheckEncodable(p).ok());
+    EXPECT_LE(Encode(p).size(), kMaxPayloadSize);
+    joined.insert(joined.end(), p.readings.begin(), p.readings.end());
+  }
+  EXPECT_EQ(joined, readings);
+  EXPECT_EQ(SplitSweep({}).size(), 1u);
+}
+
+TEST(MessagesTest, TypesNamesAndReliability) {
+  for (const Message& m : SampleMessages()) {
+    const MessageType t = TypeOf(m);
+    EXPECT_EQ(ToMessageType(static_cast<std::uint8_t>(t)), t);
+    EXPECT_STRNE(ToString(t), "UNKNOWN");
+    const bool best_effort = t == MessageType::kHeartbeat || t == MessageType::kAck;
+    EXPECT_EQ(IsReliable(t), !best_effort) << ToString(t);
+  }
+  EXPECT_FALSE(ToMessageType(0x00));
+  EXPECT_FALSE(ToMessageType(0x06));
+  EXPECT_FALSE(ToMessageType(0xFF));
+  EXPECT_STREQ(ToString(MessageType::kMoveTo), "MOVE_TO");
+}
+
+}  // namespace
+}  // namespace nxtmap::protocol

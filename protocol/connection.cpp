@@ -1,0 +1,398 @@
+#include "protocol/connection.h"
+
+#include <algorithm>
+#include <array>
+#include <deque>
+#include <string>
+#include <utility>
+
+#include "protocol/codec.h"
+#include "protocol/duplicate_filter.h"
+#include "protocol/frame.h"
+#include "protocol/frame_parser.h"
+#include "protocol/reliable_sender.h"
+#include "protocol/sequence_tracker.h"
+
+namespace nxtmap::protocol {
+namespace {
+
+constexpr std::size_t kReadChunk = 256;
+
+RetransmitOptions ToRetransmitOptions(const ConnectionOptions& o) {
+  return {o.initial_rto, o.min_rto, o.max_rto, o.max_tries};
+}
+
+std::string Version(int major, int minor) {
+  return std::to_string(major) + "." + std::to_string(minor);
+}
+
+std::string Millis(Duration d) {
+  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
+}
+
+}  // namespace
+
+struct Connection::Impl {
+  Impl(ByteStream& s, Clock& c, ConnectionOptions o)
+      : stream(s),
+        clock(c),
+        options(o),
+        start(c.Now()),
+        sender(ToRetransmitOptions(o)),
+        monitor(start, o.heartbeat_interval, o.stale_after, o.lost_after) {}
+
+  // Writes one frame; every frame takes the next seq except retransmissions.
+  Status WriteFrame(const FrameHeader& header, std::span<const std::uint8_t> payload) {
+    std::array<std::uint8_t, kMaxEncodedFrameSize> bytes{};
+    const std::size_t n = EncodeFrame(header, payload, bytes);
+    const std::span<const std::uint8_t> frame(bytes.data(), n);
+    const TimePoint now = clock.Now();
+    if (tap) tap(FrameDirection::kOutgoing, now, frame);
+    Status status = stream.WriteAll(frame, options.write_timeout);
+    if (!status.ok()) return status;
+    ++stats.frames_sent;
+    monitor.OnSent(now);
+    return Status::Ok();
+  }
+
+  FrameHeader NewHeader(MessageType type, std::uint8_t flags) {
+    return {kProtocolMajor, static_cast<std::uint8_t>(type), next_seq++, 0, flags};
+  }
+
+  Status SendAck(std::uint8_t seq) {
+    FrameHeader header = NewHeader(MessageType::kAck, kFlagHasAck);
+    header.ack = seq;
+    return WriteFrame(header, {});
+  }
+
+  Status MaybeHeartbeat() {
+    const TimePoint now = clock.Now();
+    if (!monitor.HeartbeatDue(now)) return Status::Ok();
+    const auto uptime = std::chrono::duration_cast<std::chrono::milliseconds>(now - start);
+    const std::vector<std::uint8_t> payload =
+        Encode(Heartbeat{static_cast<std::uint32_t>(uptime.count())});
+    return WriteFrame(NewHeader(MessageType::kHeartbeat, 0), payload);
+  }
+
+  // README "Receiving": acks first, then loss accounting, then the ack of a reliable
+  // frame (duplicates included), then delivery of what is new.
+  Status HandleFrame(const Frame& frame) {
+    const TimePoint now = clock.Now();
+    if (tap) {
+      std::array<std::uint8_t, kMaxEncodedFrameSize> bytes{};
+      const std::span<const std::uint8_t> stuffed = parser.last_stuffed();
+      std::copy(stuffed.begin(), stuffed.end(), bytes.begin() + 1);
+      tap(FrameDirection::kIncoming, now, {bytes.data(), stuffed.size() + 2});
+    }
+    ++stats.frames_received;
+    monitor.OnValidFrame(now);
+    const FrameHeader& h = frame.header;
+    if (h.has_ack()) sender.OnAck(h.ack, now);
+    const SeqOrder order = tracker.Observe(h.seq);
+
+    const std::optional<MessageType> type = ToMessageType(h.type);
+    std::optional<Message> message;
+    if (!type) {
+      ++stats.unknown_types;
+    } else if (Result<Message> decoded = Decode(*type, frame.payload()); decoded.ok()) {
+      message = std::move(decoded).value();
+    } else {
+      ++stats.bad_payloads;
+    }
+
+    if (h.ack_requested()) {
+      Status acked = SendAck(h.seq);
+      if (!acked.ok()) return acked;
+      if (!filter.ShouldDeliver(h.seq, h.retransmit(), order)) return Status::Ok();
+    } else if (order == SeqOrder::kRepeat && h.retransmit()) {
+      return Status::Ok();  // a best-effort frame sent twice: nothing new in it
+    }
+    if (message && *type != MessageType::kAck) inbox.push_back(std::move(*message));
+    return Status::Ok();
+  }
+
+  void SyncStats() {
+    const FrameParserCounters& c = parser.counters();
+    stats.crc_errors = c.crc_errors;
+    stats.framing_errors = c.framing_errors;
+    stats.overlong = c.overlong;
+    stats.version_errors = c.version_errors;
+    stats.seq_gaps = tracker.gaps();
+    stats.duplicates = filter.duplicates();
+    if (const auto srtt = sender.smoothed_rtt()) stats.smoothed_rtt_s = ToSeconds(*srtt);
+  }
+
+  // Reads what arrives within `wait` (at most one read) and handles every frame in it.
+  // If the stream returns early with nothing, the clock is advanced by the rest of
+  // `wait`, so a fake clock moves on as a real one would.
+  Status Pump(Duration wait) {
+    wait = std::max(wait, Duration::zero());
+    const TimePoint before = clock.Now();
+    Result<std::size_t> n = stream.ReadSome(read_buffer, wait);
+    if (!n.ok()) return n.error();
+    if (*n == 0) {
+      const Duration elapsed = clock.Now() - before;
+      if (elapsed < wait) clock.SleepFor(wait - elapsed);
+      return Status::Ok();
+    }
+    Status first_error;
+    parser.Feed({read_buffer.data(), *n});
+    while (std::optional<Frame> frame = parser.Next()) {
+      Status s = HandleFrame(*frame);
+      if (!s.ok() && first_error.ok()) first_error = s;
+    }
+    SyncStats();
+    return first_error;
+  }
+
+  Duration UntilHeartbeat() const { return monitor.NextHeartbeat() - clock.Now(); }
+
+  Status SendReliable(const Message& message) {
+    if (Status s = CheckEncodable(message); !s.ok()) return s;
+    const std::vector<std::uint8_t> payload = Encode(message);
+    const MessageType type = TypeOf(message);
+    const FrameHeader header = NewHeader(type, kFlagAckRequested);
+    if (Status s = WriteFrame(header, payload); !s.ok()) return s;
+    sender.Start(header.seq, clock.Now());
+    for (;;) {
+      if (!sender.in_flight()) return Status::Ok();
+      const TimePoint now = clock.Now();
+      switch (sender.Check(now)) {
+        case ReliableSender::Action::kGiveUp:
+          return MakeError(ErrorCode::kTimeout,
+                           std::string("no acknowledgement of ") + ToString(type) + " (seq " +
+                               std::to_string(header.seq) + ") from " + stream.Describe() +
+                               " after " + std::to_string(sender.tries()) + " tries in " +
+                               Millis(now - sender.first_sent()));
+        case ReliableSender::Action::kRetransmit: {
+          FrameHeader again = header;
+          again.flags |= kFlagRetransmit;
+          if (Status s = WriteFrame(again, payload); !s.ok()) return s;
+          ++stats.retransmits;
+          sender.OnRetransmitted(now);
+          break;
+        }
+        case ReliableSender::Action::kWait:
+          break;
+      }
+      if (Status s = MaybeHeartbeat(); !s.ok()) return s;
+      const Duration wait = std::min(sender.deadline() - clock.Now(), UntilHeartbeat());
+      if (Status s = Pump(wait); !s.ok()) return s;
+    }
+  }
+
+  Status SendBestEffort(const Message& message) {
+    if (Status s = CheckEncodable(message); !s.ok()) return s;
+    return WriteFrame(NewHeader(TypeOf(message), 0), Encode(message));
+  }
+
+  Result<std::optional<Message>> Receive(Duration timeout) {
+    const TimePoint deadline = clock.Now() + timeout;
+    for (;;) {
+      if (!inbox.empty()) {
+        Message m = std::move(inbox.front());
+        inbox.pop_front();
+        return std::optional<Message>(std::move(m));
+      }
+      if (Status s = MaybeHeartbeat(); !s.ok()) return s.error();
+      const Duration wait = std::min(deadline - clock.Now(), UntilHeartbeat());
+      if (Status s = Pump(wait); !s.ok()) return s.error();
+      if (inbox.empty() && clock.Now() >= deadline) return std::optional<Message>();
+    }
+  }
+
+  ByteStream& stream;
+  Clock& clock;
+  ConnectionOptions options;
+  TimePoint start;
+  FrameParser parser;
+  SequenceTracker tracker;
+  DuplicateFilter filter;
+  ReliableSender sender;
+  LinkMonitor monitor;
+  std::uint8_t next_seq = 0;
+  std::deque<Message> inbox;
+  LinkStats stats;
+  FrameTap tap;
+  std::array<std::uint8_t, kReadChunk> read_buffer{};
+};
+
+Connection::Connection(ByteStream& stream, Clock& clock, ConnectionOptions options)
+    : impl_(std::make_unique<Impl>(stream, clock, options)) {}
+
+Connection::~Connection() = default;
+
+Status Connection::SendReliable(const Message& message) { return impl_->SendReliable(message); }
+
+Status Connection::SendBestEffort(const Message& message) {
+  return impl_->SendBestEffort(message);
+}
+
+Status Connection::Send(const Message& message) {
+  return IsReliable(TypeOf(message)) ? SendReliable(message) : SendBestEffort(message);
+}
+
+Result<std::optional<Message>> Connection::Receive(Duration timeout) {
+  return impl_->Receive(timeout);
+}
+
+Status Connection::Poll() {
+  if (Status s = impl_->Pump(Duration::zero()); !s.ok()) return s;
+  return impl_->MaybeHeartbeat();
+}
+
+LinkState Connection::state() const { return impl_->monitor.State(impl_->clock.Now()); }
+
+const LinkStats& Connection::stats() const { return impl_->stats; }
+
+void Connection::SetFrameTap(FrameTap tap) { impl_->tap = std::move(tap); }
+
+TimePoint Connection::now() const { return impl_->clock.Now(); }
+
+// ---- Request helpers (README "Session flow") ----
+
+namespace {
+
+Duration Remaining(const Connection& c, TimePoint deadline) {
+  return std::max(Duration::zero(), deadline - c.now());
+}
+
+Error RefusedError(MessageType command, const ErrorMessage& e) {
+  return MakeError(ErrorCode::kDevice, std::string("robot refused ") + ToString(command) + " (" +
+                                           ToString(e.kind) + "): " + e.text);
+}
+
+// The next message that is not a heartbeat, or a kTimeout error naming what was awaited.
+Result<Message> NextReply(Connection& c, TimePoint deadline, const std::string& awaited) {
+  for (;;) {
+    Result<std::optional<Message>> got = c.Receive(Remaining(c, deadline));
+    if (!got.ok()) return got.error();
+    if (!got->has_value()) return MakeError(ErrorCode::kTimeout, "no " + awaited);
+    if (std::holds_alternative<Heartbeat>(**got)) continue;
+    return std::move(**got);
+  }
+}
+
+}  // namespace
+
+Result<Message> Request(Connection& connection, const Message& command, MessageType reply,
+                        Duration timeout) {
+  const TimePoint deadline = connection.now() + timeout;
+  const MessageType sent = TypeOf(command);
+  if (Status s = connection.SendReliable(command); !s.ok()) return s.error();
+  Result<Message> got = NextReply(connection, deadline,
+                                  std::string(ToString(reply)) + " reply to " + ToString(sent) +
+                                      " within " + Millis(timeout));
+  if (!got.ok()) return got;
+  if (const auto* e = std::get_if<ErrorMessage>(&*got)) return RefusedError(sent, *e);
+  if (TypeOf(*got) != reply) {
+    return MakeError(ErrorCode::kProtocol, std::string("expected ") + ToString(reply) +
+                                               " in reply to " + ToString(sent) + ", got " +
+                                               ToString(TypeOf(*got)));
+  }
+  return got;
+}
+
+Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
+                                               const SweepRequest& request, Duration timeout) {
+  const TimePoint deadline = connection.now() + timeout;
+  if (Status s = connection.SendReliable(request); !s.ok()) return s.error();
+  std::vector<std::optional<SonarReading>> slots(static_cast<std::size_t>(request.count));
+  std::size_t filled = 0;
+  do {
+    Result<Message> got = NextReply(connection, deadline,
+                                    "complete SWEEP_READINGS (" + std::to_string(filled) + " of " +
+                                        std::to_string(request.count) + " in) within " +
+                                        Millis(timeout));
+    if (!got.ok()) return got.error();
+    if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
+      return RefusedError(MessageType::kSweepRequest, *e);
+    }
+    const auto* part = std::get_if<SweepReadings>(&*got);
+    if (!part) {
+      return MakeError(ErrorCode::kProtocol, std::string("expected SWEEP_READINGS, got ") +
+                                                 ToString(TypeOf(*got)));
+    }
+    if (part->total != request.count) {
+      return MakeError(ErrorCode::kProtocol,
+                       "sweep of " + std::to_string(request.count) + " answered with a total of " +
+                           std::to_string(part->total));
+    }
+    for (std::size_t i = 0; i < part->readings.size(); ++i) {
+      std::optional<SonarReading>& slot = slots[static_cast<std::size_t>(part->first_index) + i];
+      if (slot) {
+        return MakeError(ErrorCode::kProtocol, "sweep reading " +
+                                                   std::to_string(part->first_index + static_cast<int>(i)) +
+                                                   " sent twice");
+      }
+      slot = part->readings[i];
+      ++filled;
+    }
+  } while (filled < slots.size());
+  std::vector<SonarReading> readings;
+  readings.reserve(slots.size());
+  for (const auto& slot : slots) readings.push_back(*slot);
+  return readings;
+}
+
+Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings) {
+  if (readings.size() > 255) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "a sweep of " + std::to_string(readings.size()) + " readings (at most 255)");
+  }
+  for (const SweepReadings& part : SplitSweep(readings)) {
+    if (Status s = connection.SendReliable(part); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+Result<HelloAck> Handshake(Connection& connection, const Hello& hello, Duration timeout) {
+  const TimePoint deadline = connection.now() + timeout;
+  const std::string ours = Version(hello.major, hello.minor);
+  if (Status s = connection.SendReliable(hello); !s.ok()) return s.error();
+  Result<Message> got = NextReply(connection, deadline, "HELLO_ACK within " + Millis(timeout));
+  if (!got.ok()) return got.error();
+  if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
+    if (e->kind == ErrorKind::kVersionMismatch) {
+      return MakeError(ErrorCode::kProtocol, "the robot refused protocol version " + ours +
+                                                 " (version mismatch): " + e->text);
+    }
+    return RefusedError(MessageType::kHello, *e);
+  }
+  const auto* ack = std::get_if<HelloAck>(&*got);
+  if (!ack) {
+    return MakeError(ErrorCode::kProtocol,
+                     std::string("expected HELLO_ACK, got ") + ToString(TypeOf(*got)));
+  }
+  if (ack->major != hello.major) {
+    return MakeError(ErrorCode::kProtocol, "robot '" + ack->name + "' speaks protocol version " +
+                                               Version(ack->major, ack->minor) +
+                                               ", this server speaks " + ours);
+  }
+  return *ack;
+}
+
+Result<Hello> AcceptHandshake(Connection& connection, const HelloAck& ack, Duration timeout) {
+  const TimePoint deadline = connection.now() + timeout;
+  const std::string ours = Version(ack.major, ack.minor);
+  for (;;) {
+    Result<Message> got = NextReply(connection, deadline, "HELLO within " + Millis(timeout));
+    if (!got.ok()) return got.error();
+    const auto* hello = std::get_if<Hello>(&*got);
+    if (!hello) continue;  // anything before the handshake is ignored
+    if (hello->major != ack.major) {
+      const std::string theirs = Version(hello->major, hello->minor);
+      ErrorMessage refusal{ErrorKind::kVersionMismatch,
+                           "robot speaks " + ours + ", server sent " + theirs};
+      Status sent = connection.SendReliable(refusal);
+      std::string message = "server '" + hello->name + "' speaks protocol version " + theirs +
+                            ", this robot speaks " + ours + ": refused";
+      if (!sent.ok()) message += " (the refusal was not acknowledged: " + sent.error().message + ")";
+      return MakeError(ErrorCode::kProtocol, message);
+    }
+    if (Status s = connection.SendReliable(ack); !s.ok()) return s.error();
+    return *hello;
+  }
+}
+
+}  // namespace nxtmap::protocol

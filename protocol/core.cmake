@@ -1,0 +1,26 @@
+# nxtmap_protocol: messages, codec, framing, reliability, Connection. No Asio, no Qt
+# (included from protocol/CMakeLists.txt; transports are protocol/transport/).
+add_library(nxtmap_protocol
+  crc16.cpp
+  cobs.cpp
+  frame.cpp
+  frame_parser.cpp
+  messages.cpp
+  codec.cpp
+  sequence_tracker.cpp
+  duplicate_filter.cpp
+  reliable_sender.cpp
+  link_monitor.cpp
+  connection.cpp
+)
+target_include_directories(nxtmap_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nxtmap_protocol PUBLIC nxtmap_common)
+
+if(BUILD_TESTING)
+  nxtmap_add_test(NAME protocol_test
+    SOURCES crc16_test.cpp cobs_test.cpp codec_test.cpp frame_parser_test.cpp
+            sequence_tracker_test.cpp duplicate_filter_test.cpp reliable_sender_test.cpp
+            link_monitor_test.cpp connection_test.cpp
+    LIBS nxtmap_protocol
+    LABELS asan)
+endif()

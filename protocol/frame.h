@@ -1,0 +1,71 @@
+#pragma once
+// One frame of the nxtmap link (protocol/README.md, "Frame layout"):
+//   0x00 | COBS( ver | type | seq | ack | flags | payload[0..48] | crc16 LE ) | 0x00
+// FrameHeader is the five header bytes as they are on the wire; EncodeFrame builds the
+// complete frame, delimiters included.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "protocol/cobs.h"
+#include "protocol/messages.h"
+
+namespace nxtmap::protocol {
+
+inline constexpr std::size_t kHeaderSize = 5;
+inline constexpr std::size_t kCrcSize = 2;
+inline constexpr std::size_t kMaxPayloadSize = 48;
+// Header + payload + CRC before COBS, and after it (without the two delimiters).
+inline constexpr std::size_t kMaxRawFrameSize = kHeaderSize + kMaxPayloadSize + kCrcSize;  // 55
+inline constexpr std::size_t kMaxStuffedFrameSize = CobsMaxEncodedSize(kMaxRawFrameSize);  // 56
+inline constexpr std::size_t kMaxEncodedFrameSize = kMaxStuffedFrameSize + 2;  // 58 <= 64
+inline constexpr std::uint8_t kDelimiter = 0x00;
+
+// Header flag bits.
+inline constexpr std::uint8_t kFlagAckRequested = 0x01;  // reliable: acknowledge this frame
+inline constexpr std::uint8_t kFlagRetransmit = 0x02;    // a repeat of an earlier send
+inline constexpr std::uint8_t kFlagHasAck = 0x04;        // `ack` acknowledges a peer frame
+inline constexpr std::uint8_t kFlagReservedMask = 0x08;  // must be 0: the frame is dropped
+inline constexpr std::uint8_t kFlagCompatMask = 0xF0;    // ignored by receivers, sent as 0
+
+struct FrameHeader {
+  std::uint8_t version = kProtocolMajor;
+  std::uint8_t type = 0;  // a MessageType value; unknown values are passed on
+  std::uint8_t seq = 0;
+  std::uint8_t ack = 0;
+  std::uint8_t flags = 0;
+
+  bool ack_requested() const { return (flags & kFlagAckRequested) != 0; }
+  bool retransmit() const { return (flags & kFlagRetransmit) != 0; }
+  bool has_ack() const { return (flags & kFlagHasAck) != 0; }
+  friend bool operator==(const FrameHeader&, const FrameHeader&) = default;
+};
+
+// A decoded frame: header and payload, no allocation.
+struct Frame {
+  FrameHeader header;
+  std::array<std::uint8_t, kMaxPayloadSize> payload_bytes{};
+  std::size_t payload_size = 0;
+
+  std::span<const std::uint8_t> payload() const { return {payload_bytes.data(), payload_size}; }
+};
+
+// Frames of these types are accepted whatever their version byte, and their payload
+// layouts never change, so a peer of another major version can be refused with a clear
+// error (README "Handshake and version refusal").
+bool IsVersionIndependent(std::uint8_t type);
+
+// Writes the complete frame (both delimiters included) into `out`, which must hold
+// kMaxEncodedFrameSize bytes; `payload` must be at most kMaxPayloadSize (both checked).
+// Returns the number of bytes written.
+std::size_t EncodeFrame(const FrameHeader& header, std::span<const std::uint8_t> payload,
+                        std::span<std::uint8_t> out);
+
+// The same, returned as a vector.
+std::vector<std::uint8_t> EncodeFrame(const FrameHeader& header,
+                                      std::span<const std::uint8_t> payload);
+
+}  // namespace nxtmap::protocol
