@@ -27,7 +27,7 @@ const char* ValidateExploreOptions(const ExploreOptions& options) {
   }
   const AreaRect region = ExplorationRegion(options);
   if (region.width_m < 0.0 || region.height_m < 0.0) {
-    return "border_m leaves no exploration region (2 * border_m exceeds the area's width or height)";
+    return "leaves no exploration region (2 * border_m exceeds the area's width or height)";
   }
   return "";
 }

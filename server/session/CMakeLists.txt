@@ -2,6 +2,7 @@
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
+  options_yaml.cpp
   session.cpp
 )
 target_link_libraries(nxtmap_session PUBLIC nxtmap_mapping nxtmap_explore nxtmap_common)
@@ -10,4 +11,10 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME session_test
     SOURCES session_test.cpp scripted_robot.cpp
     LIBS nxtmap_session)
+  nxtmap_add_test(NAME options_yaml_test
+    SOURCES options_yaml_test.cpp
+    LIBS nxtmap_session)
+  # Where default_config.yaml is (the test checks that loading it gives the defaults).
+  target_compile_definitions(options_yaml_test
+    PRIVATE NXTMAP_SESSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -1,0 +1,43 @@
+# nxtmap session configuration: every key with its default (the seed's evaluation, seed 5).
+# Units are in the key names; angles are in degrees here and radians inside the program.
+# An absent key keeps its default; an unknown key or a bad value is refused with a message
+# naming the key. Loaded by server/session/options_yaml.h; algorithms.md names the models.
+
+mapping:
+  maps: 100                # map set size (seed 3.1: 50 to 100 maps)
+  threads: 1               # parallel loop over maps; results are identical for any count
+  grid:                    # the mapped area, centred on explore.area.centre_m
+    cell_m: 0.02           # cell side (seed 5: 2 cm)
+    width_m: 1.6           # seed 5: 1.6 m x 1.6 m
+    height_m: 1.6
+  motion_noise:            # seed Algorithm 2: standard deviation per unit of motion
+    a_rad_per_rad: 0.0185  # A: rotation error per radian turned (~5 deg on 90 deg, 3 sigma)
+    b_rad_per_m: 0.005     # B: heading error per metre driven
+    c_m_per_m: 0.015       # C: distance error per metre driven
+    d_m_per_rad: 0.002     # D: distance error per radian turned
+  sonar:                   # seed 3.2, the NXT ultrasonic sensor
+    range_m: 0.5           # R: reliable range; echoes at or beyond it count as no echo
+    half_angle_deg: 20     # beta: half the cone angle
+    error_m: 0.05          # e: error margin (+/-): the surface band around the range
+    p_max: 0.98            # clamp of eq. 3.3 (< 1 keeps the log-odds finite)
+  weighting:               # seed Algorithm 3
+    sigma_m: 0.05          # sigma of g(d) = exp(-d^2 / (2 sigma^2))
+  resampling:
+    method: seed_threshold # seed_threshold (seed Algorithm 5) or systematic (low variance)
+    threshold: 0.7         # seed_threshold: maps weighing more than this survive
+    min_effective_fraction: 0.5  # systematic: resample when N_eff < this * maps
+
+explore:                   # seed 3.3: search nodes and breadth-first routes
+  area:                    # the mapped area the nodes are placed in
+    centre_m: [0, 0]       # the centre node, where the robot starts (heading 0)
+    width_m: 1.6
+    height_m: 1.6
+  border_m: 0.5            # nodes keep this far from the area's edge (0.6 m x 0.6 m explored)
+  spacing_m: 0.3           # distance between neighbouring nodes (a 3 x 3 grid)
+
+session:                   # seed Figure 4.2
+  seed: 1                  # seed of the random generator: same seed, same maps
+  sweep:                   # seed 4.3: 23 readings 15 degrees apart at every node
+    count: 23
+    step_deg: 15
+  max_back_off_attempts: 3 # moves back to the previous node after a blocked move

@@ -1,0 +1,232 @@
+#include "server/session/options_yaml.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "common/angle.h"
+
+namespace nxtmap {
+namespace {
+
+// Validators that also refuse NaN and infinity (a YAML `.inf` is a number).
+Validator<double> Finite(Validator<double> also = {}) {
+  return [also](const double& v) {
+    if (!std::isfinite(v)) return std::string("must be a finite number");
+    return also ? also(v) : std::string{};
+  };
+}
+Validator<double> PositiveFinite() { return Finite(Positive<double>()); }
+Validator<double> NonNegativeFinite() { return Finite(NonNegative<double>()); }
+// lo < v < hi (open) or lo <= v <= hi (closed) on each side as asked.
+Validator<double> Between(double lo, bool lo_closed, double hi, bool hi_closed) {
+  return Finite([=](const double& v) {
+    const bool ok = (lo_closed ? v >= lo : v > lo) && (hi_closed ? v <= hi : v < hi);
+    if (ok) return std::string{};
+    std::ostringstream s;
+    s << "must be in " << (lo_closed ? "[" : "(") << lo << ", " << hi << (hi_closed ? "]" : ")");
+    return s.str();
+  });
+}
+
+const char* MethodName(ResamplingMethod method) {
+  switch (method) {
+    case ResamplingMethod::kSeedThreshold: return "seed_threshold";
+    case ResamplingMethod::kSystematic: return "systematic";
+  }
+  return "seed_threshold";
+}
+
+// Degrees in a file, radians inside: an absent key keeps `fallback_rad` exactly.
+double GetDegreesAsRadians(const ConfigReader& r, const std::string& key, double fallback_rad,
+                           const Validator<double>& check_deg) {
+  if (!r.Has(key)) return fallback_rad;
+  return DegToRad(r.Require<double>(key, check_deg));
+}
+
+// The shortest text that reads back as exactly `v`.
+std::string Number(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+// `rad` in degrees, written so that DegToRad of the text gives back exactly `rad`: the
+// fewest decimals that do (so the default 20 degrees is "20", not "20.000000000000004"),
+// else the shortest form of a double within a few ulps of RadToDeg(rad) that does. Any
+// angle read from a file (a DegToRad value) has such a text; others come back to 1 ulp.
+std::string Degrees(double rad) {
+  const double deg = RadToDeg(rad);
+  char buf[64];
+  for (int decimals = 0; decimals <= 17; ++decimals) {
+    const auto res = std::to_chars(buf, buf + sizeof buf, deg, std::chars_format::fixed, decimals);
+    double back = 0.0;
+    std::from_chars(buf, res.ptr, back);
+    if (DegToRad(back) == rad) return std::string(buf, res.ptr);
+  }
+  constexpr int kUlps = 8;
+  double up = deg, down = deg;
+  for (int i = 0; i < kUlps; ++i) {
+    up = std::nextafter(up, HUGE_VAL);
+    down = std::nextafter(down, -HUGE_VAL);
+    if (DegToRad(up) == rad) return Number(up);
+    if (DegToRad(down) == rad) return Number(down);
+  }
+  return Number(deg);
+}
+
+}  // namespace
+
+ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
+  r.RejectUnknownKeys({"maps", "threads", "grid", "motion_noise", "sonar", "weighting", "resampling"});
+  ParticleSetOptions o;
+  o.map_count = r.Get<int>("maps", o.map_count, Positive<int>());
+  o.thread_count = r.Get<int>("threads", o.thread_count, Positive<int>());
+
+  const ConfigReader grid = r.Section("grid");
+  grid.RejectUnknownKeys({"cell_m", "width_m", "height_m"});
+  o.grid.resolution_m = grid.Get<double>("cell_m", o.grid.resolution_m, PositiveFinite());
+  o.grid.width_m = grid.Get<double>("width_m", o.grid.width_m, PositiveFinite());
+  o.grid.height_m = grid.Get<double>("height_m", o.grid.height_m, PositiveFinite());
+  if (o.grid.resolution_m > o.grid.width_m || o.grid.resolution_m > o.grid.height_m) {
+    grid.Fail("cell_m", "must not exceed width_m and height_m");
+  }
+
+  const ConfigReader noise = r.Section("motion_noise");
+  noise.RejectUnknownKeys({"a_rad_per_rad", "b_rad_per_m", "c_m_per_m", "d_m_per_rad"});
+  o.motion.a = noise.Get<double>("a_rad_per_rad", o.motion.a, NonNegativeFinite());
+  o.motion.b = noise.Get<double>("b_rad_per_m", o.motion.b, NonNegativeFinite());
+  o.motion.c = noise.Get<double>("c_m_per_m", o.motion.c, NonNegativeFinite());
+  o.motion.d = noise.Get<double>("d_m_per_rad", o.motion.d, NonNegativeFinite());
+
+  const ConfigReader sonar = r.Section("sonar");
+  sonar.RejectUnknownKeys({"range_m", "half_angle_deg", "error_m", "p_max"});
+  o.sonar.range_m = sonar.Get<double>("range_m", o.sonar.range_m, PositiveFinite());
+  o.sonar.half_angle_rad = GetDegreesAsRadians(sonar, "half_angle_deg", o.sonar.half_angle_rad,
+                                               Between(0.0, false, 90.0, false));
+  o.sonar.error_m = sonar.Get<double>("error_m", o.sonar.error_m, NonNegativeFinite());
+  o.sonar.p_max = sonar.Get<double>("p_max", o.sonar.p_max, Between(0.5, false, 1.0, false));
+
+  const ConfigReader weighting = r.Section("weighting");
+  weighting.RejectUnknownKeys({"sigma_m"});
+  o.weighting.sigma_m = weighting.Get<double>("sigma_m", o.weighting.sigma_m, PositiveFinite());
+
+  const ConfigReader resampling = r.Section("resampling");
+  resampling.RejectUnknownKeys({"method", "threshold", "min_effective_fraction"});
+  if (resampling.Has("method")) {
+    const std::string method = resampling.Require<std::string>("method");
+    if (method == "seed_threshold") {
+      o.resampling.method = ResamplingMethod::kSeedThreshold;
+    } else if (method == "systematic") {
+      o.resampling.method = ResamplingMethod::kSystematic;
+    } else {
+      resampling.Fail("method", "must be seed_threshold or systematic, got '" + method + "'");
+    }
+  }
+  o.resampling.threshold =
+      resampling.Get<double>("threshold", o.resampling.threshold, Between(0.0, true, 1.0, true));
+  o.resampling.min_effective_fraction =
+      resampling.Get<double>("min_effective_fraction", o.resampling.min_effective_fraction,
+                             Between(0.0, false, 1.0, true));
+  return o;
+}
+
+ExploreOptions ReadExploreOptions(const ConfigReader& r) {
+  r.RejectUnknownKeys({"area", "border_m", "spacing_m"});
+  ExploreOptions o;
+  const ConfigReader area = r.Section("area");
+  area.RejectUnknownKeys({"centre_m", "width_m", "height_m"});
+  if (const auto centre = area.GetNumbers("centre_m", 2)) {
+    if (!std::isfinite((*centre)[0]) || !std::isfinite((*centre)[1])) {
+      area.Fail("centre_m", "must be two finite numbers [x, y]");
+    }
+    o.area.centre = {(*centre)[0], (*centre)[1]};
+  }
+  o.area.width_m = area.Get<double>("width_m", o.area.width_m, PositiveFinite());
+  o.area.height_m = area.Get<double>("height_m", o.area.height_m, PositiveFinite());
+  o.border_m = r.Get<double>("border_m", o.border_m, NonNegativeFinite());
+  o.spacing_m = r.Get<double>("spacing_m", o.spacing_m, PositiveFinite());
+  const std::string why = ValidateExploreOptions(o);
+  if (!why.empty()) r.Fail("border_m", why);
+  return o;
+}
+
+SessionOptions ReadSessionOptions(const ConfigReader& root) {
+  SessionOptions o;
+  o.mapping = ReadMappingOptions(root.Section(kMappingSection));
+  o.explore = ReadExploreOptions(root.Section(kExploreSection));
+
+  const ConfigReader s = root.Section(kSessionSection);
+  s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts"});
+  o.seed = s.Get<unsigned long>("seed", o.seed);
+  o.max_back_off_attempts =
+      s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, Positive<int>());
+  const ConfigReader sweep = s.Section("sweep");
+  sweep.RejectUnknownKeys({"count", "step_deg"});
+  o.sweep.count = sweep.Get<int>("count", o.sweep.count, Positive<int>());
+  o.sweep.step_rad = GetDegreesAsRadians(sweep, "step_deg", o.sweep.step_rad,
+                                         Between(0.0, false, 360.0, true));
+
+  // The nodes must lie on the grid: the region (area shrunk by the border) inside the
+  // grid of mapping.grid centred on the area's centre.
+  const AreaRect region = ExplorationRegion(o.explore);
+  constexpr double kSlack_m = 1e-9;
+  if (region.width_m > o.mapping.grid.width_m + kSlack_m ||
+      region.height_m > o.mapping.grid.height_m + kSlack_m) {
+    root.Section(kExploreSection)
+        .Fail("area", "the exploration region (area less border_m on every side) must fit in "
+                      "mapping.grid (width_m x height_m)");
+  }
+  return o;
+}
+
+SessionOptions LoadSessionOptions(const YAML::Node& root, const std::string& source_name) {
+  const ConfigReader reader(root, "", source_name);
+  reader.RejectUnknownKeys({kMappingSection, kExploreSection, kSessionSection});
+  return ReadSessionOptions(reader);
+}
+
+std::string SessionOptionsToYaml(const SessionOptions& o) {
+  std::ostringstream y;
+  const ParticleSetOptions& m = o.mapping;
+  y << "mapping:\n"
+    << "  maps: " << m.map_count << "\n"
+    << "  threads: " << m.thread_count << "\n"
+    << "  grid:\n"
+    << "    cell_m: " << Number(m.grid.resolution_m) << "\n"
+    << "    width_m: " << Number(m.grid.width_m) << "\n"
+    << "    height_m: " << Number(m.grid.height_m) << "\n"
+    << "  motion_noise:\n"
+    << "    a_rad_per_rad: " << Number(m.motion.a) << "\n"
+    << "    b_rad_per_m: " << Number(m.motion.b) << "\n"
+    << "    c_m_per_m: " << Number(m.motion.c) << "\n"
+    << "    d_m_per_rad: " << Number(m.motion.d) << "\n"
+    << "  sonar:\n"
+    << "    range_m: " << Number(m.sonar.range_m) << "\n"
+    << "    half_angle_deg: " << Degrees(m.sonar.half_angle_rad) << "\n"
+    << "    error_m: " << Number(m.sonar.error_m) << "\n"
+    << "    p_max: " << Number(m.sonar.p_max) << "\n"
+    << "  weighting:\n"
+    << "    sigma_m: " << Number(m.weighting.sigma_m) << "\n"
+    << "  resampling:\n"
+    << "    method: " << MethodName(m.resampling.method) << "\n"
+    << "    threshold: " << Number(m.resampling.threshold) << "\n"
+    << "    min_effective_fraction: " << Number(m.resampling.min_effective_fraction) << "\n";
+  const ExploreOptions& e = o.explore;
+  y << "explore:\n"
+    << "  area:\n"
+    << "    centre_m: [" << Number(e.area.centre.x) << ", " << Number(e.area.centre.y) << "]\n"
+    << "    width_m: " << Number(e.area.width_m) << "\n"
+    << "    height_m: " << Number(e.area.height_m) << "\n"
+    << "  border_m: " << Number(e.border_m) << "\n"
+    << "  spacing_m: " << Number(e.spacing_m) << "\n";
+  y << "session:\n"
+    << "  seed: " << o.seed << "\n"
+    << "  sweep:\n"
+    << "    count: " << o.sweep.count << "\n"
+    << "    step_deg: " << Degrees(o.sweep.step_rad) << "\n"
+    << "  max_back_off_attempts: " << o.max_back_off_attempts << "\n";
+  return y.str();
+}
+
+}  // namespace nxtmap

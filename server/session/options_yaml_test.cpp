@@ -1,0 +1,202 @@
+#include "server/session/options_yaml.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+namespace nxtmap {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+SessionOptions Load(const std::string& text) {
+  return LoadSessionOptions(ParseYamlText(text, "t.yaml"), "t.yaml");
+}
+
+std::string LoadError(const std::string& text) {
+  return ErrorOf([&] { (void)Load(text); });
+}
+
+// Every field, exactly.
+void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
+  EXPECT_EQ(a.mapping.map_count, b.mapping.map_count);
+  EXPECT_EQ(a.mapping.thread_count, b.mapping.thread_count);
+  EXPECT_EQ(a.mapping.grid.resolution_m, b.mapping.grid.resolution_m);
+  EXPECT_EQ(a.mapping.grid.width_m, b.mapping.grid.width_m);
+  EXPECT_EQ(a.mapping.grid.height_m, b.mapping.grid.height_m);
+  EXPECT_EQ(a.mapping.motion.a, b.mapping.motion.a);
+  EXPECT_EQ(a.mapping.motion.b, b.mapping.motion.b);
+  EXPECT_EQ(a.mapping.motion.c, b.mapping.motion.c);
+  EXPECT_EQ(a.mapping.motion.d, b.mapping.motion.d);
+  EXPECT_EQ(a.mapping.sonar.range_m, b.mapping.sonar.range_m);
+  EXPECT_EQ(a.mapping.sonar.half_angle_rad, b.mapping.sonar.half_angle_rad);
+  EXPECT_EQ(a.mapping.sonar.error_m, b.mapping.sonar.error_m);
+  EXPECT_EQ(a.mapping.sonar.p_max, b.mapping.sonar.p_max);
+  EXPECT_EQ(a.mapping.weighting.sigma_m, b.mapping.weighting.sigma_m);
+  EXPECT_EQ(a.mapping.resampling.method, b.mapping.resampling.method);
+  EXPECT_EQ(a.mapping.resampling.threshold, b.mapping.resampling.threshold);
+  EXPECT_EQ(a.mapping.resampling.min_effective_fraction, b.mapping.resampling.min_effective_fraction);
+  EXPECT_EQ(a.explore.area.centre, b.explore.area.centre);
+  EXPECT_EQ(a.explore.area.width_m, b.explore.area.width_m);
+  EXPECT_EQ(a.explore.area.height_m, b.explore.area.height_m);
+  EXPECT_EQ(a.explore.border_m, b.explore.border_m);
+  EXPECT_EQ(a.explore.spacing_m, b.explore.spacing_m);
+  EXPECT_EQ(a.sweep.count, b.sweep.count);
+  EXPECT_EQ(a.sweep.step_rad, b.sweep.step_rad);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.max_back_off_attempts, b.max_back_off_attempts);
+}
+
+TEST(OptionsYamlTest, EmptyDocumentGivesDefaults) {
+  ExpectSame(Load(""), SessionOptions{});
+  ExpectSame(Load("mapping: {}\nexplore:\nsession: {}\n"), SessionOptions{});
+}
+
+TEST(OptionsYamlTest, DefaultConfigFileGivesTheDefaults) {
+  const std::string path = std::string(NXTMAP_SESSION_SOURCE_DIR) + "/default_config.yaml";
+  const YAML::Node root = LoadYamlFile(path);
+  ExpectSame(LoadSessionOptions(root, path), SessionOptions{});
+  // And it names every key the writer writes: the same key set, recursively.
+  const YAML::Node written = ParseYamlText(SessionOptionsToYaml(SessionOptions{}), "written");
+  std::function<void(const YAML::Node&, const YAML::Node&, const std::string&)> same_keys =
+      [&](const YAML::Node& a, const YAML::Node& b, const std::string& path) {
+        if (!a.IsMap()) return;
+        ASSERT_TRUE(b.IsMap()) << path;
+        EXPECT_EQ(a.size(), b.size()) << path;
+        for (const auto& kv : a) {
+          const std::string key = kv.first.Scalar();
+          ASSERT_TRUE(b[key].IsDefined()) << path << "." << key;
+          same_keys(kv.second, b[key], path + "." + key);
+        }
+      };
+  same_keys(root, written, "");
+}
+
+TEST(OptionsYamlTest, ReadsEveryKey) {
+  const SessionOptions o = Load(R"(
+mapping:
+  maps: 50
+  threads: 2
+  grid: {cell_m: 0.05, width_m: 10, height_m: 8}
+  motion_noise: {a_rad_per_rad: 0.1, b_rad_per_m: 0.2, c_m_per_m: 0.3, d_m_per_rad: 0.4}
+  sonar: {range_m: 1.0, half_angle_deg: 15, error_m: 0.02, p_max: 0.9}
+  weighting: {sigma_m: 0.1}
+  resampling: {method: systematic, threshold: 0.5, min_effective_fraction: 0.25}
+explore:
+  area: {centre_m: [1.5, -2], width_m: 6, height_m: 4}
+  border_m: 0.75
+  spacing_m: 0.5
+session:
+  seed: 18446744073709551615
+  sweep: {count: 12, step_deg: 30}
+  max_back_off_attempts: 5
+)");
+  EXPECT_EQ(o.mapping.map_count, 50);
+  EXPECT_EQ(o.mapping.thread_count, 2);
+  EXPECT_EQ(o.mapping.grid.resolution_m, 0.05);
+  EXPECT_EQ(o.mapping.grid.width_m, 10.0);
+  EXPECT_EQ(o.mapping.grid.height_m, 8.0);
+  EXPECT_EQ(o.mapping.motion.a, 0.1);
+  EXPECT_EQ(o.mapping.motion.d, 0.4);
+  EXPECT_EQ(o.mapping.sonar.range_m, 1.0);
+  EXPECT_EQ(o.mapping.sonar.half_angle_rad, DegToRad(15.0));
+  EXPECT_EQ(o.mapping.sonar.p_max, 0.9);
+  EXPECT_EQ(o.mapping.weighting.sigma_m, 0.1);
+  EXPECT_EQ(o.mapping.resampling.method, ResamplingMethod::kSystematic);
+  EXPECT_EQ(o.mapping.resampling.threshold, 0.5);
+  EXPECT_EQ(o.mapping.resampling.min_effective_fraction, 0.25);
+  EXPECT_EQ(o.explore.area.centre, (Vec2{1.5, -2.0}));
+  EXPECT_EQ(o.explore.area.width_m, 6.0);
+  EXPECT_EQ(o.explore.border_m, 0.75);
+  EXPECT_EQ(o.explore.spacing_m, 0.5);
+  EXPECT_EQ(o.seed, 18446744073709551615ull);
+  EXPECT_EQ(o.sweep.count, 12);
+  EXPECT_EQ(o.sweep.step_rad, DegToRad(30.0));
+  EXPECT_EQ(o.max_back_off_attempts, 5);
+}
+
+TEST(OptionsYamlTest, WrittenOptionsLoadBackExactly) {
+  ExpectSame(Load(SessionOptionsToYaml(SessionOptions{})), SessionOptions{});
+  SessionOptions o;
+  o.mapping.map_count = 7;
+  o.mapping.grid.resolution_m = 0.1 + 0.2;  // 0.30000000000000004
+  o.mapping.sonar.half_angle_rad = DegToRad(17.3);  // as read from a file
+  o.mapping.motion.b = 1.0 / 3.0;
+  o.mapping.resampling.method = ResamplingMethod::kSystematic;
+  o.explore.area.centre = {-0.25, 1e-3};
+  o.sweep.step_rad = DegToRad(7.5);
+  o.seed = 1234567890123ull;
+  ExpectSame(Load(SessionOptionsToYaml(o)), o);
+  // An angle no degree value maps to exactly (0.3 rad) comes back to within an ulp.
+  o.mapping.sonar.half_angle_rad = 0.3;
+  EXPECT_NEAR(Load(SessionOptionsToYaml(o)).mapping.sonar.half_angle_rad, 0.3, 1e-16);
+  // Round numbers stay round.
+  const std::string text = SessionOptionsToYaml(SessionOptions{});
+  EXPECT_NE(text.find("half_angle_deg: 20\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("step_deg: 15\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("cell_m: 0.02\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("method: seed_threshold\n"), std::string::npos) << text;
+}
+
+TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
+  struct Case {
+    const char* yaml;
+    const char* expected;  // a substring of the message
+  };
+  const Case cases[] = {
+      {"mapping:\n  maps: 0\n", "t.yaml: mapping.maps: must be > 0, got '0' (line 2)"},
+      {"mapping:\n  maps: lots\n", "mapping.maps: expected an integer, got 'lots'"},
+      {"mapping:\n  threads: -1\n", "mapping.threads: must be > 0"},
+      {"mapping:\n  grid:\n    cell_m: -0.02\n", "mapping.grid.cell_m: must be > 0, got '-0.02' (line 3)"},
+      {"mapping:\n  grid:\n    cell_m: 2\n", "mapping.grid.cell_m: must not exceed width_m and height_m"},
+      {"mapping:\n  grid:\n    width_m: .inf\n", "mapping.grid.width_m: must be a finite number"},
+      {"mapping:\n  grid:\n    height_m: .nan\n", "mapping.grid.height_m: must be a finite number"},
+      {"mapping:\n  motion_noise:\n    c_m_per_m: -0.1\n", "mapping.motion_noise.c_m_per_m: must be >= 0"},
+      {"mapping:\n  sonar:\n    half_angle_deg: 95\n", "mapping.sonar.half_angle_deg: must be in (0, 90), got '95'"},
+      {"mapping:\n  sonar:\n    p_max: 1\n", "mapping.sonar.p_max: must be in (0.5, 1)"},
+      {"mapping:\n  sonar:\n    range_m: 0\n", "mapping.sonar.range_m: must be > 0"},
+      {"mapping:\n  weighting:\n    sigma_m: 0\n", "mapping.weighting.sigma_m: must be > 0"},
+      {"mapping:\n  resampling:\n    method: best\n", "mapping.resampling.method: must be seed_threshold or systematic, got 'best'"},
+      {"mapping:\n  resampling:\n    threshold: 1.5\n", "mapping.resampling.threshold: must be in [0, 1]"},
+      {"mapping:\n  resampling:\n    min_effective_fraction: 0\n", "mapping.resampling.min_effective_fraction: must be in (0, 1]"},
+      {"explore:\n  area:\n    centre_m: [1]\n", "explore.area.centre_m: expected a list of 2 numbers"},
+      {"explore:\n  area:\n    width_m: 0\n", "explore.area.width_m: must be > 0"},
+      {"explore:\n  spacing_m: 0\n", "explore.spacing_m: must be > 0"},
+      {"explore:\n  border_m: 0.9\n", "explore.border_m: leaves no exploration region"},
+      {"explore:\n  area: {width_m: 4, height_m: 4}\n", "explore.area: the exploration region"},
+      {"session:\n  seed: -1\n", "session.seed: expected a non-negative integer, got '-1'"},
+      {"session:\n  sweep:\n    count: 0\n", "session.sweep.count: must be > 0"},
+      {"session:\n  sweep:\n    step_deg: 400\n", "session.sweep.step_deg: must be in (0, 360]"},
+      {"session:\n  max_back_off_attempts: 0\n", "session.max_back_off_attempts: must be > 0"},
+      {"mapping: 3\n", "mapping: expected a mapping of keys to values"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = LoadError(c.yaml);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << "yaml:\n" << c.yaml << "message: " << e;
+  }
+}
+
+TEST(OptionsYamlTest, UnknownKeysAreRefusedWithTheirPath) {
+  EXPECT_NE(LoadError("mapping:\n  particles: 50\n").find("t.yaml: mapping.particles: unknown key (line 2)"),
+            std::string::npos);
+  EXPECT_NE(LoadError("mapping:\n  sonar:\n    half_angle: 20\n").find("mapping.sonar.half_angle: unknown key"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore:\n  area:\n    centre: [0, 0]\n").find("explore.area.centre: unknown key"),
+            std::string::npos);
+  EXPECT_NE(LoadError("session:\n  sweep:\n    step_rad: 0.2\n").find("session.sweep.step_rad: unknown key"),
+            std::string::npos);
+  EXPECT_NE(LoadError("gui: {}\n").find("gui: unknown key"), std::string::npos);
+  // ReadSessionOptions leaves other root sections to the program that owns them.
+  const ConfigReader root(ParseYamlText("gui: {zoom: 2}\nsession: {seed: 9}\n", "t"), "", "t");
+  EXPECT_EQ(ReadSessionOptions(root).seed, 9u);
+}
+
+}  // namespace
+}  // namespace nxtmap
