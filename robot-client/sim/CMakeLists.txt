@@ -29,3 +29,16 @@ add_library(nxtmap_sim
 )
 target_link_libraries(nxtmap_sim PUBLIC nxtmap_common nxtmap_robot_hardware)
 
+if(BUILD_TESTING)
+  nxtmap_add_test(NAME sim_test
+    SOURCES world_file_test.cpp arenas_test.cpp geometry_test.cpp motion_noise_test.cpp
+            sim_robot_test.cpp sim_drive_test.cpp sim_sonar_test.cpp truth_log_test.cpp
+    LIBS nxtmap_sim)
+  target_compile_definitions(sim_test PRIVATE
+    NXTMAP_SIM_ARENA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/arenas")
+  # The sonar filter lives in robot-client/hardware; its test is registered here so that
+  # robot-client/CMakeLists.txt stays the lead's.
+  nxtmap_add_test(NAME sonar_filter_test
+    SOURCES ${PROJECT_SOURCE_DIR}/robot-client/hardware/sonar_filter_test.cpp
+    LIBS nxtmap_robot_hardware)
+endif()

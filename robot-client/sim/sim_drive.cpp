@@ -29,8 +29,10 @@ SimDrive::SimDrive(SimRobot& robot, Clock& clock, SimDriveOptions options)
 
 double SimDrive::robot_time_s() const { return ToSeconds(last_update_ - epoch_); }
 
-void SimDrive::Record() {
-  log_.Append({robot_time_s(), robot_.true_pose(), odometry_});
+void SimDrive::Record() { Record(last_update_); }
+
+void SimDrive::Record(TimePoint at) {
+  log_.Append({ToSeconds(at - epoch_), robot_.true_pose(), odometry_});
 }
 
 Status SimDrive::StartRotate(double angle_rad) { return Start(Motion::kRotate, angle_rad); }
@@ -54,13 +56,15 @@ Status SimDrive::Start(Motion motion, double amount) {
 
 void SimDrive::AdvanceTo(TimePoint now) {
   if (now <= last_update_) return;
-  const double dt = ToSeconds(now - last_update_);
+  const TimePoint from = last_update_;
+  const double dt = ToSeconds(now - from);
   last_update_ = now;
   if (motion_ == Motion::kNone) return;
   const bool rotating = motion_ == Motion::kRotate;
   const double speed = rotating ? options_.angular_speed_radps : options_.linear_speed_mps;
   const double max_step = rotating ? options_.max_step_rad : options_.max_step_m;
   double remaining = std::min(target_ - done_, speed * dt);
+  const double done_before = done_;
   while (remaining > 0.0) {
     const double step = std::min(remaining, max_step);
     const double amount = sign_ * step;
@@ -83,7 +87,10 @@ void SimDrive::AdvanceTo(TimePoint now) {
     }
   }
   if (motion_ != Motion::kNone && target_ - done_ <= kDoneTolerance) motion_ = Motion::kNone;
-  Record();
+  // A motion that ended (done or at a contact) before `now` is logged when it ended.
+  const TimePoint at =
+      motion_ == Motion::kNone ? from + FromSeconds((done_ - done_before) / speed) : now;
+  Record(std::min(at, now));
 }
 
 Result<bool> SimDrive::Update() {

@@ -51,6 +51,7 @@ class SimDrive final : public robot::Drive {
   Status Start(Motion motion, double amount);
   void AdvanceTo(TimePoint now);
   void Record();
+  void Record(TimePoint at);
 
   SimRobot& robot_;
   Clock& clock_;

@@ -1,0 +1,128 @@
+#include "robot-client/hardware/sonar_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <vector>
+
+namespace nxtmap::robot {
+namespace {
+
+using Pings = std::vector<std::optional<double>>;
+
+std::optional<double> Filter(const Pings& pings, SonarFilterOptions options = {}) {
+  return FilterPings(pings, options);
+}
+
+TEST(FilterPingsTest, AgreeingPingsGiveTheirMean) {
+  const auto r = Filter({0.30, 0.31, 0.29, 0.30, 0.30});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.30, 1e-12);
+}
+
+TEST(FilterPingsTest, OutOfCharacterPingIsDiscardedAndTheMeanRecomputed) {
+  // Mean 0.265; deviations 0.065, 0.045, 0.025, 0.135: only 0.40 exceeds 0.08.
+  const auto r = Filter({0.20, 0.22, 0.24, 0.40});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.22, 1e-12);
+}
+
+TEST(FilterPingsTest, ThresholdDecidesWhatIsOutOfCharacter) {
+  SonarFilterOptions wide;
+  wide.outlier_threshold_m = 0.2;
+  const auto r = Filter({0.20, 0.22, 0.24, 0.40}, wide);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.265, 1e-12);  // nothing discarded
+}
+
+TEST(FilterPingsTest, NoEchoStaysNoEcho) {
+  EXPECT_FALSE(Filter({std::nullopt, std::nullopt, std::nullopt}).has_value());
+  EXPECT_FALSE(Filter({}).has_value());
+}
+
+TEST(FilterPingsTest, MostlyNoEchoIsNoEcho) {
+  EXPECT_FALSE(Filter({0.3, std::nullopt, std::nullopt, std::nullopt, std::nullopt}).has_value());
+  EXPECT_FALSE(Filter({0.3, 0.3, std::nullopt, std::nullopt, std::nullopt}).has_value());
+}
+
+TEST(FilterPingsTest, NoEchoPingsTakeNoPartInTheMean) {
+  const auto r = Filter({0.3, std::nullopt, 0.32, 0.31});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.31, 1e-12);
+  const auto half = Filter({0.4, std::nullopt});  // exactly half answered: an echo
+  ASSERT_TRUE(half.has_value());
+  EXPECT_NEAR(*half, 0.4, 1e-12);
+}
+
+TEST(FilterPingsTest, WhenEveryPingIsOutOfCharacterTheNearestWins) {
+  // Mean 0.35, both 0.15 away.
+  const auto r = Filter({0.2, 0.5});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.2, 1e-12);
+}
+
+TEST(FilterPingsTest, OptionsAreValidated) {
+  EXPECT_EQ(ValidateSonarFilterOptions({}), "");
+  EXPECT_NE(ValidateSonarFilterOptions({0, 0.08, 0.5}), "");
+  EXPECT_NE(ValidateSonarFilterOptions({5, 0.0, 0.5}), "");
+  EXPECT_NE(ValidateSonarFilterOptions({5, 0.08, 0.0}), "");
+  EXPECT_NE(ValidateSonarFilterOptions({5, 0.08, 1.5}), "");
+}
+
+// A range sensor that answers from a script and counts its pings.
+class ScriptedSensor final : public RangeSensor {
+ public:
+  explicit ScriptedSensor(std::deque<Result<std::optional<double>>> script)
+      : script_(std::move(script)) {}
+  Result<std::optional<double>> Ping() override {
+    ++pings;
+    if (script_.empty()) return MakeError(ErrorCode::kInternal, "script exhausted");
+    auto r = script_.front();
+    script_.pop_front();
+    return r;
+  }
+  int pings = 0;
+
+ private:
+  std::deque<Result<std::optional<double>>> script_;
+};
+
+TEST(FilteredRangeSensorTest, PingsTheInnerSensorNTimesAndFilters) {
+  ScriptedSensor inner({std::optional<double>(0.20), std::optional<double>(0.22),
+                        std::optional<double>(0.24), std::optional<double>(0.40),
+                        std::optional<double>(0.9)});
+  SonarFilterOptions options;
+  options.pings = 4;
+  FilteredRangeSensor filtered(inner, options);
+  const auto r = filtered.Ping();
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r->has_value());
+  EXPECT_NEAR(**r, 0.22, 1e-12);
+  EXPECT_EQ(inner.pings, 4);
+}
+
+TEST(FilteredRangeSensorTest, NoEchoThroughTheDecorator) {
+  ScriptedSensor inner({std::optional<double>(), std::optional<double>(),
+                        std::optional<double>()});
+  SonarFilterOptions options;
+  options.pings = 3;
+  FilteredRangeSensor filtered(inner, options);
+  const auto r = filtered.Ping();
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->has_value());
+}
+
+TEST(FilteredRangeSensorTest, AnInnerErrorIsReturnedAtOnce) {
+  ScriptedSensor inner({std::optional<double>(0.3), MakeError(ErrorCode::kTimeout, "no reply"),
+                        std::optional<double>(0.3)});
+  SonarFilterOptions options;
+  options.pings = 3;
+  FilteredRangeSensor filtered(inner, options);
+  const auto r = filtered.Ping();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kTimeout);
+  EXPECT_EQ(inner.pings, 2);
+}
+
+}  // namespace
+}  // namespace nxtmap::robot
