@@ -20,7 +20,10 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME protocol_test
     SOURCES crc16_test.cpp cobs_test.cpp codec_test.cpp frame_parser_test.cpp
             sequence_tracker_test.cpp duplicate_filter_test.cpp reliable_sender_test.cpp
-            link_monitor_test.cpp connection_test.cpp
+            link_monitor_test.cpp connection_test.cpp spec_vectors_test.cpp
     LIBS nxtmap_protocol
     LABELS asan)
+  # Where spec_vectors_test finds protocol/README.md when run outside ctest.
+  target_compile_definitions(protocol_test PRIVATE
+    NXTMAP_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
 endif()
