@@ -24,8 +24,6 @@ SimRobot::SimRobot(const World& world, SimRobotOptions options, Rng& rng)
 }
 
 void SimRobot::SetTruePose(const Pose2& pose) {
-  NXTMAP_CHECK(!DiscCollides(surfaces_, pose.Position(), options_.radius_m),
-               "SimRobot placed overlapping a surface (check with CheckStartClear)");
   pose_ = pose;
   in_contact_ = false;
 }

@@ -22,13 +22,13 @@ struct SimRobotOptions {
 };
 
 // Ok when a disc of `radius_m` at the world's start pose overlaps no surface; else
-// kInvalidArgument naming the world. Check a loaded world with it before making a SimRobot.
+// kInvalidArgument naming the world. Check a loaded world with it before making a SimRobot
+// (a body placed overlapping a surface is not refused, but it can only move out of it).
 Status CheckStartClear(const World& world, double radius_m);
 
 class SimRobot {
  public:
-  // The body starts at world.start. `world` and `rng` must outlive the robot. Aborts
-  // (NXTMAP_CHECK) if the start disc overlaps a surface: the world is unusable.
+  // The body starts at world.start. `world` and `rng` must outlive the robot.
   SimRobot(const World& world, SimRobotOptions options, Rng& rng);
 
   // Starts a new motion: draws its error factors (one motion = one rotate or one travel,
@@ -43,7 +43,7 @@ class SimRobot {
   double Move(BodyMotion commanded);
 
   const Pose2& true_pose() const { return pose_; }
-  // Places the body (tests, a reset). Aborts if the disc would overlap a surface.
+  // Places the body (tests, a reset); see CheckStartClear about overlapping poses.
   void SetTruePose(const Pose2& pose);
   // True when the last Move stopped at a contact.
   bool in_contact() const { return in_contact_; }

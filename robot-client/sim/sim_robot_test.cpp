@@ -155,5 +155,17 @@ TEST(SimRobotTest, CheckStartClear) {
   EXPECT_FALSE(CheckStartClear(world, 0.08).ok());  // through the wall
 }
 
+TEST(SimRobotTest, ABodyPlacedOverlappingAWallCanOnlyMoveOutOfIt) {
+  World world = Walled(1.6, 1.6, MakePose(0.05, 0.8, 0.0));  // 3 cm into the left wall
+  SimRobotOptions options;
+  options.noise = {0.0, 0.0, 0.0, 0.0, 0.0};
+  Rng rng(1);
+  SimRobot robot(world, options, rng);
+  robot.BeginMotion();
+  EXPECT_DOUBLE_EQ(robot.Move({-0.1, 0.0}), 0.0);  // deeper: refused
+  EXPECT_DOUBLE_EQ(robot.Move({0.1, 0.0}), 1.0);   // out: free
+  EXPECT_NEAR(robot.true_pose().x, 0.15, 1e-12);
+}
+
 }  // namespace
 }  // namespace nxtmap::sim

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/config.h"
+#include "robot-client/sim/geometry.h"
 #include "robot-client/sim/world.h"
 
 namespace nxtmap::sim {
@@ -51,6 +52,14 @@ class WorldParser {
       if (!obstacles.IsSequence()) Fail(obstacles, "obstacles", "expected a list of obstacles");
       for (std::size_t i = 0; i < obstacles.size(); ++i) {
         w.obstacles.push_back(ParseObstacle(obstacles[i], "obstacles[" + std::to_string(i) + "]"));
+      }
+    }
+    for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+      World one;
+      one.obstacles = {w.obstacles[i]};
+      if (PointInsideObstacle(one, w.start.Position())) {
+        Fail(root["start"], "start",
+             "the start position lies inside obstacles[" + std::to_string(i) + "]");
       }
     }
     return w;

@@ -111,6 +111,9 @@ TEST(WorldFileTest, BadValuesAreRefused) {
   ExpectContains(ErrorOf("size: [1.6, 1.6]\nstart: [2.0, 0.8, 0.0]\n"),
                  {"start", "inside the area", "line 2"});
   ExpectContains(ErrorOf("size: [1.6, 1.6]\nwalls: maybe\n"), {"walls", "boolean", "line 2"});
+  ExpectContains(ErrorOf("size: [1.6, 1.6]\nstart: [0.8, 0.8, 0]\nobstacles:\n"
+                         "  - {circle: [0.1, 0.1, 0.05]}\n  - {box: [0.7, 0.7, 0.2, 0.2]}\n"),
+                 {"start", "inside obstacles[1]", "line 2"});
 }
 
 TEST(WorldFileTest, BadPolygonAndSegmentAreRefused) {
