@@ -23,6 +23,10 @@ if(BUILD_TESTING)
             link_monitor_test.cpp connection_test.cpp spec_vectors_test.cpp
     LIBS nxtmap_protocol
     LABELS asan)
+  nxtmap_add_test(NAME protocol_stress_test
+    SOURCES frame_parser_stress_test.cpp
+    LIBS nxtmap_protocol
+    LABELS asan)
   # Where spec_vectors_test finds protocol/README.md when run outside ctest.
   target_compile_definitions(protocol_test PRIVATE
     NXTMAP_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
