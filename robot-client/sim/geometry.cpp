@@ -149,6 +149,25 @@ std::optional<RayHit> CastRay(const std::vector<Obstacle>& surfaces, Vec2 origin
   return best;
 }
 
+std::vector<double> FeatureHeadings(const std::vector<Obstacle>& surfaces, Vec2 origin) {
+  std::vector<double> out;
+  auto toward = [&](Vec2 p) {
+    const Vec2 d = p - origin;
+    if (Norm(d) > 0.0) out.push_back(std::atan2(d.y, d.x));
+  };
+  for (const Obstacle& o : surfaces) {
+    ForEachPrimitive(
+        o,
+        [&](Vec2 a, Vec2 b) {
+          toward(a);
+          toward(b);
+          toward(ClosestOnSegment(origin, a, b));
+        },
+        [&](Vec2 c, double) { toward(c); });
+  }
+  return out;
+}
+
 double IncidenceAngle(double heading_rad, const RayHit& hit) {
   const Vec2 back{-std::cos(heading_rad), -std::sin(heading_rad)};
   return std::acos(std::clamp(std::abs(Dot(back, hit.normal)), 0.0, 1.0));

@@ -24,6 +24,12 @@ struct RayHit {
 std::optional<RayHit> CastRay(const std::vector<Obstacle>& surfaces, Vec2 origin,
                               double heading_rad, double max_range_m);
 
+// The world headings from `origin` toward every feature where a surface can be nearest
+// to a sector-shaped cone: circle centres, the feet of perpendiculars on edges and
+// segments (when they fall on them), and vertices. Casting these rays too, beside the
+// cone's edges, makes the nearest surface point in a cone exact (sim_sonar.cpp).
+std::vector<double> FeatureHeadings(const std::vector<Obstacle>& surfaces, Vec2 origin);
+
 // The angle (in [0, pi/2]) between the reversed ray direction and the hit's normal:
 // 0 for a ray meeting the surface head on.
 double IncidenceAngle(double heading_rad, const RayHit& hit);

@@ -13,16 +13,24 @@
 namespace nxtmap::sim {
 namespace {
 
-// The hits of the rays across the cone that could answer, nearest first. Smooth surfaces
-// met at steep incidence reflect the sound away (seed 3.2) and are left out here; soft
-// ones are decided per ping by the caller.
+// The hits of the rays across the cone that could answer, nearest first. The rays are
+// spread evenly from edge to edge, plus one toward every surface feature inside the cone
+// (geometry.h FeatureHeadings), so the nearest surface point in the cone is found exactly.
+// Smooth surfaces met at steep incidence reflect the sound away (seed 3.2) and are left
+// out here; soft ones are decided per ping by the caller.
 std::vector<RayHit> ConeHits(const std::vector<Obstacle>& surfaces, const Pose2& sensor,
                              const SimSonarOptions& o) {
-  std::vector<RayHit> hits;
+  std::vector<double> offsets;
   const int n = std::max(o.rays, 1);
   for (int i = 0; i < n; ++i) {
-    const double offset =
-        n == 1 ? 0.0 : -o.half_angle_rad + 2.0 * o.half_angle_rad * i / (n - 1);
+    offsets.push_back(n == 1 ? 0.0 : -o.half_angle_rad + 2.0 * o.half_angle_rad * i / (n - 1));
+  }
+  for (double heading : FeatureHeadings(surfaces, sensor.Position())) {
+    const double offset = AngleDiff(heading, sensor.theta);
+    if (std::abs(offset) <= o.half_angle_rad) offsets.push_back(offset);
+  }
+  std::vector<RayHit> hits;
+  for (double offset : offsets) {
     const double heading = sensor.theta + offset;
     const auto hit = CastRay(surfaces, sensor.Position(), heading, o.max_range_m);
     if (!hit) continue;

@@ -1,7 +1,8 @@
 #pragma once
 // The simulated NXT ultrasonic sensor (seed 3.2 parameters: 0.5 m reliable range, a
 // 20 degree half-angle cone, +/-5 cm error). SimulatePing is a pure function of the world,
-// the sensor pose, the options and the generator: rays are cast across the cone, each ray
+// the sensor pose, the options and the generator: rays are cast across the cone (and
+// toward every surface feature in it, so the nearest surface is found exactly), each ray
 // answers from the first surface it meets (smooth surfaces only near normal incidence,
 // soft ones only sometimes), the nearest answer wins, noise is added, and a rare spurious
 // reading replaces it. Nothing answering within range gives nullopt (the NXT's 255).

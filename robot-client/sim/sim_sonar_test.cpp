@@ -149,6 +149,26 @@ TEST(SimSonarTest, NearestSurfaceInTheConeWins) {
   EXPECT_NEAR(*r, std::hypot(0.3, 0.08) - 0.02, 0.002);  // the can, not the wall
 }
 
+TEST(SimSonarTest, NearestPointIsExactBetweenTheEvenRays) {
+  // Only three even rays (-20, 0, 20 degrees), a can 0.3 m away at 10 degrees: the ray
+  // toward its centre finds its nearest point, 0.3 - 0.03.
+  SimSonarOptions o = Exact();
+  o.rays = 3;
+  const double a = DegToRad(10.0);
+  const World w = With({{Circle{{1.0 + 0.3 * std::cos(a), 1.0 + 0.3 * std::sin(a)}, 0.03},
+                         Material::kNormal}});
+  const auto r = PingOnce(w, o);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.27, 1e-9);
+  // A short board's corner at 0.35 m, 12 degrees: its vertex is the nearest point.
+  const double b = DegToRad(12.0);
+  const Vec2 corner{1.0 + 0.35 * std::cos(b), 1.0 + 0.35 * std::sin(b)};
+  const World board = With({{Segment{corner, corner + Vec2{0.1, 0.2}}, Material::kNormal}});
+  const auto rb = PingOnce(board, o);
+  ASSERT_TRUE(rb.has_value());
+  EXPECT_NEAR(*rb, 0.35, 1e-9);
+}
+
 TEST(SimSonarTest, SoftSurfacesOftenGiveNoEcho) {
   const World w = With({WallAt(0.3, 0.0, Material::kSoft)});
   SimSonarOptions o = Exact();
