@@ -1,0 +1,35 @@
+# Runs nxtmap-motion-harness with few samples and checks that it prints both spreads and
+# writes a valid PNG of the asked size. Usage:
+#   cmake -DHARNESS=<exe> -DOUT=<file.png> -P check_harness.cmake
+file(REMOVE "${OUT}")
+execute_process(
+  COMMAND "${HARNESS}" --samples 20 --seed 3 --size 400 --out "${OUT}"
+  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "harness failed (${rc}):\n${out}\n${err}")
+endif()
+foreach(name "straight 0.3 m" "turn 90 deg \\+ 0.3 m")
+  if(NOT out MATCHES "${name} +n=20  x mean [-+][0-9.]+ sd [0-9.]+ m  y mean [-+][0-9.]+ sd [0-9.]+ m  heading mean [-+][0-9.]+ sd [0-9.]+ deg")
+    message(FATAL_ERROR "no spread line for '${name}' in:\n${out}")
+  endif()
+endforeach()
+if(NOT EXISTS "${OUT}")
+  message(FATAL_ERROR "no PNG written at ${OUT}")
+endif()
+# PNG signature, then the IHDR chunk: width and height as 32-bit big-endian numbers.
+file(READ "${OUT}" head LIMIT 24 HEX)
+string(SUBSTRING "${head}" 0 16 signature)
+string(SUBSTRING "${head}" 24 8 chunk)
+string(SUBSTRING "${head}" 32 8 width)
+string(SUBSTRING "${head}" 40 8 height)
+if(NOT signature STREQUAL "89504e470d0a1a0a" OR NOT chunk STREQUAL "49484452")
+  message(FATAL_ERROR "${OUT} is not a PNG (starts ${head})")
+endif()
+if(NOT width STREQUAL "00000190" OR NOT height STREQUAL "00000190")
+  message(FATAL_ERROR "${OUT} is ${width} x ${height} (hex), expected 400 x 400")
+endif()
+file(SIZE "${OUT}" size)
+if(size LESS 2000)
+  message(FATAL_ERROR "${OUT} is only ${size} bytes")
+endif()
+message(STATUS "harness ok: ${size} bytes\n${out}")
