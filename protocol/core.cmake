@@ -31,3 +31,7 @@ if(BUILD_TESTING)
   target_compile_definitions(protocol_test PRIVATE
     NXTMAP_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(NXTMAP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
