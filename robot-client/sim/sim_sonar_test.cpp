@@ -34,9 +34,8 @@ SimSonarOptions Exact() {
   return o;
 }
 
-// A wall perpendicular to the line from the sensor at `angle_deg` off the axis... as a
-// long segment whose nearest point to the sensor is `distance` away in direction
-// `normal_deg` (world frame).
+// A long straight wall whose nearest point to the sensor is `distance` away in the
+// direction `normal_deg` (world frame, degrees): its normal makes that angle with the axis.
 Obstacle WallAt(double distance, double normal_deg, Material m = Material::kNormal) {
   const double a = DegToRad(normal_deg);
   const Vec2 foot{1.0 + distance * std::cos(a), 1.0 + distance * std::sin(a)};

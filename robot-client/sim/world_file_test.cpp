@@ -56,7 +56,9 @@ TEST(WorldFileTest, DefaultsAreWallsOnStartAtTheCentreAndNormalMaterial) {
 }
 
 TEST(WorldFileTest, WallsFalseAddsNoWalls) {
-  const auto w = ParseWorld("size: [1, 1]\nwalls: false\nobstacles:\n  - {circle: [0.2, 0.2, 0.1], material: soft}\n", "t");
+  const auto w = ParseWorld(
+      "size: [1, 1]\nwalls: false\nobstacles:\n  - {circle: [0.2, 0.2, 0.1], material: soft}\n",
+      "t");
   ASSERT_TRUE(w.ok()) << w.error().ToString();
   EXPECT_FALSE(w->walls);
   ASSERT_EQ(Surfaces(*w).size(), 1u);
