@@ -1,4 +1,5 @@
-# nxtmap_nxt: the LEGO NXT direct-command codec and driver (robot-client/nxt/, nxt.md).
+# nxtmap_nxt: the LEGO NXT direct-command codec and driver, and the virtual brick backed
+# by the simulated world (robot-client/nxt/, /work/shared/design/nxt.md).
 add_library(nxtmap_nxt
   bluetooth_frame.cpp
   direct_command.cpp
@@ -7,11 +8,21 @@ add_library(nxtmap_nxt
   nxt_ultrasonic.cpp
   replies.cpp
   requests.cpp
+  virtual_brick.cpp
+  virtual_brick_server.cpp
+  virtual_input_port.cpp
+  virtual_motor.cpp
+  virtual_ultrasonic.cpp
 )
-target_link_libraries(nxtmap_nxt PUBLIC nxtmap_common nxtmap_robot_hardware)
+target_link_libraries(nxtmap_nxt PUBLIC nxtmap_common nxtmap_robot_hardware nxtmap_sim)
+
+# The virtual brick on a pseudo-terminal (the only part that needs the transports).
+add_library(nxtmap_nxt_pty pseudo_terminal.cpp)
+target_link_libraries(nxtmap_nxt_pty PUBLIC nxtmap_common PRIVATE nxtmap_transport util)
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME nxt_test
-    SOURCES direct_command_test.cpp
-    LIBS nxtmap_nxt)
+    SOURCES direct_command_test.cpp nxt_brick_test.cpp nxt_drive_test.cpp nxt_ultrasonic_test.cpp
+            virtual_motor_test.cpp virtual_ultrasonic_test.cpp
+    LIBS nxtmap_nxt nxtmap_nxt_pty nxtmap_transport)
 endif()

@@ -116,10 +116,12 @@ Result<InputValues> NxtBrick::GetInputValues(std::uint8_t port) {
   return DecodeGetInputValuesReply(*r);
 }
 
-Status NxtBrick::LsWrite(const LsWriteRequest& request) {
+Result<bool> NxtBrick::LsWrite(const LsWriteRequest& request) {
   auto r = Transact(EncodeLsWrite(request, ReplyMode::kWanted));
   if (!r) return r.error();
-  return DecodeStatusReply(kLsWrite, *r);
+  if ((*r)[2] == kStatusChannelBusy) return false;
+  if (auto s = DecodeStatusReply(kLsWrite, *r); !s) return s.error();
+  return true;
 }
 
 Result<std::optional<std::uint8_t>> NxtBrick::LsGetStatus(std::uint8_t port) {

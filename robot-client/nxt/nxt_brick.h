@@ -49,7 +49,9 @@ class NxtBrick {
   Status SetInputMode(const SetInputModeRequest& request, ReplyMode reply = ReplyMode::kWanted);
   Result<InputValues> GetInputValues(std::uint8_t port);
   // Starts an I2C transaction; the status only says whether it started (nxt.md §1.4).
-  Status LsWrite(const LsWriteRequest& request);
+  // false: not started, the channel is busy or its data not valid yet (status 0xE0, e.g.
+  // right after SETINPUTMODE, or "too fast for the I2C bus"): try again later.
+  Result<bool> LsWrite(const LsWriteRequest& request);
   // Bytes ready to read, or nullopt while the transaction is pending (status 0x20).
   Result<std::optional<std::uint8_t>> LsGetStatus(std::uint8_t port);
   // The bytes read (consuming the brick's buffer), or nullopt while pending.

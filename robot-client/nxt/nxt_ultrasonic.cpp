@@ -41,8 +41,18 @@ std::string NxtUltrasonic::Where() const {
 
 Result<std::vector<std::uint8_t>> NxtUltrasonic::Query(std::vector<std::uint8_t> tx,
                                                        std::uint8_t rx_length) {
-  if (auto written = brick_.LsWrite({config_.port, std::move(tx), rx_length}); !written) {
-    return MakeError(written.error().code, Where() + ": " + written.error().message);
+  // A channel that is busy or not ready yet (0xE0) is tried again after poll_delay.
+  const LsWriteRequest request{config_.port, std::move(tx), rx_length};
+  for (int tries = 1;; ++tries) {
+    auto started = brick_.LsWrite(request);
+    if (!started) return MakeError(started.error().code, Where() + ": " + started.error().message);
+    if (*started) break;
+    if (tries >= config_.max_polls) {
+      return MakeError(ErrorCode::kDevice, Where() + ": " +
+                                               StatusError(kLsWrite, kStatusChannelBusy).message +
+                                               " after " + std::to_string(tries) + " tries");
+    }
+    clock_.SleepFor(config_.poll_delay);
   }
   // nxt-python _i2c_query: LSGETSTATUS until bytesReady >= rx_length, 0x20 meaning
   // "retry"; then LSREAD (always, to clear the buffer), which may itself still be pending.

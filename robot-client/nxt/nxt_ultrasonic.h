@@ -1,8 +1,8 @@
 #pragma once
 // The NXT ultrasonic sensor as a RangeSensor (robot-client/hardware/range_sensor.h), over
 // the low-speed (I2C) direct commands (nxt.md §1.7): the port set to LOWSPEED_9V / RAW,
-// then per ping LSWRITE [0x02 0x42] rx=1, LSGETSTATUS until a byte is ready (retrying
-// "pending", status 0x20), and LSREAD (always, which empties the brick's buffer). The
+// then per ping LSWRITE [0x02 0x42] rx=1 (retried while the channel answers 0xE0, busy or
+// not ready), LSGETSTATUS until a byte is ready (retrying "pending", status 0x20), and LSREAD (always, which empties the brick's buffer). The
 // byte is the distance in cm; 255 (no echo) becomes nullopt. In single-shot mode each
 // ping first writes 0x01 to the command register 0x41 and waits for the echoes.
 
@@ -34,7 +34,8 @@ struct NxtUltrasonicConfig {
   Duration settle_after_mode = std::chrono::milliseconds(100);
   // Between I2C commands (leJOS: 5 ms minimum; nxt-python polls every 10 ms).
   Duration poll_delay = std::chrono::milliseconds(10);
-  // nxt-python's _i2c_query: up to 30 LSGETSTATUS tries.
+  // nxt-python's _i2c_query: up to 30 LSGETSTATUS tries. Also the tries of an LSWRITE
+  // answered 0xE0 (channel busy or data not valid yet).
   int max_polls = 30;
   // Single shot: leJOS waits 50 ms after a ping before reading.
   Duration ping_delay = std::chrono::milliseconds(50);
