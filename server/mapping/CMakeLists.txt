@@ -5,7 +5,6 @@ add_library(nxtmap_mapping
   grid_geometry.cpp
   occupancy_grid.cpp
   motion_model.cpp
-  perception_model.cpp
   sonar_inserter.cpp
   map_weighting.cpp
   resampling.cpp
@@ -19,7 +18,7 @@ if(BUILD_TESTING)
   # (testing/reference_models.h).
   nxtmap_add_test(NAME mapping_test
     SOURCES grid_geometry_test.cpp occupancy_grid_test.cpp motion_model_test.cpp
-            perception_model_test.cpp sonar_inserter_test.cpp map_weighting_test.cpp
+            perception_model_test.cpp fast_math_test.cpp sonar_inserter_test.cpp map_weighting_test.cpp
             resampling_test.cpp parallel_for_test.cpp particle_set_test.cpp
     LIBS nxtmap_mapping)
 endif()

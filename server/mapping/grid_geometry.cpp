@@ -1,20 +1,11 @@
 #include "server/mapping/grid_geometry.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "common/check.h"
 
 namespace nxtmap {
 namespace {
-
-// Keeps the floor of a far-away coordinate inside int range; such a cell is outside any
-// grid anyway.
-constexpr double kMaxCellCoordinate = 1 << 30;
-
-int FloorToCell(double cells) {
-  return static_cast<int>(std::clamp(std::floor(cells), -kMaxCellCoordinate, kMaxCellCoordinate));
-}
 
 // Cells needed to cover `length_m`; a length that is a whole number of cells up to
 // rounding (1.6 / 0.02 = 80.00000000000001) is not rounded up.
@@ -36,11 +27,6 @@ GridGeometry GridGeometry::Centred(Vec2 centre, const GridOptions& options) {
   const Vec2 origin{centre.x - 0.5 * w * options.resolution_m,
                     centre.y - 0.5 * h * options.resolution_m};
   return GridGeometry(origin, options.resolution_m, w, h);
-}
-
-CellIndex GridGeometry::WorldToCell(Vec2 p) const {
-  return {FloorToCell((p.x - origin_.x) / resolution_m_),
-          FloorToCell((p.y - origin_.y) / resolution_m_)};
 }
 
 }  // namespace nxtmap

@@ -3,6 +3,7 @@
 // world-to-cell, cell centre, containment and flat index. A cell's coordinates are those
 // of its centre (algorithms.md "Map and pose").
 
+#include <cmath>
 #include <cstddef>
 
 #include "common/vec2.h"
@@ -41,7 +42,9 @@ class GridGeometry {
   }
 
   // The cell whose square [lower, upper) contains `p`; may lie outside the grid.
-  CellIndex WorldToCell(Vec2 p) const;
+  CellIndex WorldToCell(Vec2 p) const {
+    return {FloorToCell((p.x - origin_.x) / resolution_m_), FloorToCell((p.y - origin_.y) / resolution_m_)};
+  }
   Vec2 CellCentre(CellIndex c) const {
     return {origin_.x + (c.x + 0.5) * resolution_m_, origin_.y + (c.y + 0.5) * resolution_m_};
   }
@@ -56,6 +59,15 @@ class GridGeometry {
   friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
 
  private:
+  // floor(), kept inside int range for far-away points (outside any grid anyway).
+  static int FloorToCell(double cells) {
+    constexpr int kLimit = 1 << 30;
+    const double f = std::floor(cells);
+    if (!(f >= -kLimit)) return -kLimit;  // also NaN
+    if (!(f <= kLimit)) return kLimit;
+    return static_cast<int>(f);
+  }
+
   Vec2 origin_;
   double resolution_m_;
   int width_;

@@ -34,12 +34,6 @@ OccupancyGrid::Tile& OccupancyGrid::MutableTile(TileIndex t) {
   return *slot;
 }
 
-void OccupancyGrid::AddToCell(Tile& tile, CellIndex c, double delta) {
-  Cell& cell = tile[LocalIndex(c)];
-  cell = static_cast<Cell>(
-      std::clamp(static_cast<double>(cell) + delta, -kLogOddsBound, kLogOddsBound));
-}
-
 void OccupancyGrid::SetLogOdds(CellIndex c, double value) {
   NXTMAP_CHECK(geometry_.Contains(c), "cell outside the grid");
   MutableTile(TileOf(c))[LocalIndex(c)] =

@@ -69,7 +69,11 @@ class OccupancyGrid {
   static int LocalIndex(CellIndex c) {
     return (c.x & (kTileSize - 1)) + ((c.y & (kTileSize - 1)) << kTileBits);
   }
-  static void AddToCell(Tile& tile, CellIndex c, double delta);
+  static void AddToCell(Tile& tile, CellIndex c, double delta) {
+    Cell& cell = tile[LocalIndex(c)];
+    const double v = static_cast<double>(cell) + delta;
+    cell = static_cast<Cell>(v > kLogOddsBound ? kLogOddsBound : (v < -kLogOddsBound ? -kLogOddsBound : v));
+  }
 
   // Number of tiles ever written (shared or not); the rest are unknown.
   std::size_t TouchedTileCount() const;

@@ -32,6 +32,15 @@ TEST(PerceptionModelTest, ConeCertaintyTable) {
   }
 }
 
+TEST(PerceptionModelTest, CertaintyModelMatchesTheFormula) {
+  const ConeCertaintyModel model(kSonar);
+  for (double d = 0.0; d <= 0.56; d += 0.001) {
+    for (double a = 0.0; a <= kBeta; a += kBeta / 97) {
+      ASSERT_NEAR(model(d, a), ConeCertainty(d, a, kSonar), 1e-15) << d << " " << a;
+    }
+  }
+}
+
 TEST(PerceptionModelTest, CertaintyFallsWithDistanceAndAngle) {
   EXPECT_GT(ConeCertainty(0.1, 0.1, kSonar), ConeCertainty(0.3, 0.1, kSonar));
   EXPECT_GT(ConeCertainty(0.3, 0.0, kSonar), ConeCertainty(0.3, 0.2, kSonar));
