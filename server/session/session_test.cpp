@@ -229,7 +229,8 @@ TEST(SessionTest, SynchronisesToTheBestMapAfterEverySweep) {
   }
   // Without synchronisation the robot's odometry would be the dead-reckoned path; with it,
   // every SetPose re-anchors it (the robot's odometry ends at the last synced pose).
-  EXPECT_EQ(robot.OdomPose().Position().x, robot.requests().back().pose.x);
+  EXPECT_NEAR(Distance(robot.OdomPose().Position(), robot.requests().back().pose.Position()), 0.0,
+              1e-12);
 }
 
 TEST(SessionTest, SynchronisingCarriesTheBestPoseThroughTheSweepTurn) {
