@@ -95,6 +95,11 @@ TEST(SessionTest, VisitsEveryReachableNodeInAnOpenRoom) {
   EXPECT_FALSE(snap->error.has_value());
   // The robot really went round: the true pose ends near a node, not at the start.
   EXPECT_GT(Norm(robot.true_pose().Position()), 0.2);
+  // Its odometry is perfect and it started at the map's origin, so dead reckoning through
+  // every re-anchoring SetPose ends exactly where it truly is.
+  const Pose2 dead_reckoned = snap->odometry_path.back();
+  EXPECT_NEAR(Distance(dead_reckoned.Position(), robot.true_pose().Position()), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDiff(dead_reckoned.theta, robot.true_pose().theta), 0.0, 1e-9);
 }
 
 TEST(SessionTest, WeightsAndResamplesWhereWallsAreInRange) {
@@ -252,6 +257,10 @@ TEST(SessionTest, SynchronisingCarriesTheBestPoseThroughTheSweepTurn) {
     EXPECT_NEAR(AngleDiff(e.set_pose.theta, e.best_pose.theta + turn), 0.0, 1e-9);
   }
   EXPECT_EQ(session.snapshot()->counters.nodes_explored, 9);
+  // Dead reckoning follows the sweeps' turns too.
+  const Pose2 dead_reckoned = session.snapshot()->odometry_path.back();
+  EXPECT_NEAR(Distance(dead_reckoned.Position(), robot.true_pose().Position()), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDiff(dead_reckoned.theta, robot.true_pose().theta), 0.0, 1e-9);
 }
 
 // A short wall across the path from the centre to the east node: that move is blocked.
