@@ -46,8 +46,10 @@ function(nxtmap_add_test)
   if(NOT "GTest::gtest_main" IN_LIST T_LIBS AND NOT "nxtmap_qt_test_main" IN_LIST T_LIBS)
     target_link_libraries(${T_NAME} PRIVATE GTest::gtest_main)
   endif()
-  set(props TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;NXTMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # Tests find shipped files (specs, arenas, configs) through this definition; a list in
+  # ENVIRONMENT would not survive gtest_discover_tests' property forwarding.
+  target_compile_definitions(${T_NAME} PRIVATE NXTMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(props TIMEOUT ${T_TIMEOUT} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   if(T_LABELS)
     list(APPEND props LABELS "${T_LABELS}")
   endif()
