@@ -4,15 +4,34 @@
 find_package(PNG REQUIRED)
 
 add_library(nxtmap_app
+  app_config.cpp
   atomic_file.cpp
+  map_picture.cpp
+  map_scores.cpp
+  odometry_recorder.cpp
   png_writer.cpp
+  progress_printer.cpp
+  protocol_robot.cpp
+  replay.cpp
+  replay_robot.cpp
   rgb_image.cpp
   ros_map.cpp
+  session_core.cpp
   session_log.cpp
+  session_outputs.cpp
+  session_runner.cpp
+  sim_host.cpp
   trajectory_csv.cpp
 )
 target_include_directories(nxtmap_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nxtmap_app PUBLIC nxtmap_common nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
+target_link_libraries(nxtmap_app
+  PUBLIC nxtmap_session nxtmap_protocol nxtmap_transport nxtmap_robot nxtmap_sim nxtmap_common
+         nlohmann_json::nlohmann_json
+  PRIVATE PNG::PNG)
+
+add_executable(nxtmap-server main.cpp)
+target_link_libraries(nxtmap-server PRIVATE nxtmap_app CLI11::CLI11)
+install(TARGETS nxtmap-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME app_test

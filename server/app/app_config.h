@@ -1,0 +1,35 @@
+#pragma once
+// The server's config file: the session's sections (server/session/options_yaml.h:
+// mapping, explore, session) plus the app's own `app` section:
+//   app:
+//     connect_timeout_s: 5     # opening the link and the handshake
+//     move_timeout_s: 60       # one MOVE_TO until its MOVE_RESULT
+//     sweep_timeout_s: 120     # one sweep until its last reading
+//     reply_timeout_s: 10      # GET_POSE, SET_POSE, STOP
+// A bad value or unknown key throws ConfigError naming the key path.
+
+#include <string>
+
+#include "common/config.h"
+#include "server/app/protocol_robot.h"
+#include "server/session/session_options.h"
+
+namespace nxtmap::app {
+
+inline constexpr const char* kAppSection = "app";
+
+struct AppConfig {
+  SessionOptions session;
+  Duration connect_timeout = std::chrono::seconds(5);
+  ProtocolRobotOptions robot;
+};
+
+// Reads a config document (null: every default).
+AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name);
+AppConfig LoadAppConfigFile(const std::string& path);
+AppConfig ParseAppConfigText(const std::string& text, const std::string& source_name);
+
+// Every key, so that parsing it gives back the same config (the session log's record).
+std::string AppConfigToYaml(const AppConfig& config);
+
+}  // namespace nxtmap::app

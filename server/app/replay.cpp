@@ -1,0 +1,79 @@
+#include "server/app/replay.h"
+
+#include <filesystem>
+
+#include "protocol/transport/endpoint_uri.h"
+#include "server/app/replay_robot.h"
+#include "server/app/session_core.h"
+
+namespace nxtmap::app {
+
+Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
+                                    RunObserver* observer) {
+  Result<SessionLog> log = ReadSessionLog(log_path);
+  if (!log.ok()) return log.error();
+  if (!log->seed || log->config_yaml.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument, log_path + ": no config record");
+  }
+  AppConfig config;
+  try {
+    config = ParseAppConfigText(log->config_yaml, log_path + " (config record)");
+  } catch (const ConfigError& e) {
+    return MakeError(ErrorCode::kInvalidArgument, e.what());
+  }
+  if (config.session.seed != *log->seed) {
+    return MakeError(ErrorCode::kInvalidArgument, log_path + ": the config's seed and the log's differ");
+  }
+  Result<ReplayRobot> robot = ReplayRobot::FromLog(*log);
+  if (!robot.ok()) return robot.error();
+
+  std::optional<sim::World> world;
+  if (Result<transport::EndpointUri> uri = transport::ParseEndpointUri(log->header.robot);
+      uri.ok() && uri->kind == transport::EndpointKind::kSim) {
+    if (Result<sim::World> w = sim::LoadWorld(uri->world); w.ok()) {
+      world = std::move(w).value();
+    } else if (observer != nullptr) {
+      observer->OnInfo("note: no scores: " + w.error().message);
+    }
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir)) {
+    return MakeError(ErrorCode::kIo, "--out " + out_dir + ": cannot create the folder");
+  }
+  OutputPaths paths = OutputPaths::In(out_dir);
+  paths.session_log = log_path;
+
+  CoreInputs in;
+  in.config = config;
+  in.robot = &*robot;
+  in.world = world ? &*world : nullptr;
+  in.paths = paths;
+  const std::vector<SweepNote>& notes = log->sweeps;
+  double robot_time_s = 0.0;  // the robot's time at the last replayed sweep
+  in.note_for_sweep = [&notes, &robot_time_s](int index) {
+    for (const SweepNote& n : notes) {
+      if (n.index == index) {
+        robot_time_s = n.robot_time_s;
+        return n;
+      }
+    }
+    return SweepNote{};
+  };
+  in.robot_time_s = [&robot_time_s] { return robot_time_s; };
+  in.observer = observer;
+  in.metrics_base = {{"program", "nxtmap-replay 0.1.0"},
+                     {"replay_of", log_path},
+                     {"robot", log->header.robot},
+                     {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
+                     {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
+  RunSummary summary = RunSessionCore(in);
+  summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
+  if (Status s = WriteJson(paths.metrics_json, summary.metrics); !s.ok() && observer != nullptr) {
+    observer->OnInfo("warning: " + s.error().ToString());
+  }
+  return summary;
+}
+
+}  // namespace nxtmap::app
