@@ -1,0 +1,128 @@
+#pragma once
+// The robot client's command loop over one connection (algorithms.md, "Session flow",
+// the robot client paragraph; protocol/README.md): accept the server's Hello, then execute
+// commands and answer them. Moves and sweeps are carried out step by step so the link is
+// processed while the robot moves: a Stop ends the motion, GetPose is answered, other
+// commands are refused as busy. A safety watchdog (protocol.md, "Liveness") stops the
+// motors when no valid frame has come from the server for `watchdog`. The Connection
+// acknowledges retransmitted commands without delivering them again; the loop executes
+// each delivered command exactly once. The Drive outlives the loop, so a new connection
+// keeps the odometry.
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/clock.h"
+#include "common/result.h"
+#include "protocol/connection.h"
+#include "protocol/messages.h"
+#include "robot-client/app/move_executor.h"
+#include "robot-client/app/sonar_reader.h"
+#include "robot-client/app/sweep_executor.h"
+#include "robot-client/hardware/drive.h"
+#include "robot-client/hardware/range_sensor.h"
+
+namespace nxtmap::robot {
+
+// The robot's hardware and the clock its motions run on: the simulator's clock (a FakeClock
+// for as-fast-as-possible runs) or the real one. The loop sleeps on it between motion
+// updates.
+struct RobotHardware {
+  Drive& drive;
+  RangeSensor& sensor;
+  Clock& clock;
+  // Called every RobotOptions::keep_alive_interval when set (the NXT's sleep timer).
+  std::function<Status()> keep_alive;
+};
+
+struct RobotOptions {
+  std::string name = "nxtmap-robot";  // sent in HelloAck (at most kMaxNameLength bytes)
+  protocol::Capabilities capabilities;
+  MoveOptions move;
+  SonarReaderOptions sonar;
+  // No valid frame from the server for this long: the motors are stopped.
+  std::chrono::milliseconds watchdog{1500};
+  // How long one idle Step waits for a frame (a busy Step does not wait). 0 for tests
+  // driven by a FakeClock.
+  std::chrono::milliseconds idle_wait{20};
+  // Robot time slept between two updates of a motion in progress.
+  std::chrono::milliseconds motion_poll{20};
+  // How often hardware.keep_alive is called (real time, on the link clock).
+  std::chrono::milliseconds keep_alive_interval{30000};
+  // After the handshake, a link lost for this long (no valid frame) ends the loop so the
+  // host can wait for a new connection. Zero: never.
+  std::chrono::milliseconds give_up_after{10000};
+};
+
+// Refuses out-of-range options with a message naming the option.
+Status Validate(const RobotOptions& options);
+
+class CommandLoop {
+ public:
+  // `link_clock` times the link and the watchdog (real time, or a FakeClock in tests).
+  CommandLoop(protocol::Connection& connection, RobotHardware hardware, Clock& link_clock,
+              RobotOptions options);
+  ~CommandLoop();
+  CommandLoop(const CommandLoop&) = delete;
+  CommandLoop& operator=(const CommandLoop&) = delete;
+
+  // One iteration: the handshake while none has succeeded, else at most one delivered
+  // message handled, one step of the motion in progress, the watchdog checked. An error
+  // means this connection is over (the peer went away, the link was lost); the motors
+  // are stopped before it is returned.
+  Status Step();
+
+  // Steps until Step fails; returns why.
+  Status Run();
+
+  bool handshaken() const { return handshaken_; }
+  bool busy() const { return move_.active() || sweep_.active(); }
+  bool watchdog_tripped() const { return watchdog_tripped_; }
+  // How many commands of `type` this loop has executed (tests: a duplicate is not).
+  int executed(protocol::MessageType type) const;
+
+ private:
+  Status TryHandshake();
+  Status Handle(const protocol::Message& message);
+  Status HandleHello(const protocol::Hello& hello);
+  Status HandleMoveTo(const protocol::MoveTo& move);
+  Status HandleSweep(const protocol::SweepRequest& request);
+  Status HandleStop();
+  Status AdvanceMotion();
+  // Ends a move or sweep in progress (motors stopped); its reply is sent now, or when the
+  // server is heard again if `defer` (the watchdog: the server is silent).
+  Status AbortMotion(bool defer);
+  Status ReplyMove();
+  Status ReplySweep();
+  Status ReplyPose();
+  Status ReplyError(protocol::ErrorKind kind, std::string text);
+  Status Reply(const protocol::Message& message);
+  Status CheckWatchdog();
+  protocol::HelloAck MakeHelloAck() const;
+
+  protocol::Connection& connection_;
+  Drive& drive_;
+  Clock& robot_clock_;
+  std::function<Status()> keep_alive_;
+  Clock& clock_;
+  RobotOptions options_;
+  SonarReader reader_;
+  MoveExecutor move_;
+  SweepExecutor sweep_;
+  bool handshaken_ = false;
+  bool watchdog_tripped_ = false;
+  std::uint64_t frames_seen_ = 0;
+  TimePoint last_heard_;
+  TimePoint last_keep_alive_;
+  // Replies held back while the server is silent (the watchdog ended a motion).
+  std::vector<protocol::Message> deferred_replies_;
+  bool defer_replies_ = false;
+  std::array<int, 256> executed_{};
+};
+
+}  // namespace nxtmap::robot

@@ -1,0 +1,106 @@
+#pragma once
+// Test doubles of the robot's hardware for the command loop's tests: a drive that moves
+// exactly as commanded, a fixed step per Update(), and a sonar that measures the distance
+// to the walls of an empty rectangular room along the heading. Header-only, test use only.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "common/angle.h"
+#include "common/pose2.h"
+#include "robot-client/hardware/drive.h"
+#include "robot-client/hardware/range_sensor.h"
+
+namespace nxtmap::robot::testing {
+
+class FakeDrive final : public Drive {
+ public:
+  explicit FakeDrive(Pose2 start = {}, double step_m = 0.01, double step_rad = 0.05)
+      : pose_(start), step_m_(step_m), step_rad_(step_rad) {}
+
+  Status StartRotate(double angle_rad) override {
+    ++rotations_;
+    remaining_ = angle_rad;
+    rotating_ = true;
+    moving_ = true;
+    return Status::Ok();
+  }
+  Status StartTravel(double distance_m) override {
+    ++travels_;
+    remaining_ = distance_m;
+    rotating_ = false;
+    moving_ = true;
+    return Status::Ok();
+  }
+  Result<bool> Update() override {
+    ++updates_;
+    if (!moving_) return false;
+    const double step = rotating_ ? step_rad_ : step_m_;
+    const double d = std::clamp(remaining_, -step, step);
+    if (rotating_) {
+      pose_ = MakePose(pose_.x, pose_.y, pose_.theta + d);
+    } else {
+      pose_ = MakePose(pose_.x + d * std::cos(pose_.theta), pose_.y + d * std::sin(pose_.theta),
+                       pose_.theta);
+    }
+    remaining_ -= d;
+    if (std::abs(remaining_) < 1e-12) moving_ = false;
+    return moving_;
+  }
+  Status Stop() override {
+    ++stops_;
+    moving_ = false;
+    return Status::Ok();
+  }
+  Result<Pose2> OdometryPose() override { return pose_; }
+  Status SetOdometryPose(const Pose2& pose) override {
+    pose_ = pose;
+    return Status::Ok();
+  }
+
+  bool moving() const { return moving_; }
+  const Pose2& pose() const { return pose_; }
+  int stops() const { return stops_; }
+  int travels() const { return travels_; }
+  int rotations() const { return rotations_; }
+  int updates() const { return updates_; }
+
+ private:
+  Pose2 pose_;
+  double step_m_, step_rad_;
+  double remaining_ = 0.0;
+  bool rotating_ = false;
+  bool moving_ = false;
+  int stops_ = 0, travels_ = 0, rotations_ = 0, updates_ = 0;
+};
+
+// The distance from the drive's pose along its heading to the walls of the room
+// [0, width] x [0, height]; no echo beyond `max_range_m`.
+class FakeRoomSonar final : public RangeSensor {
+ public:
+  FakeRoomSonar(const FakeDrive& drive, double width_m, double height_m, double max_range_m = 0.5)
+      : drive_(drive), width_m_(width_m), height_m_(height_m), max_range_m_(max_range_m) {}
+
+  Result<std::optional<double>> Ping() override {
+    ++pings_;
+    const Pose2& p = drive_.pose();
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    double range = std::numeric_limits<double>::infinity();
+    if (c > 1e-9) range = std::min(range, (width_m_ - p.x) / c);
+    if (c < -1e-9) range = std::min(range, -p.x / c);
+    if (s > 1e-9) range = std::min(range, (height_m_ - p.y) / s);
+    if (s < -1e-9) range = std::min(range, -p.y / s);
+    if (range > max_range_m_) return std::optional<double>();
+    return std::optional<double>(range);
+  }
+  int pings() const { return pings_; }
+
+ private:
+  const FakeDrive& drive_;
+  double width_m_, height_m_, max_range_m_;
+  int pings_ = 0;
+};
+
+}  // namespace nxtmap::robot::testing

@@ -1,0 +1,180 @@
+#include "robot-client/app/robot_drivers.h"
+
+#include <utility>
+
+#include "common/fake_clock.h"
+#include "common/rng.h"
+#include "protocol/transport/endpoint_uri.h"
+#include "protocol/transport/open.h"
+#include "robot-client/app/scaled_clock.h"
+#include "robot-client/nxt/nxt_brick.h"
+#include "robot-client/nxt/nxt_drive.h"
+#include "robot-client/nxt/nxt_ultrasonic.h"
+#include "robot-client/sim/sim_drive.h"
+#include "robot-client/sim/sim_robot.h"
+#include "robot-client/sim/sim_sonar.h"
+#include "robot-client/sim/world.h"
+
+namespace nxtmap::robot {
+namespace {
+
+// The sonar's generator is seeded apart from the motion's, so changing how often the
+// sonar pings does not change the motion noise of a run.
+constexpr std::uint64_t kSonarSeedOffset = 0x9E3779B97F4A7C15ull;
+
+class SimDriver final : public RobotDriver {
+ public:
+  SimDriver(sim::World world, const DriverOptions& options)
+      : world_(std::move(world)),
+        truth_log_path_(options.truth_log),
+        motion_rng_(options.seed),
+        sonar_rng_(options.seed + kSonarSeedOffset),
+        scaled_(options.speed > 0.0 ? options.speed : 1.0),
+        clock_(options.realtime ? static_cast<Clock*>(&steady_)
+               : options.speed > 0.0 ? static_cast<Clock*>(&scaled_)
+                                     : &fake_),
+        body_(world_, sim::SimRobotOptions{}, motion_rng_),
+        drive_(body_, *clock_),
+        sonar_(body_, sonar_options_, sonar_rng_, Pose2{}, clock_) {}
+
+  RobotHardware hardware() override { return {drive_, sonar_, *clock_, {}}; }
+
+  void Describe(protocol::Capabilities& capabilities) const override {
+    capabilities.sonar_range_m = sonar_options_.max_range_m;
+    capabilities.sonar_half_angle_rad = sonar_options_.half_angle_rad;
+    capabilities.sonar_error_m = sonar_options_.max_error_m;
+  }
+
+  Status Finish() override {
+    (void)drive_.Stop();
+    if (truth_log_path_.empty()) return Status::Ok();
+    return drive_.truth_log().WriteCsvFile(truth_log_path_);
+  }
+
+ private:
+  sim::World world_;
+  std::string truth_log_path_;
+  Rng motion_rng_;
+  Rng sonar_rng_;
+  SteadyClock steady_;
+  FakeClock fake_;
+  ScaledClock scaled_;
+  Clock* clock_;
+  sim::SimSonarOptions sonar_options_;
+  sim::SimRobot body_;
+  sim::SimDrive drive_;
+  sim::SimSonar sonar_;
+};
+
+// A LEGO NXT over direct commands: the brick's byte stream, the brick client, the drive
+// and the ultrasonic sensor, all on the real clock.
+class NxtDriver final : public RobotDriver {
+ public:
+  NxtDriver(std::unique_ptr<ByteStream> stream, double wheel_diameter_m, double track_width_m)
+      : stream_(std::move(stream)),
+        brick_(*stream_),
+        wheel_diameter_m_(wheel_diameter_m),
+        track_width_m_(track_width_m) {}
+
+  Status Init(const nxt::NxtDriveConfig& drive, const nxt::NxtUltrasonicConfig& sonar) {
+    Result<std::unique_ptr<nxt::NxtDrive>> d = nxt::NxtDrive::Create(brick_, clock_, drive);
+    if (!d) return d.error();
+    drive_ = std::move(d).value();
+    Result<std::unique_ptr<nxt::NxtUltrasonic>> u =
+        nxt::NxtUltrasonic::Create(brick_, clock_, sonar);
+    if (!u) return u.error();
+    sonar_ = std::move(u).value();
+    return Status::Ok();
+  }
+
+  RobotHardware hardware() override {
+    // The brick switches itself off after its sleep time unless kept alive (nxt.md).
+    return {*drive_, *sonar_, clock_, [this] { return brick_.KeepAliveNoReply(); }};
+  }
+
+  void Describe(protocol::Capabilities& capabilities) const override {
+    capabilities.wheel_diameter_m = wheel_diameter_m_;
+    capabilities.track_width_m = track_width_m_;
+  }
+
+  Status Finish() override { return drive_->Stop(); }
+
+ private:
+  std::unique_ptr<ByteStream> stream_;
+  nxt::NxtBrick brick_;
+  SteadyClock clock_;
+  double wheel_diameter_m_, track_width_m_;
+  std::unique_ptr<nxt::NxtDrive> drive_;
+  std::unique_ptr<nxt::NxtUltrasonic> sonar_;
+};
+
+Result<std::uint8_t> MotorPort(const std::string& flag, const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'C') {
+    return static_cast<std::uint8_t>(name[0] - 'A');
+  }
+  return MakeError(ErrorCode::kInvalidArgument, flag + ": '" + name + "' is not A, B or C");
+}
+
+}  // namespace
+
+Result<std::unique_ptr<RobotDriver>> MakeNxtDriver(const DriverOptions& options) {
+  if (options.nxt_uri.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--nxt: the NXT driver needs the brick's stream, e.g. "
+                     "serial:///dev/rfcomm0");
+  }
+  Result<std::uint8_t> left = MotorPort("--left-motor", options.left_motor);
+  if (!left) return left.error();
+  Result<std::uint8_t> right = MotorPort("--right-motor", options.right_motor);
+  if (!right) return right.error();
+  if (options.sonar_port < 1 || options.sonar_port > 4) {
+    return MakeError(ErrorCode::kInvalidArgument, "--sonar-port: must be 1 to 4");
+  }
+  nxt::NxtDriveConfig drive;
+  drive.left_port = *left;
+  drive.right_port = *right;
+  drive.wheel_diameter_m = options.wheel_diameter_m;
+  drive.track_width_m = options.track_width_m;
+  if (std::string why = nxt::ValidateNxtDriveConfig(drive); !why.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument, "nxt drive: " + why);
+  }
+  nxt::NxtUltrasonicConfig sonar;
+  sonar.port = static_cast<std::uint8_t>(options.sonar_port - 1);
+
+  Result<transport::EndpointUri> uri = transport::ParseEndpointUri(options.nxt_uri);
+  if (!uri) return MakeError(uri.error().code, "--nxt: " + uri.error().message);
+  Result<std::unique_ptr<ByteStream>> stream = transport::Open(*uri, std::chrono::seconds(10));
+  if (!stream) {
+    return MakeError(stream.error().code,
+                     "--nxt " + options.nxt_uri + ": " + stream.error().message);
+  }
+  auto driver = std::make_unique<NxtDriver>(std::move(stream).value(), options.wheel_diameter_m,
+                                            options.track_width_m);
+  if (Status s = driver->Init(drive, sonar); !s) {
+    return MakeError(s.error().code, "NXT at " + options.nxt_uri + ": " + s.error().message);
+  }
+  return std::unique_ptr<RobotDriver>(std::move(driver));
+}
+
+Result<std::unique_ptr<RobotDriver>> MakeSimDriver(const DriverOptions& options) {
+  Result<sim::World> world = sim::LoadWorld(options.world);
+  if (!world) return MakeError(world.error().code, "--world: " + world.error().message);
+  return std::unique_ptr<RobotDriver>(new SimDriver(std::move(world).value(), options));
+}
+
+Result<std::unique_ptr<RobotDriver>> MakeDriver(const DriverOptions& options) {
+  if (options.driver == "sim") return MakeSimDriver(options);
+  if (options.driver == "nxt") return MakeNxtDriver(options);
+  return MakeError(ErrorCode::kInvalidArgument,
+                   "--driver: unknown driver '" + options.driver + "' (sim or nxt)");
+}
+
+std::string BuiltInArenaList() {
+  std::string list;
+  for (const std::string& name : sim::BuiltInArenaNames()) {
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return list;
+}
+
+}  // namespace nxtmap::robot

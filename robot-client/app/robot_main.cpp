@@ -1,0 +1,150 @@
+// nxtmap-robot: the robot client. Waits for (--listen) or opens (--connect) the server's
+// link and runs the command loop on it with a simulated robot (--driver sim) or a LEGO NXT
+// driven by direct commands (--driver nxt), one connection after another, keeping the
+// odometry across them.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "common/clock.h"
+#include "protocol/transport/endpoint_uri.h"
+#include "robot-client/app/link_sources.h"
+#include "robot-client/app/robot_drivers.h"
+#include "robot-client/app/robot_host.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnSignal(int /*signal*/) { g_stop.store(true); }
+
+int Fail(const std::string& what) {
+  std::cerr << "nxtmap-robot: " << what << "\n";
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace nxtmap;
+  CLI::App app{
+      "nxtmap-robot: the nxtmap robot client. Takes the server's commands over the nxtmap "
+      "link and drives a simulated robot or a LEGO NXT (stock firmware, direct commands)."};
+  std::string listen_uri, connect_uri;
+  robot::DriverOptions driver;
+  robot::HostOptions host;
+  double stop_distance_m = host.robot.move.stop_distance_m;
+  int watchdog_ms = static_cast<int>(host.robot.watchdog.count());
+  bool bench = false;
+
+  auto* listen = app.add_option("--listen", listen_uri,
+                                "wait for the server on this TCP endpoint, e.g. "
+                                "tcp://0.0.0.0:4711 (port 0: any free port, printed)");
+  auto* connect = app.add_option("--connect", connect_uri,
+                                 "open this endpoint to the server: serial:///dev/ttyX?baud=N, "
+                                 "rfcomm://AA:BB:CC:DD:EE:FF/CH or tcp://HOST:PORT");
+  listen->excludes(connect);
+  connect->excludes(listen);
+  app.add_option("--driver", driver.driver, "the robot: sim (simulated) or nxt (LEGO NXT)")
+      ->check(CLI::IsMember({"sim", "nxt"}))
+      ->capture_default_str();
+  app.add_option("--world", driver.world,
+                 "sim: a world file or a built-in arena (" + robot::BuiltInArenaList() + ")")
+      ->capture_default_str();
+  app.add_option("--seed", driver.seed, "sim: seed of the motion and sonar noise")
+      ->capture_default_str();
+  auto* realtime = app.add_flag("--realtime", driver.realtime,
+                                "sim: motions take real time (default: as fast as possible)");
+  app.add_option("--speed", driver.speed,
+                 "sim: robot time runs this many times real time (default: as fast as possible)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(realtime);
+  app.add_option("--truth-log", driver.truth_log,
+                 "sim: write the truth log (time, true pose, odometry pose) as CSV here on exit");
+  app.add_option("--nxt", driver.nxt_uri,
+                 "nxt: the byte stream to the brick, e.g. serial:///dev/rfcomm0, "
+                 "rfcomm://00:16:53:AA:BB:CC/1, or a virtual brick's pty or tcp:// port");
+  app.add_option("--left-motor", driver.left_motor, "nxt: output port of the left wheel (A, B, C)")
+      ->check(CLI::IsMember({"A", "B", "C"}))
+      ->capture_default_str();
+  app.add_option("--right-motor", driver.right_motor,
+                 "nxt: output port of the right wheel (A, B, C)")
+      ->check(CLI::IsMember({"A", "B", "C"}))
+      ->capture_default_str();
+  app.add_option("--sonar-port", driver.sonar_port,
+                 "nxt: input port of the ultrasonic sensor (1..4)")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
+  app.add_option("--wheel-diameter-m", driver.wheel_diameter_m, "nxt: wheel diameter (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--track-width-m", driver.track_width_m,
+                 "nxt: distance between the wheels' contact points (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--name", host.robot.name, "the robot's name sent to the server (<= 16 bytes)")
+      ->capture_default_str();
+  app.add_option("--stop-distance-m", stop_distance_m,
+                 "stop a move short of an obstacle closer than this to the sonar (m)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--watchdog-ms", watchdog_ms,
+                 "stop the motors when the server has been silent this long (ms)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--bench", bench,
+               "a robot on a bench: refuse moves and sweeps (capabilities: cannot move)");
+  CLI11_PARSE(app, argc, argv);
+
+  if (listen_uri.empty() && connect_uri.empty()) {
+    return Fail("give --listen tcp://HOST:PORT or --connect URI (see --help)");
+  }
+  host.robot.move.stop_distance_m = stop_distance_m;
+  host.robot.watchdog = std::chrono::milliseconds(watchdog_ms);
+  host.robot.capabilities.can_move = !bench;
+
+  Result<std::unique_ptr<robot::RobotDriver>> made = robot::MakeDriver(driver);
+  if (!made) return Fail(made.error().ToString());
+  robot::RobotDriver& parts = **made;
+  parts.Describe(host.robot.capabilities);
+  if (Status valid = robot::Validate(host.robot); !valid) return Fail(valid.error().message);
+
+  SteadyClock link_clock;
+  std::unique_ptr<robot::LinkSource> source;
+  if (!listen_uri.empty()) {
+    // tcp://HOST:PORT names the address to listen on; unlike a client's, its port may be 0.
+    const std::string tcp = "tcp://";
+    const std::string as_listen = listen_uri.rfind(tcp, 0) == 0
+                                      ? "tcp-listen://" + listen_uri.substr(tcp.size())
+                                      : listen_uri;
+    Result<transport::EndpointUri> uri = transport::ParseEndpointUri(as_listen);
+    if (!uri) return Fail("--listen: " + uri.error().message);
+    Result<std::unique_ptr<robot::ListenSource>> bound = robot::ListenSource::Bind(*uri);
+    if (!bound) return Fail("--listen " + listen_uri + ": " + bound.error().ToString());
+    std::cout << "nxtmap-robot: listening on " << (*bound)->Describe() << " port "
+              << (*bound)->port() << std::endl;
+    source = std::move(bound).value();
+  } else {
+    Result<transport::EndpointUri> uri = transport::ParseEndpointUri(connect_uri);
+    if (!uri) return Fail("--connect: " + uri.error().message);
+    auto opener = std::make_unique<robot::OpenSource>(*uri, link_clock, host.reopen_delay);
+    if (Status opened = opener->OpenFirst(std::chrono::seconds(5)); !opened) {
+      return Fail("--connect " + connect_uri + ": " + opened.error().ToString());
+    }
+    std::cout << "nxtmap-robot: connected to " << opener->Describe() << std::endl;
+    source = std::move(opener);
+  }
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  auto log = [](const std::string& line) { std::cout << "nxtmap-robot: " << line << std::endl; };
+  Status served = robot::ServeConnections(*source, parts.hardware(), link_clock, host, g_stop, log);
+  if (Status finished = parts.Finish(); !finished) return Fail(finished.error().ToString());
+  if (!served) return Fail(served.error().ToString());
+  return 0;
+}

@@ -1,0 +1,37 @@
+#pragma once
+// One sonar reading as the server receives it (common/sonar_reading.h): the seed 4.1
+// filtered range (robot-client/hardware/sonar_filter.h: several pings, out-of-character
+// ones discarded), the sensor's bearing on the robot, and the odometry pose it was taken
+// from.
+
+#include "common/result.h"
+#include "common/sonar_reading.h"
+#include "robot-client/hardware/drive.h"
+#include "robot-client/hardware/range_sensor.h"
+#include "robot-client/hardware/sonar_filter.h"
+
+namespace nxtmap::robot {
+
+struct SonarReaderOptions {
+  SonarFilterOptions filter;
+  double bearing_rad = 0.0;  // the sensor's direction relative to the heading (0: forward)
+};
+
+// Refuses invalid options with a message naming the option.
+Status Validate(const SonarReaderOptions& options);
+
+class SonarReader {
+ public:
+  // Aborts on invalid options (validate them where they are loaded).
+  SonarReader(RangeSensor& sensor, Drive& drive, SonarReaderOptions options);
+
+  // Pings options.filter.pings times, filters, and stamps the odometry pose.
+  Result<SonarReading> Take();
+
+ private:
+  FilteredRangeSensor filtered_;
+  Drive& drive_;
+  SonarReaderOptions options_;
+};
+
+}  // namespace nxtmap::robot

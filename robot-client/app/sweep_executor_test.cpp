@@ -1,0 +1,50 @@
+#include "robot-client/app/sweep_executor.h"
+
+#include <gtest/gtest.h>
+
+#include "common/angle.h"
+#include "robot-client/app/fake_hardware.h"
+
+namespace nxtmap::robot {
+namespace {
+
+using testing::FakeDrive;
+using testing::FakeRoomSonar;
+
+TEST(SweepExecutorTest, TakesCountReadingsStepApartFromTheStartHeading) {
+  FakeDrive drive({0.8, 0.8, 0.1});
+  FakeRoomSonar sonar(drive, 1.6, 1.6, /*max_range_m=*/2.0);
+  SonarReader reader(sonar, drive, SonarReaderOptions{});
+  SweepExecutor sweep(drive, reader);
+  ASSERT_TRUE(sweep.Start(protocol::SweepRequest{23, DegToRad(15.0)}).ok());
+  for (int i = 0; i < 10000 && sweep.active(); ++i) ASSERT_TRUE(sweep.Step().ok());
+  ASSERT_FALSE(sweep.active());
+  ASSERT_EQ(sweep.readings().size(), 23u);
+  for (int i = 0; i < 23; ++i) {
+    const SonarReading& r = sweep.readings()[static_cast<std::size_t>(i)];
+    EXPECT_EQ(r.bearing_rad, 0.0);
+    EXPECT_NEAR(AngleDiff(r.odom_pose.theta, 0.1 + i * DegToRad(15.0)), 0.0, 1e-9) << i;
+    EXPECT_NEAR(r.odom_pose.x, 0.8, 1e-12);
+    ASSERT_TRUE(r.range_m.has_value());
+  }
+  // Reading 0 faces (nearly) +x: the wall 0.8 m away along a 0.1 rad ray.
+  EXPECT_NEAR(*sweep.readings()[0].range_m, 0.8 / std::cos(0.1), 1e-9);
+  EXPECT_EQ(drive.rotations(), 22);  // no turn after the last reading
+  EXPECT_EQ(sonar.pings(), 23 * SonarFilterOptions{}.pings);
+}
+
+TEST(SweepExecutorTest, AbortKeepsTheReadingsTakenAndStopsTheMotors) {
+  FakeDrive drive({0.8, 0.8, 0.0});
+  FakeRoomSonar sonar(drive, 1.6, 1.6);
+  SonarReader reader(sonar, drive, SonarReaderOptions{});
+  SweepExecutor sweep(drive, reader);
+  ASSERT_TRUE(sweep.Start(protocol::SweepRequest{23, DegToRad(15.0)}).ok());
+  while (sweep.readings().size() < 3) ASSERT_TRUE(sweep.Step().ok());
+  ASSERT_TRUE(sweep.Abort().ok());
+  EXPECT_FALSE(sweep.active());
+  EXPECT_FALSE(drive.moving());
+  EXPECT_EQ(sweep.readings().size(), 3u);
+}
+
+}  // namespace
+}  // namespace nxtmap::robot
