@@ -29,6 +29,7 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME nxt_test
     SOURCES direct_command_test.cpp nxt_brick_test.cpp nxt_drive_test.cpp nxt_ultrasonic_test.cpp
             virtual_motor_test.cpp virtual_ultrasonic_test.cpp virtual_nxt_program_test.cpp
+            nxt_brick_stream_test.cpp
     LIBS nxtmap_nxt nxtmap_nxt_pty nxtmap_transport)
   target_compile_definitions(nxt_test PRIVATE
     NXTMAP_VIRTUAL_NXT_PATH="$<TARGET_FILE:nxtmap-virtual-nxt>")
