@@ -1,0 +1,28 @@
+# tests/robot: the robot client end to end (issue 4): the command loop over TCP on
+# loopback with the simulated robot, the conformance suite against nxtmap-robot (simulated
+# and NXT driver on the virtual brick) and against broken clients, and the programs.
+if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt)
+  set(robot_bins
+    NXTMAP_ROBOT_BIN="$<TARGET_FILE:nxtmap-robot>"
+    NXTMAP_CONFORMANCE_BIN="$<TARGET_FILE:nxtmap-conformance>"
+    NXTMAP_VIRTUAL_NXT_BIN="$<TARGET_FILE:nxtmap-virtual-nxt>")
+
+  nxtmap_add_test(NAME robot_tcp_test
+    SOURCES robot_loop_tcp_test.cpp
+    LIBS nxtmap_robot_drivers nxtmap_conformance
+    TIMEOUT 60)
+
+  nxtmap_add_test(NAME robot_conformance_test
+    SOURCES conformance_test.cpp
+    LIBS nxtmap_conformance nxtmap_transport
+    TIMEOUT 90)
+  target_compile_definitions(robot_conformance_test PRIVATE ${robot_bins})
+  add_dependencies(robot_conformance_test nxtmap-robot nxtmap-conformance nxtmap-virtual-nxt)
+
+  nxtmap_add_test(NAME robot_program_test
+    SOURCES robot_program_test.cpp
+    LIBS nxtmap_common
+    TIMEOUT 60)
+  target_compile_definitions(robot_program_test PRIVATE ${robot_bins})
+  add_dependencies(robot_program_test nxtmap-robot)
+endif()

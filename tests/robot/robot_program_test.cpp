@@ -1,0 +1,49 @@
+// nxtmap-robot as a program: --help documents every flag; bad flags, bad URIs and
+// unreachable endpoints are clear errors with a non-zero exit.
+
+#include <gtest/gtest.h>
+
+#include "tests/robot/child_process.h"
+
+namespace nxtmap::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(RobotProgramTest, HelpDocumentsEveryFlag) {
+  ChildProcess robot({NXTMAP_ROBOT_BIN, "--help"});
+  EXPECT_EQ(robot.WaitForExit(10s), 0);
+  for (const char* flag :
+       {"--listen", "--connect", "--driver", "--world", "--seed", "--realtime", "--speed",
+        "--truth-log", "--nxt", "--left-motor", "--right-motor", "--sonar-port",
+        "--wheel-diameter-m", "--track-width-m", "--name", "--stop-distance-m", "--watchdog-ms",
+        "--bench"}) {
+    EXPECT_NE(robot.output().find(flag), std::string::npos) << flag << "\n" << robot.output();
+  }
+}
+
+TEST(RobotProgramTest, BadInvocationsAreClearErrors) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{"--bogus"}, "--bogus"},
+      {{}, "--listen"},
+      {{"--listen", "udp://127.0.0.1:9"}, "--listen"},
+      {{"--connect", "tcp://127.0.0.1:1"}, "connection refused"},
+      {{"--listen", "tcp://127.0.0.1:0", "--world", "no-such-arena"}, "no-such-arena"},
+      {{"--listen", "tcp://127.0.0.1:0", "--driver", "nxt"}, "--nxt"},
+      {{"--listen", "tcp://127.0.0.1:0", "--watchdog-ms", "0"}, "--watchdog-ms"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> argv = {NXTMAP_ROBOT_BIN};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    ChildProcess robot(argv);
+    EXPECT_NE(robot.WaitForExit(10s), 0) << c.says;
+    EXPECT_NE(robot.output().find(c.says), std::string::npos) << robot.output();
+  }
+}
+
+}  // namespace
+}  // namespace nxtmap::testing
