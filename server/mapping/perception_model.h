@@ -54,7 +54,8 @@ class ConeCertaintyModel {
   double operator()(double distance_m, double angle_off_axis_rad) const {
     const double s = 0.5 + ((range_m_ - distance_m) * inv_range_ +
                             (half_angle_rad_ - angle_off_axis_rad) * inv_half_angle_) * 0.25;
-    return std::clamp(s, 0.5, p_max_);
+    const double at_least_half = s < 0.5 ? 0.5 : s;  // selects, so loops of it vectorise
+    return at_least_half > p_max_ ? p_max_ : at_least_half;
   }
 
  private:
