@@ -1,5 +1,4 @@
 #pragma once
-#include <initializer_list>
 // Fast arctangent for the sonar inserter's inner loop (sonar_inserter.cpp): std::atan2
 // costs more than the rest of a cone cell together. Accurate to a few units in the last
 // place (tested against std::atan), so the inserter stays within 1e-12 of seed
@@ -39,19 +38,21 @@ inline double FastAtan(double t) {
 // division: the inserter's path for cones up to 20 degrees.
 inline constexpr double kFastAtanSmallMax = 0.3838640350354158;  // tan(21 deg)
 inline double FastAtanSmall(double t) {
+  // P(z) = a0 + a1 z + ... + a10 z^10 by Estrin's scheme: short dependency chains, so
+  // consecutive cells overlap in the pipeline.
   const double z = t * t;
-  double p = 0.0;
-  for (double c : {0.0235722926451868,
-                   -0.045326746373457995,
-                   0.05747756427920381,
-                   -0.06650807307448724,
-                   0.07691089263063582,
-                   -0.09090848455685384,
-                   0.11111109219589019,
-                   -0.1428571425115999,
-                   0.1999999999967533,
-                   -0.3333333333333214,
-                   1.0}) p = p * z + c;
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
+  const double z8 = z4 * z4;
+  const double p01 = 1.0 + -0.3333333333333214 * z;
+  const double p23 = 0.1999999999967533 + -0.1428571425115999 * z;
+  const double p45 = 0.11111109219589019 + -0.09090848455685384 * z;
+  const double p67 = 0.07691089263063582 + -0.06650807307448724 * z;
+  const double p89 = 0.05747756427920381 + -0.045326746373457995 * z;
+  const double p0_3 = p01 + p23 * z2;
+  const double p4_7 = p45 + p67 * z2;
+  const double p8_10 = p89 + 0.0235722926451868 * z2;
+  const double p = (p0_3 + p4_7 * z4) + p8_10 * z8;
   return t * p;
 }
 
