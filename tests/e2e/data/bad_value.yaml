@@ -1,0 +1,2 @@
+mapping:
+  maps: many

@@ -1,0 +1,302 @@
+// End-to-end tests of the headless programs, run as the user runs them (subprocesses):
+// a short simulated session on the small arena (outputs exist, parse, every reachable node
+// explored), its replay (map.pgm byte for byte), scoring, a stopped session, and bad input
+// (exit code and message). The programs' paths come from CMake.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "robot-client/sim/geometry.h"
+#include "robot-client/sim/world.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kServer = NXTMAP_SERVER_PATH;
+const std::string kReplay = NXTMAP_REPLAY_PATH;
+const std::string kEval = NXTMAP_EVAL_PATH;
+const std::string kData = NXTMAP_E2E_DATA_DIR;
+
+struct ProcessRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `command` through the shell, capturing both streams.
+ProcessRun Shell(const std::string& command) {
+  ProcessRun r;
+  std::FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path FreshDir(const std::string& name) {
+  // One folder per process: ctest runs the tests of this file in parallel processes.
+  const fs::path dir =
+      fs::temp_directory_path() / ("nxtmap_e2e_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+// One small session shared by the tests that read its outputs.
+class SmallSessionTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = FreshDir("small").string();
+    run_ = Shell(kServer + " --headless --robot sim:" + kData + "/small.yaml --config " + kData +
+                 "/small_config.yaml --seed 3 --out " + out_);
+  }
+  static std::string out_;
+  static ProcessRun run_;
+};
+std::string SmallSessionTest::out_;
+ProcessRun SmallSessionTest::run_;
+
+TEST_F(SmallSessionTest, FinishesAndSaysWhereTheMapIs) {
+  EXPECT_EQ(run_.exit_code, 0) << run_.output;
+  EXPECT_NE(run_.output.find("session finished"), std::string::npos) << run_.output;
+  EXPECT_NE(run_.output.find("picture: " + out_ + "/map.png"), std::string::npos) << run_.output;
+  for (const char* f : {"map.pgm", "map.yaml", "map.png", "odometry_map.pgm", "odometry_map.yaml",
+                        "trajectory.csv", "session.log", "metrics.json"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out_) / f)) << f;
+  }
+}
+
+TEST_F(SmallSessionTest, MapIsRosMapServerFormatInTheWorldFrame) {
+  const YAML::Node yaml = YAML::LoadFile(out_ + "/map.yaml");
+  EXPECT_EQ(yaml["image"].as<std::string>(), "map.pgm");
+  EXPECT_DOUBLE_EQ(yaml["resolution"].as<double>(), 0.02);
+  ASSERT_EQ(yaml["origin"].size(), 3u);
+  EXPECT_NEAR(yaml["origin"][0].as<double>(), 0.0, 1e-9);  // the grid is centred on the start
+  EXPECT_NEAR(yaml["origin"][1].as<double>(), 0.0, 1e-9);
+  EXPECT_EQ(yaml["negate"].as<int>(), 0);
+  EXPECT_DOUBLE_EQ(yaml["occupied_thresh"].as<double>(), 0.65);
+  EXPECT_DOUBLE_EQ(yaml["free_thresh"].as<double>(), 0.196);
+
+  const std::string pgm = Slurp(out_ + "/map.pgm");
+  std::istringstream in(pgm);
+  std::string magic, comment;
+  int w = 0, h = 0, maxval = 0;
+  in >> magic;
+  in.get();
+  std::getline(in, comment);
+  in >> w >> h >> maxval;
+  in.get();
+  EXPECT_EQ(magic, "P5");
+  EXPECT_EQ(comment.rfind("# CREATOR", 0), 0u);
+  EXPECT_EQ(w, 60);
+  EXPECT_EQ(h, 60);
+  EXPECT_EQ(maxval, 255);
+  const std::size_t header = static_cast<std::size_t>(in.tellg());
+  ASSERT_EQ(pgm.size(), header + 60u * 60u);
+  int counts[256] = {};
+  for (std::size_t i = header; i < pgm.size(); ++i) ++counts[static_cast<unsigned char>(pgm[i])];
+  EXPECT_EQ(counts[0] + counts[205] + counts[254], 3600);  // trinary only
+  EXPECT_GT(counts[254], 1000);  // much free space was seen...
+  EXPECT_GT(counts[0], 50);      // ...and walls
+}
+
+TEST_F(SmallSessionTest, TrajectoryHasOneRowPerSweepWithTruth) {
+  std::ifstream in(out_ + "/trajectory.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t,est_x,est_y,est_theta,odom_x,odom_y,odom_theta,true_x,true_y,true_theta");
+  int rows = 0;
+  double last_t = -1;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), 10u) << line;
+    EXPECT_GE(v[0], last_t);
+    last_t = v[0];
+    EXPECT_NEAR(v[1], v[7], 0.25) << line;  // the estimate stays near the truth
+    EXPECT_NEAR(v[2], v[8], 0.25) << line;
+  }
+  const auto metrics = nlohmann::json::parse(Slurp(out_ + "/metrics.json"));
+  EXPECT_EQ(rows, metrics["sweeps"].get<int>());
+  EXPECT_GE(rows, 8);
+}
+
+TEST_F(SmallSessionTest, MetricsHaveEveryKeyAndEveryReachableNodeWasExplored) {
+  const auto m = nlohmann::json::parse(Slurp(out_ + "/metrics.json"));
+  for (const char* key : {"end", "nodes_explored", "nodes_total", "blocked_moves", "sweeps",
+                          "robot_time_s", "wall_time_s", "cpu_time_s", "scores", "nodes", "link"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["end"], "finished");
+  EXPECT_EQ(m["nodes_total"], 9);
+  EXPECT_GT(m["robot_time_s"].get<double>(), 10.0);
+  EXPECT_GE(m["blocked_moves"].get<int>(), 1);
+  for (const char* which : {"filter", "odometry_only"}) {
+    for (const char* key : {"occupied_precision", "occupied_recall", "free_accuracy", "coverage",
+                            "path_rms_m"}) {
+      EXPECT_TRUE(m["scores"][which].contains(key)) << which << "." << key;
+    }
+  }
+  // Reachable: the robot's sonar stops a move 0.15 m short of an obstacle, so a node with
+  // a clear 0.2 m around it can be reached along the open 4-connections of this arena.
+  const auto world = nxtmap::sim::LoadWorldFile(kData + "/small.yaml");
+  ASSERT_TRUE(world.ok());
+  int reachable = 0;
+  for (const auto& node : m["nodes"]) {
+    const nxtmap::Vec2 p{node["x"].get<double>(), node["y"].get<double>()};
+    const bool clear = nxtmap::sim::DistanceToNearestSurface(*world, p) > 0.2 &&
+                       !nxtmap::sim::PointInsideObstacle(*world, p);
+    EXPECT_EQ(node["explored"].get<bool>(), clear) << p.x << ", " << p.y;
+    reachable += clear ? 1 : 0;
+  }
+  EXPECT_EQ(reachable, 8);
+  EXPECT_EQ(m["nodes_explored"], 8);
+}
+
+TEST_F(SmallSessionTest, ReplayReproducesTheMapByteForByte) {
+  const std::string replay_out = FreshDir("small_replay").string();
+  const ProcessRun r = Shell(kReplay + " " + out_ + "/session.log --out " + replay_out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string live = Slurp(out_ + "/map.pgm");
+  ASSERT_FALSE(live.empty());
+  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), live);
+  EXPECT_EQ(Slurp(replay_out + "/map.yaml"), Slurp(out_ + "/map.yaml"));
+  EXPECT_EQ(Slurp(replay_out + "/odometry_map.pgm"), Slurp(out_ + "/odometry_map.pgm"));
+  EXPECT_EQ(Slurp(replay_out + "/trajectory.csv"), Slurp(out_ + "/trajectory.csv"));
+}
+
+TEST_F(SmallSessionTest, EvalScoresTheMapAndWritesJson) {
+  const std::string json = out_ + "/eval.json";
+  const ProcessRun r = Shell(kEval + " --world " + kData + "/small.yaml --map " + out_ +
+                      "/map.yaml --trajectory " + out_ + "/trajectory.csv --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("occupied precision"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(Slurp(json));
+  const auto m = nlohmann::json::parse(Slurp(out_ + "/metrics.json"));
+  // The same definitions as metrics.json's.
+  EXPECT_DOUBLE_EQ(j["occupied_precision"].get<double>(),
+                   m["scores"]["filter"]["occupied_precision"].get<double>());
+  EXPECT_NEAR(j["path"]["estimate_rms_m"].get<double>(),  // from the CSV's 6 decimals
+              m["scores"]["filter"]["path_rms_m"].get<double>(), 1e-5);
+  EXPECT_GT(j["occupied_recall"].get<double>(), 0.5);
+  EXPECT_GT(j["free_accuracy"].get<double>(), 0.9);
+  EXPECT_GT(j["coverage"].get<double>(), 0.5);
+}
+
+TEST(StoppedSessionTest, SigintStopsTheRobotSavesEverythingAndReplays) {
+  const std::string out = FreshDir("stopped").string();
+  const std::string log = out + ".txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    const std::string world = "sim:" + kData + "/small.yaml";
+    const std::string config = kData + "/small_config.yaml";
+    execl(kServer.c_str(), kServer.c_str(), "--headless", "--realtime", "--robot", world.c_str(),
+          "--config", config.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the session log shows the robot answering (the handshake is done).
+  for (int i = 0; i < 100 && Slurp(out + "/session.log").find("\"connect\"") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << Slurp(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << Slurp(log);
+  const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+  EXPECT_EQ(m["end"], "stopped");
+  EXPECT_TRUE(fs::exists(out + "/map.pgm"));
+  const std::string session_log = Slurp(out + "/session.log");
+  EXPECT_NE(session_log.find("\"reason\":\"stopped\""), std::string::npos);
+  const std::string replay_out = FreshDir("stopped_replay").string();
+  const ProcessRun r = Shell(kReplay + " " + out + "/session.log --out " + replay_out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), Slurp(out + "/map.pgm"));
+}
+
+TEST(BadInputTest, UnknownFlag) {
+  const ProcessRun r = Shell(kServer + " --headless --bogus-flag");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--bogus-flag"), std::string::npos) << r.output;
+}
+
+TEST(BadInputTest, MissingWorldFile) {
+  const ProcessRun r = Shell(kServer + " --headless --robot sim:/nonexistent/world.yaml --out " +
+                      FreshDir("noworld").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/world.yaml"), std::string::npos) << r.output;
+}
+
+TEST(BadInputTest, MalformedConfigValueNamesTheKey) {
+  const ProcessRun r = Shell(kServer + " --headless --robot sim:default --config " + kData +
+                      "/bad_value.yaml --out " + FreshDir("badconfig").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("mapping.maps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("many"), std::string::npos) << r.output;
+}
+
+TEST(BadInputTest, UnreachableRobotWithinTheTimeout) {
+  const auto start = std::chrono::steady_clock::now();
+  const ProcessRun r = Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 2 --out " +
+                      FreshDir("unreachable").string());
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("tcp://127.0.0.1:1"), std::string::npos) << r.output;
+  EXPECT_LT(took, 10.0);
+}
+
+TEST(BadInputTest, WithoutHeadlessSaysTheGuiIsNotBuilt) {
+  const ProcessRun r = Shell(kServer + " --robot sim:default");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("GUI"), std::string::npos) << r.output;
+}
+
+TEST(BadInputTest, HelpNamesEveryFlagAndDefault) {
+  const ProcessRun r = Shell(kServer + " --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* flag : {"--headless", "--robot", "--config", "--seed", "--particles", "--out",
+                           "sim:default", "Exit codes"}) {
+    EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+  }
+}
+
+TEST(BadInputTest, ReplayOfAMissingLog) {
+  const ProcessRun r = Shell(kReplay + " /nonexistent/session.log --out " + FreshDir("noreplay").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/session.log"), std::string::npos) << r.output;
+}
+
+TEST(BadInputTest, EvalOfAMissingMap) {
+  const ProcessRun r = Shell(kEval + " --world default --map /nonexistent/map.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/map.yaml"), std::string::npos) << r.output;
+}
+
+}  // namespace
