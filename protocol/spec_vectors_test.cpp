@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -35,26 +35,55 @@ struct SpecVector {
   Bytes frame;
 };
 
+// A two-digit lower-case hex byte, or nullopt.
+std::optional<std::uint8_t> HexByte(const std::string& s) {
+  if (s.size() != 2) return std::nullopt;
+  int value = 0;
+  for (const char c : s) {
+    int digit = 0;
+    if (c >= '0' && c <= '9') digit = c - '0';
+    else if (c >= 'a' && c <= 'f') digit = c - 'a' + 10;
+    else return std::nullopt;
+    value = value * 16 + digit;
+  }
+  return static_cast<std::uint8_t>(value);
+}
+
+// A "key=xx" token (with an optional trailing ':'), or nullopt.
+std::optional<std::uint8_t> Field(const std::string& token, const std::string& key) {
+  std::string t = token;
+  if (!t.empty() && t.back() == ':') t.pop_back();
+  if (t.rfind(key + "=", 0) != 0) return std::nullopt;
+  return HexByte(t.substr(key.size() + 1));
+}
+
+// Lines "vector NAME seq=xx ack=xx flags=xx: 00 .. 00" (std::regex is avoided: libstdc++'s
+// trips -Wmaybe-uninitialized under the sanitizer preset).
 std::map<std::string, SpecVector> ReadVectors(const std::string& readme) {
   std::map<std::string, SpecVector> out;
-  const std::regex line(
-      R"(^vector ([A-Z_]+) seq=([0-9a-f]{2}) ack=([0-9a-f]{2}) flags=([0-9a-f]{2}): ((?:[0-9a-f]{2} ?)+)$)");
   std::istringstream lines(readme);
   std::string l;
   while (std::getline(lines, l)) {
-    std::smatch m;
-    if (!std::regex_match(l, m, line)) {
-      EXPECT_NE(l.rfind("vector ", 0), 0u) << "malformed vector line: " << l;
-      continue;
-    }
+    if (l.rfind("vector ", 0) != 0) continue;
+    std::istringstream tokens(l);
+    std::string word, name, seq, ack, flags;
+    tokens >> word >> name >> seq >> ack >> flags;
     SpecVector v;
-    v.header.seq = static_cast<std::uint8_t>(std::stoul(m[2], nullptr, 16));
-    v.header.ack = static_cast<std::uint8_t>(std::stoul(m[3], nullptr, 16));
-    v.header.flags = static_cast<std::uint8_t>(std::stoul(m[4], nullptr, 16));
-    std::istringstream hex(m[5]);
-    std::string byte;
-    while (hex >> byte) v.frame.push_back(static_cast<std::uint8_t>(std::stoul(byte, nullptr, 16)));
-    EXPECT_TRUE(out.emplace(m[1], v).second) << "two vectors for " << m[1];
+    const std::optional<std::uint8_t> s = Field(seq, "seq"), a = Field(ack, "ack"),
+                                      f = Field(flags, "flags");
+    const bool ok = s && a && f && flags.back() == ':';
+    EXPECT_TRUE(ok) << "malformed vector line: " << l;
+    if (!ok) continue;
+    v.header.seq = *s;
+    v.header.ack = *a;
+    v.header.flags = *f;
+    std::string hex;
+    while (tokens >> hex) {
+      const std::optional<std::uint8_t> b = HexByte(hex);
+      EXPECT_TRUE(b.has_value()) << "bad byte '" << hex << "' in: " << l;
+      if (b) v.frame.push_back(*b);
+    }
+    EXPECT_TRUE(out.emplace(name, v).second) << "two vectors for " << name;
   }
   return out;
 }
