@@ -113,9 +113,9 @@ void InsertReading(OccupancyGrid& grid, const Pose2& sensor_pose,
   const double max_ratio = std::tan(std::min(beta + DegToRad(1.0), kNarrowConeLimitRad));
   constexpr double kTinyAlong = 1e-300;
 
-  // Three passes: gather the cells of every row's stretch; compute every cell's update
-  // branch-free in one long loop (so the chain sqrt, atan, eq. 3.3, log of one cell
-  // overlaps the next ones); write the non-zero updates tile by tile.
+  // Three passes: gather the cells of every row's stretch; compute every cell's update in
+  // one long loop (so the chain sqrt, atan, eq. 3.3, log of one cell overlaps the next
+  // ones); write the non-zero updates tile by tile.
   struct Candidate {
     CellIndex cell;
     double dx, dy;
@@ -147,10 +147,13 @@ void InsertReading(OccupancyGrid& grid, const Pose2& sensor_pose,
       const double angle = along > 0.0 ? atan_of_ratio(ratio) : kPi;
       const double distance = std::sqrt(dx * dx + dy * dy);
       // ClassifyConePoint and ConeLogOddsUpdate, as selects rather than branches.
-      const double odds = SurfaceLogOdds(certainty(distance, angle));
       const bool inside = angle <= beta && distance <= extent.surface_m;
-      const double signed_odds = distance < extent.free_m ? -odds : odds;
-      deltas[i] = inside ? signed_odds : 0.0;
+      if (!inside) {  // ~1 candidate in 5, at the stretch ends: skip the log
+        deltas[i] = 0.0;
+        continue;
+      }
+      const double odds = SurfaceLogOdds(certainty(distance, angle));
+      deltas[i] = distance < extent.free_m ? -odds : odds;
     }
   };
   if (max_ratio <= kFastAtanSmallMax) {

@@ -107,7 +107,17 @@ TEST(SonarInserterTest, ReadingsOffTheGridAreClipped) {
 TEST(SonarInserterTest, MatchesTheLiteralSeedLoop) {
   Rng rng(2024);
   const GridGeometry geometry(Vec2{-0.5, -0.4}, 0.02, 50, 45);
+  // The seed's sonar (the division-free atan path), a wider cone (the general atan) and a
+  // very wide one (the plain per-cell path), with other ranges and clamps.
+  SonarOptions wider;
+  wider.half_angle_rad = DegToRad(35.0);
+  wider.range_m = 0.6;
+  SonarOptions widest;
+  widest.half_angle_rad = DegToRad(85.0);
+  widest.p_max = 0.9;
+  const SonarOptions sonars[] = {kSonar, kSonar, kSonar, kSonar, wider, widest};
   for (int trial = 0; trial < 6; ++trial) {
+    const SonarOptions& sonar = sonars[trial];
     OccupancyGrid fast(geometry);
     for (int i = 0; i < 300; ++i) {
       fast.SetLogOdds({static_cast<int>(rng.UniformIndex(50)), static_cast<int>(rng.UniformIndex(45))},
@@ -128,8 +138,8 @@ TEST(SonarInserterTest, MatchesTheLiteralSeedLoop) {
       } else {
         range = rng.Uniform(0.06, 0.5);
       }
-      InsertReading(fast, sensor, range, kSonar);
-      reference::ApplyReading(slow, sensor, range, kSonar);
+      InsertReading(fast, sensor, range, sonar);
+      reference::ApplyReading(slow, sensor, range, sonar);
     }
     for (int y = 0; y < geometry.height(); ++y) {
       for (int x = 0; x < geometry.width(); ++x) {
