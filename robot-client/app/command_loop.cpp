@@ -100,7 +100,8 @@ Status CommandLoop::Step() {
       if (status && message->has_value()) status = Handle(**message);
       if (status) status = AdvanceMotion();
       if (status) status = CheckWatchdog();
-      if (status && keep_alive_ && clock_.Now() - last_keep_alive_ >= options_.keep_alive_interval) {
+      if (status && keep_alive_ &&
+          clock_.Now() - last_keep_alive_ >= options_.keep_alive_interval) {
         last_keep_alive_ = clock_.Now();
         // A brick that stops answering shows up in the next motion or ping.
         (void)keep_alive_();
@@ -133,9 +134,9 @@ Status CommandLoop::TryHandshake() {
 Status CommandLoop::CheckWatchdog() {
   const Duration silent = clock_.Now() - last_heard_;
   if (options_.give_up_after.count() > 0 && silent >= options_.give_up_after) {
-    return MakeError(ErrorCode::kTimeout,
-                     "server silent for " + std::to_string(options_.give_up_after.count()) +
-                         " ms; waiting for a new connection");
+    return MakeError(ErrorCode::kTimeout, "server silent for " +
+                                              std::to_string(options_.give_up_after.count()) +
+                                              " ms; waiting for a new connection");
   }
   if (watchdog_tripped_ || silent < options_.watchdog) return Status::Ok();
   // protocol.md "Liveness": the robot-side safety watchdog.
@@ -194,9 +195,9 @@ Status CommandLoop::HandleHello(const protocol::Hello& hello) {
   // belongs to the old one.
   if (Status s = AbortMotion(/*defer=*/false); !s) return s;
   if (hello.major != protocol::kProtocolMajor) {
-    return ReplyError(ErrorKind::kVersionMismatch,
-                      "robot speaks " + std::to_string(protocol::kProtocolMajor) +
-                          ", server " + std::to_string(hello.major));
+    return ReplyError(ErrorKind::kVersionMismatch, "robot speaks " +
+                                                       std::to_string(protocol::kProtocolMajor) +
+                                                       ", server " + std::to_string(hello.major));
   }
   return Reply(MakeHelloAck());
 }
@@ -294,7 +295,8 @@ Status CommandLoop::ReplyPose() {
 }
 
 Status CommandLoop::ReplyError(ErrorKind kind, std::string text) {
-  return Reply(protocol::ErrorMessage{kind, Truncate(std::move(text), protocol::kMaxErrorTextLength)});
+  return Reply(
+      protocol::ErrorMessage{kind, Truncate(std::move(text), protocol::kMaxErrorTextLength)});
 }
 
 Status CommandLoop::Reply(const Message& message) {

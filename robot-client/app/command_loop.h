@@ -54,9 +54,10 @@ struct RobotOptions {
   std::chrono::milliseconds motion_poll{20};
   // How often hardware.keep_alive is called (real time, on the link clock).
   std::chrono::milliseconds keep_alive_interval{30000};
-  // After the handshake, a link lost for this long (no valid frame) ends the loop so the
-  // host can wait for a new connection. Zero: never.
-  std::chrono::milliseconds give_up_after{10000};
+  // A link silent for this long (no valid frame) ends the loop so the host can wait for a
+  // new connection (a server gone without closing its end: Bluetooth out of range). Well
+  // past the protocol's 5 s "lost", so a server busy mapping is not dropped. Zero: never.
+  std::chrono::milliseconds give_up_after{30000};
 };
 
 // Refuses out-of-range options with a message naming the option.

@@ -26,8 +26,7 @@ constexpr Duration kTimeout = 5s;
 // fake hardware in a 1.6 m room. The test thread plays the server on the other end.
 class CommandLoopTest : public ::testing::Test {
  protected:
-  void StartRobot(RobotOptions options = {}, Pose2 start = {0.8, 0.8, 0.0},
-                  double step_m = 0.01) {
+  void StartRobot(RobotOptions options = {}, Pose2 start = {0.8, 0.8, 0.0}, double step_m = 0.01) {
     drive_ = std::make_unique<FakeDrive>(start, step_m);
     sonar_ = std::make_unique<FakeRoomSonar>(*drive_, 1.6, 1.6);
     options_ = options;
@@ -144,8 +143,8 @@ TEST_F(CommandLoopTest, AnswersEveryCommand) {
   EXPECT_EQ(reading.reading.bearing_rad, 0.0);
   Ask(protocol::Stop{}, MessageType::kPoseReport);
 
-  Result<Message> too_many = protocol::Request(
-      server_, protocol::SweepRequest{49, DegToRad(15)}, MessageType::kSweepReadings, kTimeout);
+  Result<Message> too_many = protocol::Request(server_, protocol::SweepRequest{49, DegToRad(15)},
+                                               MessageType::kSweepReadings, kTimeout);
   ASSERT_FALSE(too_many.ok());
   EXPECT_NE(too_many.error().message.find("bad argument"), std::string::npos);
 
@@ -168,8 +167,8 @@ TEST_F(CommandLoopTest, StopEndsAMoveAndOtherCommandsAreRefusedMeanwhile) {
   StartRobot({}, {0.1, 0.8, 0.0}, /*step_m=*/2e-5);  // 1.3 m at 20 um a step: a long move
   Handshake();
   ASSERT_TRUE(server_.SendReliable(protocol::MoveTo{MakePose(1.4, 0.8, 0.0)}).ok());
-  Result<Message> busy = protocol::Request(server_, protocol::SweepRequest{},
-                                           MessageType::kSweepReadings, kTimeout);
+  Result<Message> busy =
+      protocol::Request(server_, protocol::SweepRequest{}, MessageType::kSweepReadings, kTimeout);
   ASSERT_FALSE(busy.ok());
   EXPECT_NE(busy.error().message.find("busy"), std::string::npos) << busy.error().message;
   ASSERT_TRUE(server_.SendReliable(protocol::Stop{}).ok());

@@ -30,8 +30,8 @@ std::string FormatLine(const CheckResult& r) {
 }
 
 std::string FormatSummary(const ConformanceReport& report) {
-  std::string line = std::to_string(report.passed) + " passed, " + std::to_string(report.failed) +
-                     " failed";
+  std::string line =
+      std::to_string(report.passed) + " passed, " + std::to_string(report.failed) + " failed";
   if (report.skipped > 0) line += ", " + std::to_string(report.skipped) + " skipped";
   return line;
 }

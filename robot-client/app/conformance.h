@@ -23,7 +23,7 @@ struct CheckResult {
   std::string requirement;  // what the spec asks, in one line
   bool needs_motion = false;
   Verdict verdict = Verdict::kFail;
-  std::string why;          // what was seen
+  std::string why;  // what was seen
 };
 
 struct ConformanceOptions {

@@ -25,6 +25,8 @@ const Pose2 kBenchPose = MakePose(0.25, 0.125, DegToRad(-45.0));
 // Wire resolution: 1 mm, 0.1 degree (README section 8), with rounding.
 constexpr double kPoseToleranceM = 0.0011;
 constexpr double kPoseToleranceRad = DegToRad(0.11);
+// Long enough for two heartbeats at 1 s with room for a loaded machine.
+constexpr Duration kHeartbeatListen = std::chrono::milliseconds(3200);
 
 std::uint8_t TypeId(MessageType type) { return static_cast<std::uint8_t>(type); }
 
@@ -95,8 +97,7 @@ Outcome Handshake(Suite& s) {
   if (ack.name.empty()) return Fail("HELLO_ACK without a robot name");
   const protocol::Capabilities& c = ack.capabilities;
   if (!(c.wheel_diameter_m > 0 && c.track_width_m > 0 && c.sonar_range_m > 0 &&
-        c.sonar_half_angle_rad > 0 && c.sonar_half_angle_rad < kPi / 2 &&
-        c.max_sweep_count >= 1)) {
+        c.sonar_half_angle_rad > 0 && c.sonar_half_angle_rad < kPi / 2 && c.max_sweep_count >= 1)) {
     return Fail("implausible capabilities (a zero wheel, track, sonar range or sweep count)");
   }
   s.hello_ack = ack;
@@ -159,9 +160,9 @@ Outcome Reading(Suite& s) {
   if (r.range_m && (*r.range_m < 0 || *r.range_m > 2.55)) {
     return Fail("READING range " + std::to_string(*r.range_m) + " m out of 0..2.54");
   }
-  return Pass("READING bearing " + std::to_string(RadToDeg(r.bearing_rad)).substr(0, 5) +
-              " deg, " + (r.range_m ? std::to_string(*r.range_m).substr(0, 5) + " m" : "no echo") +
-              " at " + Describe(r.odom_pose));
+  return Pass("READING bearing " + std::to_string(RadToDeg(r.bearing_rad)).substr(0, 5) + " deg, " +
+              (r.range_m ? std::to_string(*r.range_m).substr(0, 5) + " m" : "no echo") + " at " +
+              Describe(r.odom_pose));
 }
 
 Outcome Stop(Suite& s) {
@@ -308,8 +309,9 @@ Outcome BadFrames(Suite& s) {
   }
   Outcome rest = ExpectNothingElse(s, "a bad frame was answered");
   if (rest.verdict != Verdict::kPass) return rest;
-  return Pass("garbage, bad CRC, truncated, overlong, reserved flag, version 2: none acknowledged "
-              "or executed; the GET_POSE right after them answered");
+  return Pass(
+      "garbage, bad CRC, truncated, overlong, reserved flag, version 2: none acknowledged "
+      "or executed; the GET_POSE right after them answered");
 }
 
 Outcome UnknownType(Suite& s) {
@@ -384,7 +386,7 @@ Outcome BadArgument(Suite& s) {
 }
 
 Outcome Heartbeats(Suite& s) {
-  Result<std::vector<RawFrame>> frames = s.probe.Listen(2500ms);
+  Result<std::vector<RawFrame>> frames = s.probe.Listen(kHeartbeatListen);
   if (!frames) return Fail(frames.error().message);
   std::vector<std::uint32_t> uptimes;
   for (const RawFrame& f : *frames) {
@@ -394,14 +396,15 @@ Outcome Heartbeats(Suite& s) {
     uptimes.push_back(std::get<protocol::Heartbeat>(*f.message).uptime_ms);
   }
   if (uptimes.size() < 2) {
-    return Fail(std::to_string(uptimes.size()) + " HEARTBEAT(s) in 2.5 s of an idle link");
+    return Fail(std::to_string(uptimes.size()) + " HEARTBEAT(s) in " + Ms(kHeartbeatListen) +
+                " of an idle link");
   }
   for (std::size_t i = 1; i < uptimes.size(); ++i) {
     if (uptimes[i] <= uptimes[i - 1]) return Fail("HEARTBEAT uptime went back");
   }
-  return Pass(std::to_string(uptimes.size()) + " HEARTBEATs in 2.5 s, uptime " +
-              std::to_string(uptimes.front()) + " -> " + std::to_string(uptimes.back()) +
-              " ms, best-effort");
+  return Pass(std::to_string(uptimes.size()) + " HEARTBEATs in " + Ms(kHeartbeatListen) +
+              ", uptime " + std::to_string(uptimes.front()) + " -> " +
+              std::to_string(uptimes.back()) + " ms, best-effort");
 }
 
 Outcome MoveRefused(Suite& s) {
@@ -415,33 +418,31 @@ Outcome MoveRefused(Suite& s) {
 }
 
 constexpr CheckDef kBenchChecks[] = {
-    {"version-refusal",
-     "a HELLO of another major version is refused with ERROR version mismatch", false,
-     VersionRefusal},
+    {"version-refusal", "a HELLO of another major version is refused with ERROR version mismatch",
+     false, VersionRefusal},
     {"handshake", "HELLO 1.0 is answered by HELLO_ACK 1.x with a name and capabilities", false,
      Handshake},
-    {"ack", "a reliable command is acknowledged at once by an ACK (HAS_ACK, ack = its seq)",
-     false, Acknowledgement},
+    {"ack", "a reliable command is acknowledged at once by an ACK (HAS_ACK, ack = its seq)", false,
+     Acknowledgement},
     {"get-pose", "GET_POSE is answered by POSE_REPORT", false, GetPose},
-    {"set-pose", "SET_POSE is answered by POSE_REPORT of the new pose, which GET_POSE keeps",
-     false, SetPose},
+    {"set-pose", "SET_POSE is answered by POSE_REPORT of the new pose, which GET_POSE keeps", false,
+     SetPose},
     {"reading", "READING_REQUEST is answered by READING, stamped with the odometry pose", false,
      Reading},
     {"stop", "STOP is answered by POSE_REPORT", false, Stop},
     {"retransmission",
      "a reply left unacknowledged is sent again, same seq, IS_RETRANSMIT, until acknowledged",
      false, RobotRetransmits},
-    {"duplicates",
-     "a command sent twice with the same seq is acknowledged twice and executed once", false,
-     Duplicates},
+    {"duplicates", "a command sent twice with the same seq is acknowledged twice and executed once",
+     false, Duplicates},
     {"bad-frames",
      "garbage, bad CRCs, truncated, overlong, reserved-flag and other-version frames are "
      "ignored without losing the next good frame",
      false, BadFrames},
     {"unknown-type", "a reliable frame of an unknown type is acknowledged, and the link goes on",
      false, UnknownType},
-    {"bad-payload", "a command whose payload does not decode is acknowledged, not executed",
-     false, BadPayload},
+    {"bad-payload", "a command whose payload does not decode is acknowledged, not executed", false,
+     BadPayload},
     {"bad-argument", "a SWEEP_REQUEST over the robot's max sweep count is refused with ERROR",
      false, BadArgument},
     {"move-refused", "a robot that cannot move refuses MOVE_TO with ERROR not supported", false,

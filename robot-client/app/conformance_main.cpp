@@ -37,8 +37,7 @@ int main(int argc, char** argv) {
                  "how long to wait for a move or a sweep to end (ms)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--watchdog-ms", watchdog_ms,
-                 "the robot's watchdog period the suite expects (ms)")
+  app.add_option("--watchdog-ms", watchdog_ms, "the robot's watchdog period the suite expects (ms)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);

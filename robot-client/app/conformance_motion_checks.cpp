@@ -105,7 +105,8 @@ Outcome Sweep(Suite& s) {
       return Fail("reading " + std::to_string(i) + " taken at " + Describe(r.odom_pose) +
                   ": the robot did not turn in place at " + Describe(*start));
     }
-    if (!std::isfinite(r.bearing_rad)) return Fail("reading " + std::to_string(i) + ": bad bearing");
+    if (!std::isfinite(r.bearing_rad))
+      return Fail("reading " + std::to_string(i) + ": bad bearing");
   }
   // A sweep of 0 is one frame with no readings (README section 9).
   Result<Message> empty = s.probe.Ask(protocol::SweepRequest{0, request.step_rad},
@@ -134,7 +135,8 @@ Outcome StopDuringMove(Suite& s) {
   std::optional<protocol::MoveResult> result;
   std::optional<Pose2> stopped_at;
   while (!result || !stopped_at) {
-    Result<Message> got = s.probe.NextReply(s.options.motion_timeout, "MOVE_RESULT and POSE_REPORT");
+    Result<Message> got =
+        s.probe.NextReply(s.options.motion_timeout, "MOVE_RESULT and POSE_REPORT");
     if (!got) return Fail(got.error().message);
     if (const auto* r = std::get_if<protocol::MoveResult>(&*got); r && !result) {
       result = *r;
@@ -198,7 +200,8 @@ Outcome Watchdog(Suite& s) {
   std::optional<protocol::MoveResult> result;
   std::optional<Pose2> a;
   while (!result || !a) {
-    Result<Message> got = s.probe.NextReply(s.options.motion_timeout, "MOVE_RESULT and POSE_REPORT");
+    Result<Message> got =
+        s.probe.NextReply(s.options.motion_timeout, "MOVE_RESULT and POSE_REPORT");
     if (!got) return Fail("after the silence: " + got.error().message);
     if (const auto* r = std::get_if<protocol::MoveResult>(&*got); r && !result) {
       result = *r;
@@ -222,12 +225,12 @@ Outcome Watchdog(Suite& s) {
   const bool ended_early =
       result_frame && result_frame->at - silent_from < s.options.watchdog - 300ms;
   if (ended_early) {
-    return Skip("the 1 m move ended (" +
-                std::string(result->outcome == protocol::MoveOutcome::kArrived ? "arrived"
-                                                                               : "blocked") +
-                ") after " + Ms(result_frame->at - silent_from) +
-                ", before the watchdog period: nothing was left to stop (a robot faster than "
-                "real time?)");
+    return Skip(
+        "the 1 m move ended (" +
+        std::string(result->outcome == protocol::MoveOutcome::kArrived ? "arrived" : "blocked") +
+        ") after " + Ms(result_frame->at - silent_from) +
+        ", before the watchdog period: nothing was left to stop (a robot faster than "
+        "real time?)");
   }
   if (result->outcome == protocol::MoveOutcome::kArrived) {
     return Fail("the robot drove on to the target through " + silence + " of silence");
@@ -253,8 +256,8 @@ Outcome BlockedMove(Suite& s) {
       s.probe.Ask(protocol::ReadingRequest{}, MessageType::kReading, s.options.reply_timeout);
   if (!reading) return Fail(reading.error().message);
   const SonarReading& r = std::get<protocol::Reading>(*reading).reading;
-  return Pass("MOVE_RESULT blocked after " + Metres(driven) + " at " +
-              Describe(result->odom_pose) + "; the sonar then reads " +
+  return Pass("MOVE_RESULT blocked after " + Metres(driven) + " at " + Describe(result->odom_pose) +
+              "; the sonar then reads " +
               (r.range_m ? Metres(*r.range_m) : std::string("no echo")));
 }
 

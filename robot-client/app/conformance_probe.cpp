@@ -82,10 +82,10 @@ Result<std::uint8_t> Probe::Command(const Message& command) {
     if (acked) return seq;
     if (acked.error().code != ErrorCode::kTimeout) return acked.error();
     if (send == kSends) {
-      return MakeError(ErrorCode::kTimeout,
-                       std::string("no ACK of ") + Describe(command) + " (seq " +
-                           std::to_string(seq) + ") after " + std::to_string(kSends) +
-                           " sends in " + Millis(reply_timeout_));
+      return MakeError(ErrorCode::kTimeout, std::string("no ACK of ") + Describe(command) +
+                                                " (seq " + std::to_string(seq) + ") after " +
+                                                std::to_string(kSends) + " sends in " +
+                                                Millis(reply_timeout_));
     }
     if (Status s = link_.Resend(command, seq); !s) return s.error();
   }
@@ -121,8 +121,8 @@ Result<Message> Probe::Ask(const Message& command, MessageType reply, Duration t
   if (!seq) return seq.error();
   Result<Message> got = Expect(reply, timeout);
   if (!got) {
-    return MakeError(got.error().code, std::string("to ") + Describe(command) + ": " +
-                                           got.error().message);
+    return MakeError(got.error().code,
+                     std::string("to ") + Describe(command) + ": " + got.error().message);
   }
   return got;
 }

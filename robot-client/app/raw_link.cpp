@@ -28,10 +28,9 @@ Status RawLink::SendFrame(const FrameHeader& header, std::span<const std::uint8_
 
 Result<std::uint8_t> RawLink::Send(const protocol::Message& message) {
   const protocol::MessageType type = protocol::TypeOf(message);
-  const FrameHeader header{protocol::kProtocolMajor, static_cast<std::uint8_t>(type), TakeSeq(),
-                           0,
-                           protocol::IsReliable(type) ? protocol::kFlagAckRequested
-                                                      : std::uint8_t{0}};
+  const FrameHeader header{
+      protocol::kProtocolMajor, static_cast<std::uint8_t>(type), TakeSeq(), 0,
+      protocol::IsReliable(type) ? protocol::kFlagAckRequested : std::uint8_t{0}};
   if (Status s = SendFrame(header, protocol::Encode(message)); !s) return s.error();
   return header.seq;
 }
@@ -64,8 +63,7 @@ void RawLink::Audit(const FrameHeader& h) {
     const auto step = static_cast<std::int8_t>(static_cast<std::uint8_t>(h.seq - newest_seq_));
     if (h.retransmit()) {
       if (!(have_reliable_ && h.seq == last_reliable_seq_) && step > 0) {
-        violation("a retransmission (seq " + std::to_string(h.seq) +
-                  ") of a frame never sent");
+        violation("a retransmission (seq " + std::to_string(h.seq) + ") of a frame never sent");
       }
     } else if (step != 1) {
       violation("a new frame with seq " + std::to_string(h.seq) + " after seq " +
@@ -118,8 +116,8 @@ Result<std::optional<RawFrame>> RawLink::Read(Duration timeout) {
       }
       Audit(raw.header);
       if (raw.header.ack_requested()) {
-        raw.repeat = raw.header.retransmit() && have_reliable_ &&
-                     raw.header.seq == last_reliable_seq_;
+        raw.repeat =
+            raw.header.retransmit() && have_reliable_ && raw.header.seq == last_reliable_seq_;
         have_reliable_ = true;
         last_reliable_seq_ = raw.header.seq;
         if (auto_ack_) {

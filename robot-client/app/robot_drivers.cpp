@@ -30,7 +30,7 @@ class SimDriver final : public RobotDriver {
         motion_rng_(options.seed),
         sonar_rng_(options.seed + kSonarSeedOffset),
         scaled_(options.speed > 0.0 ? options.speed : 1.0),
-        clock_(options.realtime ? static_cast<Clock*>(&steady_)
+        clock_(options.realtime      ? static_cast<Clock*>(&steady_)
                : options.speed > 0.0 ? static_cast<Clock*>(&scaled_)
                                      : &fake_),
         body_(world_, sim::SimRobotOptions{}, motion_rng_),

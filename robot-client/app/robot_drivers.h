@@ -19,14 +19,14 @@ struct DriverOptions {
   // sim
   std::string world = "default";  // a built-in arena or a world file
   std::uint64_t seed = 1;
-  bool realtime = false;           // motions take real time; else as fast as possible
-  double speed = 0.0;              // > 0: robot time runs this many times real time
-  std::string truth_log;           // CSV written by Finish(), when set
+  bool realtime = false;  // motions take real time; else as fast as possible
+  double speed = 0.0;     // > 0: robot time runs this many times real time
+  std::string truth_log;  // CSV written by Finish(), when set
   // nxt
-  std::string nxt_uri;             // the byte stream to the brick
+  std::string nxt_uri;  // the byte stream to the brick
   std::string left_motor = "B";
   std::string right_motor = "C";
-  int sonar_port = 4;              // 1..4
+  int sonar_port = 4;  // 1..4
   double wheel_diameter_m = 0.056;
   double track_width_m = 0.12;
 };

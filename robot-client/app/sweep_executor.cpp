@@ -4,8 +4,7 @@
 
 namespace nxtmap::robot {
 
-SweepExecutor::SweepExecutor(Drive& drive, SonarReader& reader)
-    : drive_(drive), reader_(reader) {}
+SweepExecutor::SweepExecutor(Drive& drive, SonarReader& reader) : drive_(drive), reader_(reader) {}
 
 Status SweepExecutor::Start(const protocol::SweepRequest& request) {
   NXTMAP_CHECK(!active_, "SweepExecutor::Start while a sweep is in progress");

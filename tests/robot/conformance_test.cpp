@@ -2,6 +2,8 @@
 // simulated robot and with the NXT driver on the virtual brick, and fails, naming the
 // requirement, against deliberately broken clients written here.
 
+#include "robot-client/app/conformance.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -13,7 +15,6 @@
 #include "protocol/transport/socket_pair.h"
 #include "protocol/transport/tcp_listener.h"
 #include "protocol/transport/tcp_stream.h"
-#include "robot-client/app/conformance.h"
 #include "robot-client/app/raw_link.h"
 #include "tests/robot/child_process.h"
 
@@ -108,8 +109,8 @@ struct BrokenRobot {
       if (!reply) continue;
       if (reuses_seq) {
         const protocol::MessageType type = protocol::TypeOf(*reply);
-        const protocol::FrameHeader h{protocol::kProtocolMajor, static_cast<std::uint8_t>(type),
-                                      7, 0, protocol::kFlagAckRequested};
+        const protocol::FrameHeader h{protocol::kProtocolMajor, static_cast<std::uint8_t>(type), 7,
+                                      0, protocol::kFlagAckRequested};
         (void)link.SendFrame(h, protocol::Encode(*reply));
       } else {
         (void)link.Send(*reply);
@@ -175,8 +176,7 @@ TEST(ConformanceTest, FailsNamingDuplicatesAgainstARobotThatExecutesThemTwice) {
   ASSERT_NE(r, nullptr) << log;
   EXPECT_EQ(r->verdict, Verdict::kFail) << log;
   EXPECT_NE(r->why.find("executed again"), std::string::npos) << r->why;
-  EXPECT_NE(log.find("FAIL  duplicates: a command sent twice with the same seq"),
-            std::string::npos)
+  EXPECT_NE(log.find("FAIL  duplicates: a command sent twice with the same seq"), std::string::npos)
       << log;
   // What it does right still passes.
   EXPECT_EQ(Find(report, "get-pose")->verdict, Verdict::kPass) << log;

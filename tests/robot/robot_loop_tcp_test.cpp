@@ -67,7 +67,8 @@ class RobotOverTcpTest : public ::testing::Test {
   }
 
   static Pose2 AskPose(protocol::Connection& c) {
-    Result<Message> got = protocol::Request(c, protocol::GetPose{}, MessageType::kPoseReport, kTimeout);
+    Result<Message> got =
+        protocol::Request(c, protocol::GetPose{}, MessageType::kPoseReport, kTimeout);
     EXPECT_TRUE(got.ok()) << got.error().ToString();
     return got.ok() ? std::get<protocol::PoseReport>(*got).odom_pose : Pose2{};
   }
@@ -106,8 +107,7 @@ TEST_F(RobotOverTcpTest, AWholeSweepHasTheBearingsAndPosesOfATurnInPlace) {
     const SonarReading& r = (*sweep)[static_cast<std::size_t>(i)];
     EXPECT_EQ(r.bearing_rad, 0.0);
     // Odometry of the simulated drive is the commanded motion: exact to the wire's 0.1 deg.
-    EXPECT_NEAR(AngleDiff(r.odom_pose.theta, start.theta + i * DegToRad(15.0)), 0.0,
-                DegToRad(0.1))
+    EXPECT_NEAR(AngleDiff(r.odom_pose.theta, start.theta + i * DegToRad(15.0)), 0.0, DegToRad(0.1))
         << i;
     EXPECT_NEAR(r.odom_pose.x, start.x, 1e-3);
     EXPECT_NEAR(r.odom_pose.y, start.y, 1e-3);

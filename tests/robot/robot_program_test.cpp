@@ -13,11 +13,10 @@ using namespace std::chrono_literals;
 TEST(RobotProgramTest, HelpDocumentsEveryFlag) {
   ChildProcess robot({NXTMAP_ROBOT_BIN, "--help"});
   EXPECT_EQ(robot.WaitForExit(10s), 0);
-  for (const char* flag :
-       {"--listen", "--connect", "--driver", "--world", "--seed", "--realtime", "--speed",
-        "--truth-log", "--nxt", "--left-motor", "--right-motor", "--sonar-port",
-        "--wheel-diameter-m", "--track-width-m", "--name", "--stop-distance-m", "--watchdog-ms",
-        "--bench"}) {
+  for (const char* flag : {"--listen", "--connect", "--driver", "--world", "--seed", "--realtime",
+                           "--speed", "--truth-log", "--nxt", "--left-motor", "--right-motor",
+                           "--sonar-port", "--wheel-diameter-m", "--track-width-m", "--name",
+                           "--stop-distance-m", "--watchdog-ms", "--bench"}) {
     EXPECT_NE(robot.output().find(flag), std::string::npos) << flag << "\n" << robot.output();
   }
 }
