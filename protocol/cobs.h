@@ -2,7 +2,7 @@
 // Consistent Overhead Byte Stuffing (Cheshire and Baker, 1999): rewrites a block so that
 // it contains no 0x00, at a cost of one byte per 254, so 0x00 can delimit frames and a
 // receiver resynchronises at the next 0x00 whatever came before (protocol/README.md,
-// "Framing"). Both functions write into a caller's buffer: no allocation.
+// "COBS and CRC"). Both functions write into a caller's buffer: no allocation.
 
 #include <cstddef>
 #include <cstdint>

@@ -74,8 +74,8 @@ struct Connection::Impl {
     return WriteFrame(NewHeader(MessageType::kHeartbeat, 0), payload);
   }
 
-  // README "Receiving": acks first, then loss accounting, then the ack of a reliable
-  // frame (duplicates included), then delivery of what is new.
+  // README "Reliability", order of handling: liveness, acks, loss accounting, the ack of
+  // a reliable frame (duplicates included), then delivery of what is new.
   Status HandleFrame(const Frame& frame) {
     const TimePoint now = clock.Now();
     if (tap) {

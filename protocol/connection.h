@@ -3,6 +3,9 @@
 // duplicate suppression, heartbeats and link statistics (protocol/README.md, "Reliability").
 // Used by the server, the robot client and the conformance tool alike. Blocking calls
 // never wait longer than their timeout. Not thread-safe: one thread owns a Connection.
+// Waiting is done in ByteStream::ReadSome; when a read returns nothing sooner than asked,
+// the Connection sleeps the rest on its Clock, so with a FakeClock and a stream whose
+// reads return at once, time advances without real waiting (see connection_test.cpp).
 
 #include <cstdint>
 #include <functional>

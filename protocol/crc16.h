@@ -1,6 +1,6 @@
 #pragma once
 // CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final xor): the frame
-// check of the nxtmap link (protocol/README.md, "CRC"). Its check value, the CRC of the
+// check of the nxtmap link (protocol/README.md, "COBS and CRC"). Its check value, the CRC of the
 // ASCII bytes "123456789", is 0x29B1.
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The receiver's half of stop-and-wait (protocol/README.md, "Duplicates"): every reliable
+// The receiver's half of stop-and-wait (protocol/README.md, "Reliability"): every reliable
 // frame is acknowledged, but a retransmission of the reliable frame delivered last is not
 // delivered again. A frame counts as that duplicate only if it has the same seq, carries
 // IS_RETRANSMIT, and is not ahead of the newest frame seen (SeqOrder::kNew), so a new

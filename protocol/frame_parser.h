@@ -1,5 +1,5 @@
 #pragma once
-// The sans-I/O incremental frame parser (protocol/README.md, "Receiving"): Feed() it
+// The sans-I/O incremental frame parser (protocol/README.md, sections 1 and 2): Feed() it
 // whatever bytes arrived, then call Next() until it returns nullopt. It never throws,
 // never allocates, and holds at most one frame (kMaxStuffedFrameSize bytes): a longer run
 // between delimiters is discarded up to the next 0x00 and counted as overlong. Garbage

@@ -1,6 +1,6 @@
 #pragma once
-// The sender's half of stop-and-wait ARQ, sans I/O (protocol/README.md,
-// "Retransmission"): one reliable frame in flight, resent with the same seq until its
+// The sender's half of stop-and-wait ARQ, sans I/O (protocol/README.md, "Reliability"):
+// one reliable frame in flight, resent with the same seq until its
 // ack arrives or max_tries sends have each timed out. The timeout of the k-th send is
 // min(RTO x 2^(k-1), max_rto), RTO = clamp(3 x SRTT, min_rto, max_rto) (initial_rto until
 // an RTT is measured); SRTT is smoothed by 1/8 from acks of frames sent once (Karn's rule).

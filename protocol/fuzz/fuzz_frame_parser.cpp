@@ -1,4 +1,5 @@
-// libFuzzer target: raw bytes into the frame parser and the decoder (README "Receiving").
+// libFuzzer target: raw bytes into the frame parser and the decoder (protocol/README.md
+// sections 1, 2 and 8).
 // The first byte picks the chunk size the rest is fed in. Traps when an accepted frame does
 // not re-encode to the bytes it was read from, or a decoded payload does not re-encode to
 // itself.
