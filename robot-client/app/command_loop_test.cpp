@@ -164,7 +164,7 @@ TEST_F(CommandLoopTest, AMoveTowardAWallIsBlockedShortOfIt) {
 }
 
 TEST_F(CommandLoopTest, StopEndsAMoveAndOtherCommandsAreRefusedMeanwhile) {
-  StartRobot({}, {0.1, 0.8, 0.0}, /*step_m=*/2e-5);  // 1.3 m at 20 um a step: a long move
+  StartRobot({}, {0.1, 0.8, 0.0}, /*step_m=*/1e-6);  // 1.3 m at 1 um a step: a long move
   Handshake();
   ASSERT_TRUE(server_.SendReliable(protocol::MoveTo{MakePose(1.4, 0.8, 0.0)}).ok());
   Result<Message> busy =
