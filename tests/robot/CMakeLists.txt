@@ -21,7 +21,7 @@ if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt)
 
   nxtmap_add_test(NAME robot_program_test
     SOURCES robot_program_test.cpp
-    LIBS nxtmap_common
+    LIBS nxtmap_protocol nxtmap_transport
     TIMEOUT 60)
   target_compile_definitions(robot_program_test PRIVATE ${robot_bins})
   add_dependencies(robot_program_test nxtmap-robot)

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/clock.h"
+#include "protocol/connection.h"
+#include "protocol/transport/tcp_listener.h"
 #include "tests/robot/child_process.h"
 
 namespace nxtmap::testing {
@@ -41,6 +44,30 @@ TEST(RobotProgramTest, BadInvocationsAreClearErrors) {
     ChildProcess robot(argv);
     EXPECT_NE(robot.WaitForExit(10s), 0) << c.says;
     EXPECT_NE(robot.output().find(c.says), std::string::npos) << robot.output();
+  }
+}
+
+// --connect: the robot opens the link itself (as over serial:// or rfcomm://), and opens
+// it again when the server goes.
+TEST(RobotProgramTest, ConnectsToAListeningServerAndAgainAfterItLeaves) {
+  Result<std::unique_ptr<transport::TcpListener>> listener =
+      transport::TcpListener::Bind("127.0.0.1", 0);
+  ASSERT_TRUE(listener.ok());
+  ChildProcess robot({NXTMAP_ROBOT_BIN, "--connect",
+                      "tcp://127.0.0.1:" + std::to_string((*listener)->LocalPort()), "--name",
+                      "outbound"});
+  SteadyClock clock;
+  for (int round = 0; round < 2; ++round) {
+    Result<std::unique_ptr<ByteStream>> stream = (*listener)->Accept(10s);
+    ASSERT_TRUE(stream.ok()) << stream.error().ToString() << "\n" << robot.output();
+    protocol::Connection server(**stream, clock);
+    Result<protocol::HelloAck> ack = protocol::Handshake(server, {1, 0, "test"}, 5s);
+    ASSERT_TRUE(ack.ok()) << ack.error().ToString();
+    EXPECT_EQ(ack->name, "outbound");
+    EXPECT_TRUE(
+        protocol::Request(server, protocol::GetPose{}, protocol::MessageType::kPoseReport, 5s)
+            .ok());
+    (*stream)->Close();
   }
 }
 
