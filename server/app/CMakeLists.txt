@@ -35,6 +35,7 @@ install(TARGETS nxtmap-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME app_test
-    SOURCES png_writer_test.cpp ros_map_test.cpp session_log_test.cpp trajectory_csv_test.cpp
+    SOURCES map_scores_test.cpp odometry_recorder_test.cpp png_writer_test.cpp protocol_robot_test.cpp
+            ros_map_test.cpp session_log_test.cpp trajectory_csv_test.cpp
     LIBS nxtmap_app PNG::PNG)
 endif()

@@ -15,6 +15,9 @@
 #include "robot-client/sim/world.h"
 #include "server/app/progress_printer.h"
 #include "server/app/session_runner.h"
+#ifdef NXTMAP_WITH_GUI
+#include "gui/run_gui.h"
+#endif
 
 namespace {
 
@@ -83,11 +86,6 @@ int main(int argc, char** argv) {
     std::cerr << "nxtmap-server: " << e.what() << "\n(see nxtmap-server --help)\n";
     return kExitUsage;
   }
-  if (!headless) {
-    std::cerr << "nxtmap-server: the GUI is not built yet; run a session with --headless "
-                 "(see nxtmap-server --help)\n";
-    return kExitUsage;
-  }
   if (app.count("--seed") > 0) options.seed = seed;
   if (app.count("--particles") > 0) options.particles = particles;
   if (app.count("--connect-timeout") > 0) {
@@ -96,6 +94,15 @@ int main(int argc, char** argv) {
       return kExitUsage;
     }
     options.connect_timeout_override = nxtmap::FromSeconds(connect_timeout_s);
+  }
+  if (!headless) {
+#ifdef NXTMAP_WITH_GUI
+    return nxtmap::gui::RunGui(argc, argv, options);  // gui/run_gui.h; gui/CMakeLists.txt links it
+#else
+    std::cerr << "nxtmap-server: this build has no GUI (NXTMAP_BUILD_GUI=OFF); run a session with "
+                 "--headless (see nxtmap-server --help)\n";
+    return kExitUsage;
+#endif
   }
 
   nxtmap::app::SessionRunner runner(options);

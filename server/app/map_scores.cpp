@@ -1,5 +1,6 @@
 #include "server/app/map_scores.h"
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -115,7 +116,10 @@ MapScores ScoreMap(const sim::World& world, const RosMap& map, const std::vector
   int recalled = 0;
   int ix = 0, iy = 0;
   for (const Vec2& p : SurfacePoints(world, 0.5 * res)) {
-    if (!map.WorldToCell(p, ix, iy)) continue;
+    // Inside the map's closed area: a wall on the map's upper or right edge counts too.
+    const Vec2 q{std::min(p.x, map.origin().x + map.width() * res - 1e-9),
+                 std::min(p.y, map.origin().y + map.height() * res - 1e-9)};
+    if (!map.WorldToCell(q, ix, iy)) continue;
     if (!everything_seen && !SeenFromAny(surfaces, viewpoints, p, options.sonar_range_m, 1e-3)) {
       continue;
     }

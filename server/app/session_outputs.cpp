@@ -1,5 +1,6 @@
 #include "server/app/session_outputs.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "server/app/atomic_file.h"
@@ -63,6 +64,27 @@ SessionOutputs::SessionOutputs(OutputPaths paths, const sim::World* world,
 
 void SessionOutputs::Keep(Status s) {
   if (!s.ok() && status_.ok()) status_ = std::move(s);
+}
+
+void SessionOutputs::OnSweepDone(const SweepDoneEvent& event) {
+  if (!event.weighted || event.weights.empty()) return;
+  double max = 0.0, sum = 0.0;
+  int above = 0;
+  for (double w : event.weights) {
+    max = std::max(max, w);
+    sum += w;
+    above += w > kResampleThreshold ? 1 : 0;
+  }
+  filter_.push_back({{"node", event.node},
+                     {"max_weight", max},
+                     {"mean_weight", sum / static_cast<double>(event.weights.size())},
+                     {"above_0_7", above},
+                     {"effective_sample_size", event.effective_sample_size},
+                     {"resampled", false}});
+}
+
+void SessionOutputs::OnResampled(const ResampledEvent& event) {
+  if (!filter_.empty()) filter_.back()["resampled"] = event.result.resampled;
 }
 
 void SessionOutputs::OnSynchronised(const SynchronisedEvent& event) {

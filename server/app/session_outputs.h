@@ -46,11 +46,16 @@ class SessionOutputs final : public SessionObserver {
   // the OdometryRecorder's hook, before the session's synchronisation event.
   void NoteSweep(const SweepNote& note) { pending_note_ = note; }
 
+  void OnSweepDone(const SweepDoneEvent& event) override;
+  void OnResampled(const ResampledEvent& event) override;
   void OnSynchronised(const SynchronisedEvent& event) override;
   void OnSnapshot(const std::shared_ptr<const SessionSnapshot>& snapshot) override;
 
   // Writes the final maps and picture (not metrics: see WriteMetrics).
   Status Finish();
+  // Per weighted sweep: the maps' weights (max, mean, how many above the seed's
+  // threshold), N_eff and whether maps were copied: what the filter did.
+  nlohmann::json FilterDiagnostics() const { return filter_; }
   // The scores section of metrics.json (simulated runs): the best map's and the
   // odometry-only map's scores against the world, and the path errors. Null without world.
   nlohmann::json Scores() const;
@@ -75,6 +80,7 @@ class SessionOutputs final : public SessionObserver {
   std::vector<TrajectoryRow> rows_;
   std::shared_ptr<const SessionSnapshot> snapshot_;
   bool maps_due_ = false;
+  nlohmann::json filter_ = nlohmann::json::array();
   std::chrono::steady_clock::time_point last_picture_{};
   Status status_;
 };

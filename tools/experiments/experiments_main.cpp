@@ -1,0 +1,158 @@
+// nxtmap-experiments: runs headless simulated sessions (server/app/session_runner.h) on
+// the built-in arenas over several seeds and tabulates, per arena and overall, the mean and
+// standard deviation of the path errors (filter versus odometry alone), the map scores
+// (filter map versus odometry-only map) and the time per sweep. Every run's outputs are
+// kept in --out/ARENA-seedN/; the table goes to stdout, --out/results.md and results.json.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "robot-client/sim/world.h"
+#include "server/app/session_runner.h"
+
+namespace {
+
+struct Stat {
+  std::vector<double> v;
+  void Add(double x) { v.push_back(x); }
+  double Mean() const {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+  }
+  double Sd() const {  // sample standard deviation
+    if (v.size() < 2) return 0.0;
+    const double m = Mean();
+    double s = 0;
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+  }
+  std::string Format(const char* fmt = "%.3f") const {
+    char a[32], b[32];
+    std::snprintf(a, sizeof a, fmt, Mean());
+    std::snprintf(b, sizeof b, fmt, Sd());
+    return std::string(a) + " ± " + b;
+  }
+};
+
+// The columns of the table, read from each run's metrics.json.
+const std::vector<std::pair<std::string, std::string>> kColumns = {
+    {"filter path RMS m", "/scores/filter/path_rms_m"},
+    {"odometry path RMS m", "/scores/odometry_only/path_rms_m"},
+    {"filter heading RMS rad", "/scores/filter/heading_rms_rad"},
+    {"odometry heading RMS rad", "/scores/odometry_only/heading_rms_rad"},
+    {"filter occ. precision", "/scores/filter/occupied_precision"},
+    {"odometry occ. precision", "/scores/odometry_only/occupied_precision"},
+    {"filter occ. recall", "/scores/filter/occupied_recall"},
+    {"odometry occ. recall", "/scores/odometry_only/occupied_recall"},
+    {"filter free accuracy", "/scores/filter/free_accuracy"},
+    {"odometry free accuracy", "/scores/odometry_only/free_accuracy"},
+    {"filter coverage", "/scores/filter/coverage"},
+    {"odometry coverage", "/scores/odometry_only/coverage"},
+    {"nodes explored", "/nodes_explored"},
+    {"sweeps", "/sweeps"},
+    {"blocked moves", "/blocked_moves"},
+    {"wall s / sweep", "/wall_time_per_sweep_s"},
+    {"CPU s / sweep", "/cpu_time_per_sweep_s"},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> arenas = nxtmap::sim::BuiltInArenaNames();
+  int seeds = 5;
+  int particles = 0;
+  std::string config, out = "out/experiments";
+  CLI::App app{"nxtmap-experiments: simulated sessions on the built-in arenas over several seeds; "
+               "a table of the filter's path error and map scores beside odometry alone's "
+               "(mean ± sample standard deviation)."};
+  app.add_option("--arenas", arenas, "Arenas (built-in names or world files)")->capture_default_str();
+  app.add_option("--seeds", seeds, "Seeds 1..N per arena")->capture_default_str();
+  app.add_option("--particles", particles, "Maps per session (default: the config's, 100)");
+  app.add_option("--config", config, "Session config for every run (default: built-in defaults)");
+  app.add_option("--out", out, "Output folder")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::map<std::string, std::map<std::string, Stat>> per_arena;
+  std::map<std::string, Stat> overall;
+  nlohmann::json runs = nlohmann::json::array();
+  int failures = 0;
+  for (const std::string& arena : arenas) {
+    for (int seed = 1; seed <= seeds; ++seed) {
+      nxtmap::app::RunOptions o;
+      o.robot = "sim:" + arena;
+      o.config_path = config;
+      o.seed = static_cast<std::uint64_t>(seed);
+      if (particles > 0) o.particles = particles;
+      const std::string name = std::filesystem::path(arena).stem().string();
+      o.out_dir = out + "/" + name + "-seed" + std::to_string(seed);
+      nxtmap::app::SessionRunner runner(o);
+      nxtmap::Result<nxtmap::app::RunSummary> r = runner.Run();
+      if (!r.ok()) {
+        std::cerr << "nxtmap-experiments: " << arena << " seed " << seed << ": "
+                  << r.error().message << "\n";
+        return 2;
+      }
+      const nlohmann::json& m = r->metrics;
+      const bool finished = r->end == nxtmap::app::RunEnd::kFinished;
+      failures += finished ? 0 : 1;
+      std::fprintf(stderr, "%-14s seed %d: %-8s nodes %d/%d sweeps %d  path RMS filter %.3f odometry %.3f\n",
+                   name.c_str(), seed, nxtmap::app::ToString(r->end), r->counters.nodes_explored,
+                   r->counters.nodes_total, r->counters.sweeps,
+                   m.value(nlohmann::json::json_pointer("/scores/filter/path_rms_m"), 0.0),
+                   m.value(nlohmann::json::json_pointer("/scores/odometry_only/path_rms_m"), 0.0));
+      nlohmann::json row = {{"arena", name}, {"seed", seed}, {"end", nxtmap::app::ToString(r->end)}};
+      for (const auto& [label, pointer] : kColumns) {
+        const nlohmann::json::json_pointer p(pointer);
+        if (!m.contains(p)) continue;
+        const double v = m.at(p).get<double>();
+        row[label] = v;
+        per_arena[name][label].Add(v);
+        overall[label].Add(v);
+      }
+      runs.push_back(row);
+    }
+  }
+
+  std::ostringstream md;
+  md << "| arena | runs finished |";
+  for (const auto& [label, pointer] : kColumns) md << " " << label << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < kColumns.size(); ++i) md << "---|";
+  md << "\n";
+  const auto row = [&](const std::string& name, std::map<std::string, Stat>& stats, int finished,
+                       int total) {
+    md << "| " << name << " | " << finished << "/" << total << " |";
+    for (const auto& [label, pointer] : kColumns) md << " " << stats[label].Format() << " |";
+    md << "\n";
+  };
+  int total_finished = 0;
+  for (const auto& [name, stats] : per_arena) {
+    int finished = 0, total = 0;
+    for (const auto& r : runs) {
+      if (r["arena"] == name) {
+        ++total;
+        finished += r["end"] == "finished" ? 1 : 0;
+      }
+    }
+    total_finished += finished;
+    row(name, per_arena[name], finished, total);
+  }
+  row("all", overall, total_finished, static_cast<int>(runs.size()));
+  std::filesystem::create_directories(out);
+  std::ofstream(out + "/results.md") << md.str();
+  std::ofstream(out + "/results.json") << nlohmann::json{{"runs", runs}}.dump(2) << "\n";
+  std::cout << md.str();
+  std::printf("\nfilter path RMS %s m vs odometry %s m over %zu runs; %d not finished\n",
+              overall["filter path RMS m"].Format("%.4f").c_str(),
+              overall["odometry path RMS m"].Format("%.4f").c_str(), runs.size(), failures);
+  return failures == 0 ? 0 : 1;
+}
