@@ -36,7 +36,8 @@ constexpr int kExitFailed = 5;
 
 std::string ArenaList() {
   std::string list;
-  for (const std::string& name : nxtmap::sim::BuiltInArenaNames()) list += (list.empty() ? "" : ", ") + name;
+  for (const std::string& name : nxtmap::sim::BuiltInArenaNames())
+    list += (list.empty() ? "" : ", ") + name;
   return list;
 }
 
@@ -62,19 +63,24 @@ int main(int argc, char** argv) {
   app.add_option("--robot", options.robot,
                  "Robot endpoint: tcp://HOST:PORT, serial:///dev/ttyX?baud=N, "
                  "rfcomm://AA:BB:CC:DD:EE:FF/CH, or sim:WORLD (the simulated robot in process; "
-                 "WORLD a world file or a built-in arena: " + ArenaList() + ")")
+                 "WORLD a world file or a built-in arena: " +
+                     ArenaList() + ")")
       ->default_val("sim:default");
   app.add_option("--config", options.config_path,
                  "Session config (YAML; every key and default: server/session/default_config.yaml, "
                  "plus the app section in server/app/README.md); default: built-in defaults");
-  app.add_option("--seed", seed, "Seed of the session's generator and of the simulator (default: the config's, 1)");
-  app.add_option("--particles", particles, "Number of maps of the particle set (default: the config's, 100)");
+  app.add_option("--seed", seed,
+                 "Seed of the session's generator and of the simulator (default: the config's, 1)");
+  app.add_option("--particles", particles,
+                 "Number of maps of the particle set (default: the config's, 100)");
   app.add_option("--out", options.out_dir, "Output folder, created if missing")
       ->default_str("out/session-YYYYmmdd-HHMMSS");
-  app.add_flag("--realtime", options.realtime_sim,
-               "sim: let the simulated robot's motions take real time (default: as fast as possible)");
-  app.add_option("--connect-timeout", connect_timeout_s,
-                 "Seconds to open the link and handshake (default: the config's app.connect_timeout_s, 5)");
+  app.add_flag(
+      "--realtime", options.realtime_sim,
+      "sim: let the simulated robot's motions take real time (default: as fast as possible)");
+  app.add_option(
+      "--connect-timeout", connect_timeout_s,
+      "Seconds to open the link and handshake (default: the config's app.connect_timeout_s, 5)");
 
   try {
     app.parse(argc, argv);
@@ -127,10 +133,14 @@ int main(int argc, char** argv) {
   nxtmap::app::ProgressPrinter summary_printer(stdout, false);
   summary_printer.PrintSummary(*result);
   switch (result->end) {
-    case RunEnd::kFinished: return 0;
-    case RunEnd::kStopped: return g_signal != 0 ? 128 + g_signal : 0;
-    case RunEnd::kLinkLost: return kExitLinkLost;
-    case RunEnd::kFailed: return kExitFailed;
+    case RunEnd::kFinished:
+      return 0;
+    case RunEnd::kStopped:
+      return g_signal != 0 ? 128 + g_signal : 0;
+    case RunEnd::kLinkLost:
+      return kExitLinkLost;
+    case RunEnd::kFailed:
+      return kExitFailed;
   }
   return kExitFailed;
 }

@@ -1,0 +1,32 @@
+#pragma once
+// The GUI's run of one session (live or replayed) on the worker thread: the same steps and
+// the same outputs as app::RunSessionCore (server/app/session_core.h: SessionOutputs, the
+// OdometryRecorder, metrics.json with the same fields), plus what the GUI needs and the
+// headless core does not expose: every map's grid and the session's events (N_eff, blocked
+// moves, resampling) for the view and the log pane, and a pause between robot requests.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "gui/view_snapshot.h"
+#include "server/app/session_core.h"
+
+namespace nxtmap::gui {
+
+struct GuiCoreHooks {
+  // Every step's view of the session (called on the session's thread).
+  std::function<void(std::shared_ptr<const ViewSnapshot>)> publish;
+  // A line for the log pane; `error` marks failures.
+  std::function<void(const std::string& line, bool error)> log;
+  // Called before every robot request; returns when the session may go on (it waits
+  // while the user has paused, keeping the link alive) or a stop was requested.
+  std::function<void()> before_step;
+};
+
+// `in.stop` is honoured before every request; `world` (may be null) is in.world's owner.
+app::RunSummary RunGuiSessionCore(const app::CoreInputs& in, const GuiCoreHooks& hooks,
+                                  std::shared_ptr<const sim::World> world);
+
+}  // namespace nxtmap::gui

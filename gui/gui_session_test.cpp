@@ -1,0 +1,156 @@
+// A whole session against the simulated robot, driven from the GUI as a user would:
+// connect, start, wait for the end; and the emergency stop, the replay of the session's
+// log into the view, and the map files saved from the window.
+
+#include <gtest/gtest.h>
+
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QTest>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "gui/main_window.h"
+#include "gui/map_files.h"
+#include "gui/map_view.h"
+
+namespace nxtmap::gui {
+namespace {
+
+constexpr int kConnectTimeoutMs = 20'000;
+constexpr int kSessionTimeoutMs = 90'000;
+
+std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("nxtmap_gui_test_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+app::RunOptions SimOptions(const std::string& out_dir) {
+  app::RunOptions o;
+  o.robot = "sim:default";
+  o.particles = 10;
+  o.seed = 7;
+  o.out_dir = out_dir;
+  return o;
+}
+
+void Click(MainWindow& w, const char* name) {
+  QPushButton* b = w.findChild<QPushButton*>(name);
+  ASSERT_NE(b, nullptr) << name;
+  ASSERT_TRUE(b->isEnabled()) << name;
+  QTest::mouseClick(b, Qt::LeftButton);
+}
+
+TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoTheView) {
+  const std::string out = TempDir("run");
+  MainWindow window(SimOptions(out));
+  window.show();
+  Click(window, "connect");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs))
+      << window.log_text().toStdString();
+  EXPECT_EQ(window.findChild<QLabel*>("status_link")->text(), "link: connected");
+  Click(window, "start");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs))
+      << window.log_text().toStdString();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
+
+  const app::RunSummary& summary = *window.last_summary();
+  EXPECT_EQ(summary.end, app::RunEnd::kFinished) << summary.message;
+  EXPECT_GT(summary.counters.sweeps, 1);
+  EXPECT_GT(summary.counters.nodes_explored, 1);
+  // The view shows the final state: every map, the explored nodes, the paths.
+  ASSERT_TRUE(window.map_view().snapshot());
+  const SessionSnapshot& last = *window.map_view().snapshot()->session;
+  EXPECT_EQ(last.phase, SessionPhase::kFinished);
+  EXPECT_EQ(window.map_view().snapshot()->grids.size(), 10u);
+  EXPECT_EQ(last.counters.nodes_explored, summary.counters.nodes_explored);
+  EXPECT_EQ(window.findChild<QLabel*>("status_nodes")->text(),
+            QString("nodes %1/%2").arg(last.counters.nodes_explored).arg(last.counters.nodes_total));
+  // The headless outputs are all there.
+  for (const char* f : {"map.pgm", "map.yaml", "map.png", "trajectory.csv", "session.log", "metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / f)) << f;
+  }
+  // Saving the best map from the window writes exactly the headless map.pgm.
+  const std::string stem = (std::filesystem::path(out) / "saved").string();
+  ASSERT_TRUE(SaveRosMap(*window.map_view().snapshot(), last.best_index, stem).ok());
+  EXPECT_TRUE(ReadAll(stem + ".pgm") == ReadAll(out + "/map.pgm"));
+  EXPECT_EQ(ExistingFiles(RosMapFiles(stem)).size(), 2u);  // what "save as" asks about
+
+  // Replaying the session's log rebuilds the same map into the view and a new folder.
+  const std::string replay_out = TempDir("replay");
+  ASSERT_TRUE(window.ReplayLog(QString::fromStdString(out + "/session.log"), QString::fromStdString(replay_out)));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kSessionTimeoutMs));
+  EXPECT_EQ(window.last_summary()->end, app::RunEnd::kFinished) << window.last_summary()->message;
+  EXPECT_FALSE(ReadAll(out + "/map.pgm").empty());
+  EXPECT_TRUE(ReadAll(replay_out + "/map.pgm") == ReadAll(out + "/map.pgm"));
+  EXPECT_EQ(window.map_view().snapshot()->session->counters.sweeps, summary.counters.sweeps);
+  std::filesystem::remove_all(out);
+  std::filesystem::remove_all(replay_out);
+}
+
+TEST(GuiSessionTest, EmergencyStopEndsARunningSessionAndSavesIt) {
+  const std::string out = TempDir("estop");
+  MainWindow window(SimOptions(out));
+  ASSERT_TRUE(window.ConnectRobot());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(window.StartSession());
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return window.map_view().snapshot() && window.map_view().snapshot()->session->counters.sweeps >= 1; },
+      kSessionTimeoutMs));
+  window.EmergencyStop();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kConnectTimeoutMs));
+  EXPECT_EQ(window.last_summary()->end, app::RunEnd::kStopped) << window.last_summary()->message;
+  EXPECT_TRUE(std::filesystem::exists(out + "/map.pgm"));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
+  std::filesystem::remove_all(out);
+}
+
+TEST(GuiSessionTest, PauseHoldsTheSessionAndResumeLetsItGoOn) {
+  const std::string out = TempDir("pause");
+  MainWindow window(SimOptions(out));
+  ASSERT_TRUE(window.ConnectRobot());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(window.StartSession());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kRunning; }, kConnectTimeoutMs));
+  ASSERT_TRUE(window.worker().Pause());
+  // Let the current request end; then the session holds.
+  QTest::qWait(300);
+  const int requests = window.map_view().snapshot() ? window.map_view().snapshot()->session->counters.requests : 0;
+  QTest::qWait(300);
+  const int later = window.map_view().snapshot() ? window.map_view().snapshot()->session->counters.requests : 0;
+  EXPECT_EQ(later, requests);
+  EXPECT_EQ(window.phase(), WorkerPhase::kPaused);
+  ASSERT_TRUE(window.worker().Resume());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs));
+  EXPECT_EQ(window.last_summary()->end, app::RunEnd::kFinished);
+  std::filesystem::remove_all(out);
+}
+
+TEST(GuiSessionTest, ABadConfigIsRefusedWithItsMessageAndParametersShowOnLoad) {
+  const std::string dir = TempDir("config");
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir + "/good.yaml") << "mapping:\n  maps: 42\n";
+    std::ofstream(dir + "/bad.yaml") << "mapping:\n  maps: -3\n";
+  }
+  MainWindow window(SimOptions(dir + "/out"));
+  EXPECT_TRUE(window.LoadConfig(QString::fromStdString(dir + "/good.yaml")));
+  EXPECT_TRUE(window.findChild<QPlainTextEdit*>("parameters")->toPlainText().contains("42"));
+  EXPECT_FALSE(window.LoadConfig(QString::fromStdString(dir + "/bad.yaml")));
+  EXPECT_TRUE(window.log_text().contains("maps"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace nxtmap::gui

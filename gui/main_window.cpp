@@ -1,0 +1,388 @@
+#include "gui/main_window.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QVBoxLayout>
+#include <filesystem>
+
+#include "gui/map_files.h"
+#include "gui/map_set_panel.h"
+#include "gui/map_view.h"
+#include "gui/robot_chooser.h"
+#include "server/app/app_config.h"
+#include "server/app/session_outputs.h"
+
+namespace nxtmap::gui {
+namespace {
+
+constexpr int kMaxLogBlocks = 10000;
+constexpr int kMaxParticles = 100000;
+
+QString Q(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
+    : QMainWindow(parent), worker_(bridge_), defaults_(defaults) {
+  setWindowTitle(tr("nxtmap: sonar mapping with a LEGO NXT"));
+  view_ = new MapView(this);
+  view_->setObjectName("map_view");
+  setCentralWidget(view_);
+
+  auto* session_dock = new QDockWidget(tr("Session"), this);
+  session_dock->setObjectName("session_dock");
+  session_dock->setWidget(BuildSessionDock());
+  addDockWidget(Qt::RightDockWidgetArea, session_dock);
+
+  auto* maps_dock = new QDockWidget(tr("Map set"), this);
+  maps_dock->setObjectName("maps_dock");
+  map_set_ = new MapSetPanel(*view_, maps_dock);
+  maps_dock->setWidget(map_set_);
+  addDockWidget(Qt::RightDockWidgetArea, maps_dock);
+
+  auto* log_dock = new QDockWidget(tr("Log"), this);
+  log_dock->setObjectName("log_dock");
+  log_ = new QPlainTextEdit(log_dock);
+  log_->setObjectName("log");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(kMaxLogBlocks);
+  log_dock->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, log_dock);
+
+  BuildMenus();
+  BuildStatusBar();
+
+  connect(&bridge_, &SnapshotBridge::SnapshotReady, this, &MainWindow::OnSnapshot);
+  connect(&bridge_, &SnapshotBridge::LinkChanged, this, &MainWindow::OnLink);
+  connect(&bridge_, &SnapshotBridge::PhaseChanged, this, &MainWindow::OnPhase);
+  connect(&bridge_, &SnapshotBridge::LogLines, this, &MainWindow::OnLogLines);
+  connect(&bridge_, &SnapshotBridge::SessionEnded, this, &MainWindow::OnEnded);
+  connect(view_, &MapView::CursorMoved, this, [this](QPointF w) {
+    cursor_label_->setText(tr("x %1 m, y %2 m").arg(w.x(), 0, 'f', 3).arg(w.y(), 0, 'f', 3));
+  });
+
+  if (!defaults.config_path.empty()) LoadConfig(Q(defaults.config_path));
+  UpdateButtons();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+QWidget* MainWindow::BuildSessionDock() {
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+
+  auto* robot_box = new QGroupBox(tr("Robot"), panel);
+  auto* robot_layout = new QVBoxLayout(robot_box);
+  robot_ = new RobotChooser(robot_box);
+  robot_->SetUri(defaults_.robot.empty() ? "sim:default" : defaults_.robot);
+  robot_layout->addWidget(robot_);
+  layout->addWidget(robot_box);
+
+  auto* options_box = new QGroupBox(tr("Options"), panel);
+  auto* form = new QFormLayout(options_box);
+  particles_ = new QSpinBox(options_box);
+  particles_->setObjectName("particles");
+  particles_->setRange(0, kMaxParticles);
+  particles_->setSpecialValueText(tr("from the config"));
+  particles_->setValue(defaults_.particles.value_or(0));
+  seed_ = new QSpinBox(options_box);
+  seed_->setObjectName("seed");
+  seed_->setRange(0, 1'000'000'000);
+  seed_->setSpecialValueText(tr("from the config"));
+  seed_->setValue(defaults_.seed ? static_cast<int>(*defaults_.seed) : 0);
+  out_dir_ = new QLineEdit(Q(defaults_.out_dir), options_box);
+  out_dir_->setObjectName("out_dir");
+  out_dir_->setPlaceholderText("out/session-YYYYmmdd-HHMMSS");
+  realtime_ = new QCheckBox(tr("simulated motions take real time"), options_box);
+  realtime_->setChecked(defaults_.realtime_sim);
+  form->addRow(tr("Maps"), particles_);
+  form->addRow(tr("Seed"), seed_);
+  form->addRow(tr("Output folder"), out_dir_);
+  form->addRow(QString(), realtime_);
+  layout->addWidget(options_box);
+
+  auto* config_box = new QGroupBox(tr("Config"), panel);
+  auto* config_layout = new QVBoxLayout(config_box);
+  config_label_ = new QLabel(tr("built-in defaults"), config_box);
+  config_label_->setWordWrap(true);
+  load_config_ = new QPushButton(tr("Load config..."), config_box);
+  parameters_ = new QPlainTextEdit(config_box);
+  parameters_->setObjectName("parameters");
+  parameters_->setReadOnly(true);
+  parameters_->setPlainText(Q(app::AppConfigToYaml(app::AppConfig{})));
+  config_layout->addWidget(config_label_);
+  config_layout->addWidget(load_config_);
+  config_layout->addWidget(parameters_, 1);
+  layout->addWidget(config_box, 1);
+  connect(load_config_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load config"), QString(),
+                                                      tr("YAML (*.yaml *.yml);;All files (*)"));
+    if (!path.isEmpty()) LoadConfig(path);
+  });
+
+  auto* buttons = new QGroupBox(tr("Control"), panel);
+  auto* grid = new QGridLayout(buttons);
+  const auto make = [&](const QString& text, const char* name, int row, int col) {
+    auto* b = new QPushButton(text, buttons);
+    b->setObjectName(name);
+    grid->addWidget(b, row, col);
+    return b;
+  };
+  connect_ = make(tr("Connect"), "connect", 0, 0);
+  disconnect_ = make(tr("Disconnect"), "disconnect", 0, 1);
+  start_ = make(tr("Start"), "start", 1, 0);
+  stop_ = make(tr("Stop"), "stop", 1, 1);
+  pause_ = make(tr("Pause"), "pause", 2, 0);
+  resume_ = make(tr("Resume"), "resume", 2, 1);
+  estop_ = new QPushButton(tr("EMERGENCY STOP"), buttons);
+  estop_->setObjectName("emergency_stop");
+  estop_->setStyleSheet("QPushButton { background: #c0141e; color: white; font-weight: bold; padding: 8px; }");
+  estop_->setShortcut(QKeySequence(Qt::Key_Escape));
+  estop_->setToolTip(tr("Always available (Esc): cuts the robot's command short, stops it, saves everything"));
+  grid->addWidget(estop_, 3, 0, 1, 2);
+  layout->addWidget(buttons);
+
+  connect(connect_, &QPushButton::clicked, this, &MainWindow::ConnectRobot);
+  connect(disconnect_, &QPushButton::clicked, this, [this] { worker_.Disconnect(); });
+  connect(start_, &QPushButton::clicked, this, &MainWindow::StartSession);
+  connect(pause_, &QPushButton::clicked, this, [this] { worker_.Pause(); });
+  connect(resume_, &QPushButton::clicked, this, [this] { worker_.Resume(); });
+  connect(stop_, &QPushButton::clicked, this, [this] { worker_.Stop(); });
+  connect(estop_, &QPushButton::clicked, this, &MainWindow::EmergencyStop);
+  return panel;
+}
+
+void MainWindow::BuildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("Load &config..."), this, [this] { load_config_->click(); });
+  file->addAction(tr("&Open session log (replay)..."), this, &MainWindow::OpenSessionLog, QKeySequence::Open);
+  file->addSeparator();
+  file->addAction(tr("&Save map as (PGM + YAML)..."), this, &MainWindow::SaveMapAs, QKeySequence::SaveAs);
+  file->addAction(tr("Save map &picture as (PNG)..."), this, &MainWindow::SaveMapPictureAs);
+  file->addAction(tr("Save session &log as..."), this, &MainWindow::SaveSessionLogAs);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Fit to window"), this, [this] { view_->FitToWindow(); }, QKeySequence(Qt::Key_F));
+  QAction* seed_palette = view->addAction(tr("Seed &palette (orange/white)"));
+  seed_palette->setCheckable(true);
+  connect(seed_palette, &QAction::toggled, this, [this](bool on) {
+    view_->SetPalette(on ? CellPalette::kSeed : CellPalette::kRvizMap);
+  });
+}
+
+void MainWindow::BuildStatusBar() {
+  const auto label = [this](const char* name) {
+    auto* l = new QLabel(this);
+    l->setObjectName(name);
+    statusBar()->addPermanentWidget(l);
+    return l;
+  };
+  phase_label_ = label("status_phase");
+  link_label_ = label("status_link");
+  rtt_label_ = label("status_rtt");
+  lost_label_ = label("status_lost");
+  crc_label_ = label("status_crc");
+  nodes_label_ = label("status_nodes");
+  sweeps_label_ = label("status_sweeps");
+  per_sweep_label_ = label("status_per_sweep");
+  cursor_label_ = label("status_cursor");
+  OnLink({});
+  OnPhase(WorkerPhase::kIdle);
+}
+
+app::RunOptions MainWindow::CurrentOptions() const {
+  app::RunOptions o = defaults_;
+  o.robot = robot_->Uri();
+  o.config_path = config_path_;
+  o.particles = particles_->value() > 0 ? std::optional<int>(particles_->value()) : std::nullopt;
+  o.seed = seed_->value() > 0 ? std::optional<std::uint64_t>(seed_->value()) : std::nullopt;
+  o.out_dir = out_dir_->text().trimmed().toStdString();
+  o.realtime_sim = realtime_->isChecked();
+  return o;
+}
+
+bool MainWindow::ConnectRobot() {
+  app::RunOptions o = CurrentOptions();
+  if (o.out_dir.empty()) o.out_dir = app::DefaultOutDir();
+  if (!worker_.Connect(o)) return false;
+  last_out_dir_ = o.out_dir;
+  last_summary_.reset();
+  OnPhase(worker_.phase());
+  return true;
+}
+
+bool MainWindow::StartSession() {
+  if (!worker_.Start()) return false;
+  OnPhase(WorkerPhase::kRunning);
+  return true;
+}
+
+void MainWindow::EmergencyStop() { worker_.EmergencyStop(); }
+
+bool MainWindow::ReplayLog(const QString& log_path, const QString& out_dir) {
+  if (!worker_.Replay(log_path.toStdString(), out_dir.toStdString())) return false;
+  last_out_dir_ = out_dir.toStdString();
+  last_summary_.reset();
+  OnPhase(worker_.phase());
+  return true;
+}
+
+bool MainWindow::LoadConfig(const QString& path) {
+  try {
+    const app::AppConfig config = app::LoadAppConfigFile(path.toStdString());
+    config_path_ = path.toStdString();
+    config_label_->setText(path);
+    parameters_->setPlainText(Q(app::AppConfigToYaml(config)));
+    AppendLog(tr("config %1 loaded").arg(path), false);
+    return true;
+  } catch (const ConfigError& e) {
+    AppendLog(Q(e.what()), true);
+    if (isVisible()) QMessageBox::warning(this, tr("Bad config"), Q(e.what()));
+    return false;
+  }
+}
+
+QString MainWindow::log_text() const { return log_->toPlainText(); }
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  worker_.EmergencyStop();
+  event->accept();
+}
+
+void MainWindow::OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) {
+  const SessionCounters& c = snapshot->session->counters;
+  nodes_label_->setText(tr("nodes %1/%2").arg(c.nodes_explored).arg(c.nodes_total));
+  sweeps_label_->setText(tr("sweeps %1").arg(c.sweeps));
+  per_sweep_label_->setText(c.sweeps > 0 ? tr("%1 s/sweep").arg(snapshot->wall_time_s / c.sweeps, 0, 'f', 2)
+                                         : tr("- s/sweep"));
+  view_->SetSnapshot(std::move(snapshot));
+  map_set_->Refresh();
+}
+
+void MainWindow::OnLink(const LinkReport& r) {
+  if (!r.open) {
+    link_label_->setText(tr("link: none"));
+  } else {
+    link_label_->setText(tr("link: %1").arg(protocol::ToString(r.state)));
+  }
+  const QString colour = !r.open ? "gray"
+                         : r.state == protocol::LinkState::kConnected ? "green"
+                         : r.state == protocol::LinkState::kStale ? "darkorange"
+                                                                   : "red";
+  link_label_->setStyleSheet("QLabel { color: " + colour + "; font-weight: bold; }");
+  rtt_label_->setText(r.stats.smoothed_rtt_s > 0 ? tr("RTT %1 ms").arg(r.stats.smoothed_rtt_s * 1000.0, 0, 'f', 1)
+                                                 : tr("RTT -"));
+  lost_label_->setText(tr("lost %1, retx %2").arg(r.stats.seq_gaps).arg(r.stats.retransmits));
+  crc_label_->setText(tr("CRC errors %1").arg(r.stats.crc_errors));
+}
+
+void MainWindow::OnPhase(WorkerPhase phase) {
+  phase_ = phase;
+  phase_label_->setText(tr("session: %1").arg(ToString(phase)));
+  UpdateButtons();
+}
+
+void MainWindow::UpdateButtons() {
+  const WorkerPhase p = phase_;
+  connect_->setEnabled(p == WorkerPhase::kIdle);
+  disconnect_->setEnabled(p == WorkerPhase::kConnected || p == WorkerPhase::kConnecting);
+  start_->setEnabled(p == WorkerPhase::kConnected);
+  pause_->setEnabled(p == WorkerPhase::kRunning || p == WorkerPhase::kReplaying);
+  resume_->setEnabled(p == WorkerPhase::kPaused || p == WorkerPhase::kReplaying);
+  stop_->setEnabled(p == WorkerPhase::kRunning || p == WorkerPhase::kPaused || p == WorkerPhase::kReplaying);
+  estop_->setEnabled(true);  // always
+  const bool editable = p == WorkerPhase::kIdle;
+  robot_->setEnabled(editable);
+  particles_->setEnabled(editable);
+  seed_->setEnabled(editable);
+  out_dir_->setEnabled(editable);
+  realtime_->setEnabled(editable);
+  load_config_->setEnabled(editable);
+}
+
+void MainWindow::OnLogLines(const std::vector<LogLine>& lines) {
+  for (const LogLine& l : lines) AppendLog(l.text, l.error);
+}
+
+void MainWindow::AppendLog(const QString& text, bool error) {
+  if (error) {
+    log_->appendHtml("<span style=\"color:#c0141e\">" + text.toHtmlEscaped() + "</span>");
+  } else {
+    log_->appendPlainText(text);
+  }
+}
+
+void MainWindow::OnEnded(const app::RunSummary& summary) {
+  last_summary_ = summary;
+  statusBar()->showMessage(tr("session %1; map: %2").arg(app::ToString(summary.end)).arg(Q(summary.map_yaml)));
+}
+
+bool MainWindow::MayWrite(const std::vector<std::string>& paths) {
+  const std::vector<std::string> existing = ExistingFiles(paths);
+  if (existing.empty()) return true;
+  QString list;
+  for (const std::string& p : existing) list += "\n" + Q(p);
+  return QMessageBox::question(this, tr("Replace files?"), tr("These files exist already:%1\nReplace them?").arg(list),
+                               QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
+}
+
+void MainWindow::SaveMapAs() {
+  if (!view_->snapshot()) return AppendLog(tr("no map to save yet"), true);
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save map as"), "map.yaml", tr("ROS map (*.yaml)"),
+                                                    nullptr, QFileDialog::DontConfirmOverwrite);
+  if (path.isEmpty()) return;
+  const std::string stem = RosMapStem(path.toStdString());
+  if (!MayWrite(RosMapFiles(stem))) return;
+  const Status s = SaveRosMap(*view_->snapshot(), view_->shown_map(), stem);
+  AppendLog(s.ok() ? tr("map saved: %1.pgm, %1.yaml").arg(Q(stem)) : Q(s.error().ToString()), !s.ok());
+}
+
+void MainWindow::SaveMapPictureAs() {
+  if (!view_->snapshot()) return AppendLog(tr("no map to save yet"), true);
+  QString path = QFileDialog::getSaveFileName(this, tr("Save map picture as"), "map.png", tr("PNG (*.png)"), nullptr,
+                                              QFileDialog::DontConfirmOverwrite);
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".png")) path += ".png";
+  if (!MayWrite({path.toStdString()})) return;
+  const Status s = SaveMapPicture(*view_->snapshot(), view_->shown_map(), path.toStdString());
+  AppendLog(s.ok() ? tr("picture saved: %1").arg(path) : Q(s.error().ToString()), !s.ok());
+}
+
+void MainWindow::SaveSessionLogAs() {
+  const std::string from = app::OutputPaths::In(last_out_dir_).session_log;
+  if (last_out_dir_.empty() || !std::filesystem::exists(from)) return AppendLog(tr("no session log yet"), true);
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save session log as"), "session.log",
+                                                    tr("Session logs (*.log);;All files (*)"), nullptr,
+                                                    QFileDialog::DontConfirmOverwrite);
+  if (path.isEmpty()) return;
+  if (!MayWrite({path.toStdString()})) return;
+  const Status s = CopyWholeFile(from, path.toStdString());
+  AppendLog(s.ok() ? tr("session log saved: %1").arg(path) : Q(s.error().ToString()), !s.ok());
+}
+
+void MainWindow::OpenSessionLog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open session log"), QString(),
+                                                    tr("Session logs (*.log);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (!ReplayLog(path, Q(app::DefaultOutDir() + "-replay"))) {
+    AppendLog(tr("a session is running: stop it before replaying"), true);
+  }
+}
+
+}  // namespace nxtmap::gui

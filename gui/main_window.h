@@ -1,0 +1,103 @@
+#pragma once
+// The main window (issue 6): the map view in the centre; docks for the session (robot,
+// options, config and its parameters, the session buttons and an emergency stop that is
+// always enabled), the map set, and the log pane; a status bar with the link's state,
+// round-trip time, frames lost and CRC errors, the session's progress and the cursor's
+// position. The session runs on a SessionWorker thread; its reports arrive through a
+// SnapshotBridge at most 30 times a second.
+
+#include <QMainWindow>
+#include <optional>
+
+#include "gui/snapshot_bridge.h"
+#include "server/app/session_runner.h"
+
+class QLabel;
+class QLineEdit;
+class QPlainTextEdit;
+class QPushButton;
+class QSpinBox;
+class QCheckBox;
+
+namespace nxtmap::gui {
+
+class MapView;
+class MapSetPanel;
+class RobotChooser;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // `defaults` fill the session dock (the command line's --robot, --config, --seed, ...).
+  explicit MainWindow(const app::RunOptions& defaults, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // What the session dock says now.
+  app::RunOptions CurrentOptions() const;
+
+  // The buttons' actions, for tests and tools too; false when the worker is in no phase
+  // for it.
+  bool ConnectRobot();
+  bool StartSession();
+  void EmergencyStop();
+  bool ReplayLog(const QString& log_path, const QString& out_dir);
+  // Loads a config file and shows its parameters; false (and a message) when it is bad.
+  bool LoadConfig(const QString& path);
+
+  MapView& map_view() { return *view_; }
+  MapSetPanel& map_set() { return *map_set_; }
+  SessionWorker& worker() { return worker_; }
+  SnapshotBridge& bridge() { return bridge_; }
+  WorkerPhase phase() const { return phase_; }
+  const std::optional<app::RunSummary>& last_summary() const { return last_summary_; }
+  QString log_text() const;
+
+ protected:
+  void closeEvent(class QCloseEvent* event) override;
+
+ private:
+  QWidget* BuildSessionDock();
+  void BuildMenus();
+  void BuildStatusBar();
+  void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot);
+  void OnLink(const LinkReport& report);
+  void OnPhase(WorkerPhase phase);
+  void OnLogLines(const std::vector<LogLine>& lines);
+  void OnEnded(const app::RunSummary& summary);
+  void AppendLog(const QString& text, bool error);
+  void UpdateButtons();
+  // "Save as" that never overwrites silently: true when none of `paths` exists or the user
+  // agreed to replace them.
+  bool MayWrite(const std::vector<std::string>& paths);
+  void SaveMapAs();
+  void SaveMapPictureAs();
+  void SaveSessionLogAs();
+  void OpenSessionLog();
+
+  SnapshotBridge bridge_;   // before worker_: the worker reports into it until it is joined
+  SessionWorker worker_;
+  WorkerPhase phase_ = WorkerPhase::kIdle;
+  std::optional<app::RunSummary> last_summary_;
+  std::string config_path_;
+  std::string last_out_dir_;
+  app::RunOptions defaults_;
+
+  MapView* view_ = nullptr;
+  MapSetPanel* map_set_ = nullptr;
+  RobotChooser* robot_ = nullptr;
+  QSpinBox* particles_ = nullptr;
+  QSpinBox* seed_ = nullptr;
+  QLineEdit* out_dir_ = nullptr;
+  QCheckBox* realtime_ = nullptr;
+  QLabel* config_label_ = nullptr;
+  QPlainTextEdit* parameters_ = nullptr;
+  QPushButton *connect_ = nullptr, *disconnect_ = nullptr, *start_ = nullptr, *pause_ = nullptr,
+              *resume_ = nullptr, *stop_ = nullptr, *estop_ = nullptr, *load_config_ = nullptr;
+  QPlainTextEdit* log_ = nullptr;
+  QLabel *phase_label_ = nullptr, *link_label_ = nullptr, *rtt_label_ = nullptr, *lost_label_ = nullptr,
+         *crc_label_ = nullptr, *nodes_label_ = nullptr, *sweeps_label_ = nullptr,
+         *per_sweep_label_ = nullptr, *cursor_label_ = nullptr;
+};
+
+}  // namespace nxtmap::gui

@@ -1,0 +1,37 @@
+#pragma once
+// Choosing the robot (issue 6, item 3): a simulated arena (built in) or world file, a
+// robot simulator or bridge over TCP, a serial device, or a Bluetooth address; the choice
+// becomes the endpoint URI the headless server's --robot takes (protocol/transport/README.md).
+
+#include <QWidget>
+#include <string>
+
+class QComboBox;
+class QLineEdit;
+class QPushButton;
+class QStackedWidget;
+
+namespace nxtmap::gui {
+
+class RobotChooser : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RobotChooser(QWidget* parent = nullptr);
+
+  // "sim:default", "sim:/path/world.yaml", "tcp://host:port", "serial:///dev/ttyUSB0",
+  // "rfcomm://AA:BB:CC:DD:EE:FF/1".
+  std::string Uri() const;
+  // Shows `uri` (any of the forms above; anything else goes to the TCP field as typed).
+  void SetUri(const std::string& uri);
+
+ private:
+  enum Kind { kArena, kWorldFile, kTcp, kSerial, kBluetooth };
+
+  QComboBox* kind_;
+  QComboBox* arena_;
+  QLineEdit* text_;
+  QPushButton* browse_;
+};
+
+}  // namespace nxtmap::gui

@@ -1,0 +1,483 @@
+#include "gui/session_worker.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "common/angle.h"
+#include "gui/gui_session_core.h"
+#include "protocol/transport/endpoint_uri.h"
+#include "protocol/transport/open.h"
+#include "server/app/app_config.h"
+#include "server/app/protocol_robot.h"
+#include "server/app/replay_robot.h"
+#include "server/app/session_log.h"
+#include "server/app/session_outputs.h"
+#include "server/app/sim_host.h"
+
+namespace nxtmap::gui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
+constexpr const char* kServerName = "nxtmap-server";
+constexpr auto kIdlePoll = std::chrono::milliseconds(50);        // link upkeep while idle/paused
+constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
+
+std::string UtcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+nlohmann::json LinkJson(const protocol::LinkStats& s) {
+  return {{"frames_sent", s.frames_sent},       {"frames_received", s.frames_received},
+          {"retransmits", s.retransmits},       {"crc_errors", s.crc_errors},
+          {"framing_errors", s.framing_errors}, {"seq_gaps", s.seq_gaps},
+          {"duplicates", s.duplicates},         {"smoothed_rtt_s", s.smoothed_rtt_s}};
+}
+
+// Delegates to the real stream and, during the connection's waits (a long move or sweep),
+// lets the link's state be reported now and then.
+class ReportingStream final : public ByteStream {
+ public:
+  explicit ReportingStream(std::unique_ptr<ByteStream> inner) : inner_(std::move(inner)) {}
+  void SetReporter(std::function<void()> report) { report_ = std::move(report); }
+
+  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override {
+    Result<std::size_t> r = inner_->ReadSome(out, timeout);
+    if (report_ && Clock::now() - last_report_ >= kLinkReportInterval) {
+      last_report_ = Clock::now();
+      report_();
+    }
+    return r;
+  }
+  Status WriteAll(std::span<const std::uint8_t> bytes, Duration timeout) override {
+    return inner_->WriteAll(bytes, timeout);
+  }
+  void Close() override { inner_->Close(); }
+  bool IsOpen() const override { return inner_->IsOpen(); }
+  std::string Describe() const override { return inner_->Describe(); }
+
+ private:
+  std::unique_ptr<ByteStream> inner_;
+  std::function<void()> report_;
+  Clock::time_point last_report_{};
+};
+
+}  // namespace
+
+const char* ToString(WorkerPhase phase) {
+  switch (phase) {
+    case WorkerPhase::kIdle: return "disconnected";
+    case WorkerPhase::kConnecting: return "connecting";
+    case WorkerPhase::kConnected: return "connected";
+    case WorkerPhase::kRunning: return "running";
+    case WorkerPhase::kPaused: return "paused";
+    case WorkerPhase::kStopping: return "stopping";
+    case WorkerPhase::kReplaying: return "replaying";
+  }
+  return "?";
+}
+
+SessionWorker::SessionWorker(WorkerSink& sink) : sink_(sink) {}
+
+SessionWorker::~SessionWorker() {
+  EmergencyStop();
+  if (thread_.joinable()) thread_.join();
+}
+
+WorkerPhase SessionWorker::phase() const {
+  std::lock_guard lock(mu_);
+  return phase_;
+}
+
+void SessionWorker::SetPhase(WorkerPhase phase) {
+  {
+    std::lock_guard lock(mu_);
+    phase_ = phase;
+  }
+  sink_.OnPhase(phase);
+}
+
+bool SessionWorker::BeginThread(WorkerPhase phase) {
+  std::unique_lock lock(mu_);
+  if (phase_ != WorkerPhase::kIdle) return false;
+  // The previous thread has set kIdle as its very last step: joining it is immediate.
+  if (thread_.joinable()) thread_.join();
+  phase_ = phase;
+  start_requested_ = disconnect_requested_ = paused_ = false;
+  end_requested_.store(false);
+  emergency_.store(false);
+  return true;
+}
+
+bool SessionWorker::Connect(app::RunOptions options) {
+  if (!BeginThread(WorkerPhase::kConnecting)) return false;
+  sink_.OnPhase(WorkerPhase::kConnecting);
+  thread_ = std::thread([this, options = std::move(options)]() mutable { RunConnection(std::move(options)); });
+  return true;
+}
+
+bool SessionWorker::Replay(std::string log_path, std::string out_dir) {
+  if (!BeginThread(WorkerPhase::kReplaying)) return false;
+  sink_.OnPhase(WorkerPhase::kReplaying);
+  thread_ = std::thread([this, log_path = std::move(log_path), out_dir = std::move(out_dir)] {
+    RunReplay(log_path, out_dir);
+  });
+  return true;
+}
+
+bool SessionWorker::Start() {
+  std::lock_guard lock(mu_);
+  if (phase_ != WorkerPhase::kConnected) return false;
+  start_requested_ = true;
+  cv_.notify_all();
+  return true;
+}
+
+bool SessionWorker::Pause() {
+  WorkerPhase now;
+  {
+    std::lock_guard lock(mu_);
+    const bool starting = phase_ == WorkerPhase::kConnected && start_requested_;
+    if (phase_ != WorkerPhase::kRunning && !starting && !(phase_ == WorkerPhase::kReplaying && !paused_)) {
+      return false;
+    }
+    paused_ = true;
+    if (phase_ == WorkerPhase::kRunning || starting) phase_ = WorkerPhase::kPaused;
+    now = phase_;
+  }
+  sink_.OnPhase(now);
+  sink_.OnLog("pause requested: the session pauses after the robot's current command", false);
+  return true;
+}
+
+bool SessionWorker::Resume() {
+  WorkerPhase now;
+  {
+    std::lock_guard lock(mu_);
+    if (!paused_) return false;
+    paused_ = false;
+    if (phase_ == WorkerPhase::kPaused) phase_ = WorkerPhase::kRunning;
+    now = phase_;
+    cv_.notify_all();
+  }
+  sink_.OnPhase(now);
+  return true;
+}
+
+bool SessionWorker::Stop() {
+  {
+    std::lock_guard lock(mu_);
+    if (phase_ != WorkerPhase::kRunning && phase_ != WorkerPhase::kPaused && phase_ != WorkerPhase::kReplaying) {
+      return false;
+    }
+    end_requested_.store(true);
+    paused_ = false;
+    if (phase_ != WorkerPhase::kReplaying) phase_ = WorkerPhase::kStopping;
+    cv_.notify_all();
+  }
+  if (phase() == WorkerPhase::kStopping) sink_.OnPhase(WorkerPhase::kStopping);
+  sink_.OnLog("stop requested: the session ends after the robot's current command", false);
+  return true;
+}
+
+bool SessionWorker::Disconnect() {
+  std::lock_guard lock(mu_);
+  if (phase_ != WorkerPhase::kConnected && phase_ != WorkerPhase::kConnecting) return false;
+  disconnect_requested_ = true;
+  cv_.notify_all();
+  return true;
+}
+
+void SessionWorker::EmergencyStop() {
+  bool stopping = false;
+  {
+    std::lock_guard lock(mu_);
+    emergency_.store(true);
+    end_requested_.store(true);
+    disconnect_requested_ = true;
+    paused_ = false;
+    if (phase_ == WorkerPhase::kRunning || phase_ == WorkerPhase::kPaused) phase_ = WorkerPhase::kStopping;
+    stopping = phase_ != WorkerPhase::kIdle;
+    cv_.notify_all();
+  }
+  if (stopping) {
+    sink_.OnPhase(phase());
+    sink_.OnLog("EMERGENCY STOP: the robot's current command is cut short and the robot stopped", true);
+  }
+}
+
+void SessionWorker::WaitWhilePaused(const std::function<void()>& keep_alive) {
+  std::unique_lock lock(mu_);
+  if (!paused_) return;
+  lock.unlock();
+  sink_.OnPhase(WorkerPhase::kPaused);
+  lock.lock();
+  while (paused_ && !end_requested_.load()) {
+    cv_.wait_for(lock, kIdlePoll);
+    if (keep_alive) {
+      lock.unlock();
+      keep_alive();
+      lock.lock();
+    }
+  }
+  const WorkerPhase now = phase_;
+  lock.unlock();
+  sink_.OnPhase(now);
+}
+
+bool SessionWorker::WaitForStart(const std::function<void()>& keep_alive) {
+  std::unique_lock lock(mu_);
+  while (!start_requested_ && !disconnect_requested_ && !end_requested_.load()) {
+    cv_.wait_for(lock, kIdlePoll);
+    lock.unlock();
+    keep_alive();
+    lock.lock();
+  }
+  return start_requested_ && !disconnect_requested_ && !end_requested_.load();
+}
+
+void SessionWorker::RunConnection(app::RunOptions options) {
+  const auto fail = [&](const std::string& message) {
+    sink_.OnLog(message, true);
+    sink_.OnLink({});
+    SetPhase(WorkerPhase::kIdle);
+  };
+
+  // 1-3 as the headless server (session_runner.cpp): the config, the robot endpoint and
+  // world, the output folder and its session log.
+  app::AppConfig config;
+  try {
+    if (!options.config_path.empty()) config = app::LoadAppConfigFile(options.config_path);
+  } catch (const ConfigError& e) {
+    return fail(e.what());
+  }
+  if (options.seed) config.session.seed = *options.seed;
+  if (options.particles) {
+    if (*options.particles <= 0) return fail("particles: must be > 0, got " + std::to_string(*options.particles));
+    config.session.mapping.map_count = *options.particles;
+  }
+  if (options.connect_timeout_override) config.connect_timeout = *options.connect_timeout_override;
+  Result<transport::EndpointUri> uri = transport::ParseEndpointUri(options.robot);
+  if (!uri.ok()) return fail("robot: " + uri.error().message);
+  std::shared_ptr<const sim::World> world;
+  if (uri->kind == transport::EndpointKind::kSim) {
+    Result<sim::World> w = sim::LoadWorld(uri->world);
+    if (!w.ok()) return fail("robot " + options.robot + ": " + w.error().message);
+    world = std::make_shared<const sim::World>(std::move(w).value());
+    config.session.explore.area.centre = world->start.Position();
+    if (std::abs(world->start.theta) > 1e-9) {
+      sink_.OnLog("warning: the world's start heading is " + std::to_string(RadToDeg(world->start.theta)) +
+                      " deg; the maps start at heading 0, so the map is rotated against the world",
+                  false);
+    }
+  } else if (uri->kind == transport::EndpointKind::kTcpListen) {
+    return fail("robot: " + options.robot + " is a listening endpoint; the server connects to the robot");
+  }
+  const std::string effective_yaml = app::AppConfigToYaml(config);
+  try {
+    config = app::ParseAppConfigText(effective_yaml, "effective config");
+  } catch (const ConfigError& e) {
+    return fail(e.what());
+  }
+  const std::string out_dir = options.out_dir.empty() ? app::DefaultOutDir() : options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir)) return fail("output folder " + out_dir + ": cannot create it");
+  const app::OutputPaths paths = app::OutputPaths::In(out_dir);
+  SteadyClock clock;
+  Result<std::unique_ptr<app::SessionLogWriter>> log_opened = app::SessionLogWriter::Open(paths.session_log, clock);
+  if (!log_opened.ok()) return fail("output folder " + out_dir + ": " + log_opened.error().message);
+  app::SessionLogWriter& log = **log_opened;
+  log.WriteHeader({kProgram, options.robot, UtcNow()});
+  log.WriteConfig(config.session.seed, effective_yaml);
+
+  // 4. The link.
+  sink_.OnLog("connecting to " + options.robot, false);
+  std::unique_ptr<app::SimHost> sim_host;
+  std::unique_ptr<ByteStream> raw;
+  if (world) {
+    Result<std::unique_ptr<app::SimHost>> host = app::SimHost::Start(*world, {config.session.seed, options.realtime_sim});
+    if (!host.ok()) return fail(host.error().ToString());
+    sim_host = std::move(host).value();
+    raw = sim_host->TakeServerStream();
+  } else {
+    Result<std::unique_ptr<ByteStream>> opened = transport::Open(*uri, config.connect_timeout);
+    if (!opened.ok()) {
+      log.WriteEnd("failed", opened.error().ToString());
+      return fail("cannot reach the robot at " + options.robot + ": " + opened.error().ToString());
+    }
+    raw = std::move(opened).value();
+  }
+  ReportingStream stream(std::move(raw));
+  protocol::Connection connection(stream, clock);
+  connection.SetFrameTap(log.Tap());
+  const std::string endpoint = stream.Describe();
+  const auto report_link = [&] { sink_.OnLink({true, connection.state(), connection.stats(), endpoint}); };
+  stream.SetReporter(report_link);
+  log.WriteConnect(endpoint);
+  protocol::Hello hello;
+  hello.name = kServerName;
+  Result<protocol::HelloAck> ack = protocol::Handshake(connection, hello, config.connect_timeout);
+  if (!ack.ok()) {
+    log.WriteEnd("failed", ack.error().ToString());
+    return fail("no handshake with the robot at " + options.robot + ": " + ack.error().ToString());
+  }
+  if (!ack->capabilities.can_move) {
+    log.WriteEnd("failed", "the robot cannot move");
+    return fail("the robot at " + options.robot + " says it cannot move (a bench rig): no session possible");
+  }
+  sink_.OnLog("connected to " + ack->name + " at " + options.robot + "; writing to " + out_dir, false);
+  SetPhase(WorkerPhase::kConnected);
+  report_link();
+  const auto keep_alive = [&] {
+    if (Status s = connection.Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
+    report_link();
+  };
+
+  // 5. Wait for Start; then the session, as RunSessionCore with the GUI's hooks.
+  app::ProtocolRobot robot(connection, config.robot, &emergency_);
+  if (!WaitForStart(keep_alive)) {
+    if (emergency_.load()) {
+      if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
+        sink_.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
+      }
+    }
+    log.WriteEnd("stopped", "disconnected before a session started");
+    sink_.OnLog("disconnected", false);
+    sink_.OnLink({});
+    SetPhase(WorkerPhase::kIdle);
+    return;
+  }
+  {
+    std::lock_guard lock(mu_);
+    if (phase_ != WorkerPhase::kPaused) phase_ = WorkerPhase::kRunning;
+  }
+  sink_.OnPhase(phase());
+  sink_.OnLog("session started", false);
+  const auto wall_start = Clock::now();
+  const std::function<double()> robot_time = [&]() -> double {
+    if (sim_host) return sim_host->Truth().robot_time_s;
+    return std::chrono::duration<double>(Clock::now() - wall_start).count();
+  };
+  app::CoreInputs in;
+  in.config = config;
+  in.robot = &robot;
+  in.world = world.get();
+  in.paths = paths;
+  in.log = &log;
+  in.note_for_sweep = [&](int index) {
+    app::SweepNote note;
+    note.index = index;
+    note.t_ns = log.SinceStartNs(clock.Now());
+    if (sim_host) {
+      const app::SimTruth truth = sim_host->Truth();
+      note.robot_time_s = truth.robot_time_s;
+      note.truth = truth.true_pose;
+    } else {
+      note.robot_time_s = robot_time();
+    }
+    return note;
+  };
+  in.robot_time_s = robot_time;
+  in.stop = &end_requested_;
+  in.metrics_base = {{"program", kProgram},
+                     {"robot", options.robot},
+                     {"robot_name", ack->name},
+                     {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)}};
+  GuiCoreHooks hooks;
+  hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink_.OnSnapshot(std::move(v)); };
+  hooks.log = [&](const std::string& line, bool error) { sink_.OnLog(line, error); };
+  hooks.before_step = [&] {
+    WaitWhilePaused(keep_alive);
+    report_link();
+  };
+  app::RunSummary summary = RunGuiSessionCore(in, hooks, world);
+
+  // 6. Stop the robot (however the session ended) unless the link is gone; metrics.
+  if (summary.end != app::RunEnd::kLinkLost) {
+    if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
+      sink_.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
+    }
+  }
+  summary.metrics["link"] = LinkJson(connection.stats());
+  if (Status s = app::WriteJson(paths.metrics_json, summary.metrics); !s.ok()) sink_.OnLog(s.error().ToString(), true);
+  report_link();
+  sink_.OnLog(std::string("session ") + ToString(summary.end) + ": " + summary.message + "; outputs in " + out_dir,
+              summary.end == app::RunEnd::kFailed || summary.end == app::RunEnd::kLinkLost);
+  sink_.OnSummary(summary);
+  sink_.OnLink({false, connection.state(), connection.stats(), endpoint});
+  SetPhase(WorkerPhase::kIdle);
+}
+
+void SessionWorker::RunReplay(const std::string& log_path, const std::string& out_dir) {
+  const auto fail = [&](const std::string& message) {
+    sink_.OnLog(message, true);
+    SetPhase(WorkerPhase::kIdle);
+  };
+  // As app::ReplaySessionLog (server/app/replay.cpp), with the GUI's core.
+  Result<app::SessionLog> log = app::ReadSessionLog(log_path);
+  if (!log.ok()) return fail(log.error().ToString());
+  if (!log->seed || log->config_yaml.empty()) return fail(log_path + ": no config record");
+  app::AppConfig config;
+  try {
+    config = app::ParseAppConfigText(log->config_yaml, log_path + " (config record)");
+  } catch (const ConfigError& e) {
+    return fail(e.what());
+  }
+  if (config.session.seed != *log->seed) return fail(log_path + ": the config's seed and the log's differ");
+  Result<app::ReplayRobot> robot = app::ReplayRobot::FromLog(*log);
+  if (!robot.ok()) return fail(robot.error().ToString());
+  std::shared_ptr<const sim::World> world;
+  if (Result<transport::EndpointUri> uri = transport::ParseEndpointUri(log->header.robot);
+      uri.ok() && uri->kind == transport::EndpointKind::kSim) {
+    if (Result<sim::World> w = sim::LoadWorld(uri->world); w.ok()) {
+      world = std::make_shared<const sim::World>(std::move(w).value());
+    } else {
+      sink_.OnLog("note: no scores: " + w.error().message, false);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir)) return fail("output folder " + out_dir + ": cannot create it");
+  app::OutputPaths paths = app::OutputPaths::In(out_dir);
+  paths.session_log = log_path;
+  sink_.OnLog("replaying " + log_path + " (robot " + log->header.robot + ") into " + out_dir, false);
+
+  app::CoreInputs in;
+  in.config = config;
+  in.robot = &*robot;
+  in.world = world.get();
+  in.paths = paths;
+  const std::vector<app::SweepNote>& notes = log->sweeps;
+  in.note_for_sweep = [&notes](int index) {
+    for (const app::SweepNote& n : notes) {
+      if (n.index == index) return n;
+    }
+    return app::SweepNote{};
+  };
+  in.stop = &end_requested_;
+  in.metrics_base = {{"program", "nxtmap-server 0.1.0 (GUI replay)"},
+                     {"replay_of", log_path},
+                     {"robot", log->header.robot},
+                     {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
+                     {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
+  GuiCoreHooks hooks;
+  hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink_.OnSnapshot(std::move(v)); };
+  hooks.log = [&](const std::string& line, bool error) { sink_.OnLog(line, error); };
+  hooks.before_step = [&] { WaitWhilePaused({}); };
+  app::RunSummary summary = RunGuiSessionCore(in, hooks, world);
+  summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
+  if (Status s = app::WriteJson(paths.metrics_json, summary.metrics); !s.ok()) sink_.OnLog(s.error().ToString(), true);
+  sink_.OnLog(std::string("replay ") + ToString(summary.end) + ": " + summary.message + "; outputs in " + out_dir, false);
+  sink_.OnSummary(summary);
+  SetPhase(WorkerPhase::kIdle);
+}
+
+}  // namespace nxtmap::gui

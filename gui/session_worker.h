@@ -1,0 +1,98 @@
+#pragma once
+// The session and the link on a worker thread (issue 6, item 6; gui.md 3.1): the GUI asks
+// (Connect, Start, Pause, Resume, Stop, EmergencyStop, Disconnect, Replay) and never
+// waits; the worker reports through a WorkerSink, on its own thread. One connection at a
+// time: Connect opens the robot (sim:WORLD in process, or a transport endpoint), the
+// output folder and its session.log, and handshakes, as the headless server does
+// (server/app/session_runner.cpp); the link is then kept alive until Start runs a session
+// on it or Disconnect closes it. A session's end closes the link too (a new session starts
+// from a new connection, as the robot must start at its start pose).
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "gui/view_snapshot.h"
+#include "protocol/connection.h"
+#include "server/app/session_runner.h"
+
+namespace nxtmap::gui {
+
+enum class WorkerPhase {
+  kIdle,        // no link
+  kConnecting,  // opening the link and handshaking
+  kConnected,   // link up, no session yet
+  kRunning,     // a session is running
+  kPaused,      // a session is paused between two robot requests
+  kStopping,    // a stop was requested; the robot's command ends, then everything is saved
+  kReplaying,   // a session log is being replayed
+};
+const char* ToString(WorkerPhase phase);
+
+struct LinkReport {
+  bool open = false;  // false: no link (before Connect, after the end)
+  protocol::LinkState state = protocol::LinkState::kConnecting;
+  protocol::LinkStats stats;
+  std::string endpoint;
+};
+
+// Called on the worker thread; implementations must not block for long.
+class WorkerSink {
+ public:
+  virtual ~WorkerSink() = default;
+  virtual void OnPhase(WorkerPhase phase) = 0;
+  virtual void OnLink(const LinkReport& report) = 0;
+  virtual void OnLog(const std::string& line, bool error) = 0;
+  virtual void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) = 0;
+  // A session or a replay ended (its outputs are written).
+  virtual void OnSummary(const app::RunSummary& summary) = 0;
+};
+
+class SessionWorker {
+ public:
+  explicit SessionWorker(WorkerSink& sink);
+  // Stops at once (as EmergencyStop) and joins the thread.
+  ~SessionWorker();
+  SessionWorker(const SessionWorker&) = delete;
+  SessionWorker& operator=(const SessionWorker&) = delete;
+
+  // Each returns false, doing nothing, when the worker is in no phase to do it.
+  bool Connect(app::RunOptions options);  // kIdle
+  bool Start();                           // kConnected
+  bool Pause();                           // kRunning
+  bool Resume();                          // kPaused
+  bool Stop();        // kRunning/kPaused: ends the session after the robot's current command
+  bool Disconnect();  // kConnected (or kConnecting: gives up after the handshake's timeout)
+  bool Replay(std::string log_path, std::string out_dir);  // kIdle
+  // Always possible, never waits: cuts the robot's current command short, sends it STOP,
+  // saves everything and closes the link.
+  void EmergencyStop();
+
+  WorkerPhase phase() const;
+
+ private:
+  void SetPhase(WorkerPhase phase);
+  bool BeginThread(WorkerPhase phase);
+  void RunConnection(app::RunOptions options);
+  void RunReplay(const std::string& log_path, const std::string& out_dir);
+  // Blocks while paused (calling `keep_alive` now and then); returns at once when running.
+  void WaitWhilePaused(const std::function<void()>& keep_alive);
+  // Waits in the connected phase until Start, Disconnect or a stop.
+  bool WaitForStart(const std::function<void()>& keep_alive);
+
+  WorkerSink& sink_;
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  WorkerPhase phase_ = WorkerPhase::kIdle;
+  bool start_requested_ = false;
+  bool disconnect_requested_ = false;
+  bool paused_ = false;
+  std::atomic<bool> end_requested_{false};   // Stop or EmergencyStop: no further request
+  std::atomic<bool> emergency_{false};       // EmergencyStop: also cut the current one short
+  std::thread thread_;
+};
+
+}  // namespace nxtmap::gui

@@ -1,0 +1,102 @@
+#include "gui/snapshot_bridge.h"
+
+#include <QDateTime>
+#include <QMetaObject>
+
+namespace nxtmap::gui {
+namespace {
+constexpr int kMinIntervalMs = 1000 / kMaxDeliveriesPerSecond;
+}
+
+SnapshotBridge::SnapshotBridge(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<std::shared_ptr<const ViewSnapshot>>();
+  qRegisterMetaType<LinkReport>();
+  qRegisterMetaType<WorkerPhase>();
+  timer_.setSingleShot(true);
+  connect(&timer_, &QTimer::timeout, this, &SnapshotBridge::Deliver);
+}
+
+void SnapshotBridge::Schedule() {
+  // Called with mu_ held.
+  if (queued_) return;
+  queued_ = true;
+  QMetaObject::invokeMethod(
+      this,
+      [this] {
+        const qint64 now = QDateTime::currentMSecsSinceEpoch();
+        const qint64 wait = last_delivery_ms_ + kMinIntervalMs - now;
+        if (wait > 0) {
+          timer_.start(static_cast<int>(wait));
+        } else {
+          Deliver();
+        }
+      },
+      Qt::QueuedConnection);
+}
+
+void SnapshotBridge::OnPhase(WorkerPhase phase) {
+  std::lock_guard lock(mu_);
+  phase_ = phase;
+  Schedule();
+}
+
+void SnapshotBridge::OnLink(const LinkReport& report) {
+  std::lock_guard lock(mu_);
+  link_ = report;
+  Schedule();
+}
+
+void SnapshotBridge::OnLog(const std::string& line, bool error) {
+  std::lock_guard lock(mu_);
+  lines_.push_back({QString::fromStdString(line), error});
+  if (lines_.size() > kMaxQueuedLogLines) {
+    lines_.pop_front();
+    ++dropped_lines_;
+  }
+  Schedule();
+}
+
+void SnapshotBridge::OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) {
+  std::shared_ptr<const ViewSnapshot> replaced;  // released outside the lock
+  std::lock_guard lock(mu_);
+  replaced = std::exchange(snapshot_, std::move(snapshot));
+  Schedule();
+}
+
+void SnapshotBridge::OnSummary(const app::RunSummary& summary) {
+  std::lock_guard lock(mu_);
+  summaries_.push_back(summary);
+  Schedule();
+}
+
+void SnapshotBridge::Deliver() {
+  std::shared_ptr<const ViewSnapshot> snapshot;
+  std::optional<LinkReport> link;
+  std::optional<WorkerPhase> phase;
+  std::vector<LogLine> lines;
+  std::vector<app::RunSummary> summaries;
+  {
+    std::lock_guard lock(mu_);
+    queued_ = false;
+    snapshot = std::move(snapshot_);
+    snapshot_.reset();
+    link = std::exchange(link_, std::nullopt);
+    phase = std::exchange(phase_, std::nullopt);
+    if (dropped_lines_ > 0) {
+      lines.push_back({QString("(%1 log lines dropped)").arg(dropped_lines_), true});
+      dropped_lines_ = 0;
+    }
+    lines.insert(lines.end(), lines_.begin(), lines_.end());
+    lines_.clear();
+    summaries.swap(summaries_);
+  }
+  last_delivery_ms_ = QDateTime::currentMSecsSinceEpoch();
+  ++deliveries_;
+  if (!lines.empty()) emit LogLines(lines);
+  if (snapshot) emit SnapshotReady(std::move(snapshot));
+  if (link) emit LinkChanged(*link);
+  if (phase) emit PhaseChanged(*phase);
+  for (const app::RunSummary& s : summaries) emit SessionEnded(s);
+}
+
+}  // namespace nxtmap::gui

@@ -1,0 +1,89 @@
+// nxtmap-gui-latency: how long the GUI thread is ever blocked while a session runs in the
+// window (issue 6: "the GUI stays responsive"; target under 50 ms with 1,000 maps). A
+// QTimer ticks every --tick-ms on the GUI thread; the longest gap between two ticks, less
+// the tick interval, is the longest time the event loop could not run. The window is
+// shown and repainted as in use (snapshots at up to 30 a second), so painting the map,
+// the 1,000 pose arrows and the grid image all count.
+
+#include <CLI/CLI.hpp>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
+#include <iostream>
+#include <vector>
+
+#include "gui/main_window.h"
+#include "gui/map_view.h"
+
+int main(int argc, char** argv) {
+  nxtmap::app::RunOptions options;
+  options.robot = "sim:default";
+  int particles = 1000;
+  std::uint64_t seed = 1;
+  int tick_ms = 2;
+  double timeout_s = 1800.0;
+  CLI::App cli{"nxtmap-gui-latency: the longest GUI-thread block while a session runs in the GUI"};
+  cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
+  cli.add_option("--particles", particles, "Maps of the set")->default_val(1000);
+  cli.add_option("--seed", seed, "Seed")->default_val(1);
+  cli.add_option("--out", options.out_dir, "Session output folder (default out/session-...)");
+  cli.add_option("--tick-ms", tick_ms, "The probe timer's interval")->default_val(2);
+  cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(1800.0);
+  CLI11_PARSE(cli, argc, argv);
+  options.particles = particles;
+  options.seed = seed;
+
+  QApplication app(argc, argv);
+  nxtmap::gui::MainWindow window(options);
+  window.show();
+  using nxtmap::gui::WorkerPhase;
+  if (!window.ConnectRobot() ||
+      !QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected || window.phase() == WorkerPhase::kIdle; },
+                       20'000) ||
+      window.phase() != WorkerPhase::kConnected) {
+    std::cerr << "nxtmap-gui-latency: could not connect:\n" << window.log_text().toStdString() << "\n";
+    return 3;
+  }
+
+  std::vector<double> gaps_ms;
+  QElapsedTimer clock;
+  qint64 last_ns = -1;
+  QTimer probe;
+  probe.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = clock.nsecsElapsed();
+    if (last_ns >= 0) gaps_ms.push_back(static_cast<double>(now - last_ns) * 1e-6);
+    last_ns = now;
+  });
+  clock.start();
+  probe.start(tick_ms);
+  const int deliveries_before = window.bridge().deliveries();
+  window.StartSession();
+  const bool ended = QTest::qWaitFor(
+      [&] { return window.last_summary().has_value() && window.phase() == WorkerPhase::kIdle; },
+      static_cast<int>(timeout_s * 1000.0));
+  probe.stop();
+  const double wall_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+  if (!ended) {
+    std::cerr << "nxtmap-gui-latency: the session did not end within " << timeout_s << " s\n";
+    window.EmergencyStop();
+    return 4;
+  }
+  std::vector<double> sorted = gaps_ms;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at = [&](double q) { return sorted.empty() ? 0.0 : sorted[static_cast<std::size_t>(q * (sorted.size() - 1))]; };
+  const double longest = sorted.empty() ? 0.0 : sorted.back();
+  const nxtmap::app::RunSummary& s = *window.last_summary();
+  std::cout << "session " << nxtmap::app::ToString(s.end) << " with " << particles << " maps: "
+            << s.counters.sweeps << " sweeps, " << s.counters.nodes_explored << "/" << s.counters.nodes_total
+            << " nodes, " << wall_s << " s wall\n"
+            << "GUI deliveries: " << (window.bridge().deliveries() - deliveries_before) << " ("
+            << (window.bridge().deliveries() - deliveries_before) / wall_s << " per second)\n"
+            << "probe ticks: " << gaps_ms.size() << " at " << tick_ms << " ms\n"
+            << "tick gap: median " << at(0.5) << " ms, p99 " << at(0.99) << " ms, p99.9 " << at(0.999)
+            << " ms, longest " << longest << " ms\n"
+            << "longest GUI-thread block (longest gap - tick): " << std::max(0.0, longest - tick_ms) << " ms\n";
+  return 0;
+}

@@ -1,0 +1,66 @@
+// nxtmap-gui-screenshot: runs one whole simulated session in the GUI, as a user would
+// (connect, start, wait for the end), then saves a picture of the main window. Run it
+// under Xvfb with tools/screenshot/screenshot, or with QT_QPA_PLATFORM=offscreen.
+
+#include <CLI/CLI.hpp>
+#include <QApplication>
+#include <QTest>
+#include <iostream>
+
+#include "gui/main_window.h"
+#include "gui/map_view.h"
+
+int main(int argc, char** argv) {
+  nxtmap::app::RunOptions options;
+  options.robot = "sim:default";
+  std::string png = "gui-screenshot.png";
+  int particles = 100;
+  std::uint64_t seed = 1;
+  int width = 1280, height = 800;
+  double timeout_s = 600.0;
+  CLI::App cli{"nxtmap-gui-screenshot: runs a whole simulated session in the GUI and saves a screenshot "
+               "of the main window at the end"};
+  cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
+  cli.add_option("--particles", particles, "Maps of the set")->default_val(100);
+  cli.add_option("--seed", seed, "Seed")->default_val(1);
+  cli.add_option("--out", options.out_dir, "Session output folder (default out/session-...)");
+  cli.add_option("--png", png, "The screenshot's path")->default_val("gui-screenshot.png");
+  cli.add_option("--size", width, "Window width in pixels")->default_val(1280);
+  cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(600.0);
+  CLI11_PARSE(cli, argc, argv);
+  options.particles = particles;
+  options.seed = seed;
+  height = width * 10 / 16;
+
+  QApplication app(argc, argv);
+  nxtmap::gui::MainWindow window(options);
+  window.resize(width, height);
+  window.show();
+  const int timeout_ms = static_cast<int>(timeout_s * 1000.0);
+  using nxtmap::gui::WorkerPhase;
+  if (!window.ConnectRobot() ||
+      !QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected || window.phase() == WorkerPhase::kIdle; },
+                       timeout_ms) ||
+      window.phase() != WorkerPhase::kConnected) {
+    std::cerr << "nxtmap-gui-screenshot: could not connect:\n" << window.log_text().toStdString() << "\n";
+    return 3;
+  }
+  window.StartSession();
+  if (!QTest::qWaitFor([&] { return window.last_summary().has_value() && window.phase() == WorkerPhase::kIdle; },
+                       timeout_ms)) {
+    std::cerr << "nxtmap-gui-screenshot: the session did not end within " << timeout_s << " s\n";
+    window.EmergencyStop();
+    return 4;
+  }
+  window.map_view().FitToWindow();
+  QTest::qWait(200);  // the last deliveries and a repaint
+  if (!window.grab().save(QString::fromStdString(png))) {
+    std::cerr << "nxtmap-gui-screenshot: cannot write " << png << "\n";
+    return 5;
+  }
+  const nxtmap::app::RunSummary& s = *window.last_summary();
+  std::cout << "session " << nxtmap::app::ToString(s.end) << ": " << s.counters.nodes_explored << "/"
+            << s.counters.nodes_total << " nodes, " << s.counters.sweeps << " sweeps; outputs in " << s.out_dir
+            << "\nscreenshot: " << png << "\n";
+  return s.end == nxtmap::app::RunEnd::kFinished ? 0 : 1;
+}
