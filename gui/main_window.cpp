@@ -286,7 +286,7 @@ void MainWindow::OnLink(const LinkReport& r) {
                          : r.state == protocol::LinkState::kStale ? "darkorange"
                                                                    : "red";
   link_label_->setStyleSheet("QLabel { color: " + colour + "; font-weight: bold; }");
-  rtt_label_->setText(r.stats.smoothed_rtt_s > 0 ? tr("RTT %1 ms").arg(r.stats.smoothed_rtt_s * 1000.0, 0, 'f', 1)
+  rtt_label_->setText(r.stats.smoothed_rtt_s > 0 ? tr("RTT %1 ms").arg(r.stats.smoothed_rtt_s * 1000.0, 0, 'f', 2)
                                                  : tr("RTT -"));
   lost_label_->setText(tr("lost %1, retx %2").arg(r.stats.seq_gaps).arg(r.stats.retransmits));
   crc_label_->setText(tr("CRC errors %1").arg(r.stats.crc_errors));

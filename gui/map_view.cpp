@@ -13,6 +13,7 @@ namespace {
 constexpr double kRobotRadius_m = 0.06;       // about the NXT robot's half width
 constexpr double kHeadingSectorRad = 0.6;     // half the heading sector's angle
 constexpr double kPoseArrow_m = 0.05;         // length of a map pose's arrow
+constexpr double kArrowHeadRad = 2.6;         // the arrow head's barbs, from the heading
 constexpr double kWheelZoomPerNotch = 1.25;   // 120 angle units = one wheel notch
 constexpr double kMinScale = 5.0, kMaxScale = 20000.0;  // pixels per metre
 constexpr double kFitMargin = 0.95;
@@ -164,19 +165,24 @@ void MapView::DrawOverlays(QPainter& p) const {
   draw_path(s.odometry_path, kOdometryPath);
   draw_path(s.estimated_path, kEstimatedPath);
 
-  // Every map's pose.
-  p.setPen(QPen(kPoseArrow, 1.2));
+  // Every map's pose, as one batch of lines (a thousand maps paint in a few milliseconds).
+  QVector<QLineF> arrows;
+  arrows.reserve(static_cast<int>(3 * s.maps.size()));
+  const double head = 0.4 * kPoseArrow_m;
   for (const MapSummary& m : s.maps) {
-    const QPointF a = WorldToScreen({m.pose.x, m.pose.y});
-    const QPointF b = WorldToScreen({m.pose.x + kPoseArrow_m * std::cos(m.pose.theta),
-                                     m.pose.y + kPoseArrow_m * std::sin(m.pose.theta)});
-    p.drawLine(a, b);
-    const double head = 0.4 * kPoseArrow_m;
-    for (double side : {2.6, -2.6}) {
-      p.drawLine(b, WorldToScreen({m.pose.x + kPoseArrow_m * std::cos(m.pose.theta) + head * std::cos(m.pose.theta + side),
-                                   m.pose.y + kPoseArrow_m * std::sin(m.pose.theta) + head * std::sin(m.pose.theta + side)}));
+    const double tip_x = m.pose.x + kPoseArrow_m * std::cos(m.pose.theta);
+    const double tip_y = m.pose.y + kPoseArrow_m * std::sin(m.pose.theta);
+    const QPointF tip = WorldToScreen({tip_x, tip_y});
+    arrows.append(QLineF(WorldToScreen({m.pose.x, m.pose.y}), tip));
+    for (double side : {kArrowHeadRad, -kArrowHeadRad}) {
+      arrows.append(QLineF(tip, WorldToScreen({tip_x + head * std::cos(m.pose.theta + side),
+                                               tip_y + head * std::sin(m.pose.theta + side)})));
     }
   }
+  p.setRenderHint(QPainter::Antialiasing, false);
+  p.setPen(QPen(kPoseArrow, 1.0));
+  p.drawLines(arrows);
+  p.setRenderHint(QPainter::Antialiasing, true);
 
   // The last sonar reading in the shown map: its cone and its endpoint.
   if (shown_ < v.last_sensor_poses.size()) {

@@ -11,11 +11,22 @@
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
+#include <ctime>
 #include <iostream>
 #include <vector>
 
 #include "gui/main_window.h"
 #include "gui/map_view.h"
+
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   nxtmap::app::RunOptions options;
@@ -24,6 +35,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   int tick_ms = 2;
   double timeout_s = 1800.0;
+  double baseline_s = 3.0;
   CLI::App cli{"nxtmap-gui-latency: the longest GUI-thread block while a session runs in the GUI"};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
   cli.add_option("--particles", particles, "Maps of the set")->default_val(1000);
@@ -31,6 +43,8 @@ int main(int argc, char** argv) {
   cli.add_option("--out", options.out_dir, "Session output folder (default out/session-...)");
   cli.add_option("--tick-ms", tick_ms, "The probe timer's interval")->default_val(2);
   cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(1800.0);
+  cli.add_option("--baseline", baseline_s, "Seconds of probing with the link idle, before the session")
+      ->default_val(3.0);
   CLI11_PARSE(cli, argc, argv);
   options.particles = particles;
   options.seed = seed;
@@ -59,12 +73,21 @@ int main(int argc, char** argv) {
   });
   clock.start();
   probe.start(tick_ms);
+  // The same probe with the link idle first: what the machine's load alone costs.
+  QTest::qWait(static_cast<int>(baseline_s * 1000.0));
+  std::vector<double> idle = gaps_ms;
+  gaps_ms.clear();
+  std::sort(idle.begin(), idle.end());
+  clock.restart();
+  last_ns = -1;
   const int deliveries_before = window.bridge().deliveries();
+  const double gui_cpu_before = ThreadCpuSeconds();
   window.StartSession();
   const bool ended = QTest::qWaitFor(
       [&] { return window.last_summary().has_value() && window.phase() == WorkerPhase::kIdle; },
       static_cast<int>(timeout_s * 1000.0));
   probe.stop();
+  const double gui_cpu_s = ThreadCpuSeconds() - gui_cpu_before;
   const double wall_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
   if (!ended) {
     std::cerr << "nxtmap-gui-latency: the session did not end within " << timeout_s << " s\n";
@@ -81,9 +104,15 @@ int main(int argc, char** argv) {
             << " nodes, " << wall_s << " s wall\n"
             << "GUI deliveries: " << (window.bridge().deliveries() - deliveries_before) << " ("
             << (window.bridge().deliveries() - deliveries_before) / wall_s << " per second)\n"
+            << "GUI thread CPU: " << gui_cpu_s << " s (" << 100.0 * gui_cpu_s / wall_s << " % of wall; "
+            << 1000.0 * gui_cpu_s / std::max(1, window.bridge().deliveries() - deliveries_before)
+            << " ms per delivery, probe ticks included)\n"
             << "probe ticks: " << gaps_ms.size() << " at " << tick_ms << " ms\n"
             << "tick gap: median " << at(0.5) << " ms, p99 " << at(0.99) << " ms, p99.9 " << at(0.999)
             << " ms, longest " << longest << " ms\n"
+            << "idle baseline (" << baseline_s << " s, no session): median "
+            << (idle.empty() ? 0.0 : idle[idle.size() / 2]) << " ms, longest " << (idle.empty() ? 0.0 : idle.back())
+            << " ms\n"
             << "longest GUI-thread block (longest gap - tick): " << std::max(0.0, longest - tick_ms) << " ms\n";
   return 0;
 }
