@@ -207,6 +207,7 @@ RunSummary RunGuiSessionCore(const app::CoreInputs& in, const GuiCoreHooks& hook
   m["cpu_time_per_sweep_s"] = sweeps > 0 ? summary.cpu_time_s / sweeps : 0.0;
   m["nodes"] = NodesJson(last->nodes);
   m["scores"] = outputs->Scores();
+  m["filter"] = outputs->FilterDiagnostics();
   m["outputs"] = {{"map_yaml", in.paths.map_yaml},
                   {"map_pgm", in.paths.map_pgm},
                   {"map_png", in.paths.map_png},
