@@ -25,7 +25,8 @@ AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) 
   AppConfig c;
   c.session = ReadSessionOptions(reader);
   const ConfigReader app = reader.Section(kAppSection);
-  app.RejectUnknownKeys({"connect_timeout_s", "move_timeout_s", "sweep_timeout_s", "reply_timeout_s"});
+  app.RejectUnknownKeys(
+      {"connect_timeout_s", "move_timeout_s", "sweep_timeout_s", "reply_timeout_s"});
   c.connect_timeout = ReadSeconds(app, "connect_timeout_s", c.connect_timeout);
   c.robot.move_timeout = ReadSeconds(app, "move_timeout_s", c.robot.move_timeout);
   c.robot.sweep_timeout = ReadSeconds(app, "sweep_timeout_s", c.robot.sweep_timeout);
@@ -33,14 +34,17 @@ AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) 
   return c;
 }
 
-AppConfig LoadAppConfigFile(const std::string& path) { return ReadAppConfig(LoadYamlFile(path), path); }
+AppConfig LoadAppConfigFile(const std::string& path) {
+  return ReadAppConfig(LoadYamlFile(path), path);
+}
 
 AppConfig ParseAppConfigText(const std::string& text, const std::string& source_name) {
   return ReadAppConfig(ParseYamlText(text, source_name), source_name);
 }
 
 std::string AppConfigToYaml(const AppConfig& c) {
-  return SessionOptionsToYaml(c.session) + "app:\n  connect_timeout_s: " + Seconds(c.connect_timeout) +
+  return SessionOptionsToYaml(c.session) +
+         "app:\n  connect_timeout_s: " + Seconds(c.connect_timeout) +
          "\n  move_timeout_s: " + Seconds(c.robot.move_timeout) +
          "\n  sweep_timeout_s: " + Seconds(c.robot.sweep_timeout) +
          "\n  reply_timeout_s: " + Seconds(c.robot.reply_timeout) + "\n";

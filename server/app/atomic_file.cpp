@@ -23,16 +23,16 @@ Status WriteFileAtomically(const std::string& path,
     return status;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    return MakeError(ErrorCode::kIo, "cannot rename " + tmp + " to " + path + ": " +
-                                         std::strerror(errno));
+    return MakeError(ErrorCode::kIo,
+                     "cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
   }
   return {};
 }
 
 Status WriteStringAtomically(const std::string& path, const std::string& contents) {
   return WriteFileAtomically(path, [&](std::FILE* file) -> Status {
-    if (!contents.empty() && std::fwrite(contents.data(), 1, contents.size(), file) !=
-                                 contents.size()) {
+    if (!contents.empty() &&
+        std::fwrite(contents.data(), 1, contents.size(), file) != contents.size()) {
       return MakeError(ErrorCode::kIo, "cannot write " + path + ": " + std::strerror(errno));
     }
     return {};

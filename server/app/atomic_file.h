@@ -12,8 +12,7 @@
 namespace nxtmap::app {
 
 // Opens `path`.tmp, calls `write` with it, flushes, closes and renames it to `path`.
-Status WriteFileAtomically(const std::string& path,
-                           const std::function<Status(std::FILE*)>& write);
+Status WriteFileAtomically(const std::string& path, const std::function<Status(std::FILE*)>& write);
 
 // The same for a text or binary string.
 Status WriteStringAtomically(const std::string& path, const std::string& contents);

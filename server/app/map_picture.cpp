@@ -22,7 +22,9 @@ struct Projection {
   double resolution_m;
   int scale;
   int height_px;
-  int X(double x) const { return static_cast<int>(std::floor((x - origin.x) / resolution_m * scale)); }
+  int X(double x) const {
+    return static_cast<int>(std::floor((x - origin.x) / resolution_m * scale));
+  }
   int Y(double y) const {
     return height_px - 1 - static_cast<int>(std::floor((y - origin.y) / resolution_m * scale));
   }
@@ -35,8 +37,8 @@ void DrawSegment(RgbImage& image, const Projection& p, Vec2 a, Vec2 b, Rgb colou
 void DrawWorld(RgbImage& image, const Projection& p, const sim::World& world) {
   for (const sim::Obstacle& o : sim::Surfaces(world)) {
     if (const auto* box = std::get_if<sim::Box>(&o.shape)) {
-      const Vec2 a = box->min, b{a.x + box->width_m, a.y}, c{a.x + box->width_m, a.y + box->height_m},
-                 d{a.x, a.y + box->height_m};
+      const Vec2 a = box->min, b{a.x + box->width_m, a.y},
+                 c{a.x + box->width_m, a.y + box->height_m}, d{a.x, a.y + box->height_m};
       DrawSegment(image, p, a, b, kTruth, 1);
       DrawSegment(image, p, b, c, kTruth, 1);
       DrawSegment(image, p, c, d, kTruth, 1);

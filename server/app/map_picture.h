@@ -17,12 +17,12 @@
 namespace nxtmap::app {
 
 struct MapPictureInput {
-  const OccupancyGrid* grid = nullptr;   // required
-  const SearchNodes* nodes = nullptr;    // optional
+  const OccupancyGrid* grid = nullptr;  // required
+  const SearchNodes* nodes = nullptr;   // optional
   std::optional<NodeId> current_node;
   std::vector<Pose2> estimated_path;
   std::vector<Pose2> odometry_path;
-  const sim::World* world = nullptr;     // optional: the truth outline
+  const sim::World* world = nullptr;  // optional: the truth outline
 };
 
 // About `target_size_px` pixels along the map's longer side (whole pixels per cell).

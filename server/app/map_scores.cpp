@@ -131,7 +131,9 @@ MapScores ScoreMap(const sim::World& world, const RosMap& map, const std::vector
       }
     }
   }
-  const auto ratio = [](int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; };
+  const auto ratio = [](int num, int den) {
+    return den > 0 ? static_cast<double>(num) / den : 0.0;
+  };
   s.occupied_precision = ratio(occupied_good, s.occupied_cells);
   s.occupied_recall = ratio(recalled, s.visible_surface_points);
   s.free_accuracy = ratio(free_good, s.free_cells);

@@ -29,8 +29,8 @@
 namespace nxtmap::app {
 
 struct ScoreOptions {
-  double tolerance_m = 0.05;      // tau: the sonar's error margin (seed 3.2)
-  double sonar_range_m = 0.5;     // R: the sonar's reliable range (seed 3.2)
+  double tolerance_m = 0.05;   // tau: the sonar's error margin (seed 3.2)
+  double sonar_range_m = 0.5;  // R: the sonar's reliable range (seed 3.2)
 };
 
 struct MapScores {

@@ -25,9 +25,10 @@ class MapScoresTest : public ::testing::Test {
                               !(c.x > 0.62 && c.x < 0.78 && c.y > 0.62 && c.y < 0.78);
         const bool near_wall = c.x < 0.02 || c.y < 0.02 || c.x > 0.98 || c.y > 0.98;
         const bool inside_box = c.x > 0.6 && c.x < 0.8 && c.y > 0.6 && c.y < 0.8;
-        map.Set(ix, iy, near_box || near_wall ? CellClass::kOccupied
-                        : inside_box          ? CellClass::kUnknown
-                                              : CellClass::kFree);
+        map.Set(ix, iy,
+                near_box || near_wall ? CellClass::kOccupied
+                : inside_box          ? CellClass::kUnknown
+                                      : CellClass::kFree);
       }
     }
     return map;
@@ -69,7 +70,8 @@ TEST_F(MapScoresTest, OnlyWhatTheSonarCouldSeeCounts) {
   int seen_occupied = 0;  // every mapped cell within R is in sight
   for (int iy = 0; iy < 50; ++iy) {
     for (int ix = 0; ix < 50; ++ix) {
-      if (map.At(ix, iy) == CellClass::kOccupied && Distance(map.CellCentre(ix, iy), {0.2, 0.2}) <= 0.5) {
+      if (map.At(ix, iy) == CellClass::kOccupied &&
+          Distance(map.CellCentre(ix, iy), {0.2, 0.2}) <= 0.5) {
         ++seen_occupied;
       }
     }

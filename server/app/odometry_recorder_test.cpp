@@ -36,10 +36,11 @@ TEST(OdometryRecorderTest, ChainsOdometryAcrossResynchronisations) {
   FakeRobot inner;
   const GridGeometry geometry = GridGeometry::Centred({0.0, 0.0}, GridOptions{0.02, 2.0, 2.0});
   int sweeps_seen = 0;
-  OdometryRecorder r(inner, geometry, SonarOptions{}, [&](int index, const std::vector<SonarReading>& readings) {
-    EXPECT_EQ(index, sweeps_seen++);
-    EXPECT_EQ(readings.size(), 4u);
-  });
+  OdometryRecorder r(inner, geometry, SonarOptions{},
+                     [&](int index, const std::vector<SonarReading>& readings) {
+                       EXPECT_EQ(index, sweeps_seen++);
+                       EXPECT_EQ(readings.size(), 4u);
+                     });
   ASSERT_TRUE(r.SetPose({0.0, 0.0, 0.0}).ok());
   ASSERT_TRUE(r.MoveTo({0.3, 0.0, 0.0}).ok());
   EXPECT_NEAR(r.dead_reckoned().x, 0.3, 1e-12);

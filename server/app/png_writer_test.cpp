@@ -13,7 +13,8 @@ TEST(PngWriterTest, WritesPixelsLibpngReadsBack) {
   RgbImage image(4, 3, {10, 20, 30});
   image.Set(0, 0, {255, 0, 0});
   image.DrawLine(0, 2, 3, 2, {0, 255, 0});
-  const std::string path = (std::filesystem::temp_directory_path() / "nxtmap_png_test.png").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "nxtmap_png_test.png").string();
   ASSERT_TRUE(WritePng(image, path).ok());
 
   png_image read{};

@@ -28,8 +28,8 @@ Error Named(const protocol::Message& command, const Error& error) {
 }
 
 Error Refused(const protocol::ErrorMessage& e) {
-  return MakeError(ErrorCode::kDevice, std::string("robot refused it (") +
-                                           protocol::ToString(e.kind) + "): " + e.text);
+  return MakeError(ErrorCode::kDevice,
+                   std::string("robot refused it (") + protocol::ToString(e.kind) + "): " + e.text);
 }
 
 }  // namespace
@@ -82,36 +82,36 @@ Result<protocol::Message> ProtocolRobot::Call(const protocol::Message& command,
                                               protocol::MessageType reply, Duration timeout) {
   const TimePoint deadline = connection_.now() + timeout;
   if (Status s = connection_.SendReliable(command); !s.ok()) return Named(command, s.error());
-  Result<protocol::Message> got =
-      NextReply(deadline, std::string(protocol::ToString(reply)) + " within " + Millis(timeout),
-                true);
+  Result<protocol::Message> got = NextReply(
+      deadline, std::string(protocol::ToString(reply)) + " within " + Millis(timeout), true);
   if (!got.ok()) return Named(command, got.error());
-  if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got)) return Named(command, Refused(*e));
+  if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got))
+    return Named(command, Refused(*e));
   if (protocol::TypeOf(*got) != reply) {
     return Named(command, MakeError(ErrorCode::kProtocol,
-                                    std::string("expected ") + protocol::ToString(reply) + ", got " +
-                                        protocol::ToString(protocol::TypeOf(*got))));
+                                    std::string("expected ") + protocol::ToString(reply) +
+                                        ", got " + protocol::ToString(protocol::TypeOf(*got))));
   }
   return got;
 }
 
 Result<RobotMoveResult> ProtocolRobot::MoveTo(const Pose2& target) {
-  Result<protocol::Message> r = Call(protocol::MoveTo{target}, protocol::MessageType::kMoveResult,
-                                     options_.move_timeout);
+  Result<protocol::Message> r =
+      Call(protocol::MoveTo{target}, protocol::MessageType::kMoveResult, options_.move_timeout);
   if (!r.ok()) return r.error();
   return ToRobotMoveResult(std::get<protocol::MoveResult>(r.value()));
 }
 
 Result<Pose2> ProtocolRobot::GetPose() {
-  Result<protocol::Message> r = Call(protocol::GetPose{}, protocol::MessageType::kPoseReport,
-                                     options_.reply_timeout);
+  Result<protocol::Message> r =
+      Call(protocol::GetPose{}, protocol::MessageType::kPoseReport, options_.reply_timeout);
   if (!r.ok()) return r.error();
   return std::get<protocol::PoseReport>(r.value()).odom_pose;
 }
 
 Status ProtocolRobot::SetPose(const Pose2& pose) {
-  Result<protocol::Message> r = Call(protocol::SetPose{pose}, protocol::MessageType::kPoseReport,
-                                     options_.reply_timeout);
+  Result<protocol::Message> r =
+      Call(protocol::SetPose{pose}, protocol::MessageType::kPoseReport, options_.reply_timeout);
   if (!r.ok()) return r.error();
   return {};
 }
@@ -129,7 +129,8 @@ Result<std::vector<SonarReading>> ProtocolRobot::Sweep(const SweepSpec& spec) {
                       std::to_string(spec.count) + " in) within " + Millis(options_.sweep_timeout),
                   true);
     if (!got.ok()) return Named(request, got.error());
-    if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got)) return Named(request, Refused(*e));
+    if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got))
+      return Named(request, Refused(*e));
     const auto* part = std::get_if<protocol::SweepReadings>(&*got);
     const auto bad = [&](const std::string& why) {
       return Named(request, MakeError(ErrorCode::kProtocol, why));
@@ -148,7 +149,9 @@ Result<std::vector<SonarReading>> ProtocolRobot::Sweep(const SweepSpec& spec) {
     }
     for (std::size_t i = 0; i < part->readings.size(); ++i) {
       std::optional<SonarReading>& slot = slots[static_cast<std::size_t>(part->first_index) + i];
-      if (slot) return bad("reading " + std::to_string(part->first_index + static_cast<int>(i)) + " sent twice");
+      if (slot)
+        return bad("reading " + std::to_string(part->first_index + static_cast<int>(i)) +
+                   " sent twice");
       slot = part->readings[i];
       ++filled;
     }
@@ -167,7 +170,8 @@ Result<Pose2> ProtocolRobot::Stop() {
     Result<protocol::Message> got = NextReply(deadline, "POSE_REPORT", false);
     if (!got.ok()) return Named(command, got.error());
     if (const auto* p = std::get_if<protocol::PoseReport>(&*got)) return p->odom_pose;
-    if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got)) return Named(command, Refused(*e));
+    if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got))
+      return Named(command, Refused(*e));
     // A late MOVE_RESULT or SWEEP_READINGS of the interrupted command: skipped.
   }
 }

@@ -69,7 +69,8 @@ bool AnswerEverything(protocol::Connection& c, const protocol::Message& m) {
   } else if (const auto* sweep = std::get_if<protocol::SweepRequest>(&m)) {
     std::vector<SonarReading> readings;
     for (int i = 0; i < sweep->count; ++i) {
-      readings.push_back({0.0, i % 3 == 0 ? std::nullopt : std::optional<double>(0.1 + 0.01 * i),
+      readings.push_back({0.0,
+                          i % 3 == 0 ? std::nullopt : std::optional<double>(0.1 + 0.01 * i),
                           {0.0, 0.0, NormaliseAngle(i * sweep->step_rad)}});
     }
     (void)protocol::SendSweep(c, readings);
@@ -129,7 +130,8 @@ TEST(ProtocolRobotTest, RefusalIsADeviceErrorNamingTheCommand) {
 
 TEST(ProtocolRobotTest, SilentRobotTimesOutNamingTheCommand) {
   Link link;
-  FakeRobotEnd robot_end(*link.robot, [](protocol::Connection&, const protocol::Message&) { return false; });
+  FakeRobotEnd robot_end(*link.robot,
+                         [](protocol::Connection&, const protocol::Message&) { return false; });
   SteadyClock clock;
   protocol::Connection connection(*link.server, clock);
   ProtocolRobotOptions options;
@@ -143,7 +145,8 @@ TEST(ProtocolRobotTest, SilentRobotTimesOutNamingTheCommand) {
 
 TEST(ProtocolRobotTest, StopFlagCutsAWaitShort) {
   Link link;
-  FakeRobotEnd robot_end(*link.robot, [](protocol::Connection&, const protocol::Message&) { return false; });
+  FakeRobotEnd robot_end(*link.robot,
+                         [](protocol::Connection&, const protocol::Message&) { return false; });
   SteadyClock clock;
   protocol::Connection connection(*link.server, clock);
   std::atomic<bool> stop{false};
@@ -206,7 +209,8 @@ TEST(ReplayRobotTest, AnswersFromTheLoggedFramesAndDetectsDivergence) {
   Status diverged = copy->SetPose({0.9, 0.8, 0.0});
   ASSERT_FALSE(diverged.ok());
   EXPECT_EQ(diverged.error().code, ErrorCode::kInternal);
-  EXPECT_NE(diverged.error().message.find("diverged"), std::string::npos) << diverged.error().message;
+  EXPECT_NE(diverged.error().message.find("diverged"), std::string::npos)
+      << diverged.error().message;
 }
 
 }  // namespace

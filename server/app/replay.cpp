@@ -22,7 +22,8 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
     return MakeError(ErrorCode::kInvalidArgument, e.what());
   }
   if (config.session.seed != *log->seed) {
-    return MakeError(ErrorCode::kInvalidArgument, log_path + ": the config's seed and the log's differ");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     log_path + ": the config's seed and the log's differ");
   }
   Result<ReplayRobot> robot = ReplayRobot::FromLog(*log);
   if (!robot.ok()) return robot.error();
@@ -63,11 +64,12 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   };
   in.robot_time_s = [&robot_time_s] { return robot_time_s; };
   in.observer = observer;
-  in.metrics_base = {{"program", "nxtmap-replay 0.1.0"},
-                     {"replay_of", log_path},
-                     {"robot", log->header.robot},
-                     {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
-                     {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
+  in.metrics_base = {
+      {"program", "nxtmap-replay 0.1.0"},
+      {"replay_of", log_path},
+      {"robot", log->header.robot},
+      {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
+      {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
   RunSummary summary = RunSessionCore(in);
   summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
   if (Status s = WriteJson(paths.metrics_json, summary.metrics); !s.ok() && observer != nullptr) {

@@ -25,8 +25,9 @@ bool IsCommand(const protocol::Message& m) {
 }
 
 bool IsLinkHousekeeping(const protocol::Message& m) {
-  return std::holds_alternative<protocol::Heartbeat>(m) || std::holds_alternative<protocol::Ack>(m) ||
-         std::holds_alternative<protocol::Hello>(m) || std::holds_alternative<protocol::HelloAck>(m);
+  return std::holds_alternative<protocol::Heartbeat>(m) ||
+         std::holds_alternative<protocol::Ack>(m) || std::holds_alternative<protocol::Hello>(m) ||
+         std::holds_alternative<protocol::HelloAck>(m);
 }
 
 // What a message looks like after the wire: the replay compares commands in wire form.
@@ -76,7 +77,8 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
 }
 
 Status ReplayRobot::ExpectCommand(const protocol::Message& command) {
-  while (cursor_ < events_.size() && !(events_[cursor_].outgoing && IsCommand(events_[cursor_].message))) {
+  while (cursor_ < events_.size() &&
+         !(events_[cursor_].outgoing && IsCommand(events_[cursor_].message))) {
     ++cursor_;  // a stray reply (after a timeout in the live session) is skipped
   }
   if (cursor_ == events_.size()) {
@@ -88,10 +90,11 @@ Status ReplayRobot::ExpectCommand(const protocol::Message& command) {
     if (std::holds_alternative<protocol::Stop>(logged)) {
       return MakeError(ErrorCode::kCancelled, "the live session was stopped here");
     }
-    return MakeError(ErrorCode::kInternal,
-                     "replay diverged at log frame " + std::to_string(events_[cursor_].frame_index + 1) +
-                         ": the session asks for " + DescribeCommand(command) + ", the log has " +
-                         DescribeCommand(logged));
+    return MakeError(ErrorCode::kInternal, "replay diverged at log frame " +
+                                               std::to_string(events_[cursor_].frame_index + 1) +
+                                               ": the session asks for " +
+                                               DescribeCommand(command) + ", the log has " +
+                                               DescribeCommand(logged));
   }
   ++cursor_;
   return {};
@@ -105,7 +108,8 @@ Result<protocol::Message> ReplayRobot::NextReply(const protocol::Message& comman
                          (stopped ? " (the live session was stopped)" : ""));
   }
   if (cursor_ == events_.size()) {
-    return MakeError(ErrorCode::kTimeout, DescribeCommand(command) + ": the log ends before its reply");
+    return MakeError(ErrorCode::kTimeout,
+                     DescribeCommand(command) + ": the log ends before its reply");
   }
   return events_[cursor_++].message;
 }
@@ -116,7 +120,8 @@ template <typename T>
 Result<T> As(const protocol::Message& command, Result<protocol::Message> got) {
   if (!got.ok()) return got.error();
   if (const auto* e = std::get_if<protocol::ErrorMessage>(&*got)) {
-    return MakeError(ErrorCode::kDevice, DescribeCommand(command) + ": robot refused it: " + e->text);
+    return MakeError(ErrorCode::kDevice,
+                     DescribeCommand(command) + ": robot refused it: " + e->text);
   }
   if (const auto* t = std::get_if<T>(&*got)) return *t;
   return MakeError(ErrorCode::kProtocol, DescribeCommand(command) + ": unexpected " +

@@ -54,8 +54,7 @@ void RgbImage::DrawLine(int x0, int y0, int x1, int y1, Rgb colour, int thicknes
     if (thickness <= 1) {
       Set(x0, y0, colour);
     } else {
-      FillRect(x0 - half, y0 - half, x0 - half + thickness - 1, y0 - half + thickness - 1,
-               colour);
+      FillRect(x0 - half, y0 - half, x0 - half + thickness - 1, y0 - half + thickness - 1, colour);
     }
     if (x0 == x1 && y0 == y1) break;
     const int e2 = 2 * err;

@@ -58,9 +58,12 @@ namespace {
 
 std::uint8_t PixelOf(CellClass c) {
   switch (c) {
-    case CellClass::kFree: return kPixelFree;
-    case CellClass::kOccupied: return kPixelOccupied;
-    case CellClass::kUnknown: break;
+    case CellClass::kFree:
+      return kPixelFree;
+    case CellClass::kOccupied:
+      return kPixelOccupied;
+    case CellClass::kUnknown:
+      break;
   }
   return kPixelUnknown;
 }
@@ -99,7 +102,8 @@ Result<GreyImage> ReadPgm(const std::string& path) {
   std::string magic;
   in >> magic;
   if (magic != "P5" && magic != "P2") {
-    return MakeError(ErrorCode::kInvalidArgument, path + ": not a PGM image (magic '" + magic + "')");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     path + ": not a PGM image (magic '" + magic + "')");
   }
   GreyImage img;
   int maxval = 0;
@@ -124,7 +128,8 @@ Result<GreyImage> ReadPgm(const std::string& path) {
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       int v = 0;
-      if (!(in >> v)) return MakeError(ErrorCode::kInvalidArgument, path + ": PGM data is truncated");
+      if (!(in >> v))
+        return MakeError(ErrorCode::kInvalidArgument, path + ": PGM data is truncated");
       img.pixels[i] = static_cast<std::uint8_t>(v);
     }
   }
@@ -158,24 +163,22 @@ Result<GreyImage> ReadPngGrey(const std::string& path) {
 Status WriteRosMap(const RosMap& map, const std::string& stem) {
   const std::string pgm_path = stem + ".pgm";
   const std::string image_name = std::filesystem::path(pgm_path).filename().string();
-  std::string pgm = "P5\n# CREATOR: nxtmap " + Format("%.3f", map.resolution_m()) +
-                    " m/pix\n" + std::to_string(map.width()) + " " +
-                    std::to_string(map.height()) + "\n255\n";
+  std::string pgm = "P5\n# CREATOR: nxtmap " + Format("%.3f", map.resolution_m()) + " m/pix\n" +
+                    std::to_string(map.width()) + " " + std::to_string(map.height()) + "\n255\n";
   const std::size_t header = pgm.size();
-  pgm.resize(header + static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height()));
+  pgm.resize(header +
+             static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height()));
   std::size_t o = header;
   for (int iy = map.height() - 1; iy >= 0; --iy) {  // top row first
     for (int ix = 0; ix < map.width(); ++ix) pgm[o++] = static_cast<char>(PixelOf(map.At(ix, iy)));
   }
   if (Status s = WriteStringAtomically(pgm_path, pgm); !s.ok()) return s;
 
-  const std::string yaml = "image: " + image_name + "\nresolution: " +
-                           Format("%.6f", map.resolution_m()) + "\norigin: [" +
-                           Format("%.6f", map.origin().x) + ", " + Format("%.6f", map.origin().y) +
-                           ", 0.0]\nnegate: 0\noccupied_thresh: " +
-                           Format("%.3f", kYamlOccupiedThreshold) +
-                           "\nfree_thresh: " + Format("%.3f", kYamlFreeThreshold) +
-                           "\nmode: trinary\n";
+  const std::string yaml =
+      "image: " + image_name + "\nresolution: " + Format("%.6f", map.resolution_m()) +
+      "\norigin: [" + Format("%.6f", map.origin().x) + ", " + Format("%.6f", map.origin().y) +
+      ", 0.0]\nnegate: 0\noccupied_thresh: " + Format("%.3f", kYamlOccupiedThreshold) +
+      "\nfree_thresh: " + Format("%.3f", kYamlFreeThreshold) + "\nmode: trinary\n";
   return WriteStringAtomically(stem + ".yaml", yaml);
 }
 
@@ -202,7 +205,8 @@ Result<RosMap> ReadRosMap(const std::string& yaml_path) {
     return MakeError(ErrorCode::kInvalidArgument, e.what());
   }
   std::filesystem::path image_path(image);
-  if (image_path.is_relative()) image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
+  if (image_path.is_relative())
+    image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
   const std::string ext = image_path.extension().string();
   Result<GreyImage> grey = (ext == ".png" || ext == ".PNG") ? ReadPngGrey(image_path.string())
                                                             : ReadPgm(image_path.string());
@@ -211,12 +215,14 @@ Result<RosMap> ReadRosMap(const std::string& yaml_path) {
   for (int row = 0; row < grey->height; ++row) {
     const int iy = grey->height - 1 - row;
     for (int ix = 0; ix < grey->width; ++ix) {
-      const std::uint8_t x = grey->pixels[static_cast<std::size_t>(row) *
-                                              static_cast<std::size_t>(grey->width) +
-                                          static_cast<std::size_t>(ix)];
+      const std::uint8_t x =
+          grey->pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(grey->width) +
+                       static_cast<std::size_t>(ix)];
       const double p = negate != 0 ? x / 255.0 : (255.0 - x) / 255.0;
-      map.Set(ix, iy, p > occ ? CellClass::kOccupied : p < free ? CellClass::kFree
-                                                                  : CellClass::kUnknown);
+      map.Set(ix, iy,
+              p > occ    ? CellClass::kOccupied
+              : p < free ? CellClass::kFree
+                         : CellClass::kUnknown);
     }
   }
   return map;

@@ -78,9 +78,8 @@ TEST(RosMapTest, ReadsBackWhatItWrote) {
 TEST(RosMapTest, ReadsNegatedAsciiPgmWithComments) {
   const std::string dir = TempDir("ascii");
   std::ofstream(dir + "/a.pgm") << "P2\n# a comment\n2 1\n# another\n255\n0 255\n";
-  std::ofstream(dir + "/a.yaml")
-      << "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"
-         "occupied_thresh: 0.65\nfree_thresh: 0.25\n";
+  std::ofstream(dir + "/a.yaml") << "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"
+                                    "occupied_thresh: 0.65\nfree_thresh: 0.25\n";
   Result<RosMap> map = ReadRosMap(dir + "/a.yaml");
   ASSERT_TRUE(map.ok()) << map.error().ToString();
   EXPECT_EQ(map->At(0, 0), CellClass::kFree);      // negate: p = 0/255

@@ -12,11 +12,14 @@ namespace {
 
 RunEnd EndFor(const Error& e) {
   switch (e.code) {
-    case ErrorCode::kCancelled: return RunEnd::kStopped;
+    case ErrorCode::kCancelled:
+      return RunEnd::kStopped;
     case ErrorCode::kTimeout:
     case ErrorCode::kDisconnected:
-    case ErrorCode::kIo: return RunEnd::kLinkLost;
-    default: return RunEnd::kFailed;
+    case ErrorCode::kIo:
+      return RunEnd::kLinkLost;
+    default:
+      return RunEnd::kFailed;
   }
 }
 
@@ -64,16 +67,18 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   summary.map_png = in.paths.map_png;
 
   const SessionOptions& options = in.config.session;
-  const GridGeometry geometry = GridGeometry::Centred(options.explore.area.centre, options.mapping.grid);
+  const GridGeometry geometry =
+      GridGeometry::Centred(options.explore.area.centre, options.mapping.grid);
   std::unique_ptr<SessionOutputs> outputs;
-  OdometryRecorder recorder(*in.robot, geometry, options.mapping.sonar,
-                            [&](int index, const std::vector<SonarReading>&) {
-                              SweepNote note = in.note_for_sweep ? in.note_for_sweep(index) : SweepNote{};
-                              note.index = index;
-                              if (in.log != nullptr) in.log->WriteSweep(note);
-                              if (outputs) outputs->NoteSweep(note);
-                            });
-  Result<std::unique_ptr<SessionOutputs>> opened = SessionOutputs::Open(in.paths, in.world, recorder);
+  OdometryRecorder recorder(
+      *in.robot, geometry, options.mapping.sonar, [&](int index, const std::vector<SonarReading>&) {
+        SweepNote note = in.note_for_sweep ? in.note_for_sweep(index) : SweepNote{};
+        note.index = index;
+        if (in.log != nullptr) in.log->WriteSweep(note);
+        if (outputs) outputs->NoteSweep(note);
+      });
+  Result<std::unique_ptr<SessionOutputs>> opened =
+      SessionOutputs::Open(in.paths, in.world, recorder);
   if (!opened.ok()) {
     summary.end = RunEnd::kFailed;
     summary.message = opened.error().ToString();
@@ -87,6 +92,8 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   SnapshotForwarder forwarder(in.observer);
   session.AddObserver(outputs.get());
   session.AddObserver(&forwarder);
+  // The initial state, so that a session stopped before its first step saves its empty maps.
+  outputs->OnSnapshot(session.snapshot());
 
   const auto progress = [&] {
     if (in.observer == nullptr) return;
@@ -151,9 +158,12 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   m["nodes"] = NodesJson(last->nodes);
   m["scores"] = outputs->Scores();
   m["filter"] = outputs->FilterDiagnostics();
-  m["outputs"] = {{"map_yaml", in.paths.map_yaml},     {"map_pgm", in.paths.map_pgm},
-                  {"map_png", in.paths.map_png},       {"odometry_map_yaml", in.paths.odometry_map_yaml},
-                  {"trajectory_csv", in.paths.trajectory_csv}, {"session_log", in.paths.session_log}};
+  m["outputs"] = {{"map_yaml", in.paths.map_yaml},
+                  {"map_pgm", in.paths.map_pgm},
+                  {"map_png", in.paths.map_png},
+                  {"odometry_map_yaml", in.paths.odometry_map_yaml},
+                  {"trajectory_csv", in.paths.trajectory_csv},
+                  {"session_log", in.paths.session_log}};
   if (Status s = WriteJson(in.paths.metrics_json, m); !s.ok() && summary.end != RunEnd::kFailed) {
     summary.end = RunEnd::kFailed;
     summary.message = "writing metrics.json failed: " + s.error().ToString();

@@ -18,17 +18,17 @@ namespace nxtmap::app {
 
 struct CoreInputs {
   AppConfig config;
-  Robot* robot = nullptr;                 // required
-  const sim::World* world = nullptr;      // simulated runs: scores and the truth outline
+  Robot* robot = nullptr;             // required
+  const sim::World* world = nullptr;  // simulated runs: scores and the truth outline
   OutputPaths paths;
-  SessionLogWriter* log = nullptr;        // live runs: sweep notes and the end record
+  SessionLogWriter* log = nullptr;  // live runs: sweep notes and the end record
   // The robot's time and, in simulation, the truth after sweep `index`.
   std::function<SweepNote(int index)> note_for_sweep;
   // The robot's time now (progress lines).
   std::function<double()> robot_time_s;
   const std::atomic<bool>* stop = nullptr;
   RunObserver* observer = nullptr;
-  nlohmann::json metrics_base;            // fields of metrics.json known beforehand
+  nlohmann::json metrics_base;  // fields of metrics.json known beforehand
 };
 
 // Runs the session to its end; never fails before the session ran (errors are outputs

@@ -106,11 +106,12 @@ void SessionLogWriter::WriteSweep(const SweepNote& note) {
 }
 
 void SessionLogWriter::WriteEnd(const std::string& reason, const std::string& message) {
-  WriteLine(json{{"type", "end"},
-                 {"t_ns", SinceStartNs(clock_.Now())},
-                 {"reason", reason},
-                 {"message", message}}
-                .dump());
+  WriteLine(json{
+      {"type", "end"},
+      {"t_ns", SinceStartNs(clock_.Now())},
+      {"reason", reason},
+      {"message",
+       message}}.dump());
 }
 
 protocol::Connection::FrameTap SessionLogWriter::Tap() {
@@ -174,11 +175,12 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
         if (dir != "in" && dir != "out") {
           return MakeError(ErrorCode::kInvalidArgument, where + "dir must be in or out");
         }
-        f.direction = dir == "in" ? protocol::FrameDirection::kIncoming
-                                  : protocol::FrameDirection::kOutgoing;
+        f.direction =
+            dir == "in" ? protocol::FrameDirection::kIncoming : protocol::FrameDirection::kOutgoing;
         f.connection = connection;
         Result<std::vector<std::uint8_t>> bytes = FromHex(j.at("hex").get<std::string>());
-        if (!bytes.ok()) return MakeError(ErrorCode::kInvalidArgument, where + bytes.error().message);
+        if (!bytes.ok())
+          return MakeError(ErrorCode::kInvalidArgument, where + bytes.error().message);
         f.bytes = std::move(bytes).value();
         log.frames.push_back(std::move(f));
       } else if (type == "sweep") {

@@ -32,7 +32,7 @@ struct SessionLogHeader {
 struct LoggedFrame {
   std::int64_t t_ns = 0;  // since the log was opened
   protocol::FrameDirection direction = protocol::FrameDirection::kOutgoing;
-  int connection = 0;     // 0 for the first connection, +1 after every reconnect
+  int connection = 0;  // 0 for the first connection, +1 after every reconnect
   std::vector<std::uint8_t> bytes;
 };
 
@@ -46,7 +46,7 @@ struct SweepNote {
 
 struct SessionEnd {
   std::int64_t t_ns = 0;
-  std::string reason;   // "finished", "stopped", "link-lost", "error"
+  std::string reason;  // "finished", "stopped", "link-lost", "error"
   std::string message;
 };
 

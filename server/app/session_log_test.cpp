@@ -76,8 +76,11 @@ TEST(SessionLogTest, ACutShortLastLineIsToleratedAndFlagged) {
 
 TEST(SessionLogTest, AMalformedLineInTheMiddleNamesItsLine) {
   const std::string path = TempPath("nxtmap_session_log_bad.log");
-  std::ofstream(path) << R"({"type":"header","format":"nxtmap-session-log","version":1,"program":"p","robot":"r","started_utc":"t"})"
-                      << "\n{oops\n" << R"({"type":"end","t_ns":1,"reason":"x","message":""})" << "\n";
+  std::ofstream(path)
+      << R"({"type":"header","format":"nxtmap-session-log","version":1,"program":"p","robot":"r","started_utc":"t"})"
+      << "\n{oops\n"
+      << R"({"type":"end","t_ns":1,"reason":"x","message":""})"
+      << "\n";
   Result<SessionLog> log = ReadSessionLog(path);
   ASSERT_FALSE(log.ok());
   EXPECT_NE(log.error().message.find("line 2"), std::string::npos) << log.error().message;

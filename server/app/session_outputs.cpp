@@ -45,13 +45,16 @@ OutputPaths OutputPaths::In(const std::string& dir) {
 RosMap ToRosMap(const OccupancyGrid& grid) {
   const GridGeometry& g = grid.geometry();
   return ClassifyProbabilities(g.width(), g.height(), g.resolution_m(), g.origin(),
-                               [&](int x, int y) { return grid.Probability({x, y}); });
+                               [&](int x, int y) {
+                                 return grid.Probability({x, y});
+                               });
 }
 
 Result<std::unique_ptr<SessionOutputs>> SessionOutputs::Open(const OutputPaths& paths,
                                                              const sim::World* world,
                                                              const OdometryRecorder& recorder) {
-  Result<std::unique_ptr<TrajectoryWriter>> trajectory = TrajectoryWriter::Open(paths.trajectory_csv);
+  Result<std::unique_ptr<TrajectoryWriter>> trajectory =
+      TrajectoryWriter::Open(paths.trajectory_csv);
   if (!trajectory.ok()) return trajectory.error();
   return std::unique_ptr<SessionOutputs>(
       new SessionOutputs(paths, world, recorder, std::move(trajectory).value()));
@@ -60,7 +63,10 @@ Result<std::unique_ptr<SessionOutputs>> SessionOutputs::Open(const OutputPaths& 
 SessionOutputs::SessionOutputs(OutputPaths paths, const sim::World* world,
                                const OdometryRecorder& recorder,
                                std::unique_ptr<TrajectoryWriter> trajectory)
-    : paths_(std::move(paths)), world_(world), recorder_(recorder), trajectory_(std::move(trajectory)) {}
+    : paths_(std::move(paths)),
+      world_(world),
+      recorder_(recorder),
+      trajectory_(std::move(trajectory)) {}
 
 void SessionOutputs::Keep(Status s) {
   if (!s.ok() && status_.ok()) status_ = std::move(s);

@@ -9,11 +9,10 @@
 
 #include <chrono>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "robot-client/sim/world.h"
 #include "server/app/odometry_recorder.h"

@@ -39,10 +39,14 @@ nlohmann::json LinkJson(const protocol::LinkStats& s) {
 
 const char* ToString(RunEnd end) {
   switch (end) {
-    case RunEnd::kFinished: return "finished";
-    case RunEnd::kStopped: return "stopped";
-    case RunEnd::kLinkLost: return "link-lost";
-    case RunEnd::kFailed: return "failed";
+    case RunEnd::kFinished:
+      return "finished";
+    case RunEnd::kStopped:
+      return "stopped";
+    case RunEnd::kLinkLost:
+      return "link-lost";
+    case RunEnd::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -79,7 +83,8 @@ Result<RunSummary> SessionRunner::Run() {
     }
     config.session.mapping.map_count = *options_.particles;
   }
-  if (options_.connect_timeout_override) config.connect_timeout = *options_.connect_timeout_override;
+  if (options_.connect_timeout_override)
+    config.connect_timeout = *options_.connect_timeout_override;
 
   // 2. The robot endpoint; in simulation the world, whose start is the centre node so that
   // the map's frame is the world's frame.
@@ -88,7 +93,8 @@ Result<RunSummary> SessionRunner::Run() {
   std::optional<sim::World> world;
   if (uri->kind == transport::EndpointKind::kSim) {
     Result<sim::World> w = sim::LoadWorld(uri->world);
-    if (!w.ok()) return MakeError(w.error().code, "--robot " + options_.robot + ": " + w.error().message);
+    if (!w.ok())
+      return MakeError(w.error().code, "--robot " + options_.robot + ": " + w.error().message);
     world = std::move(w).value();
     config.session.explore.area.centre = world->start.Position();
     if (std::abs(world->start.theta) > 1e-9) {
@@ -97,7 +103,8 @@ Result<RunSummary> SessionRunner::Run() {
     }
   } else if (uri->kind == transport::EndpointKind::kTcpListen) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     "--robot: " + options_.robot + " is a listening endpoint; the server connects to the robot");
+                     "--robot: " + options_.robot +
+                         " is a listening endpoint; the server connects to the robot");
   }
   const std::string effective_yaml = AppConfigToYaml(config);
   try {
@@ -111,14 +118,17 @@ Result<RunSummary> SessionRunner::Run() {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec || !std::filesystem::is_directory(out_dir)) {
-    return MakeError(ErrorCode::kInvalidArgument, "--out " + out_dir + ": cannot create the folder" +
-                                         (ec ? ": " + ec.message() : std::string()));
+    return MakeError(ErrorCode::kInvalidArgument, "--out " + out_dir +
+                                                      ": cannot create the folder" +
+                                                      (ec ? ": " + ec.message() : std::string()));
   }
   const OutputPaths paths = OutputPaths::In(out_dir);
   SteadyClock clock;
-  Result<std::unique_ptr<SessionLogWriter>> log_opened = SessionLogWriter::Open(paths.session_log, clock);
+  Result<std::unique_ptr<SessionLogWriter>> log_opened =
+      SessionLogWriter::Open(paths.session_log, clock);
   if (!log_opened.ok()) {
-    return MakeError(ErrorCode::kInvalidArgument, "--out " + out_dir + ": " + log_opened.error().message);
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--out " + out_dir + ": " + log_opened.error().message);
   }
   SessionLogWriter& log = **log_opened;
   log.WriteHeader({kProgram, options_.robot, UtcNow()});
@@ -137,8 +147,8 @@ Result<RunSummary> SessionRunner::Run() {
     Result<std::unique_ptr<ByteStream>> opened = transport::Open(*uri, config.connect_timeout);
     if (!opened.ok()) {
       log.WriteEnd("failed", opened.error().ToString());
-      return MakeError(opened.error().code,
-                       "cannot reach the robot at " + options_.robot + ": " + opened.error().ToString());
+      return MakeError(opened.error().code, "cannot reach the robot at " + options_.robot + ": " +
+                                                opened.error().ToString());
     }
     stream = std::move(opened).value();
   }
@@ -156,8 +166,9 @@ Result<RunSummary> SessionRunner::Run() {
   info("connected to " + ack->name + " at " + options_.robot + "; writing to " + out_dir);
   if (!ack->capabilities.can_move) {
     log.WriteEnd("failed", "the robot cannot move");
-    return MakeError(ErrorCode::kUnsupported, "the robot at " + options_.robot +
-                                                  " says it cannot move (a bench rig): no session possible");
+    return MakeError(ErrorCode::kUnsupported,
+                     "the robot at " + options_.robot +
+                         " says it cannot move (a bench rig): no session possible");
   }
 
   // 5. The session.

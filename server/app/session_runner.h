@@ -9,10 +9,9 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "common/clock.h"
 #include "common/result.h"
@@ -22,37 +21,37 @@
 namespace nxtmap::app {
 
 struct RunOptions {
-  std::string robot;                      // endpoint URI: tcp://, serial://, rfcomm://, sim:WORLD
-  std::string config_path;                // YAML session config; empty: the defaults
-  std::optional<std::uint64_t> seed;      // overrides the config's seed
-  std::optional<int> particles;           // overrides mapping.particles
-  std::string out_dir;                    // created if missing
-  bool realtime_sim = false;              // sim: motions take real time
+  std::string robot;                  // endpoint URI: tcp://, serial://, rfcomm://, sim:WORLD
+  std::string config_path;            // YAML session config; empty: the defaults
+  std::optional<std::uint64_t> seed;  // overrides the config's seed
+  std::optional<int> particles;       // overrides mapping.particles
+  std::string out_dir;                // created if missing
+  bool realtime_sim = false;          // sim: motions take real time
   // Overrides the config's app.connect_timeout_s (opening the link and the handshake).
   std::optional<Duration> connect_timeout_override;
 };
 
 // How a session ended, and the program's exit code for it (server/app/README.md).
 enum class RunEnd {
-  kFinished,   // every reachable node explored                     exit 0
-  kStopped,    // a stop request (Ctrl-C, SIGTERM, the GUI)          exit 128 + signal, or 0
-  kLinkLost,   // the robot stopped answering / went away            exit 4
-  kFailed,     // the robot refused a command, or an output failed   exit 5
+  kFinished,  // every reachable node explored                     exit 0
+  kStopped,   // a stop request (Ctrl-C, SIGTERM, the GUI)          exit 128 + signal, or 0
+  kLinkLost,  // the robot stopped answering / went away            exit 4
+  kFailed,    // the robot refused a command, or an output failed   exit 5
 };
 const char* ToString(RunEnd end);
 
 struct RunSummary {
   RunEnd end = RunEnd::kFinished;
-  std::string message;                  // why it ended, for people
+  std::string message;  // why it ended, for people
   SessionCounters counters;
   double robot_time_s = 0.0;
   double wall_time_s = 0.0;
-  double cpu_time_s = 0.0;              // the whole process (session, link, simulator)
-  double session_cpu_time_s = 0.0;      // the session's thread alone
+  double cpu_time_s = 0.0;          // the whole process (session, link, simulator)
+  double session_cpu_time_s = 0.0;  // the session's thread alone
   std::string out_dir;
   std::string map_yaml;
   std::string map_png;
-  nlohmann::json metrics;               // what metrics.json holds
+  nlohmann::json metrics;  // what metrics.json holds
 };
 
 struct RunProgress {
@@ -65,7 +64,7 @@ struct RunProgress {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual void OnInfo(const std::string& /*line*/) {}     // "connected to ...", warnings
+  virtual void OnInfo(const std::string& /*line*/) {}  // "connected to ...", warnings
   virtual void OnProgress(const RunProgress& /*progress*/) {}
   virtual void OnSnapshot(const std::shared_ptr<const SessionSnapshot>& /*snapshot*/) {}
 };

@@ -25,8 +25,8 @@
 namespace nxtmap::app {
 
 struct SimHostOptions {
-  std::uint64_t seed = 1;   // the simulator's generators (motion and sonar noise)
-  bool realtime = false;    // motions take real time; else as fast as possible
+  std::uint64_t seed = 1;  // the simulator's generators (motion and sonar noise)
+  bool realtime = false;   // motions take real time; else as fast as possible
 };
 
 struct SimTruth {

@@ -75,8 +75,8 @@ Result<std::vector<TrajectoryRow>> ReadTrajectory(const std::string& path) {
   if (!std::getline(in, line)) return MakeError(ErrorCode::kInvalidArgument, path + ": empty file");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kTrajectoryHeader) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     path + ": line 1: expected the header '" + std::string(kTrajectoryHeader) + "'");
+    return MakeError(ErrorCode::kInvalidArgument, path + ": line 1: expected the header '" +
+                                                      std::string(kTrajectoryHeader) + "'");
   }
   std::vector<TrajectoryRow> rows;
   int line_no = 1;
@@ -85,17 +85,20 @@ Result<std::vector<TrajectoryRow>> ReadTrajectory(const std::string& path) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> f = SplitCsv(line);
     const auto bad = [&](const std::string& why) {
-      return MakeError(ErrorCode::kInvalidArgument, path + ": line " + std::to_string(line_no) + ": " + why);
+      return MakeError(ErrorCode::kInvalidArgument,
+                       path + ": line " + std::to_string(line_no) + ": " + why);
     };
     if (f.size() != 10) return bad("expected 10 fields, got " + std::to_string(f.size()));
     double v[10] = {};
     for (int i = 0; i < 7; ++i) {
-      if (!ParseDouble(f[static_cast<std::size_t>(i)], v[i])) return bad("field " + std::to_string(i + 1) + " is not a number");
+      if (!ParseDouble(f[static_cast<std::size_t>(i)], v[i]))
+        return bad("field " + std::to_string(i + 1) + " is not a number");
     }
     TrajectoryRow row{v[0], {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, std::nullopt};
     if (!f[7].empty() || !f[8].empty() || !f[9].empty()) {
       for (int i = 7; i < 10; ++i) {
-        if (!ParseDouble(f[static_cast<std::size_t>(i)], v[i])) return bad("field " + std::to_string(i + 1) + " is not a number");
+        if (!ParseDouble(f[static_cast<std::size_t>(i)], v[i]))
+          return bad("field " + std::to_string(i + 1) + " is not a number");
       }
       row.truth = Pose2{v[7], v[8], v[9]};
     }

@@ -23,7 +23,9 @@ TEST(TrajectoryCsvTest, RoundTripsRowsWithAndWithoutTruth) {
   std::string first, second;
   std::getline(in, first);
   std::getline(in, second);
-  EXPECT_EQ(first, "1.500,0.100000,0.200000,0.300000,0.400000,0.500000,-0.600000,1.000000,2.000000,3.000000");
+  EXPECT_EQ(
+      first,
+      "1.500,0.100000,0.200000,0.300000,0.400000,0.500000,-0.600000,1.000000,2.000000,3.000000");
   EXPECT_EQ(second, "2.000,0.700000,0.800000,0.900000,1.000000,1.100000,1.200000,,,");
 
   Result<std::vector<TrajectoryRow>> rows = ReadTrajectory(path);
@@ -37,7 +39,8 @@ TEST(TrajectoryCsvTest, RoundTripsRowsWithAndWithoutTruth) {
 }
 
 TEST(TrajectoryCsvTest, MalformedRowNamesItsLine) {
-  const std::string path = (std::filesystem::temp_directory_path() / "nxtmap_traj_bad.csv").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "nxtmap_traj_bad.csv").string();
   std::ofstream(path) << kTrajectoryHeader << "\n1,2,3,4,5,6,7,,,\n1,2,x,4,5,6,7,,,\n";
   Result<std::vector<TrajectoryRow>> rows = ReadTrajectory(path);
   ASSERT_FALSE(rows.ok());

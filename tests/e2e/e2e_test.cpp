@@ -117,8 +117,8 @@ TEST_F(SmallSessionTest, MapIsRosMapServerFormatInTheWorldFrame) {
   int counts[256] = {};
   for (std::size_t i = header; i < pgm.size(); ++i) ++counts[static_cast<unsigned char>(pgm[i])];
   EXPECT_EQ(counts[0] + counts[205] + counts[254], 3600);  // trinary only
-  EXPECT_GT(counts[254], 1000);  // much free space was seen...
-  EXPECT_GT(counts[0], 50);      // ...and walls
+  EXPECT_GT(counts[254], 1000);                            // much free space was seen...
+  EXPECT_GT(counts[0], 50);                                // ...and walls
 }
 
 TEST_F(SmallSessionTest, TrajectoryHasOneRowPerSweepWithTruth) {
@@ -155,8 +155,8 @@ TEST_F(SmallSessionTest, MetricsHaveEveryKeyAndEveryReachableNodeWasExplored) {
   EXPECT_GT(m["robot_time_s"].get<double>(), 10.0);
   EXPECT_GE(m["blocked_moves"].get<int>(), 1);
   for (const char* which : {"filter", "odometry_only"}) {
-    for (const char* key : {"occupied_precision", "occupied_recall", "free_accuracy", "coverage",
-                            "path_rms_m"}) {
+    for (const char* key :
+         {"occupied_precision", "occupied_recall", "free_accuracy", "coverage", "path_rms_m"}) {
       EXPECT_TRUE(m["scores"][which].contains(key)) << which << "." << key;
     }
   }
@@ -191,7 +191,7 @@ TEST_F(SmallSessionTest, ReplayReproducesTheMapByteForByte) {
 TEST_F(SmallSessionTest, EvalScoresTheMapAndWritesJson) {
   const std::string json = out_ + "/eval.json";
   const ProcessRun r = Shell(kEval + " --world " + kData + "/small.yaml --map " + out_ +
-                      "/map.yaml --trajectory " + out_ + "/trajectory.csv --json " + json);
+                             "/map.yaml --trajectory " + out_ + "/trajectory.csv --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("occupied precision"), std::string::npos) << r.output;
   const auto j = nlohmann::json::parse(Slurp(json));
@@ -221,7 +221,8 @@ TEST(StoppedSessionTest, SigintStopsTheRobotSavesEverythingAndReplays) {
     _exit(127);
   }
   // Wait until the session log shows the robot answering (the handshake is done).
-  for (int i = 0; i < 100 && Slurp(out + "/session.log").find("\"connect\"") == std::string::npos; ++i) {
+  for (int i = 0; i < 100 && Slurp(out + "/session.log").find("\"connect\"") == std::string::npos;
+       ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
@@ -249,14 +250,14 @@ TEST(BadInputTest, UnknownFlag) {
 
 TEST(BadInputTest, MissingWorldFile) {
   const ProcessRun r = Shell(kServer + " --headless --robot sim:/nonexistent/world.yaml --out " +
-                      FreshDir("noworld").string());
+                             FreshDir("noworld").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent/world.yaml"), std::string::npos) << r.output;
 }
 
 TEST(BadInputTest, MalformedConfigValueNamesTheKey) {
   const ProcessRun r = Shell(kServer + " --headless --robot sim:default --config " + kData +
-                      "/bad_value.yaml --out " + FreshDir("badconfig").string());
+                             "/bad_value.yaml --out " + FreshDir("badconfig").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("mapping.maps"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("many"), std::string::npos) << r.output;
@@ -264,9 +265,11 @@ TEST(BadInputTest, MalformedConfigValueNamesTheKey) {
 
 TEST(BadInputTest, UnreachableRobotWithinTheTimeout) {
   const auto start = std::chrono::steady_clock::now();
-  const ProcessRun r = Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 2 --out " +
-                      FreshDir("unreachable").string());
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const ProcessRun r =
+      Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 2 --out " +
+            FreshDir("unreachable").string());
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.output.find("tcp://127.0.0.1:1"), std::string::npos) << r.output;
   EXPECT_LT(took, 10.0);
@@ -288,7 +291,8 @@ TEST(BadInputTest, HelpNamesEveryFlagAndDefault) {
 }
 
 TEST(BadInputTest, ReplayOfAMissingLog) {
-  const ProcessRun r = Shell(kReplay + " /nonexistent/session.log --out " + FreshDir("noreplay").string());
+  const ProcessRun r =
+      Shell(kReplay + " /nonexistent/session.log --out " + FreshDir("noreplay").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent/session.log"), std::string::npos) << r.output;
 }

@@ -23,7 +23,8 @@ constexpr const char* kDefinitions =
     "  seen cells       cells whose centre is within R of a viewpoint with a clear line of\n"
     "                   sight (no surface in between): what a sweep could have measured.\n"
     "  visible surface  points every half cell along every surface boundary (walls included),\n"
-    "                   inside the map's area, within R of a viewpoint with a clear line of sight.\n"
+    "                   inside the map's area, within R of a viewpoint with a clear line of "
+    "sight.\n"
     "  occupied precision  occupied cells whose centre is within tau of a surface, or inside a\n"
     "                   solid obstacle or outside the walls, / all occupied cells.\n"
     "  occupied recall  visible surface points with an occupied cell centre within tau / all\n"
@@ -46,12 +47,14 @@ int main(int argc, char** argv) {
                            "a simulated world, and the estimated and odometry paths of a "
                            "trajectory.csv against its truth.\n\n") +
                kDefinitions + "\n\nExit codes: 0 scored; 2 bad command line or unreadable input."};
-  app.add_option("--world", world_spec, "The world: a built-in arena name, sim:NAME, or a world file")
+  app.add_option("--world", world_spec,
+                 "The world: a built-in arena name, sim:NAME, or a world file")
       ->required();
   app.add_option("--map", map_path, "The map's YAML (map_server format)")->required();
   app.add_option("--trajectory", trajectory_path,
                  "trajectory.csv of the session (viewpoints and path errors); optional");
-  app.add_option("--json", json_path, "Where to write the scores as JSON (default: scores.json beside the map)");
+  app.add_option("--json", json_path,
+                 "Where to write the scores as JSON (default: scores.json beside the map)");
   app.add_option("--tolerance", options.tolerance_m, "tau, metres")->capture_default_str();
   app.add_option("--range", options.sonar_range_m, "R, metres")->capture_default_str();
   try {
@@ -102,7 +105,8 @@ int main(int argc, char** argv) {
                       {"visible_surface_points", s.visible_surface_points}};
   std::printf("world %s, map %s (%dx%d cells of %.3f m)\n", world->name.c_str(), map_path.c_str(),
               map->width(), map->height(), map->resolution_m());
-  std::printf("occupied precision %.3f  (%d occupied cells)\n", s.occupied_precision, s.occupied_cells);
+  std::printf("occupied precision %.3f  (%d occupied cells)\n", s.occupied_precision,
+              s.occupied_cells);
   std::printf("occupied recall    %.3f  (%d visible surface points)\n", s.occupied_recall,
               s.visible_surface_points);
   std::printf("free accuracy      %.3f  (%d free cells)\n", s.free_accuracy, s.free_cells);
@@ -121,7 +125,8 @@ int main(int argc, char** argv) {
   }
   if (json_path.empty()) {
     const auto slash = map_path.find_last_of('/');
-    json_path = (slash == std::string::npos ? std::string() : map_path.substr(0, slash + 1)) + "scores.json";
+    json_path = (slash == std::string::npos ? std::string() : map_path.substr(0, slash + 1)) +
+                "scores.json";
   }
   std::ofstream out(json_path);
   out << j.dump(2) << "\n";

@@ -71,10 +71,12 @@ int main(int argc, char** argv) {
   int seeds = 5;
   int particles = 0;
   std::string config, out = "out/experiments";
-  CLI::App app{"nxtmap-experiments: simulated sessions on the built-in arenas over several seeds; "
-               "a table of the filter's path error and map scores beside odometry alone's "
-               "(mean ± sample standard deviation)."};
-  app.add_option("--arenas", arenas, "Arenas (built-in names or world files)")->capture_default_str();
+  CLI::App app{
+      "nxtmap-experiments: simulated sessions on the built-in arenas over several seeds; "
+      "a table of the filter's path error and map scores beside odometry alone's "
+      "(mean ± sample standard deviation)."};
+  app.add_option("--arenas", arenas, "Arenas (built-in names or world files)")
+      ->capture_default_str();
   app.add_option("--seeds", seeds, "Seeds 1..N per arena")->capture_default_str();
   app.add_option("--particles", particles, "Maps per session (default: the config's, 100)");
   app.add_option("--config", config, "Session config for every run (default: built-in defaults)");
@@ -104,12 +106,14 @@ int main(int argc, char** argv) {
       const nlohmann::json& m = r->metrics;
       const bool finished = r->end == nxtmap::app::RunEnd::kFinished;
       failures += finished ? 0 : 1;
-      std::fprintf(stderr, "%-14s seed %d: %-8s nodes %d/%d sweeps %d  path RMS filter %.3f odometry %.3f\n",
-                   name.c_str(), seed, nxtmap::app::ToString(r->end), r->counters.nodes_explored,
-                   r->counters.nodes_total, r->counters.sweeps,
-                   m.value(nlohmann::json::json_pointer("/scores/filter/path_rms_m"), 0.0),
-                   m.value(nlohmann::json::json_pointer("/scores/odometry_only/path_rms_m"), 0.0));
-      nlohmann::json row = {{"arena", name}, {"seed", seed}, {"end", nxtmap::app::ToString(r->end)}};
+      std::fprintf(
+          stderr, "%-14s seed %d: %-8s nodes %d/%d sweeps %d  path RMS filter %.3f odometry %.3f\n",
+          name.c_str(), seed, nxtmap::app::ToString(r->end), r->counters.nodes_explored,
+          r->counters.nodes_total, r->counters.sweeps,
+          m.value(nlohmann::json::json_pointer("/scores/filter/path_rms_m"), 0.0),
+          m.value(nlohmann::json::json_pointer("/scores/odometry_only/path_rms_m"), 0.0));
+      nlohmann::json row = {
+          {"arena", name}, {"seed", seed}, {"end", nxtmap::app::ToString(r->end)}};
       for (const auto& [label, pointer] : kColumns) {
         const nlohmann::json::json_pointer p(pointer);
         if (!m.contains(p)) continue;

@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
   nxtmap::app::ProgressPrinter out(stdout, false);
   out.PrintSummary(*summary);
   const std::string live_end = summary->metrics.value("live_end", std::string());
-  const bool same_end = live_end == nxtmap::app::ToString(summary->end) ||
-                        (live_end == "none (crashed)" && summary->end != nxtmap::app::RunEnd::kFailed);
+  const bool same_end =
+      live_end == nxtmap::app::ToString(summary->end) ||
+      (live_end == "none (crashed)" && summary->end != nxtmap::app::RunEnd::kFailed);
   if (!same_end) {
     std::cerr << "nxtmap-replay: the replay ended (" << nxtmap::app::ToString(summary->end)
               << ") unlike the live session (" << live_end << "): " << summary->message << "\n";
