@@ -99,19 +99,32 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   std::filesystem::remove_all(replay_out);
 }
 
-TEST(GuiSessionTest, EmergencyStopEndsARunningSessionAndSavesIt) {
+int Requests(MainWindow& w) {
+  return w.map_view().snapshot() ? w.map_view().snapshot()->session->counters.requests : 0;
+}
+
+// The simulated robot's motions take real time here, so the session is surely mid-way when
+// the test acts.
+app::RunOptions RealtimeSimOptions(const std::string& out_dir) {
+  app::RunOptions o = SimOptions(out_dir);
+  o.realtime_sim = true;
+  return o;
+}
+
+TEST(GuiSessionTest, EmergencyStopCutsARunningSessionShortAndSavesIt) {
   const std::string out = TempDir("estop");
-  MainWindow window(SimOptions(out));
+  MainWindow window(RealtimeSimOptions(out));
   ASSERT_TRUE(window.ConnectRobot());
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs));
   ASSERT_TRUE(window.StartSession());
-  ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return window.map_view().snapshot() && window.map_view().snapshot()->session->counters.sweeps >= 1; },
-      kSessionTimeoutMs));
-  window.EmergencyStop();
+  // The start pose is set; the first sweep, in real time, is under way.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return Requests(window) >= 1; }, kSessionTimeoutMs));
+  Click(window, "emergency_stop");
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kConnectTimeoutMs));
   EXPECT_EQ(window.last_summary()->end, app::RunEnd::kStopped) << window.last_summary()->message;
+  EXPECT_LT(window.last_summary()->counters.nodes_explored, window.last_summary()->counters.nodes_total);
   EXPECT_TRUE(std::filesystem::exists(out + "/map.pgm"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/metrics.json"));
   EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
   std::filesystem::remove_all(out);
 }
@@ -122,18 +135,20 @@ TEST(GuiSessionTest, PauseHoldsTheSessionAndResumeLetsItGoOn) {
   ASSERT_TRUE(window.ConnectRobot());
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs));
   ASSERT_TRUE(window.StartSession());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kRunning; }, kConnectTimeoutMs));
-  ASSERT_TRUE(window.worker().Pause());
-  // Let the current request end; then the session holds.
-  QTest::qWait(300);
-  const int requests = window.map_view().snapshot() ? window.map_view().snapshot()->session->counters.requests : 0;
-  QTest::qWait(300);
-  const int later = window.map_view().snapshot() ? window.map_view().snapshot()->session->counters.requests : 0;
-  EXPECT_EQ(later, requests);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return Requests(window) >= 1; }, kSessionTimeoutMs));
+  Click(window, "pause");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.worker().holding(); }, kSessionTimeoutMs));
   EXPECT_EQ(window.phase(), WorkerPhase::kPaused);
-  ASSERT_TRUE(window.worker().Resume());
+  QTest::qWait(100);  // the last snapshot before the hold reaches the view
+  const int held_at = Requests(window);
+  QTest::qWait(500);
+  EXPECT_EQ(Requests(window), held_at);
+  EXPECT_TRUE(window.worker().holding());
+  EXPECT_EQ(window.findChild<QLabel*>("status_link")->text(), "link: connected");  // kept alive
+  Click(window, "resume");
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs));
   EXPECT_EQ(window.last_summary()->end, app::RunEnd::kFinished);
+  EXPECT_GT(window.last_summary()->counters.requests, held_at);
   std::filesystem::remove_all(out);
 }
 

@@ -157,11 +157,20 @@ QWidget* MainWindow::BuildSessionDock() {
   layout->addWidget(buttons);
 
   connect(connect_, &QPushButton::clicked, this, &MainWindow::ConnectRobot);
-  connect(disconnect_, &QPushButton::clicked, this, [this] { worker_.Disconnect(); });
+  // Each button shows the worker's new phase at once; its reports follow.
+  connect(disconnect_, &QPushButton::clicked, this, [this] {
+    if (worker_.Disconnect()) OnPhase(worker_.phase());
+  });
   connect(start_, &QPushButton::clicked, this, &MainWindow::StartSession);
-  connect(pause_, &QPushButton::clicked, this, [this] { worker_.Pause(); });
-  connect(resume_, &QPushButton::clicked, this, [this] { worker_.Resume(); });
-  connect(stop_, &QPushButton::clicked, this, [this] { worker_.Stop(); });
+  connect(pause_, &QPushButton::clicked, this, [this] {
+    if (worker_.Pause()) OnPhase(worker_.phase());
+  });
+  connect(resume_, &QPushButton::clicked, this, [this] {
+    if (worker_.Resume()) OnPhase(worker_.phase());
+  });
+  connect(stop_, &QPushButton::clicked, this, [this] {
+    if (worker_.Stop()) OnPhase(worker_.phase());
+  });
   connect(estop_, &QPushButton::clicked, this, &MainWindow::EmergencyStop);
   return panel;
 }
@@ -229,11 +238,14 @@ bool MainWindow::ConnectRobot() {
 
 bool MainWindow::StartSession() {
   if (!worker_.Start()) return false;
-  OnPhase(WorkerPhase::kRunning);
+  OnPhase(WorkerPhase::kRunning);  // the worker leaves kConnected at its next poll
   return true;
 }
 
-void MainWindow::EmergencyStop() { worker_.EmergencyStop(); }
+void MainWindow::EmergencyStop() {
+  worker_.EmergencyStop();
+  OnPhase(worker_.phase());
+}
 
 bool MainWindow::ReplayLog(const QString& log_path, const QString& out_dir) {
   if (!worker_.Replay(log_path.toStdString(), out_dir.toStdString())) return false;

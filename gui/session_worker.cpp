@@ -219,6 +219,7 @@ void SessionWorker::WaitWhilePaused(const std::function<void()>& keep_alive) {
   lock.unlock();
   sink_.OnPhase(WorkerPhase::kPaused);
   lock.lock();
+  holding_.store(true);
   while (paused_ && !end_requested_.load()) {
     cv_.wait_for(lock, kIdlePoll);
     if (keep_alive) {
@@ -227,6 +228,7 @@ void SessionWorker::WaitWhilePaused(const std::function<void()>& keep_alive) {
       lock.lock();
     }
   }
+  holding_.store(false);
   const WorkerPhase now = phase_;
   lock.unlock();
   sink_.OnPhase(now);

@@ -72,6 +72,8 @@ class SessionWorker {
   void EmergencyStop();
 
   WorkerPhase phase() const;
+  // True while the session is held by a pause, between two robot requests.
+  bool holding() const { return holding_.load(); }
 
  private:
   void SetPhase(WorkerPhase phase);
@@ -92,6 +94,7 @@ class SessionWorker {
   bool paused_ = false;
   std::atomic<bool> end_requested_{false};   // Stop or EmergencyStop: no further request
   std::atomic<bool> emergency_{false};       // EmergencyStop: also cut the current one short
+  std::atomic<bool> holding_{false};
   std::thread thread_;
 };
 
