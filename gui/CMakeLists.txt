@@ -29,7 +29,8 @@ if(BUILD_TESTING)
   add_library(nxtmap_qt_test_main STATIC qt_test_main.cpp)
   target_link_libraries(nxtmap_qt_test_main PUBLIC Qt5::Widgets GTest::gtest)
   nxtmap_add_test(NAME gui_test
-    SOURCES map_view_test.cpp map_set_panel_test.cpp gui_session_test.cpp
+    SOURCES map_view_test.cpp map_set_panel_test.cpp robot_chooser_test.cpp snapshot_bridge_test.cpp
+            gui_session_test.cpp
     LIBS nxtmap_gui nxtmap_qt_test_main Qt5::Test
     TIMEOUT 120)
 endif()

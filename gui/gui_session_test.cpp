@@ -8,6 +8,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTest>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -149,6 +150,21 @@ TEST(GuiSessionTest, PauseHoldsTheSessionAndResumeLetsItGoOn) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs));
   EXPECT_EQ(window.last_summary()->end, app::RunEnd::kFinished);
   EXPECT_GT(window.last_summary()->counters.requests, held_at);
+  std::filesystem::remove_all(out);
+}
+
+TEST(GuiSessionTest, AnUnreachableRobotIsReportedAndTheWindowIsReadyAgain) {
+  const std::string out = TempDir("unreachable");
+  app::RunOptions o = SimOptions(out);
+  o.robot = "tcp://127.0.0.1:1";
+  o.connect_timeout_override = std::chrono::seconds(2);
+  MainWindow window(o);
+  ASSERT_TRUE(window.ConnectRobot());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.log_text().contains("cannot reach the robot"); }, kConnectTimeoutMs))
+      << window.log_text().toStdString();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
+  EXPECT_TRUE(window.findChild<QPushButton*>("connect")->isEnabled());
+  EXPECT_TRUE(window.findChild<QPushButton*>("emergency_stop")->isEnabled());
   std::filesystem::remove_all(out);
 }
 
