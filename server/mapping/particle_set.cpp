@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "common/check.h"
 #include "server/mapping/parallel_for.h"
@@ -58,10 +59,14 @@ void ParticleSet::WeightSweep(std::span<const SonarReading> readings) {
 
 void ParticleSet::ApplySweep(std::span<const SonarReading> readings) {
   ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
+    // All readings at once, so that a sweep turning in place shares each cell's distance
+    // and bearing (InsertReadings).
+    std::vector<ConeReading> cones;
+    cones.reserve(readings.size());
     for (const SonarReading& reading : readings) {
-      InsertReading(particles_[i].grid, ReadingSensorPose(i, reading), reading.range_m,
-                    options_.sonar);
+      cones.push_back({ReadingSensorPose(i, reading), reading.range_m});
     }
+    InsertReadings(particles_[i].grid, cones, options_.sonar);
   });
 }
 

@@ -1,9 +1,11 @@
 #include "server/mapping/sonar_inserter.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <vector>
 
 #include "common/angle.h"
 #include "server/mapping/fast_math.h"
@@ -11,158 +13,153 @@
 namespace nxtmap {
 namespace {
 
-// Cones at least this wide take the plain per-cell path (the wedge test below assumes a
-// convex sector well inside a half-plane).
-constexpr double kNarrowConeLimitRad = DegToRad(80.0);
+// Readings handled in one pass over their common disc (one bit each in a bearing bin).
+constexpr std::size_t kMaxGroup = 32;
+// Bearing bins over (-pi, pi]: each lists the readings whose cone can hold a bearing in it.
+constexpr int kBearingBins = 256;
+constexpr double kBinsPerRad = kBearingBins / (2.0 * kPi);
+// Slack of the bins and the disc test against rounding; the exact tests follow them.
+constexpr double kBinSlackRad = 1e-9;
+constexpr double kDiscSlack = 1e-9;
 
-// The interval [lo, hi] of dx (relative to the apex) where the row at height dy meets the
-// sector of radius r between the unit edge directions `right` (theta - beta) and `left`
-// (theta + beta); empty when lo > hi.
-struct Interval {
-  double lo, hi;
-};
-
-Interval RowInterval(double dy, double r, Vec2 right, Vec2 left) {
-  const double h_sq = r * r - dy * dy;
-  if (h_sq < 0.0) return {1.0, -1.0};
-  const double h = std::sqrt(h_sq);
-  Interval in{-h, h};
-  // Inside the wedge: cross(right, v) >= 0 and cross(v, left) >= 0, with v = (dx, dy); each
-  // is a * dx + b >= 0.
-  const auto clip = [&in](double a, double b) {
-    if (a > 0.0) {
-      in.lo = std::max(in.lo, -b / a);
-    } else if (a < 0.0) {
-      in.hi = std::min(in.hi, -b / a);
-    } else if (b < 0.0) {
-      in = {1.0, -1.0};
-    }
-  };
-  clip(-right.y, right.x * dy);
-  clip(left.y, -left.x * dy);
-  return in;
+int BearingBin(double bearing_rad) {
+  const int bin = static_cast<int>(std::floor((bearing_rad + kPi) * kBinsPerRad));
+  return std::clamp(bin, 0, kBearingBins - 1);
 }
 
-// Adds `delta` to a cell, making its tile writable on first use; `tile` caches the tile.
-struct TileWriter {
-  OccupancyGrid& grid;
-  OccupancyGrid::Tile* tile = nullptr;
-  int tile_x = std::numeric_limits<int>::min(), tile_y = 0;
-  void Add(CellIndex c, double delta) {
-    const OccupancyGrid::TileIndex t = OccupancyGrid::TileOf(c);
-    if (tile == nullptr || t.x != tile_x || t.y != tile_y) {
-      tile = &grid.MutableTile(t);
-      tile_x = t.x;
-      tile_y = t.y;
-    }
-    OccupancyGrid::AddToCell(*tile, c, delta);
-  }
+// A reading of a group: its axis and how far its cone reaches (seed Algorithm 4, lines
+// 2-3; ReadingExtent).
+struct GroupReading {
+  double theta;
+  double surface_m;
+  double free_m;
 };
+
+// Adds to cells through a cached writable tile (allocated or cloned on first use).
+class TileWriter {
+ public:
+  explicit TileWriter(OccupancyGrid& grid) : grid_(grid) {}
+  OccupancyGrid::Cell& CellAt(CellIndex c) {
+    const OccupancyGrid::TileIndex t = OccupancyGrid::TileOf(c);
+    if (tile_ == nullptr || t.x != tile_x_ || t.y != tile_y_) {
+      tile_ = &grid_.MutableTile(t);
+      tile_x_ = t.x;
+      tile_y_ = t.y;
+    }
+    return (*tile_)[static_cast<std::size_t>(OccupancyGrid::LocalIndex(c))];
+  }
+
+ private:
+  OccupancyGrid& grid_;
+  OccupancyGrid::Tile* tile_ = nullptr;
+  int tile_x_ = std::numeric_limits<int>::min(), tile_y_ = 0;
+};
+
+// Seed Algorithm 4 (algorithms.md "Perception model") for readings that share the sensor
+// position `apex`: every cell within the largest reach is visited once; its distance and
+// bearing (as in the seed's loop: sqrt(dx^2 + dy^2), atan2(dy, dx), FastAtan2 being a few
+// ulp from std::atan2) serve every reading whose cone can hold that bearing, in reading
+// order, so each cell gets exactly the seed's sequence of updates. A cell outside every
+// cone has update 0, so skipping it changes nothing.
+void InsertGroup(OccupancyGrid& grid, Vec2 apex, std::span<const GroupReading> readings,
+                 const SonarOptions& options) {
+  double reach_m = -1.0;
+  std::array<std::uint32_t, kBearingBins> bins{};
+  const double beta = options.half_angle_rad;
+  for (std::size_t k = 0; k < readings.size(); ++k) {
+    if (!(readings[k].surface_m >= 0.0)) continue;  // e.g. v + e < 0: an empty cone
+    reach_m = std::max(reach_m, readings[k].surface_m);
+    const double lo = readings[k].theta - beta - kBinSlackRad;
+    const double hi = readings[k].theta + beta + kBinSlackRad;
+    if (hi - lo >= 2.0 * kPi - 2.0 / kBinsPerRad) {
+      for (std::uint32_t& bin : bins) bin |= std::uint32_t{1} << k;
+      continue;
+    }
+    const int first = static_cast<int>(std::floor((lo + kPi) * kBinsPerRad));
+    const int last = static_cast<int>(std::floor((hi + kPi) * kBinsPerRad));
+    for (int j = first; j <= last; ++j) {
+      bins[static_cast<std::size_t>(((j % kBearingBins) + kBearingBins) % kBearingBins)] |=
+          std::uint32_t{1} << k;
+    }
+  }
+  if (reach_m < 0.0) return;
+
+  const GridGeometry& geometry = grid.geometry();
+  const double reach_sq = reach_m * reach_m * (1.0 + kDiscSlack);
+  const double inv_range = 1.0 / options.range_m, inv_beta = 1.0 / beta;
+  const double p_max = options.p_max;
+  const FastLog& log = FastLog::Get();
+  TileWriter writer(grid);
+
+  const int y0 = std::max(geometry.WorldToCell({0.0, apex.y - reach_m}).y - 1, 0);
+  const int y1 = std::min(geometry.WorldToCell({0.0, apex.y + reach_m}).y + 1, geometry.height() - 1);
+  for (int y = y0; y <= y1; ++y) {
+    const double dy = geometry.CellCentre({0, y}).y - apex.y;
+    const double h_sq = reach_sq - dy * dy;
+    if (h_sq < 0.0) continue;
+    const double h = std::sqrt(h_sq);
+    const int x0 = std::max(geometry.WorldToCell({apex.x - h, 0.0}).x - 1, 0);
+    const int x1 = std::min(geometry.WorldToCell({apex.x + h, 0.0}).x + 1, geometry.width() - 1);
+    for (int x = x0; x <= x1; ++x) {
+      const double dx = geometry.CellCentre({x, y}).x - apex.x;
+      const double d_sq = dx * dx + dy * dy;
+      if (d_sq > reach_sq) continue;
+      const double distance = std::sqrt(d_sq);
+      const double bearing = FastAtan2(dy, dx);
+      // Eq. 3.3's distance term, shared by the readings.
+      const double by_distance = 0.5 + (options.range_m - distance) * inv_range * 0.25;
+      OccupancyGrid::Cell* cell = nullptr;
+      for (std::uint32_t mask = bins[static_cast<std::size_t>(BearingBin(bearing))]; mask != 0;
+           mask &= mask - 1) {
+        const GroupReading& r = readings[static_cast<std::size_t>(std::countr_zero(mask))];
+        // |NormaliseAngle(bearing - theta)|: the difference is within (-2 pi, 2 pi).
+        double off = bearing - r.theta;
+        if (off <= -kPi) off += 2.0 * kPi;
+        if (off > kPi) off -= 2.0 * kPi;
+        const double angle = std::abs(off);
+        if (!(angle <= beta && distance <= r.surface_m)) continue;  // ClassifyConePoint
+        // ConeCertainty (via reciprocals, as ConeCertaintyModel) and SurfaceLogOdds.
+        double s = by_distance + (beta - angle) * inv_beta * 0.25;
+        s = s < 0.5 ? 0.5 : (s > p_max ? p_max : s);
+        const double odds = log(s / (1.0 - s));
+        if (odds == 0.0) continue;
+        if (cell == nullptr) cell = &writer.CellAt({x, y});
+        const double v = static_cast<double>(*cell) + (distance < r.free_m ? -odds : odds);
+        *cell = static_cast<OccupancyGrid::Cell>(
+            v > kLogOddsBound ? kLogOddsBound : (v < -kLogOddsBound ? -kLogOddsBound : v));
+      }
+    }
+  }
+}
 
 }  // namespace
 
-// Seed Algorithm 4 (algorithms.md "Perception model") restricted to the cells that can be
-// in the cone. Each row of cells is cut to the stretch that meets the cone sector (one cell
-// of slack each side), and each remaining cell gets the seed loop's test and update:
-// distance as in ToConePoint, the angle off the axis as atan(across / along) (FastAtan, a
-// few ulp from the seed's atan2 difference), then ConeLogOddsUpdate. A cell outside the
-// sector has update 0, so skipping it changes nothing.
 void InsertReading(OccupancyGrid& grid, const Pose2& sensor_pose,
                    const std::optional<double>& range_m, const SonarOptions& options) {
-  const bool no_echo = IsNoEcho(range_m, options);
-  const double radius_m = no_echo ? options.range_m : *range_m + options.error_m;
-  if (!(radius_m >= 0.0)) return;
-  const GridGeometry& geometry = grid.geometry();
-  const double beta = options.half_angle_rad;
-  TileWriter writer{grid};
+  const ConeReading reading{sensor_pose, range_m};
+  InsertReadings(grid, {&reading, 1}, options);
+}
 
-  if (!(beta < kNarrowConeLimitRad)) {
-    // Wide cones: every cell of the disc's bounding box, with the exact ToConePoint.
-    const CellIndex lo = geometry.WorldToCell({sensor_pose.x - radius_m, sensor_pose.y - radius_m});
-    const CellIndex hi = geometry.WorldToCell({sensor_pose.x + radius_m, sensor_pose.y + radius_m});
-    for (int y = std::max(lo.y, 0); y <= std::min(hi.y, geometry.height() - 1); ++y) {
-      for (int x = std::max(lo.x, 0); x <= std::min(hi.x, geometry.width() - 1); ++x) {
-        const ConePoint p = ToConePoint(sensor_pose, geometry.CellCentre({x, y}));
-        const double delta = ConeLogOddsUpdate(p.distance_m, p.angle_off_axis_rad, range_m, options);
-        if (delta != 0.0) writer.Add({x, y}, delta);
-      }
+// Groups runs of readings with the same sensor position (bit for bit, so that distances
+// and bearings are exactly those each reading alone would get), at most kMaxGroup each.
+void InsertReadings(OccupancyGrid& grid, std::span<const ConeReading> readings,
+                    const SonarOptions& options) {
+  std::array<GroupReading, kMaxGroup> group;
+  std::size_t i = 0;
+  while (i < readings.size()) {
+    const Vec2 apex{readings[i].sensor_pose.x, readings[i].sensor_pose.y};
+    std::size_t n = 0;
+    while (i < readings.size() && n < kMaxGroup && readings[i].sensor_pose.x == apex.x &&
+           readings[i].sensor_pose.y == apex.y) {
+      const ConeExtent extent = ReadingExtent(readings[i].range_m, options);
+      group[n++] = {NormaliseAngle(readings[i].sensor_pose.theta), extent.surface_m, extent.free_m};
+      ++i;
     }
-    return;
-  }
-
-  const double axis_x = std::cos(sensor_pose.theta), axis_y = std::sin(sensor_pose.theta);
-  const Vec2 right{std::cos(sensor_pose.theta - beta), std::sin(sensor_pose.theta - beta)};
-  const Vec2 left{std::cos(sensor_pose.theta + beta), std::sin(sensor_pose.theta + beta)};
-  // The rows the sector spans: its apex, arc ends and (when inside the cone) the arc's
-  // top and bottom; one row of slack each side.
-  double min_dy = 0.0, max_dy = 0.0;
-  for (const Vec2& e : {right, left}) {
-    min_dy = std::min(min_dy, radius_m * e.y);
-    max_dy = std::max(max_dy, radius_m * e.y);
-  }
-  if (std::abs(AngleDiff(kPi / 2, sensor_pose.theta)) <= beta) max_dy = radius_m;
-  if (std::abs(AngleDiff(-kPi / 2, sensor_pose.theta)) <= beta) min_dy = -radius_m;
-  const int y0 = std::max(geometry.WorldToCell({0.0, sensor_pose.y + min_dy}).y - 1, 0);
-  const int y1 = std::min(geometry.WorldToCell({0.0, sensor_pose.y + max_dy}).y + 1,
-                          geometry.height() - 1);
-  const ConeExtent extent = ReadingExtent(range_m, options);
-  const ConeCertaintyModel certainty(options);
-  // atan(across / along) is needed exactly only up to beta; beyond this it only has to
-  // exceed beta, so larger ratios are cut here (for cones up to 20 degrees this keeps the
-  // angle on FastAtanSmall's division-free range).
-  const double max_ratio = std::tan(std::min(beta + DegToRad(1.0), kNarrowConeLimitRad));
-  constexpr double kTinyAlong = 1e-300;
-
-  // Three passes: gather the cells of every row's stretch; compute every cell's update in
-  // one long loop (so the chain sqrt, atan, eq. 3.3, log of one cell overlaps the next
-  // ones); write the non-zero updates tile by tile.
-  struct Candidate {
-    CellIndex cell;
-    double dx, dy;
-  };
-  thread_local std::vector<Candidate> candidates;
-  thread_local std::vector<double> deltas;
-  candidates.clear();
-  for (int y = y0; y <= y1; ++y) {
-    const double dy = geometry.CellCentre({0, y}).y - sensor_pose.y;
-    const Interval in = RowInterval(dy, radius_m, right, left);
-    if (in.lo > in.hi) continue;
-    const int x_first = std::max(geometry.WorldToCell({sensor_pose.x + in.lo, 0.0}).x - 1, 0);
-    const int x_last =
-        std::min(geometry.WorldToCell({sensor_pose.x + in.hi, 0.0}).x + 1, geometry.width() - 1);
-    for (int x = x_first; x <= x_last; ++x) {
-      candidates.push_back({{x, y}, geometry.CellCentre({x, y}).x - sensor_pose.x, dy});
+    if (n == 0) {  // a NaN position matches nothing, not even itself: no cell is in its cone
+      ++i;
+      continue;
     }
-  }
-  deltas.resize(candidates.size());
-
-  const auto compute = [&](auto atan_of_ratio) {
-    const std::size_t n = candidates.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = candidates[i].dx, dy = candidates[i].dy;
-      const double along = dx * axis_x + dy * axis_y;
-      const double across = std::abs(dy * axis_x - dx * axis_y);
-      // Behind the sensor (along <= 0) the ratio is huge or inf and is cut to max_ratio.
-      const double ratio = std::min(across / std::max(along, kTinyAlong), max_ratio);
-      const double angle = along > 0.0 ? atan_of_ratio(ratio) : kPi;
-      const double distance = std::sqrt(dx * dx + dy * dy);
-      // ClassifyConePoint and ConeLogOddsUpdate, as selects rather than branches.
-      const bool inside = angle <= beta && distance <= extent.surface_m;
-      if (!inside) {  // ~1 candidate in 5, at the stretch ends: skip the log
-        deltas[i] = 0.0;
-        continue;
-      }
-      const double odds = SurfaceLogOdds(certainty(distance, angle));
-      deltas[i] = distance < extent.free_m ? -odds : odds;
-    }
-  };
-  if (max_ratio <= kFastAtanSmallMax) {
-    compute([](double t) { return FastAtanSmall(t); });
-  } else {
-    compute([](double t) { return FastAtan(t); });
-  }
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    if (deltas[i] != 0.0) writer.Add(candidates[i].cell, deltas[i]);
+    InsertGroup(grid, apex, {group.data(), n}, options);
   }
 }
 

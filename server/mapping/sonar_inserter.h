@@ -1,9 +1,10 @@
 #pragma once
-// Applies one sonar reading to an occupancy grid (seed Algorithm 4, APPLY_READING). The
-// result equals the seed's whole-grid loop, but only the cells of the bounding box of the
-// cone sector are visited, and only tiles the cone reaches are written.
+// Applies sonar readings to an occupancy grid (seed Algorithm 4, APPLY_READING). The result
+// equals the seed's whole-grid loop, reading after reading, but only the cells within the
+// readings' reach are visited, and only tiles that get an update are written.
 
 #include <optional>
+#include <span>
 
 #include "common/pose2.h"
 #include "server/mapping/occupancy_grid.h"
@@ -11,10 +12,23 @@
 
 namespace nxtmap {
 
+// One reading as the inserter sees it: the sensor's pose (position and acoustic axis) and
+// the range (nullopt = no echo).
+struct ConeReading {
+  Pose2 sensor_pose;
+  std::optional<double> range_m;
+};
+
 // Adds ConeLogOddsUpdate of every grid cell whose centre lies in the cone of a reading
 // `range_m` (nullopt = no echo) taken from `sensor_pose` (position and acoustic axis).
 // Cells outside the cone, and tiles that hold none of its cells, are left untouched.
 void InsertReading(OccupancyGrid& grid, const Pose2& sensor_pose,
                    const std::optional<double>& range_m, const SonarOptions& options);
+
+// InsertReading of every reading, in order, with the same cells as a result. Consecutive
+// readings taken from the same sensor position (a sweep turning in place) share each
+// cell's distance and bearing, computed once for all of them.
+void InsertReadings(OccupancyGrid& grid, std::span<const ConeReading> readings,
+                    const SonarOptions& options);
 
 }  // namespace nxtmap

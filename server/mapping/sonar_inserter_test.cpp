@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "common/rng.h"
 #include "server/mapping/testing/reference_models.h"
@@ -107,8 +108,7 @@ TEST(SonarInserterTest, ReadingsOffTheGridAreClipped) {
 TEST(SonarInserterTest, MatchesTheLiteralSeedLoop) {
   Rng rng(2024);
   const GridGeometry geometry(Vec2{-0.5, -0.4}, 0.02, 50, 45);
-  // The seed's sonar (the division-free atan path), a wider cone (the general atan) and a
-  // very wide one (the plain per-cell path), with other ranges and clamps.
+  // The seed's sonar, a wider cone and a very wide one, with other ranges and clamps.
   SonarOptions wider;
   wider.half_angle_rad = DegToRad(35.0);
   wider.range_m = 0.6;
@@ -144,6 +144,47 @@ TEST(SonarInserterTest, MatchesTheLiteralSeedLoop) {
     for (int y = 0; y < geometry.height(); ++y) {
       for (int x = 0; x < geometry.width(); ++x) {
         ASSERT_NEAR(fast.LogOdds({x, y}), slow.LogOdds({x, y}), 1e-9) << x << "," << y;
+      }
+    }
+  }
+}
+
+// A sweep turning in place (InsertReadings shares distances and bearings across readings
+// of one position): the same cells, bit for bit, as InsertReading one reading after the
+// other, and the seed's whole-grid loop to 1e-9; positions change mid-way and back.
+TEST(SonarInserterTest, SweepInPlaceMatchesReadingByReadingAndTheSeedLoop) {
+  Rng rng(77);
+  const GridGeometry geometry(Vec2{-0.6, -0.55}, 0.02, 60, 55);
+  SonarOptions wide;
+  wide.half_angle_rad = DegToRad(100.0);
+  for (const SonarOptions& sonar : {kSonar, wide}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      OccupancyGrid batch(geometry);
+      for (int i = 0; i < 300; ++i) {
+        batch.SetLogOdds({static_cast<int>(rng.UniformIndex(60)), static_cast<int>(rng.UniformIndex(55))},
+                         rng.Uniform(-5.0, 5.0));
+      }
+      OccupancyGrid single = batch, slow = batch;
+      std::vector<ConeReading> sweep;
+      const Vec2 a{rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3)};
+      const Vec2 b{a.x + 0.013, a.y - 0.007};
+      const double start = rng.Uniform(-kPi, kPi);
+      for (int k = 0; k < 40; ++k) {  // more than one group of 32
+        const Vec2 at = (k >= 10 && k < 14) ? b : a;
+        std::optional<double> range;
+        if (rng.Uniform() < 0.7) range = rng.Uniform(0.05, 0.55);
+        sweep.push_back({MakePose(at.x, at.y, start + k * DegToRad(15.0)), range});
+      }
+      InsertReadings(batch, sweep, sonar);
+      for (const ConeReading& r : sweep) {
+        InsertReading(single, r.sensor_pose, r.range_m, sonar);
+        reference::ApplyReading(slow, r.sensor_pose, r.range_m, sonar);
+      }
+      for (int y = 0; y < geometry.height(); ++y) {
+        for (int x = 0; x < geometry.width(); ++x) {
+          ASSERT_EQ(batch.LogOdds({x, y}), single.LogOdds({x, y})) << x << "," << y;
+          ASSERT_NEAR(batch.LogOdds({x, y}), slow.LogOdds({x, y}), 1e-9) << x << "," << y;
+        }
       }
     }
   }
