@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
@@ -19,6 +20,28 @@
 #include "gui/map_view.h"
 
 namespace {
+
+// Runs the GUI's own event loop (not QTest::qWaitFor, which sleeps 10 ms between its
+// polls and would hide or add gaps) until `done` or `timeout_ms`; false on timeout.
+template <typename Predicate>
+bool RunEventLoopUntil(Predicate done, int timeout_ms) {
+  QEventLoop loop;
+  QElapsedTimer elapsed;
+  elapsed.start();
+  QTimer check;
+  bool met = false;
+  QObject::connect(&check, &QTimer::timeout, [&] {
+    if (done()) {
+      met = true;
+      loop.quit();
+    } else if (elapsed.elapsed() >= timeout_ms) {
+      loop.quit();
+    }
+  });
+  check.start(5);
+  loop.exec();
+  return met;
+}
 
 double ThreadCpuSeconds() {
   timespec t{};
@@ -74,7 +97,7 @@ int main(int argc, char** argv) {
   clock.start();
   probe.start(tick_ms);
   // The same probe with the link idle first: what the machine's load alone costs.
-  QTest::qWait(static_cast<int>(baseline_s * 1000.0));
+  RunEventLoopUntil([] { return false; }, static_cast<int>(baseline_s * 1000.0));
   std::vector<double> idle = gaps_ms;
   gaps_ms.clear();
   std::sort(idle.begin(), idle.end());
@@ -83,7 +106,7 @@ int main(int argc, char** argv) {
   const int deliveries_before = window.bridge().deliveries();
   const double gui_cpu_before = ThreadCpuSeconds();
   window.StartSession();
-  const bool ended = QTest::qWaitFor(
+  const bool ended = RunEventLoopUntil(
       [&] { return window.last_summary().has_value() && window.phase() == WorkerPhase::kIdle; },
       static_cast<int>(timeout_s * 1000.0));
   probe.stop();
