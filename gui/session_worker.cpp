@@ -116,10 +116,24 @@ bool SessionWorker::BeginThread(WorkerPhase phase) {
   return true;
 }
 
+void SessionWorker::Guarded(const std::function<void()>& body) {
+  // An exception must not escape the thread (std::terminate, gui.md 3.2): it ends the
+  // connection or replay with its message, and the window is ready again.
+  try {
+    body();
+  } catch (const std::exception& e) {
+    sink_.OnLog(std::string("internal error, the session ended: ") + e.what(), true);
+    sink_.OnLink({});
+    SetPhase(WorkerPhase::kIdle);
+  }
+}
+
 bool SessionWorker::Connect(app::RunOptions options) {
   if (!BeginThread(WorkerPhase::kConnecting)) return false;
   sink_.OnPhase(WorkerPhase::kConnecting);
-  thread_ = std::thread([this, options = std::move(options)]() mutable { RunConnection(std::move(options)); });
+  thread_ = std::thread([this, options = std::move(options)]() mutable {
+    Guarded([&] { RunConnection(std::move(options)); });
+  });
   return true;
 }
 
@@ -127,7 +141,7 @@ bool SessionWorker::Replay(std::string log_path, std::string out_dir) {
   if (!BeginThread(WorkerPhase::kReplaying)) return false;
   sink_.OnPhase(WorkerPhase::kReplaying);
   thread_ = std::thread([this, log_path = std::move(log_path), out_dir = std::move(out_dir)] {
-    RunReplay(log_path, out_dir);
+    Guarded([&] { RunReplay(log_path, out_dir); });
   });
   return true;
 }

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -78,6 +79,7 @@ class SessionWorker {
  private:
   void SetPhase(WorkerPhase phase);
   bool BeginThread(WorkerPhase phase);
+  void Guarded(const std::function<void()>& body);
   void RunConnection(app::RunOptions options);
   void RunReplay(const std::string& log_path, const std::string& out_dir);
   // Blocks while paused (calling `keep_alive` now and then); returns at once when running.
