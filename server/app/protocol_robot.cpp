@@ -43,9 +43,11 @@ RobotMoveResult ToRobotMoveResult(const protocol::MoveResult& reply) {
 std::string DescribeCommand(const protocol::Message& command) {
   std::string name = protocol::ToString(protocol::TypeOf(command));
   if (const auto* m = std::get_if<protocol::MoveTo>(&command)) {
-    name += " " + FormatPose(m->target);
+    name += ' ';  // (two appends: g++ 12 -O3 warns falsely on " " + string&&)
+    name += FormatPose(m->target);
   } else if (const auto* s = std::get_if<protocol::SetPose>(&command)) {
-    name += " " + FormatPose(s->pose);
+    name += ' ';
+    name += FormatPose(s->pose);
   } else if (const auto* w = std::get_if<protocol::SweepRequest>(&command)) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " (%d readings, %.1f deg apart)", w->count,

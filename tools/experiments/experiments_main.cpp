@@ -64,6 +64,8 @@ const std::vector<std::pair<std::string, std::string>> kColumns = {
     {"CPU s / sweep", "/cpu_time_per_sweep_s"},
 };
 
+const std::string kDifference = "filter - odometry path RMS m";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
   std::map<std::string, Stat> overall;
   nlohmann::json runs = nlohmann::json::array();
   int failures = 0;
+  int filter_better = 0;
   for (const std::string& arena : arenas) {
     for (int seed = 1; seed <= seeds; ++seed) {
       nxtmap::app::RunOptions o;
@@ -114,6 +117,16 @@ int main(int argc, char** argv) {
           m.value(nlohmann::json::json_pointer("/scores/odometry_only/path_rms_m"), 0.0));
       nlohmann::json row = {
           {"arena", name}, {"seed", seed}, {"end", nxtmap::app::ToString(r->end)}};
+      // The paired difference: the same arena, seed and route, with and without the filter.
+      const nlohmann::json::json_pointer filter_rms("/scores/filter/path_rms_m");
+      const nlohmann::json::json_pointer odometry_rms("/scores/odometry_only/path_rms_m");
+      if (m.contains(filter_rms) && m.contains(odometry_rms)) {
+        const double d = m.at(filter_rms).get<double>() - m.at(odometry_rms).get<double>();
+        row[kDifference] = d;
+        per_arena[name][kDifference].Add(d);
+        overall[kDifference].Add(d);
+        filter_better += d < 0 ? 1 : 0;
+      }
       for (const auto& [label, pointer] : kColumns) {
         const nlohmann::json::json_pointer p(pointer);
         if (!m.contains(p)) continue;
@@ -127,14 +140,15 @@ int main(int argc, char** argv) {
   }
 
   std::ostringstream md;
-  md << "| arena | runs finished |";
+  md << "| arena | runs finished | " << kDifference << " |";
   for (const auto& [label, pointer] : kColumns) md << " " << label << " |";
-  md << "\n|---|---|";
+  md << "\n|---|---|---|";
   for (std::size_t i = 0; i < kColumns.size(); ++i) md << "---|";
   md << "\n";
   const auto row = [&](const std::string& name, std::map<std::string, Stat>& stats, int finished,
                        int total) {
-    md << "| " << name << " | " << finished << "/" << total << " |";
+    md << "| " << name << " | " << finished << "/" << total << " | "
+       << stats[kDifference].Format("%.4f") << " |";
     for (const auto& [label, pointer] : kColumns) md << " " << stats[label].Format() << " |";
     md << "\n";
   };
@@ -155,8 +169,11 @@ int main(int argc, char** argv) {
   std::ofstream(out + "/results.md") << md.str();
   std::ofstream(out + "/results.json") << nlohmann::json{{"runs", runs}}.dump(2) << "\n";
   std::cout << md.str();
-  std::printf("\nfilter path RMS %s m vs odometry %s m over %zu runs; %d not finished\n",
-              overall["filter path RMS m"].Format("%.4f").c_str(),
-              overall["odometry path RMS m"].Format("%.4f").c_str(), runs.size(), failures);
+  std::printf(
+      "\nfilter path RMS %s m vs odometry %s m over %zu runs (paired difference %s m; the "
+      "filter better in %d runs); %d not finished\n",
+      overall["filter path RMS m"].Format("%.4f").c_str(),
+      overall["odometry path RMS m"].Format("%.4f").c_str(), runs.size(),
+      overall[kDifference].Format("%.4f").c_str(), filter_better, failures);
   return failures == 0 ? 0 : 1;
 }
