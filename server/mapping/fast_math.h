@@ -62,8 +62,9 @@ inline double FastAtan2(double y, double x) {
                      4.328810604912902668951e+02) * z + 4.853903996359136964868e+02) * z +
                    1.945506571482613964425e+02;
   double a = (reduce ? kPiOver4 : 0.0) + ((u * (z * p / q) + u) + (reduce ? 0.5 * kMoreBits : 0.0));
-  if (ay > ax) a = (kPiOver2 - a) + kMoreBits;
-  if (x < 0.0) a = kPi - a;
+  // The octant's symmetries as selects: the signs change from cell to cell of a disc.
+  a = ay > ax ? (kPiOver2 - a) + kMoreBits : a;
+  a = x < 0.0 ? kPi - a : a;
   return y < 0.0 ? -a : a;
 }
 

@@ -22,9 +22,10 @@ constexpr double kBinsPerRad = kBearingBins / (2.0 * kPi);
 constexpr double kBinSlackRad = 1e-9;
 constexpr double kDiscSlack = 1e-9;
 
+// Truncation is floor here: bearing + pi >= 0 (FastAtan2 is within [-pi, pi]).
 int BearingBin(double bearing_rad) {
-  const int bin = static_cast<int>(std::floor((bearing_rad + kPi) * kBinsPerRad));
-  return std::clamp(bin, 0, kBearingBins - 1);
+  const int bin = static_cast<int>((bearing_rad + kPi) * kBinsPerRad);
+  return bin < kBearingBins ? bin : kBearingBins - 1;
 }
 
 // A reading of a group: its axis and how far its cone reaches (seed Algorithm 4, lines
