@@ -36,23 +36,31 @@ struct GroupReading {
   double free_m;
 };
 
-// Adds to cells through a cached writable tile (allocated or cloned on first use).
-class TileWriter {
+// The cells of one tile at a time: read through the tile as it is, written through
+// MutableTile (allocated or cloned) only when a cell gets an update.
+class TileCursor {
  public:
-  explicit TileWriter(OccupancyGrid& grid) : grid_(grid) {}
-  OccupancyGrid::Cell& CellAt(CellIndex c) {
+  explicit TileCursor(OccupancyGrid& grid) : grid_(grid) {}
+  OccupancyGrid::Cell Read(CellIndex c) {
     const OccupancyGrid::TileIndex t = OccupancyGrid::TileOf(c);
-    if (tile_ == nullptr || t.x != tile_x_ || t.y != tile_y_) {
-      tile_ = &grid_.MutableTile(t);
+    if (t.x != tile_x_ || t.y != tile_y_) {
       tile_x_ = t.x;
       tile_y_ = t.y;
+      read_ = grid_.TileAt(t);
+      write_ = nullptr;
     }
-    return (*tile_)[static_cast<std::size_t>(OccupancyGrid::LocalIndex(c))];
+    return read_ == nullptr ? 0.0f : (*read_)[static_cast<std::size_t>(OccupancyGrid::LocalIndex(c))];
+  }
+  // After Read(c).
+  void Write(CellIndex c, OccupancyGrid::Cell value) {
+    if (write_ == nullptr) read_ = write_ = &grid_.MutableTile(OccupancyGrid::TileOf(c));
+    (*write_)[static_cast<std::size_t>(OccupancyGrid::LocalIndex(c))] = value;
   }
 
  private:
   OccupancyGrid& grid_;
-  OccupancyGrid::Tile* tile_ = nullptr;
+  const OccupancyGrid::Tile* read_ = nullptr;
+  OccupancyGrid::Tile* write_ = nullptr;
   int tile_x_ = std::numeric_limits<int>::min(), tile_y_ = 0;
 };
 
@@ -90,7 +98,7 @@ void InsertGroup(OccupancyGrid& grid, Vec2 apex, std::span<const GroupReading> r
   const double inv_range = 1.0 / options.range_m, inv_beta = 1.0 / beta;
   const double p_max = options.p_max;
   const FastLog& log = FastLog::Get();
-  TileWriter writer(grid);
+  TileCursor cursor(grid);
 
   const int y0 = std::max(geometry.WorldToCell({0.0, apex.y - reach_m}).y - 1, 0);
   const int y1 = std::min(geometry.WorldToCell({0.0, apex.y + reach_m}).y + 1, geometry.height() - 1);
@@ -109,26 +117,30 @@ void InsertGroup(OccupancyGrid& grid, Vec2 apex, std::span<const GroupReading> r
       const double bearing = FastAtan2(dy, dx);
       // Eq. 3.3's distance term, shared by the readings.
       const double by_distance = 0.5 + (options.range_m - distance) * inv_range * 0.25;
-      OccupancyGrid::Cell* cell = nullptr;
+      // The cell's value through the updates (OccupancyGrid::AddToCell each), written once.
+      const CellIndex c{x, y};
+      OccupancyGrid::Cell value = cursor.Read(c);
+      bool changed = false;
       for (std::uint32_t mask = bins[static_cast<std::size_t>(BearingBin(bearing))]; mask != 0;
            mask &= mask - 1) {
         const GroupReading& r = readings[static_cast<std::size_t>(std::countr_zero(mask))];
         // |NormaliseAngle(bearing - theta)|: the difference is within (-2 pi, 2 pi).
         double off = bearing - r.theta;
-        if (off <= -kPi) off += 2.0 * kPi;
-        if (off > kPi) off -= 2.0 * kPi;
+        off = off <= -kPi ? off + 2.0 * kPi : off;
+        off = off > kPi ? off - 2.0 * kPi : off;
         const double angle = std::abs(off);
         if (!(angle <= beta && distance <= r.surface_m)) continue;  // ClassifyConePoint
-        // ConeCertainty (via reciprocals, as ConeCertaintyModel) and SurfaceLogOdds.
+        // ConeCertainty (via reciprocals, as ConeCertaintyModel) and SurfaceLogOdds; an
+        // update of 0 (s = 0.5) leaves the cell as it is.
         double s = by_distance + (beta - angle) * inv_beta * 0.25;
         s = s < 0.5 ? 0.5 : (s > p_max ? p_max : s);
         const double odds = log(s / (1.0 - s));
-        if (odds == 0.0) continue;
-        if (cell == nullptr) cell = &writer.CellAt({x, y});
-        const double v = static_cast<double>(*cell) + (distance < r.free_m ? -odds : odds);
-        *cell = static_cast<OccupancyGrid::Cell>(
+        changed |= odds != 0.0;
+        const double v = static_cast<double>(value) + (distance < r.free_m ? -odds : odds);
+        value = static_cast<OccupancyGrid::Cell>(
             v > kLogOddsBound ? kLogOddsBound : (v < -kLogOddsBound ? -kLogOddsBound : v));
       }
+      if (changed) cursor.Write(c, value);
     }
   }
 }
