@@ -15,6 +15,7 @@ add_library(nxtmap_app
   replay.cpp
   replay_robot.cpp
   rgb_image.cpp
+  robot_link.cpp
   ros_map.cpp
   session_core.cpp
   session_log.cpp

@@ -25,12 +25,14 @@ AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) 
   AppConfig c;
   c.session = ReadSessionOptions(reader);
   const ConfigReader app = reader.Section(kAppSection);
-  app.RejectUnknownKeys(
-      {"connect_timeout_s", "move_timeout_s", "sweep_timeout_s", "reply_timeout_s"});
+  app.RejectUnknownKeys({"connect_timeout_s", "move_timeout_s", "sweep_timeout_s",
+                         "reply_timeout_s", "reconnect_for_s"});
   c.connect_timeout = ReadSeconds(app, "connect_timeout_s", c.connect_timeout);
   c.robot.move_timeout = ReadSeconds(app, "move_timeout_s", c.robot.move_timeout);
   c.robot.sweep_timeout = ReadSeconds(app, "sweep_timeout_s", c.robot.sweep_timeout);
   c.robot.reply_timeout = ReadSeconds(app, "reply_timeout_s", c.robot.reply_timeout);
+  c.reconnect_for = FromSeconds(
+      app.Get<double>("reconnect_for_s", ToSeconds(c.reconnect_for), NonNegative<double>()));
   return c;
 }
 
@@ -47,7 +49,8 @@ std::string AppConfigToYaml(const AppConfig& c) {
          "app:\n  connect_timeout_s: " + Seconds(c.connect_timeout) +
          "\n  move_timeout_s: " + Seconds(c.robot.move_timeout) +
          "\n  sweep_timeout_s: " + Seconds(c.robot.sweep_timeout) +
-         "\n  reply_timeout_s: " + Seconds(c.robot.reply_timeout) + "\n";
+         "\n  reply_timeout_s: " + Seconds(c.robot.reply_timeout) +
+         "\n  reconnect_for_s: " + Seconds(c.reconnect_for) + "\n";
 }
 
 }  // namespace nxtmap::app

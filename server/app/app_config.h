@@ -6,6 +6,7 @@
 //     move_timeout_s: 60       # one MOVE_TO until its MOVE_RESULT
 //     sweep_timeout_s: 120     # one sweep until its last reading
 //     reply_timeout_s: 10      # GET_POSE, SET_POSE, STOP
+//     reconnect_for_s: 30      # a dropped link is reopened for this long (0: never)
 // A bad value or unknown key throws ConfigError naming the key path.
 
 #include <string>
@@ -21,6 +22,7 @@ inline constexpr const char* kAppSection = "app";
 struct AppConfig {
   SessionOptions session;
   Duration connect_timeout = std::chrono::seconds(5);
+  Duration reconnect_for = std::chrono::seconds(30);
   ProtocolRobotOptions robot;
 };
 

@@ -71,7 +71,7 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
     Result<protocol::Message> message = protocol::Decode(*type, frame->payload());
     if (!message.ok()) return bad(message.error().ToString());
     if (IsLinkHousekeeping(*message)) continue;
-    events.push_back({outgoing, std::move(message).value(), i});
+    events.push_back({outgoing, std::move(message).value(), i, f.connection});
   }
   return ReplayRobot(std::move(events));
 }
@@ -96,11 +96,18 @@ Status ReplayRobot::ExpectCommand(const protocol::Message& command) {
                                                DescribeCommand(command) + ", the log has " +
                                                DescribeCommand(logged));
   }
+  command_ = logged;
+  command_connection_ = events_[cursor_].connection;
   ++cursor_;
   return {};
 }
 
 Result<protocol::Message> ReplayRobot::NextReply(const protocol::Message& command) {
+  while (cursor_ < events_.size() && events_[cursor_].outgoing && command_ &&
+         events_[cursor_].message == *command_ &&
+         events_[cursor_].connection != command_connection_) {
+    command_connection_ = events_[cursor_++].connection;  // sent again after a reconnect
+  }
   if (cursor_ < events_.size() && events_[cursor_].outgoing) {
     const bool stopped = std::holds_alternative<protocol::Stop>(events_[cursor_].message);
     return MakeError(stopped ? ErrorCode::kCancelled : ErrorCode::kTimeout,

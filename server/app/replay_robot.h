@@ -36,6 +36,7 @@ class ReplayRobot final : public Robot {
     bool outgoing = false;  // server -> robot
     protocol::Message message;
     std::size_t frame_index = 0;  // in the log's frames
+    int connection = 0;           // the link it went over (session_log.h "connect")
   };
 
  private:
@@ -47,6 +48,10 @@ class ReplayRobot final : public Robot {
 
   std::vector<Event> events_;
   std::size_t cursor_ = 0;
+  // The command being answered, and the link it was last sent over: the live server sends
+  // a command again after a reconnect (robot_link.h), which the replay passes over.
+  std::optional<protocol::Message> command_;
+  int command_connection_ = 0;
 };
 
 }  // namespace nxtmap::app

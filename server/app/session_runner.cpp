@@ -10,6 +10,7 @@
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
 #include "server/app/app_config.h"
+#include "server/app/robot_link.h"
 #include "server/app/session_core.h"
 #include "server/app/sim_host.h"
 
@@ -17,7 +18,6 @@ namespace nxtmap::app {
 namespace {
 
 constexpr const char* kProgram = "nxtmap-server 0.1.0";
-constexpr const char* kServerName = "nxtmap-server";
 
 std::string UtcNow() {
   const std::time_t t = std::time(nullptr);
@@ -134,37 +134,36 @@ Result<RunSummary> SessionRunner::Run() {
   log.WriteHeader({kProgram, options_.robot, UtcNow()});
   log.WriteConfig(config.session.seed, effective_yaml);
 
-  // 4. The link.
+  // 4. The link: the simulated robot's stream once, or the endpoint, opened again after
+  // a drop (robot_link.h).
   std::unique_ptr<SimHost> sim_host;
-  std::unique_ptr<ByteStream> stream;
+  RobotLink::Opener opener;
+  RobotLinkOptions link_options{config.connect_timeout, config.reconnect_for, config.robot};
   if (world) {
     Result<std::unique_ptr<SimHost>> host =
         SimHost::Start(*world, {config.session.seed, options_.realtime_sim});
     if (!host.ok()) return host.error();
     sim_host = std::move(host).value();
-    stream = sim_host->TakeServerStream();
+    opener = [&sim_host](Duration) -> Result<std::unique_ptr<ByteStream>> {
+      std::unique_ptr<ByteStream> stream = sim_host->TakeServerStream();
+      if (!stream) return MakeError(ErrorCode::kDisconnected, "the simulated robot's link is gone");
+      return stream;
+    };
+    link_options.reconnect_for = Duration::zero();  // nothing to reconnect to in process
   } else {
-    Result<std::unique_ptr<ByteStream>> opened = transport::Open(*uri, config.connect_timeout);
-    if (!opened.ok()) {
-      log.WriteEnd("failed", opened.error().ToString());
-      return MakeError(opened.error().code, "cannot reach the robot at " + options_.robot + ": " +
-                                                opened.error().ToString());
-    }
-    stream = std::move(opened).value();
+    opener = [uri = *uri](Duration timeout) { return transport::Open(uri, timeout); };
   }
-  protocol::Connection connection(*stream, clock);
-  connection.SetFrameTap(log.Tap());
-  log.WriteConnect(stream->Describe());
-  protocol::Hello hello;
-  hello.name = kServerName;
-  Result<protocol::HelloAck> ack = protocol::Handshake(connection, hello, config.connect_timeout);
-  if (!ack.ok()) {
-    log.WriteEnd("failed", ack.error().ToString());
-    return MakeError(ack.error().code, "no handshake with the robot at " + options_.robot + ": " +
-                                           ack.error().ToString());
+  Result<std::unique_ptr<RobotLink>> linked =
+      RobotLink::Connect(opener, link_options, log, clock, &stop_, info);
+  if (!linked.ok()) {
+    log.WriteEnd("failed", linked.error().ToString());
+    return MakeError(linked.error().code, "cannot reach the robot at " + options_.robot + ": " +
+                                              linked.error().ToString());
   }
-  info("connected to " + ack->name + " at " + options_.robot + "; writing to " + out_dir);
-  if (!ack->capabilities.can_move) {
+  RobotLink& robot = **linked;
+  const protocol::HelloAck ack = robot.hello();
+  info("connected to " + ack.name + " at " + options_.robot + "; writing to " + out_dir);
+  if (!ack.capabilities.can_move) {
     log.WriteEnd("failed", "the robot cannot move");
     return MakeError(ErrorCode::kUnsupported,
                      "the robot at " + options_.robot +
@@ -172,7 +171,6 @@ Result<RunSummary> SessionRunner::Run() {
   }
 
   // 5. The session.
-  ProtocolRobot robot(connection, config.robot, &stop_);
   const auto wall_start = std::chrono::steady_clock::now();
   const auto robot_time = [&]() -> double {
     if (sim_host) return sim_host->Truth().robot_time_s;
@@ -202,7 +200,7 @@ Result<RunSummary> SessionRunner::Run() {
   in.observer = observer_;
   in.metrics_base = {{"program", kProgram},
                      {"robot", options_.robot},
-                     {"robot_name", ack->name},
+                     {"robot_name", ack.name},
                      {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)}};
   RunSummary summary = RunSessionCore(in);
 
@@ -212,7 +210,8 @@ Result<RunSummary> SessionRunner::Run() {
       info("warning: could not stop the robot: " + stopped.error().ToString());
     }
   }
-  summary.metrics["link"] = LinkJson(connection.stats());
+  summary.metrics["link"] = LinkJson(robot.stats());
+  summary.metrics["link"]["reconnects"] = robot.reconnects();
   if (Status s = WriteJson(paths.metrics_json, summary.metrics); !s.ok()) {
     info("warning: " + s.error().ToString());
   }
