@@ -1,7 +1,7 @@
 // nxtmap-server: the mapping server. With --headless it runs one whole mapping session
 // against a robot endpoint and saves the maps (server/app/README.md); without it, the GUI.
 // Exit codes: 0 finished; 2 bad command line or config (nothing run); 3 robot unreachable
-// or no handshake; 4 link lost during the session; 5 the session failed (a robot error, an
+// or no handshake; 4 link lost for good; 5 the session failed (a robot error, an
 // output that could not be written); 128 + N stopped by signal N (SIGINT 130, SIGTERM
 // 143), everything saved.
 
@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
       "end and writes map.pgm/map.yaml (ROS map_server format), map.png, trajectory.csv, "
       "session.log and metrics.json to --out.\n\n"
       "Exit codes: 0 exploration finished; 2 bad command line, config or world; 3 robot "
-      "unreachable or no handshake; 4 link lost during the session; 5 session failed; "
+      "unreachable or no handshake; 4 link lost for good (no new link within app.reconnect_for_s); "
+      "5 session failed; "
       "128+N stopped by signal N (Ctrl-C: 130), everything saved."};
   app.add_flag("--headless", headless, "Run one session without a window (the GUI is the default)");
   app.add_option("--robot", options.robot,
