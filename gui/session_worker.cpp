@@ -1,38 +1,22 @@
 #include "gui/session_worker.h"
 
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 
-#include "common/angle.h"
 #include "gui/gui_session_core.h"
+#include "gui/live_link.h"
 #include "protocol/transport/endpoint_uri.h"
-#include "protocol/transport/open.h"
-#include "server/app/app_config.h"
 #include "server/app/protocol_robot.h"
 #include "server/app/replay_robot.h"
 #include "server/app/session_log.h"
 #include "server/app/session_outputs.h"
-#include "server/app/sim_host.h"
 
 namespace nxtmap::gui {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
-constexpr const char* kServerName = "nxtmap-server";
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);        // link upkeep while idle/paused
-constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
-
-std::string UtcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 nlohmann::json LinkJson(const protocol::LinkStats& s) {
   return {{"frames_sent", s.frames_sent},       {"frames_received", s.frames_received},
@@ -40,34 +24,6 @@ nlohmann::json LinkJson(const protocol::LinkStats& s) {
           {"framing_errors", s.framing_errors}, {"seq_gaps", s.seq_gaps},
           {"duplicates", s.duplicates},         {"smoothed_rtt_s", s.smoothed_rtt_s}};
 }
-
-// Delegates to the real stream and, during the connection's waits (a long move or sweep),
-// lets the link's state be reported now and then.
-class ReportingStream final : public ByteStream {
- public:
-  explicit ReportingStream(std::unique_ptr<ByteStream> inner) : inner_(std::move(inner)) {}
-  void SetReporter(std::function<void()> report) { report_ = std::move(report); }
-
-  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override {
-    Result<std::size_t> r = inner_->ReadSome(out, timeout);
-    if (report_ && Clock::now() - last_report_ >= kLinkReportInterval) {
-      last_report_ = Clock::now();
-      report_();
-    }
-    return r;
-  }
-  Status WriteAll(std::span<const std::uint8_t> bytes, Duration timeout) override {
-    return inner_->WriteAll(bytes, timeout);
-  }
-  void Close() override { inner_->Close(); }
-  bool IsOpen() const override { return inner_->IsOpen(); }
-  std::string Describe() const override { return inner_->Describe(); }
-
- private:
-  std::unique_ptr<ByteStream> inner_;
-  std::function<void()> report_;
-  Clock::time_point last_report_{};
-};
 
 }  // namespace
 
@@ -260,112 +216,33 @@ bool SessionWorker::WaitForStart(const std::function<void()>& keep_alive) {
 }
 
 void SessionWorker::RunConnection(app::RunOptions options) {
-  const auto fail = [&](const std::string& message) {
-    sink_.OnLog(message, true);
+  Result<std::unique_ptr<LiveLink>> opened =
+      LiveLink::Open(options, [&](const std::string& line) { sink_.OnLog(line, false); });
+  if (!opened.ok()) {
+    sink_.OnLog(opened.error().message, true);
     sink_.OnLink({});
     SetPhase(WorkerPhase::kIdle);
-  };
-
-  // 1-3 as the headless server (session_runner.cpp): the config, the robot endpoint and
-  // world, the output folder and its session log.
-  app::AppConfig config;
-  try {
-    if (!options.config_path.empty()) config = app::LoadAppConfigFile(options.config_path);
-  } catch (const ConfigError& e) {
-    return fail(e.what());
+    return;
   }
-  if (options.seed) config.session.seed = *options.seed;
-  if (options.particles) {
-    if (*options.particles <= 0) return fail("particles: must be > 0, got " + std::to_string(*options.particles));
-    config.session.mapping.map_count = *options.particles;
-  }
-  if (options.connect_timeout_override) config.connect_timeout = *options.connect_timeout_override;
-  Result<transport::EndpointUri> uri = transport::ParseEndpointUri(options.robot);
-  if (!uri.ok()) return fail("robot: " + uri.error().message);
-  std::shared_ptr<const sim::World> world;
-  if (uri->kind == transport::EndpointKind::kSim) {
-    Result<sim::World> w = sim::LoadWorld(uri->world);
-    if (!w.ok()) return fail("robot " + options.robot + ": " + w.error().message);
-    world = std::make_shared<const sim::World>(std::move(w).value());
-    config.session.explore.area.centre = world->start.Position();
-    if (std::abs(world->start.theta) > 1e-9) {
-      sink_.OnLog("warning: the world's start heading is " + std::to_string(RadToDeg(world->start.theta)) +
-                      " deg; the maps start at heading 0, so the map is rotated against the world",
-                  false);
-    }
-  } else if (uri->kind == transport::EndpointKind::kTcpListen) {
-    return fail("robot: " + options.robot + " is a listening endpoint; the server connects to the robot");
-  }
-  const std::string effective_yaml = app::AppConfigToYaml(config);
-  try {
-    config = app::ParseAppConfigText(effective_yaml, "effective config");
-  } catch (const ConfigError& e) {
-    return fail(e.what());
-  }
-  const std::string out_dir = options.out_dir.empty() ? app::DefaultOutDir() : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec || !std::filesystem::is_directory(out_dir)) return fail("output folder " + out_dir + ": cannot create it");
-  const app::OutputPaths paths = app::OutputPaths::In(out_dir);
-  SteadyClock clock;
-  Result<std::unique_ptr<app::SessionLogWriter>> log_opened = app::SessionLogWriter::Open(paths.session_log, clock);
-  if (!log_opened.ok()) return fail("output folder " + out_dir + ": " + log_opened.error().message);
-  app::SessionLogWriter& log = **log_opened;
-  log.WriteHeader({kProgram, options.robot, UtcNow()});
-  log.WriteConfig(config.session.seed, effective_yaml);
-
-  // 4. The link.
-  sink_.OnLog("connecting to " + options.robot, false);
-  std::unique_ptr<app::SimHost> sim_host;
-  std::unique_ptr<ByteStream> raw;
-  if (world) {
-    Result<std::unique_ptr<app::SimHost>> host = app::SimHost::Start(*world, {config.session.seed, options.realtime_sim});
-    if (!host.ok()) return fail(host.error().ToString());
-    sim_host = std::move(host).value();
-    raw = sim_host->TakeServerStream();
-  } else {
-    Result<std::unique_ptr<ByteStream>> opened = transport::Open(*uri, config.connect_timeout);
-    if (!opened.ok()) {
-      log.WriteEnd("failed", opened.error().ToString());
-      return fail("cannot reach the robot at " + options.robot + ": " + opened.error().ToString());
-    }
-    raw = std::move(opened).value();
-  }
-  ReportingStream stream(std::move(raw));
-  protocol::Connection connection(stream, clock);
-  connection.SetFrameTap(log.Tap());
-  const std::string endpoint = stream.Describe();
-  const auto report_link = [&] { sink_.OnLink({true, connection.state(), connection.stats(), endpoint}); };
-  stream.SetReporter(report_link);
-  log.WriteConnect(endpoint);
-  protocol::Hello hello;
-  hello.name = kServerName;
-  Result<protocol::HelloAck> ack = protocol::Handshake(connection, hello, config.connect_timeout);
-  if (!ack.ok()) {
-    log.WriteEnd("failed", ack.error().ToString());
-    return fail("no handshake with the robot at " + options.robot + ": " + ack.error().ToString());
-  }
-  if (!ack->capabilities.can_move) {
-    log.WriteEnd("failed", "the robot cannot move");
-    return fail("the robot at " + options.robot + " says it cannot move (a bench rig): no session possible");
-  }
-  sink_.OnLog("connected to " + ack->name + " at " + options.robot + "; writing to " + out_dir, false);
+  LiveLink& link = **opened;
+  const auto report_link = [&] { sink_.OnLink(link.Report()); };
+  link.SetReporter(report_link);
   SetPhase(WorkerPhase::kConnected);
   report_link();
   const auto keep_alive = [&] {
-    if (Status s = connection.Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
+    if (Status s = link.connection().Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
     report_link();
   };
 
-  // 5. Wait for Start; then the session, as RunSessionCore with the GUI's hooks.
-  app::ProtocolRobot robot(connection, config.robot, &emergency_);
+  // Wait for Start; then the session, as app::RunSessionCore with the GUI's hooks.
+  app::ProtocolRobot robot(link.connection(), link.config().robot, &emergency_);
   if (!WaitForStart(keep_alive)) {
     if (emergency_.load()) {
       if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
         sink_.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
       }
     }
-    log.WriteEnd("stopped", "disconnected before a session started");
+    link.log().WriteEnd("stopped", "disconnected before a session started");
     sink_.OnLog("disconnected", false);
     sink_.OnLink({});
     SetPhase(WorkerPhase::kIdle);
@@ -377,36 +254,20 @@ void SessionWorker::RunConnection(app::RunOptions options) {
   }
   sink_.OnPhase(phase());
   sink_.OnLog("session started", false);
-  const auto wall_start = Clock::now();
-  const std::function<double()> robot_time = [&]() -> double {
-    if (sim_host) return sim_host->Truth().robot_time_s;
-    return std::chrono::duration<double>(Clock::now() - wall_start).count();
-  };
+  link.StartSessionClock();
   app::CoreInputs in;
-  in.config = config;
+  in.config = link.config();
   in.robot = &robot;
-  in.world = world.get();
-  in.paths = paths;
-  in.log = &log;
-  in.note_for_sweep = [&](int index) {
-    app::SweepNote note;
-    note.index = index;
-    note.t_ns = log.SinceStartNs(clock.Now());
-    if (sim_host) {
-      const app::SimTruth truth = sim_host->Truth();
-      note.robot_time_s = truth.robot_time_s;
-      note.truth = truth.true_pose;
-    } else {
-      note.robot_time_s = robot_time();
-    }
-    return note;
-  };
-  in.robot_time_s = robot_time;
+  in.world = link.world().get();
+  in.paths = link.paths();
+  in.log = &link.log();
+  in.note_for_sweep = [&](int index) { return link.NoteForSweep(index); };
+  in.robot_time_s = [&] { return link.RobotTimeS(); };
   in.stop = &end_requested_;
   in.metrics_base = {{"program", kProgram},
-                     {"robot", options.robot},
-                     {"robot_name", ack->name},
-                     {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)}};
+                     {"robot", link.robot_uri()},
+                     {"robot_name", link.robot_name()},
+                     {"world", link.world() ? nlohmann::json(link.world()->name) : nlohmann::json(nullptr)}};
   GuiCoreHooks hooks;
   hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink_.OnSnapshot(std::move(v)); };
   hooks.log = [&](const std::string& line, bool error) { sink_.OnLog(line, error); };
@@ -414,21 +275,25 @@ void SessionWorker::RunConnection(app::RunOptions options) {
     WaitWhilePaused(keep_alive);
     report_link();
   };
-  app::RunSummary summary = RunGuiSessionCore(in, hooks, world);
+  app::RunSummary summary = RunGuiSessionCore(in, hooks, link.world());
 
-  // 6. Stop the robot (however the session ended) unless the link is gone; metrics.
+  // Stop the robot (however the session ended) unless the link is gone; metrics.
   if (summary.end != app::RunEnd::kLinkLost) {
     if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
       sink_.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
     }
   }
-  summary.metrics["link"] = LinkJson(connection.stats());
-  if (Status s = app::WriteJson(paths.metrics_json, summary.metrics); !s.ok()) sink_.OnLog(s.error().ToString(), true);
-  report_link();
-  sink_.OnLog(std::string("session ") + ToString(summary.end) + ": " + summary.message + "; outputs in " + out_dir,
+  summary.metrics["link"] = LinkJson(link.connection().stats());
+  if (Status s = app::WriteJson(link.paths().metrics_json, summary.metrics); !s.ok()) {
+    sink_.OnLog(s.error().ToString(), true);
+  }
+  LinkReport last = link.Report();
+  sink_.OnLog(std::string("session ") + ToString(summary.end) + ": " + summary.message + "; outputs in " +
+                  link.paths().dir,
               summary.end == app::RunEnd::kFailed || summary.end == app::RunEnd::kLinkLost);
   sink_.OnSummary(summary);
-  sink_.OnLink({false, connection.state(), connection.stats(), endpoint});
+  last.open = false;
+  sink_.OnLink(last);
   SetPhase(WorkerPhase::kIdle);
 }
 
