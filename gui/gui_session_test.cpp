@@ -82,6 +82,15 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   for (const char* f : {"map.pgm", "map.yaml", "map.png", "trajectory.csv", "session.log", "metrics.json"}) {
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / f)) << f;
   }
+  // The same session headless (the server's own runner) writes the same files.
+  const std::string headless_out = TempDir("headless");
+  app::SessionRunner headless(SimOptions(headless_out));
+  ASSERT_TRUE(headless.Run().ok());
+  for (const char* f : {"map.pgm", "map.yaml", "odometry_map.pgm", "trajectory.csv"}) {
+    EXPECT_FALSE(ReadAll(out + "/" + f).empty()) << f;
+    EXPECT_TRUE(ReadAll(out + "/" + f) == ReadAll(headless_out + "/" + f)) << f;
+  }
+  std::filesystem::remove_all(headless_out);
   // Saving the best map from the window writes exactly the headless map.pgm.
   const std::string stem = (std::filesystem::path(out) / "saved").string();
   ASSERT_TRUE(SaveRosMap(*window.map_view().snapshot(), last.best_index, stem).ok());
