@@ -3,35 +3,10 @@
 #include <chrono>
 #include <cstdio>
 
-#include "common/rng.h"
-#include "server/app/odometry_recorder.h"
-#include "server/app/session_outputs.h"
 #include "server/session/session.h"
 
 namespace nxtmap::gui {
 namespace {
-
-using app::RunEnd;
-using app::RunSummary;
-
-// As app::RunSessionCore classifies a robot error.
-RunEnd EndFor(const Error& e) {
-  switch (e.code) {
-    case ErrorCode::kCancelled: return RunEnd::kStopped;
-    case ErrorCode::kTimeout:
-    case ErrorCode::kDisconnected:
-    case ErrorCode::kIo: return RunEnd::kLinkLost;
-    default: return RunEnd::kFailed;
-  }
-}
-
-nlohmann::json NodesJson(const SearchNodes& nodes) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const SearchNode& n : nodes.nodes()) {
-    list.push_back({{"x", n.position.x}, {"y", n.position.y}, {"explored", n.explored}});
-  }
-  return list;
-}
 
 std::string Format(const char* format, auto... args) {
   char buf[256];
@@ -113,114 +88,13 @@ class ViewPublisher final : public SessionObserver {
 
 }  // namespace
 
-RunSummary RunGuiSessionCore(const app::CoreInputs& in, const GuiCoreHooks& hooks,
-                             std::shared_ptr<const sim::World> world) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = app::ProcessCpuSeconds(), thread_start = app::ThreadCpuSeconds();
-  RunSummary summary;
-  summary.out_dir = in.paths.dir;
-  summary.map_yaml = in.paths.map_yaml;
-  summary.map_png = in.paths.map_png;
-
-  const SessionOptions& options = in.config.session;
-  const GridGeometry geometry = GridGeometry::Centred(options.explore.area.centre, options.mapping.grid);
-  std::unique_ptr<app::SessionOutputs> outputs;
-  app::OdometryRecorder recorder(*in.robot, geometry, options.mapping.sonar,
-                                 [&](int index, const std::vector<SonarReading>&) {
-                                   app::SweepNote note = in.note_for_sweep ? in.note_for_sweep(index) : app::SweepNote{};
-                                   note.index = index;
-                                   if (in.log != nullptr) in.log->WriteSweep(note);
-                                   if (outputs) outputs->NoteSweep(note);
-                                 });
-  Result<std::unique_ptr<app::SessionOutputs>> opened = app::SessionOutputs::Open(in.paths, in.world, recorder);
-  if (!opened.ok()) {
-    summary.end = RunEnd::kFailed;
-    summary.message = opened.error().ToString();
-    if (in.log != nullptr) in.log->WriteEnd(ToString(summary.end), summary.message);
-    return summary;
-  }
-  outputs = std::move(opened).value();
-
-  Rng rng(options.seed);
-  Session session(options, recorder, rng);
-  ViewPublisher publisher(session, hooks, std::move(world), in.robot_time_s);
-  session.AddObserver(outputs.get());
-  session.AddObserver(&publisher);
-  publisher.OnSnapshot(session.snapshot());
-
-  bool stopped_by_request = false;
-  for (;;) {
-    if (in.stop != nullptr && in.stop->load()) {
-      stopped_by_request = true;
-      break;
-    }
-    if (hooks.before_step) hooks.before_step();
-    if (in.stop != nullptr && in.stop->load()) {
-      stopped_by_request = true;
-      break;
-    }
-    if (!session.Step()) break;
-  }
-
-  if (session.IsFinished()) {
-    summary.end = RunEnd::kFinished;
-    summary.message = "exploration finished: every reachable node explored";
-  } else if (stopped_by_request) {
-    summary.end = RunEnd::kStopped;
-    summary.message = "stopped on request";
-  } else if (session.error()) {
-    summary.end = EndFor(*session.error());
-    summary.message = summary.end == RunEnd::kStopped ? "stopped on request" : session.error()->ToString();
-  } else {
-    summary.end = RunEnd::kFailed;
-    summary.message = "the session ended in phase " + std::string(ToString(session.phase()));
-  }
-
-  if (Status s = outputs->Finish(); !s.ok()) {
-    summary.end = RunEnd::kFailed;
-    summary.message = "writing the outputs failed: " + s.error().ToString();
-  }
-  const std::shared_ptr<const SessionSnapshot> last = session.snapshot();
-  summary.counters = last->counters;
-  summary.robot_time_s = in.robot_time_s ? in.robot_time_s() : outputs->last_robot_time_s();
-  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  summary.cpu_time_s = app::ProcessCpuSeconds() - cpu_start;
-  summary.session_cpu_time_s = app::ThreadCpuSeconds() - thread_start;
-
-  // The same fields as the headless metrics.json (server/app/session_core.cpp).
-  nlohmann::json m = in.metrics_base.is_object() ? in.metrics_base : nlohmann::json::object();
-  const int sweeps = summary.counters.sweeps;
-  m["end"] = ToString(summary.end);
-  m["message"] = summary.message;
-  m["maps"] = options.mapping.map_count;
-  m["seed"] = options.seed;
-  m["nodes_explored"] = summary.counters.nodes_explored;
-  m["nodes_total"] = summary.counters.nodes_total;
-  m["blocked_moves"] = summary.counters.blocked_moves;
-  m["sweeps"] = sweeps;
-  m["requests"] = summary.counters.requests;
-  m["robot_time_s"] = summary.robot_time_s;
-  m["wall_time_s"] = summary.wall_time_s;
-  m["cpu_time_s"] = summary.cpu_time_s;
-  m["session_cpu_time_s"] = summary.session_cpu_time_s;
-  m["wall_time_per_sweep_s"] = sweeps > 0 ? summary.wall_time_s / sweeps : 0.0;
-  m["cpu_time_per_sweep_s"] = sweeps > 0 ? summary.cpu_time_s / sweeps : 0.0;
-  m["nodes"] = NodesJson(last->nodes);
-  m["scores"] = outputs->Scores();
-  m["filter"] = outputs->FilterDiagnostics();
-  m["outputs"] = {{"map_yaml", in.paths.map_yaml},
-                  {"map_pgm", in.paths.map_pgm},
-                  {"map_png", in.paths.map_png},
-                  {"odometry_map_yaml", in.paths.odometry_map_yaml},
-                  {"trajectory_csv", in.paths.trajectory_csv},
-                  {"session_log", in.paths.session_log}};
-  if (Status s = app::WriteJson(in.paths.metrics_json, m); !s.ok() && summary.end != RunEnd::kFailed) {
-    summary.end = RunEnd::kFailed;
-    summary.message = "writing metrics.json failed: " + s.error().ToString();
-  }
-  summary.metrics = std::move(m);
-  if (in.log != nullptr) in.log->WriteEnd(ToString(summary.end), summary.message);
-  return summary;
+app::RunSummary RunGuiSessionCore(app::CoreInputs in, const GuiCoreHooks& hooks,
+                                  std::shared_ptr<const sim::World> world) {
+  in.make_observer = [&](const Session& session) -> std::unique_ptr<SessionObserver> {
+    return std::make_unique<ViewPublisher>(session, hooks, world, in.robot_time_s);
+  };
+  in.before_step = hooks.before_step;
+  return app::RunSessionCore(in);
 }
 
 }  // namespace nxtmap::gui

@@ -1,9 +1,9 @@
 #pragma once
-// The GUI's run of one session (live or replayed) on the worker thread: the same steps and
-// the same outputs as app::RunSessionCore (server/app/session_core.h: SessionOutputs, the
-// OdometryRecorder, metrics.json with the same fields), plus what the GUI needs and the
-// headless core does not expose: every map's grid and the session's events (N_eff, blocked
-// moves, resampling) for the view and the log pane, and a pause between robot requests.
+// The GUI's run of one session (live or replayed) on the worker thread: app::RunSessionCore
+// (server/app/session_core.h) itself, so the same steps and the same outputs, with the GUI's
+// hooks: an observer that turns every step into a ViewSnapshot (every map's grid) and the
+// session's events (N_eff, blocked moves, resampling) into log lines, and a pause between
+// robot requests.
 
 #include <atomic>
 #include <functional>
@@ -26,7 +26,8 @@ struct GuiCoreHooks {
 };
 
 // `in.stop` is honoured before every request; `world` (may be null) is in.world's owner.
-app::RunSummary RunGuiSessionCore(const app::CoreInputs& in, const GuiCoreHooks& hooks,
+// Sets in.make_observer and in.before_step from `hooks`.
+app::RunSummary RunGuiSessionCore(app::CoreInputs in, const GuiCoreHooks& hooks,
                                   std::shared_ptr<const sim::World> world);
 
 }  // namespace nxtmap::gui

@@ -92,8 +92,11 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   SnapshotForwarder forwarder(in.observer);
   session.AddObserver(outputs.get());
   session.AddObserver(&forwarder);
+  std::unique_ptr<SessionObserver> watcher = in.make_observer ? in.make_observer(session) : nullptr;
+  if (watcher) session.AddObserver(watcher.get());
   // The initial state, so that a session stopped before its first step saves its empty maps.
   outputs->OnSnapshot(session.snapshot());
+  if (watcher) watcher->OnSnapshot(session.snapshot());
 
   const auto progress = [&] {
     if (in.observer == nullptr) return;
@@ -102,10 +105,18 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   };
   progress();
   bool stopped_by_request = false;
+  const auto stop_requested = [&] { return in.stop != nullptr && in.stop->load(); };
   for (;;) {
-    if (in.stop != nullptr && in.stop->load()) {
+    if (stop_requested()) {
       stopped_by_request = true;
       break;
+    }
+    if (in.before_step) {
+      in.before_step();
+      if (stop_requested()) {
+        stopped_by_request = true;
+        break;
+      }
     }
     if (!session.Step()) break;
     progress();

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "robot-client/sim/world.h"
@@ -29,6 +30,13 @@ struct CoreInputs {
   const std::atomic<bool>* stop = nullptr;
   RunObserver* observer = nullptr;
   nlohmann::json metrics_base;  // fields of metrics.json known beforehand
+  // Optional, for a watcher that needs more than snapshots (the GUI: every map's grid and
+  // the session's events). Called once the Session exists; the observer it returns is
+  // attached after the outputs, is given the initial snapshot, and lives until the run ends.
+  std::function<std::unique_ptr<SessionObserver>(const Session& session)> make_observer;
+  // Optional: called before every Session::Step (and `stop` read again after it), e.g. to
+  // hold the session while the user has paused it, keeping the link alive.
+  std::function<void()> before_step;
 };
 
 // Runs the session to its end; never fails before the session ran (errors are outputs
