@@ -157,7 +157,15 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
   o.explore = ReadExploreOptions(root.Section(kExploreSection));
 
   const ConfigReader s = root.Section(kSessionSection);
-  s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts"});
+  s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts", "synchronise_to"});
+  const std::string sync = s.Get<std::string>("synchronise_to", "best");
+  if (sync == "best") {
+    o.synchronise_to = SynchroniseTo::kBestMap;
+  } else if (sync == "weighted_mean") {
+    o.synchronise_to = SynchroniseTo::kWeightedMean;
+  } else {
+    s.Fail("synchronise_to", "expected best or weighted_mean, got '" + sync + "'");
+  }
   o.seed = s.Get<unsigned long>("seed", o.seed);
   o.max_back_off_attempts =
       s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, Positive<int>());
@@ -225,7 +233,9 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "  sweep:\n"
     << "    count: " << o.sweep.count << "\n"
     << "    step_deg: " << Degrees(o.sweep.step_rad) << "\n"
-    << "  max_back_off_attempts: " << o.max_back_off_attempts << "\n";
+    << "  max_back_off_attempts: " << o.max_back_off_attempts << "\n"
+    << "  synchronise_to: "
+    << (o.synchronise_to == SynchroniseTo::kWeightedMean ? "weighted_mean" : "best") << "\n";
   return y.str();
 }
 

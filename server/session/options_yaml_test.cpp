@@ -52,6 +52,7 @@ void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
   EXPECT_EQ(a.sweep.step_rad, b.sweep.step_rad);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.max_back_off_attempts, b.max_back_off_attempts);
+  EXPECT_EQ(a.synchronise_to, b.synchronise_to);
 }
 
 TEST(OptionsYamlTest, EmptyDocumentGivesDefaults) {
@@ -97,6 +98,7 @@ session:
   seed: 18446744073709551615
   sweep: {count: 12, step_deg: 30}
   max_back_off_attempts: 5
+  synchronise_to: weighted_mean
 )");
   EXPECT_EQ(o.mapping.map_count, 50);
   EXPECT_EQ(o.mapping.thread_count, 2);
@@ -120,6 +122,7 @@ session:
   EXPECT_EQ(o.sweep.count, 12);
   EXPECT_EQ(o.sweep.step_rad, DegToRad(30.0));
   EXPECT_EQ(o.max_back_off_attempts, 5);
+  EXPECT_EQ(o.synchronise_to, SynchroniseTo::kWeightedMean);
 }
 
 TEST(OptionsYamlTest, WrittenOptionsLoadBackExactly) {
@@ -133,6 +136,7 @@ TEST(OptionsYamlTest, WrittenOptionsLoadBackExactly) {
   o.explore.area.centre = {-0.25, 1e-3};
   o.sweep.step_rad = DegToRad(7.5);
   o.seed = 1234567890123ull;
+  o.synchronise_to = SynchroniseTo::kWeightedMean;
   ExpectSame(Load(SessionOptionsToYaml(o)), o);
   // An angle no degree value maps to exactly (0.3 rad) comes back to within an ulp.
   o.mapping.sonar.half_angle_rad = 0.3;
@@ -175,6 +179,7 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
       {"session:\n  sweep:\n    count: 0\n", "session.sweep.count: must be > 0"},
       {"session:\n  sweep:\n    step_deg: 400\n", "session.sweep.step_deg: must be in (0, 360]"},
       {"session:\n  max_back_off_attempts: 0\n", "session.max_back_off_attempts: must be > 0"},
+      {"session:\n  synchronise_to: median\n", "session.synchronise_to: expected best or weighted_mean, got 'median'"},
       {"mapping: 3\n", "mapping: expected a mapping of keys to values"},
   };
   for (const Case& c : cases) {

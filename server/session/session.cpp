@@ -142,7 +142,9 @@ void Session::DoPoseAfterSweep() {
 // carried through the sweep's in-place turn (see session.h).
 void Session::DoSynchronise() {
   const std::size_t best_index = maps_.BestIndex();
-  const Pose2 best = maps_[best_index].pose;
+  const Pose2 best = options_.synchronise_to == SynchroniseTo::kWeightedMean
+                         ? maps_.WeightedMeanPose()
+                         : maps_[best_index].pose;
   const Pose2& reference = maps_.odom_reference();
   // Exactly `best` when the sweep ended where it began, without the rounding of Compose.
   const Pose2 set_pose = pose_after_sweep_ == reference
@@ -211,11 +213,10 @@ void Session::DoBackOff() {
   ++back_off_attempts_;
   const BlockedEvent event{blocked_target_, current_node_, moved->odom_pose, true};
   for (SessionObserver* o : observers_) o->OnBlocked(event);
-  if (back_off_attempts_ >= options_.max_back_off_attempts) {
-    Fail(MakeError(ErrorCode::kDevice,
-                   "blocked " + std::to_string(back_off_attempts_) +
-                       " times moving back to search node " + std::to_string(current_node_)));
-  }
+  // Stuck between two nodes (an obstacle the sonar stop sees both ways): rather than end
+  // the session, sweep where the robot stands and plan again from the node it set out
+  // from; the next move starts from the robot's real odometry pose (TargetFor).
+  if (back_off_attempts_ >= options_.max_back_off_attempts) phase_ = SessionPhase::kSweep;
 }
 
 Pose2 Session::TargetFor(NodeId node) const {

@@ -26,7 +26,8 @@
 //
 // A robot error stops the session in kFailed; the error and everything recorded so far
 // stay available. A move back to the previous node that is blocked too is retried up to
-// SessionOptions::max_back_off_attempts times, then the session fails (kDevice).
+// SessionOptions::max_back_off_attempts times; then the robot sweeps where it stands and
+// a new route is planned from the previous node, so a stuck robot never ends a session.
 
 #include <cstddef>
 #include <memory>

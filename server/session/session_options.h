@@ -12,9 +12,15 @@
 namespace nxtmap {
 
 // How often the session re-orders the move back to the previous node after a blocked move
-// (seed 3.3 "Route Traversal") before it gives up: the way back was free a moment ago, so
-// a second block means the robot is stuck.
+// (seed 3.3 "Route Traversal") before it sweeps where the robot stands: the way back was
+// free a moment ago, so a repeated block means the robot is stuck there.
 inline constexpr int kDefaultBackOffAttempts = 3;
+
+// The pose the robot is synchronised to after every sweep. kBestMap is the seed's (4.3,
+// the default); kWeightedMean (ParticleSet::WeightedMeanPose) is our option: when the
+// weights are nearly flat the best map is close to a random pick, and the mean is not
+// (measured in tools/experiments/README.md).
+enum class SynchroniseTo { kBestMap, kWeightedMean };
 
 struct SessionOptions {
   ParticleSetOptions mapping;
@@ -26,6 +32,7 @@ struct SessionOptions {
   // options written to a session log reproduce the run.
   std::uint64_t seed = 1;
   int max_back_off_attempts = kDefaultBackOffAttempts;
+  SynchroniseTo synchronise_to = SynchroniseTo::kBestMap;
 };
 
 }  // namespace nxtmap

@@ -238,6 +238,35 @@ TEST(SessionTest, SynchronisesToTheBestMapAfterEverySweep) {
               1e-12);
 }
 
+TEST(SessionTest, WeightedMeanOptionSynchronisesToTheMeanPose) {
+  ScriptedRobot robot(SquareRoom(1.6), MakePose(0.0, 0.0, 0.0));
+  Rng rng(5);
+  SessionOptions options = TestOptions();
+  options.synchronise_to = SynchroniseTo::kWeightedMean;
+  Session session(options, robot, rng);
+  int syncs = 0;
+  bool differs_from_best = false;
+  while (!session.IsFinished() && !session.IsFailed()) {
+    const bool syncing = session.phase() == SessionPhase::kSynchronise;
+    const Pose2 mean = session.maps().WeightedMeanPose();
+    const Pose2 best = session.maps().Best().pose;
+    session.Step();
+    if (syncing) {
+      ++syncs;
+      ASSERT_EQ(robot.requests().back().kind, RequestKind::kSetPose);
+      const Pose2 set = robot.requests().back().pose;
+      EXPECT_NEAR(set.x, mean.x, 1e-12);
+      EXPECT_NEAR(set.y, mean.y, 1e-12);
+      EXPECT_NEAR(AngleDiff(set.theta, mean.theta), 0.0, 1e-12);
+      EXPECT_EQ(session.maps().odom_reference(), mean);
+      differs_from_best |= Distance(mean.Position(), best.Position()) > 1e-6;
+    }
+  }
+  ASSERT_TRUE(session.IsFinished());
+  EXPECT_GT(syncs, 1);
+  EXPECT_TRUE(differs_from_best);  // otherwise the test could not tell the options apart
+}
+
 TEST(SessionTest, SynchronisingCarriesTheBestPoseThroughTheSweepTurn) {
   ScriptedRobotOptions ro;
   ro.sweep_returns = false;  // the robot stays at the last reading's heading
@@ -391,7 +420,7 @@ TEST(SessionTest, ErrorOnTheFirstRequest) {
   EXPECT_EQ(session.snapshot()->counters.sweeps, 0);
 }
 
-TEST(SessionTest, BlockedBackOffIsRetriedThenGivesUp) {
+TEST(SessionTest, BlockedBackOffIsRetriedThenSweepsWhereItStands) {
   // Request 4 is the first MoveTo (east); 5 and 6 are the moves back to the centre.
   ScriptedRobotOptions ro;
   ro.blocked_at = {4, 5, 6};
@@ -419,12 +448,17 @@ TEST(SessionTest, BlockedBackOffIsRetriedThenGivesUp) {
     SessionOptions options = TestOptions();
     options.max_back_off_attempts = 2;
     Session session(options, robot, rng);
+    Recorder rec;
+    session.AddObserver(&rec);
     session.Run(1000);
-    ASSERT_TRUE(session.IsFailed());
-    EXPECT_EQ(session.error()->code, ErrorCode::kDevice);
-    EXPECT_NE(session.error()->message.find("moving back to search node"), std::string::npos)
-        << session.error()->message;
-    EXPECT_EQ(robot.requests().size(), 7u);
+    // Two blocked moves back, then a sweep where the robot stands (request 7), and the
+    // session goes on to finish instead of failing.
+    ASSERT_TRUE(session.IsFinished()) << ToString(session.phase());
+    ASSERT_GE(robot.requests().size(), 9u);
+    EXPECT_EQ(robot.requests()[7].kind, RequestKind::kSweep);
+    ASSERT_GE(rec.blocked.size(), 3u);
+    EXPECT_TRUE(rec.blocked[2].backing_off);
+    EXPECT_FALSE(session.IsFailed());
   }
 }
 
