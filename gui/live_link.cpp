@@ -15,7 +15,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
-constexpr const char* kServerName = "nxtmap-server";
 constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
 
 std::string UtcNow() {
@@ -30,11 +29,11 @@ std::string UtcNow() {
 }  // namespace
 
 // Delegates to the real stream and, during the connection's waits, lets the link's state
-// be reported now and then.
+// be reported now and then (through `report`, which outlives the stream; empty: no report).
 class LiveLink::ReportingStream final : public ByteStream {
  public:
-  explicit ReportingStream(std::unique_ptr<ByteStream> inner) : inner_(std::move(inner)) {}
-  void SetReporter(std::function<void()> report) { report_ = std::move(report); }
+  ReportingStream(std::unique_ptr<ByteStream> inner, const std::function<void()>& report)
+      : inner_(std::move(inner)), report_(report) {}
 
   Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override {
     Result<std::size_t> r = inner_->ReadSome(out, timeout);
@@ -53,14 +52,15 @@ class LiveLink::ReportingStream final : public ByteStream {
 
  private:
   std::unique_ptr<ByteStream> inner_;
-  std::function<void()> report_;
+  const std::function<void()>& report_;
   Clock::time_point last_report_{};
 };
 
 LiveLink::~LiveLink() = default;
 
 Result<std::unique_ptr<LiveLink>> LiveLink::Open(const app::RunOptions& options,
-                                                   const std::function<void(const std::string&)>& note) {
+                                                   const std::function<void(const std::string&)>& note,
+                                                   const std::atomic<bool>* cut_short) {
   std::unique_ptr<LiveLink> link(new LiveLink());
   link->robot_uri_ = options.robot;
   app::AppConfig& config = link->config_;
@@ -114,49 +114,51 @@ Result<std::unique_ptr<LiveLink>> LiveLink::Open(const app::RunOptions& options,
   link->log_->WriteConfig(config.session.seed, effective_yaml);
 
   note("connecting to " + options.robot);
-  std::unique_ptr<ByteStream> raw;
+  app::RobotLink::Opener opener;
+  app::RobotLinkOptions link_options{config.connect_timeout, config.reconnect_for, config.robot};
+  LiveLink* self = link.get();
   if (link->world_) {
     Result<std::unique_ptr<app::SimHost>> host =
         app::SimHost::Start(*link->world_, {config.session.seed, options.realtime_sim});
     if (!host.ok()) return host.error();
     link->sim_host_ = std::move(host).value();
-    raw = link->sim_host_->TakeServerStream();
+    opener = [self](Duration) -> Result<std::unique_ptr<ByteStream>> {
+      std::unique_ptr<ByteStream> stream = self->sim_host_->TakeServerStream();
+      if (!stream) return MakeError(ErrorCode::kDisconnected, "the simulated robot's link is gone");
+      return std::unique_ptr<ByteStream>(std::make_unique<ReportingStream>(std::move(stream), self->report_));
+    };
+    link_options.reconnect_for = Duration::zero();  // nothing to reconnect to in process
   } else {
-    Result<std::unique_ptr<ByteStream>> opened = transport::Open(*uri, config.connect_timeout);
-    if (!opened.ok()) {
-      link->log_->WriteEnd("failed", opened.error().ToString());
-      return MakeError(opened.error().code,
-                       "cannot reach the robot at " + options.robot + ": " + opened.error().ToString());
-    }
-    raw = std::move(opened).value();
+    opener = [self, uri = *uri](Duration timeout) -> Result<std::unique_ptr<ByteStream>> {
+      Result<std::unique_ptr<ByteStream>> stream = transport::Open(uri, timeout);
+      if (!stream.ok()) return stream.error();
+      return std::unique_ptr<ByteStream>(std::make_unique<ReportingStream>(std::move(stream).value(), self->report_));
+    };
   }
-  link->stream_ = std::make_unique<ReportingStream>(std::move(raw));
-  link->connection_ = std::make_unique<protocol::Connection>(*link->stream_, link->clock_);
-  link->connection_->SetFrameTap(link->log_->Tap());
-  link->log_->WriteConnect(link->stream_->Describe());
-  protocol::Hello hello;
-  hello.name = kServerName;
-  Result<protocol::HelloAck> ack = protocol::Handshake(*link->connection_, hello, config.connect_timeout);
-  if (!ack.ok()) {
-    link->log_->WriteEnd("failed", ack.error().ToString());
-    return MakeError(ack.error().code,
-                     "no handshake with the robot at " + options.robot + ": " + ack.error().ToString());
+  Result<std::unique_ptr<app::RobotLink>> linked =
+      app::RobotLink::Connect(opener, link_options, *link->log_, link->clock_, cut_short, note);
+  if (!linked.ok()) {
+    link->log_->WriteEnd("failed", linked.error().ToString());
+    return MakeError(linked.error().code,
+                     "cannot reach the robot at " + options.robot + ": " + linked.error().ToString());
   }
-  if (!ack->capabilities.can_move) {
+  link->robot_ = std::move(linked).value();
+  const protocol::HelloAck& ack = link->robot_->hello();
+  if (!ack.capabilities.can_move) {
     link->log_->WriteEnd("failed", "the robot cannot move");
     return MakeError(ErrorCode::kUnsupported,
                      "the robot at " + options.robot + " says it cannot move (a bench rig): no session possible");
   }
-  link->robot_name_ = ack->name;
-  note("connected to " + ack->name + " at " + options.robot + "; writing to " + out_dir);
+  link->robot_name_ = ack.name;
+  note("connected to " + ack.name + " at " + options.robot + "; writing to " + out_dir);
   return link;
 }
 
 LinkReport LiveLink::Report() const {
-  return {true, connection_->state(), connection_->stats(), stream_->Describe()};
+  return {true, robot_->state(), robot_->stats(), robot_->endpoint()};
 }
 
-void LiveLink::SetReporter(std::function<void()> report) { stream_->SetReporter(std::move(report)); }
+void LiveLink::SetReporter(std::function<void()> report) { report_ = std::move(report); }
 
 double LiveLink::RobotTimeS() const {
   if (sim_host_) return sim_host_->Truth().robot_time_s;

@@ -1,12 +1,14 @@
 #pragma once
 // A live robot, opened for the GUI as the headless server opens one
-// (server/app/session_runner.cpp, steps 1-4; unlike app::RobotLink it does not reconnect,
-// but it keeps the Connection reachable, so the GUI can poll it while idle or paused and
-// report its state): the config (file, then the overrides), the
+// (server/app/session_runner.cpp, steps 1-4): the config (file, then the overrides), the
 // endpoint and, for sim:WORLD, the world and the simulated robot in process; the output
-// folder and its session.log (header, effective config); the link, its handshake, and a
-// frame tap into the log. Owned and used by the worker thread only.
+// folder and its session.log (header, effective config); then the link itself is the app's
+// RobotLink (server/app/robot_link.h: handshake, frame tap into the log, and a dropped link
+// reopened and the command resent within app.reconnect_for_s), whose stream is wrapped so
+// the GUI can report the link's state during long commands. Owned and used by the worker
+// thread only.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -15,6 +17,7 @@
 #include "gui/view_snapshot.h"
 #include "protocol/connection.h"
 #include "server/app/app_config.h"
+#include "server/app/robot_link.h"
 #include "server/app/session_log.h"
 #include "server/app/session_outputs.h"
 #include "server/app/session_runner.h"
@@ -27,8 +30,11 @@ struct LinkReport;
 class LiveLink {
  public:
   // `note` gets progress lines ("connecting to ..."). An error names what failed.
+  // `cut_short` (may be null, must outlive the link) cuts the robot's current command short
+  // and ends a reconnect (the emergency stop).
   static Result<std::unique_ptr<LiveLink>> Open(const app::RunOptions& options,
-                                                 const std::function<void(const std::string&)>& note);
+                                                 const std::function<void(const std::string&)>& note,
+                                                 const std::atomic<bool>* cut_short);
   ~LiveLink();
   LiveLink(const LiveLink&) = delete;
   LiveLink& operator=(const LiveLink&) = delete;
@@ -38,7 +44,7 @@ class LiveLink {
   const app::OutputPaths& paths() const { return paths_; }
   const std::string& robot_uri() const { return robot_uri_; }
   const std::string& robot_name() const { return robot_name_; }
-  protocol::Connection& connection() { return *connection_; }
+  app::RobotLink& robot() { return *robot_; }
   app::SessionLogWriter& log() { return *log_; }
 
   // The link's state and statistics now.
@@ -63,11 +69,11 @@ class LiveLink {
   std::string robot_name_;
   SteadyClock clock_;
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
-  // Destroyed in reverse order: the connection, its stream, the simulator, the log.
+  // Destroyed in reverse order: the link (its connection and stream), the simulator, the log.
   std::unique_ptr<app::SessionLogWriter> log_;
   std::unique_ptr<app::SimHost> sim_host_;
-  std::unique_ptr<ReportingStream> stream_;
-  std::unique_ptr<protocol::Connection> connection_;
+  std::function<void()> report_;
+  std::unique_ptr<app::RobotLink> robot_;
 };
 
 }  // namespace nxtmap::gui

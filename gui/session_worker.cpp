@@ -217,7 +217,7 @@ bool SessionWorker::WaitForStart(const std::function<void()>& keep_alive) {
 
 void SessionWorker::RunConnection(app::RunOptions options) {
   Result<std::unique_ptr<LiveLink>> opened =
-      LiveLink::Open(options, [&](const std::string& line) { sink_.OnLog(line, false); });
+      LiveLink::Open(options, [&](const std::string& line) { sink_.OnLog(line, false); }, &emergency_);
   if (!opened.ok()) {
     sink_.OnLog(opened.error().message, true);
     sink_.OnLink({});
@@ -230,12 +230,12 @@ void SessionWorker::RunConnection(app::RunOptions options) {
   SetPhase(WorkerPhase::kConnected);
   report_link();
   const auto keep_alive = [&] {
-    if (Status s = link.connection().Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
+    if (Status s = link.robot().Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
     report_link();
   };
 
   // Wait for Start; then the session, as app::RunSessionCore with the GUI's hooks.
-  app::ProtocolRobot robot(link.connection(), link.config().robot, &emergency_);
+  app::RobotLink& robot = link.robot();
   if (!WaitForStart(keep_alive)) {
     if (emergency_.load()) {
       if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
@@ -283,7 +283,8 @@ void SessionWorker::RunConnection(app::RunOptions options) {
       sink_.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
     }
   }
-  summary.metrics["link"] = LinkJson(link.connection().stats());
+  summary.metrics["link"] = LinkJson(robot.stats());
+  summary.metrics["link"]["reconnects"] = robot.reconnects();
   if (Status s = app::WriteJson(link.paths().metrics_json, summary.metrics); !s.ok()) {
     sink_.OnLog(s.error().ToString(), true);
   }

@@ -99,6 +99,11 @@ Result<std::vector<SonarReading>> RobotLink::Sweep(const SweepSpec& spec) {
       [&](ProtocolRobot& r) { return r.Sweep(spec); });
 }
 
+Status RobotLink::Poll() {
+  if (connection_ == nullptr) return MakeError(ErrorCode::kDisconnected, "no link");
+  return connection_->Poll();
+}
+
 Result<Pose2> RobotLink::Stop() {
   if (robot_ == nullptr) return MakeError(ErrorCode::kDisconnected, "STOP: no link");
   return robot_->Stop();

@@ -50,6 +50,14 @@ class RobotLink final : public Robot {
     return connection_ ? connection_->stats() : last_stats_;
   }
   int reconnects() const { return reconnects_; }
+  // For a watcher between commands (the GUI, while idle or paused): keeps the link alive
+  // (protocol::Connection::Poll: heartbeats, acknowledgements) and reports its state and
+  // endpoint. No reconnect here: a dropped link is reopened by the next command.
+  Status Poll();
+  protocol::LinkState state() const {
+    return connection_ ? connection_->state() : protocol::LinkState::kLost;
+  }
+  std::string endpoint() const { return stream_ ? stream_->Describe() : std::string(); }
 
  private:
   RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& log, Clock& clock,
