@@ -7,7 +7,6 @@ set(CMAKE_AUTOMOC ON)
 add_library(nxtmap_gui STATIC
   cell_palette.cpp
   gui_session_core.cpp
-  live_link.cpp
   main_window.cpp
   map_files.cpp
   map_set_panel.cpp

@@ -4,9 +4,8 @@
 #include <filesystem>
 
 #include "gui/gui_session_core.h"
-#include "gui/live_link.h"
 #include "protocol/transport/endpoint_uri.h"
-#include "server/app/protocol_robot.h"
+#include "server/app/live_robot.h"
 #include "server/app/replay_robot.h"
 #include "server/app/session_log.h"
 #include "server/app/session_outputs.h"
@@ -18,12 +17,36 @@ namespace {
 constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);        // link upkeep while idle/paused
 
-nlohmann::json LinkJson(const protocol::LinkStats& s) {
-  return {{"frames_sent", s.frames_sent},       {"frames_received", s.frames_received},
-          {"retransmits", s.retransmits},       {"crc_errors", s.crc_errors},
-          {"framing_errors", s.framing_errors}, {"seq_gaps", s.seq_gaps},
-          {"duplicates", s.duplicates},         {"smoothed_rtt_s", s.smoothed_rtt_s}};
-}
+constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
+
+// Delegates to the real stream and, during the connection's waits, lets the link's state
+// be reported now and then (through `report`, which outlives the stream; empty: no report).
+class ReportingStream final : public ByteStream {
+ public:
+  ReportingStream(std::unique_ptr<ByteStream> inner, const std::function<void()>& report)
+      : inner_(std::move(inner)), report_(report) {}
+
+  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override {
+    Result<std::size_t> r = inner_->ReadSome(out, timeout);
+    const auto now = std::chrono::steady_clock::now();
+    if (report_ && now - last_report_ >= kLinkReportInterval) {
+      last_report_ = now;
+      report_();
+    }
+    return r;
+  }
+  Status WriteAll(std::span<const std::uint8_t> bytes, Duration timeout) override {
+    return inner_->WriteAll(bytes, timeout);
+  }
+  void Close() override { inner_->Close(); }
+  bool IsOpen() const override { return inner_->IsOpen(); }
+  std::string Describe() const override { return inner_->Describe(); }
+
+ private:
+  std::unique_ptr<ByteStream> inner_;
+  const std::function<void()>& report_;
+  std::chrono::steady_clock::time_point last_report_{};
+};
 
 }  // namespace
 
@@ -216,26 +239,33 @@ bool SessionWorker::WaitForStart(const std::function<void()>& keep_alive) {
 }
 
 void SessionWorker::RunConnection(app::RunOptions options) {
-  Result<std::unique_ptr<LiveLink>> opened =
-      LiveLink::Open(options, [&](const std::string& line) { sink_.OnLog(line, false); }, &emergency_);
+  // The stream's reads report the link's state now and then, also during long commands.
+  std::function<void()> report_link;
+  app::LiveRobotHooks live_hooks;
+  live_hooks.info = [&](const std::string& line) { sink_.OnLog(line, false); };
+  live_hooks.wrap_stream = [&](std::unique_ptr<ByteStream> s) -> std::unique_ptr<ByteStream> {
+    return std::make_unique<ReportingStream>(std::move(s), report_link);
+  };
+  Result<std::unique_ptr<app::LiveRobot>> opened =
+      app::LiveRobot::Open(options, kProgram, &emergency_, live_hooks);
   if (!opened.ok()) {
     sink_.OnLog(opened.error().message, true);
     sink_.OnLink({});
     SetPhase(WorkerPhase::kIdle);
     return;
   }
-  LiveLink& link = **opened;
-  const auto report_link = [&] { sink_.OnLink(link.Report()); };
-  link.SetReporter(report_link);
+  app::LiveRobot& link = **opened;
+  app::RobotLink& robot = link.robot();
+  const auto report = [&robot] { return LinkReport{true, robot.state(), robot.stats(), robot.endpoint()}; };
+  report_link = [&] { sink_.OnLink(report()); };
   SetPhase(WorkerPhase::kConnected);
   report_link();
   const auto keep_alive = [&] {
-    if (Status s = link.robot().Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
+    if (Status s = robot.Poll(); !s.ok()) sink_.OnLog("link: " + s.error().ToString(), true);
     report_link();
   };
 
   // Wait for Start; then the session, as app::RunSessionCore with the GUI's hooks.
-  app::RobotLink& robot = link.robot();
   if (!WaitForStart(keep_alive)) {
     if (emergency_.load()) {
       if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
@@ -244,6 +274,7 @@ void SessionWorker::RunConnection(app::RunOptions options) {
     }
     link.log().WriteEnd("stopped", "disconnected before a session started");
     sink_.OnLog("disconnected", false);
+    report_link = nullptr;
     sink_.OnLink({});
     SetPhase(WorkerPhase::kIdle);
     return;
@@ -254,20 +285,7 @@ void SessionWorker::RunConnection(app::RunOptions options) {
   }
   sink_.OnPhase(phase());
   sink_.OnLog("session started", false);
-  link.StartSessionClock();
-  app::CoreInputs in;
-  in.config = link.config();
-  in.robot = &robot;
-  in.world = link.world().get();
-  in.paths = link.paths();
-  in.log = &link.log();
-  in.note_for_sweep = [&](int index) { return link.NoteForSweep(index); };
-  in.robot_time_s = [&] { return link.RobotTimeS(); };
-  in.stop = &end_requested_;
-  in.metrics_base = {{"program", kProgram},
-                     {"robot", link.robot_uri()},
-                     {"robot_name", link.robot_name()},
-                     {"world", link.world() ? nlohmann::json(link.world()->name) : nlohmann::json(nullptr)}};
+  app::CoreInputs in = link.SessionInputs(&end_requested_);
   GuiCoreHooks hooks;
   hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink_.OnSnapshot(std::move(v)); };
   hooks.log = [&](const std::string& line, bool error) { sink_.OnLog(line, error); };
@@ -278,17 +296,9 @@ void SessionWorker::RunConnection(app::RunOptions options) {
   app::RunSummary summary = RunGuiSessionCore(in, hooks, link.world());
 
   // Stop the robot (however the session ended) unless the link is gone; metrics.
-  if (summary.end != app::RunEnd::kLinkLost) {
-    if (Result<Pose2> stopped = robot.Stop(); !stopped.ok()) {
-      sink_.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
-    }
-  }
-  summary.metrics["link"] = LinkJson(robot.stats());
-  summary.metrics["link"]["reconnects"] = robot.reconnects();
-  if (Status s = app::WriteJson(link.paths().metrics_json, summary.metrics); !s.ok()) {
-    sink_.OnLog(s.error().ToString(), true);
-  }
-  LinkReport last = link.Report();
+  link.Finish(summary, [&](const std::string& line) { sink_.OnLog(line, true); });
+  LinkReport last = report();
+  report_link = nullptr;
   sink_.OnLog(std::string("session ") + ToString(summary.end) + ": " + summary.message + "; outputs in " +
                   link.paths().dir,
               summary.end == app::RunEnd::kFailed || summary.end == app::RunEnd::kLinkLost);

@@ -6,6 +6,7 @@ find_package(PNG REQUIRED)
 add_library(nxtmap_app
   app_config.cpp
   atomic_file.cpp
+  live_robot.cpp
   map_picture.cpp
   map_scores.cpp
   odometry_recorder.cpp
