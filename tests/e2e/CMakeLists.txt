@@ -10,6 +10,7 @@ if(BUILD_TESTING)
     NXTMAP_SERVER_PATH="$<TARGET_FILE:nxtmap-server>"
     NXTMAP_REPLAY_PATH="$<TARGET_FILE:nxtmap-replay>"
     NXTMAP_EVAL_PATH="$<TARGET_FILE:nxtmap-eval>"
-    NXTMAP_E2E_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    NXTMAP_E2E_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    NXTMAP_E2E_WITH_GUI=$<BOOL:$<TARGET_EXISTS:nxtmap_gui>>)
   add_dependencies(e2e_test nxtmap-server nxtmap-replay nxtmap-eval)
 endif()

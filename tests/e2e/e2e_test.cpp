@@ -275,11 +275,23 @@ TEST(BadInputTest, UnreachableRobotWithinTheTimeout) {
   EXPECT_LT(took, 10.0);
 }
 
+#if NXTMAP_E2E_WITH_GUI
+TEST(BadInputTest, WithoutHeadlessTheWindowOpensAndStaysOpen) {
+  // The window waits for the user: still running after 3 s, ended by timeout (exit 124),
+  // and it wrote nothing to an output folder since no session was started.
+  const fs::path out = FreshDir("gui_opens");
+  const ProcessRun r = Shell("QT_QPA_PLATFORM=offscreen timeout 3 " + kServer +
+                             " --robot sim:default --out " + out.string());
+  EXPECT_EQ(r.exit_code, 124) << r.output;
+  EXPECT_FALSE(fs::exists(out / "map.pgm"));
+}
+#else
 TEST(BadInputTest, WithoutHeadlessSaysTheGuiIsNotBuilt) {
   const ProcessRun r = Shell(kServer + " --robot sim:default");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("GUI"), std::string::npos) << r.output;
 }
+#endif
 
 TEST(BadInputTest, HelpNamesEveryFlagAndDefault) {
   const ProcessRun r = Shell(kServer + " --help");
