@@ -88,12 +88,17 @@ class ViewPublisher final : public SessionObserver {
 
 }  // namespace
 
-app::RunSummary RunGuiSessionCore(app::CoreInputs in, const GuiCoreHooks& hooks,
-                                  std::shared_ptr<const sim::World> world) {
-  in.make_observer = [&](const Session& session) -> std::unique_ptr<SessionObserver> {
-    return std::make_unique<ViewPublisher>(session, hooks, world, in.robot_time_s);
+void AttachGuiHooks(app::CoreInputs& in, const GuiCoreHooks& hooks, std::shared_ptr<const sim::World> world) {
+  in.make_observer = [&hooks, world = std::move(world),
+                      robot_time_s = in.robot_time_s](const Session& session) -> std::unique_ptr<SessionObserver> {
+    return std::make_unique<ViewPublisher>(session, hooks, world, robot_time_s);
   };
   in.before_step = hooks.before_step;
+}
+
+app::RunSummary RunGuiSessionCore(app::CoreInputs in, const GuiCoreHooks& hooks,
+                                  std::shared_ptr<const sim::World> world) {
+  AttachGuiHooks(in, hooks, std::move(world));
   return app::RunSessionCore(in);
 }
 

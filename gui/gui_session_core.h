@@ -25,8 +25,11 @@ struct GuiCoreHooks {
   std::function<void()> before_step;
 };
 
-// `in.stop` is honoured before every request; `world` (may be null) is in.world's owner.
-// Sets in.make_observer and in.before_step from `hooks`.
+// Sets in.make_observer and in.before_step from `hooks` (which must outlive the run);
+// `world` (may be null) is in.world's owner. Call after in.robot_time_s is set.
+void AttachGuiHooks(app::CoreInputs& in, const GuiCoreHooks& hooks, std::shared_ptr<const sim::World> world);
+
+// app::RunSessionCore with AttachGuiHooks; `in.stop` is honoured before every request.
 app::RunSummary RunGuiSessionCore(app::CoreInputs in, const GuiCoreHooks& hooks,
                                   std::shared_ptr<const sim::World> world);
 

@@ -1,12 +1,10 @@
 #include "gui/session_worker.h"
 
 #include <chrono>
-#include <filesystem>
 
 #include "gui/gui_session_core.h"
-#include "protocol/transport/endpoint_uri.h"
 #include "server/app/live_robot.h"
-#include "server/app/replay_robot.h"
+#include "server/app/replay.h"
 #include "server/app/session_log.h"
 #include "server/app/session_outputs.h"
 
@@ -18,6 +16,16 @@ constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);        // link upkeep while idle/paused
 
 constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
+
+// The replay's notes and warnings, into the log pane.
+class ForwardInfo final : public app::RunObserver {
+ public:
+  explicit ForwardInfo(WorkerSink& sink) : sink_(sink) {}
+  void OnInfo(const std::string& line) override { sink_.OnLog(line, false); }
+
+ private:
+  WorkerSink& sink_;
+};
 
 // Delegates to the real stream and, during the connection's waits, lets the link's state
 // be reported now and then (through `report`, which outlives the stream; empty: no report).
@@ -309,66 +317,29 @@ void SessionWorker::RunConnection(app::RunOptions options) {
 }
 
 void SessionWorker::RunReplay(const std::string& log_path, const std::string& out_dir) {
-  const auto fail = [&](const std::string& message) {
-    sink_.OnLog(message, true);
-    SetPhase(WorkerPhase::kIdle);
-  };
-  // As app::ReplaySessionLog (server/app/replay.cpp), with the GUI's core.
-  Result<app::SessionLog> log = app::ReadSessionLog(log_path);
-  if (!log.ok()) return fail(log.error().ToString());
-  if (!log->seed || log->config_yaml.empty()) return fail(log_path + ": no config record");
-  app::AppConfig config;
-  try {
-    config = app::ParseAppConfigText(log->config_yaml, log_path + " (config record)");
-  } catch (const ConfigError& e) {
-    return fail(e.what());
-  }
-  if (config.session.seed != *log->seed) return fail(log_path + ": the config's seed and the log's differ");
-  Result<app::ReplayRobot> robot = app::ReplayRobot::FromLog(*log);
-  if (!robot.ok()) return fail(robot.error().ToString());
-  std::shared_ptr<const sim::World> world;
-  if (Result<transport::EndpointUri> uri = transport::ParseEndpointUri(log->header.robot);
-      uri.ok() && uri->kind == transport::EndpointKind::kSim) {
-    if (Result<sim::World> w = sim::LoadWorld(uri->world); w.ok()) {
-      world = std::make_shared<const sim::World>(std::move(w).value());
-    } else {
-      sink_.OnLog("note: no scores: " + w.error().message, false);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec || !std::filesystem::is_directory(out_dir)) return fail("output folder " + out_dir + ": cannot create it");
-  app::OutputPaths paths = app::OutputPaths::In(out_dir);
-  paths.session_log = log_path;
-  sink_.OnLog("replaying " + log_path + " (robot " + log->header.robot + ") into " + out_dir, false);
-
-  app::CoreInputs in;
-  in.config = config;
-  in.robot = &*robot;
-  in.world = world.get();
-  in.paths = paths;
-  const std::vector<app::SweepNote>& notes = log->sweeps;
-  in.note_for_sweep = [&notes](int index) {
-    for (const app::SweepNote& n : notes) {
-      if (n.index == index) return n;
-    }
-    return app::SweepNote{};
-  };
-  in.stop = &end_requested_;
-  in.metrics_base = {{"program", "nxtmap-server 0.1.0 (GUI replay)"},
-                     {"replay_of", log_path},
-                     {"robot", log->header.robot},
-                     {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
-                     {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
+  // app::ReplaySessionLog (server/app/replay.cpp) itself, with the GUI's hooks.
+  ForwardInfo info(sink_);
   GuiCoreHooks hooks;
   hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink_.OnSnapshot(std::move(v)); };
   hooks.log = [&](const std::string& line, bool error) { sink_.OnLog(line, error); };
   hooks.before_step = [&] { WaitWhilePaused({}); };
-  app::RunSummary summary = RunGuiSessionCore(in, hooks, world);
-  summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
-  if (Status s = app::WriteJson(paths.metrics_json, summary.metrics); !s.ok()) sink_.OnLog(s.error().ToString(), true);
-  sink_.OnLog(std::string("replay ") + ToString(summary.end) + ": " + summary.message + "; outputs in " + out_dir, false);
-  sink_.OnSummary(summary);
+  app::ReplayOptions options;
+  options.observer = &info;
+  options.stop = &end_requested_;
+  options.program = "nxtmap-server 0.1.0 (GUI replay)";
+  options.prepare = [&](app::CoreInputs& in, const std::shared_ptr<const sim::World>& world) {
+    sink_.OnLog("replaying " + log_path + " into " + out_dir, false);
+    AttachGuiHooks(in, hooks, world);
+  };
+  Result<app::RunSummary> summary = app::ReplaySessionLog(log_path, out_dir, options);
+  if (!summary.ok()) {
+    sink_.OnLog(summary.error().ToString(), true);
+    SetPhase(WorkerPhase::kIdle);
+    return;
+  }
+  sink_.OnLog(std::string("replay ") + ToString(summary->end) + ": " + summary->message + "; outputs in " + out_dir,
+              false);
+  sink_.OnSummary(*summary);
   SetPhase(WorkerPhase::kIdle);
 }
 

@@ -10,6 +10,14 @@ namespace nxtmap::app {
 
 Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
                                     RunObserver* observer) {
+  ReplayOptions options;
+  options.observer = observer;
+  return ReplaySessionLog(log_path, out_dir, options);
+}
+
+Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
+                                    const ReplayOptions& options) {
+  RunObserver* observer = options.observer;
   Result<SessionLog> log = ReadSessionLog(log_path);
   if (!log.ok()) return log.error();
   if (!log->seed || log->config_yaml.empty()) {
@@ -28,11 +36,11 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   Result<ReplayRobot> robot = ReplayRobot::FromLog(*log);
   if (!robot.ok()) return robot.error();
 
-  std::optional<sim::World> world;
+  std::shared_ptr<const sim::World> world;
   if (Result<transport::EndpointUri> uri = transport::ParseEndpointUri(log->header.robot);
       uri.ok() && uri->kind == transport::EndpointKind::kSim) {
     if (Result<sim::World> w = sim::LoadWorld(uri->world); w.ok()) {
-      world = std::move(w).value();
+      world = std::make_shared<const sim::World>(std::move(w).value());
     } else if (observer != nullptr) {
       observer->OnInfo("note: no scores: " + w.error().message);
     }
@@ -49,7 +57,7 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   CoreInputs in;
   in.config = config;
   in.robot = &*robot;
-  in.world = world ? &*world : nullptr;
+  in.world = world.get();
   in.paths = paths;
   const std::vector<SweepNote>& notes = log->sweeps;
   double robot_time_s = 0.0;  // the robot's time at the last replayed sweep
@@ -64,12 +72,14 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   };
   in.robot_time_s = [&robot_time_s] { return robot_time_s; };
   in.observer = observer;
+  in.stop = options.stop;
   in.metrics_base = {
-      {"program", "nxtmap-replay 0.1.0"},
+      {"program", options.program},
       {"replay_of", log_path},
       {"robot", log->header.robot},
       {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
       {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
+  if (options.prepare) options.prepare(in, world);
   RunSummary summary = RunSessionCore(in);
   summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
   if (Status s = WriteJson(paths.metrics_json, summary.metrics); !s.ok() && observer != nullptr) {

@@ -5,10 +5,13 @@
 // for byte the same. In a simulated session the world named in the log is loaded for the
 // scores and the picture's outline (skipped, with a note, when it cannot be found).
 
+#include <atomic>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "common/result.h"
-#include "server/app/session_runner.h"
+#include "server/app/session_core.h"
 
 namespace nxtmap::app {
 
@@ -16,5 +19,16 @@ namespace nxtmap::app {
 // session ended (the same as the live one: finished, stopped, link lost...).
 Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
                                     RunObserver* observer = nullptr);
+
+struct ReplayOptions {
+  RunObserver* observer = nullptr;  // may be null
+  const std::atomic<bool>* stop = nullptr;  // may be null: ends the replay before a request
+  std::string program = "nxtmap-replay 0.1.0";  // metrics.json's "program"
+  // Optional: called with the core's inputs just before the run, and the world (null when
+  // none), e.g. to set CoreInputs::make_observer and before_step (the GUI).
+  std::function<void(CoreInputs& in, const std::shared_ptr<const sim::World>& world)> prepare;
+};
+Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
+                                    const ReplayOptions& options);
 
 }  // namespace nxtmap::app
