@@ -19,6 +19,8 @@
 // - path RMS: sqrt(mean |p - p_true|^2) over the rows with truth, of the estimated and of
 //   the odometry positions (and the same for headings, in radians).
 
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <vector>
 
@@ -60,5 +62,8 @@ MapScores ScoreMap(const sim::World& world, const RosMap& map, const std::vector
 
 // nullopt when no row has truth.
 std::optional<PathScores> ScorePath(const std::vector<TrajectoryRow>& rows);
+
+// The scores as metrics.json and nxtmap-eval write them (server/app/README.md).
+nlohmann::json ToJson(const MapScores& scores);
 
 }  // namespace nxtmap::app

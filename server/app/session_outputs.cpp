@@ -15,17 +15,6 @@ namespace {
 // person watching the folder.
 constexpr auto kPictureInterval = std::chrono::seconds(2);
 
-nlohmann::json ToJson(const MapScores& s) {
-  return {{"occupied_precision", s.occupied_precision},
-          {"occupied_recall", s.occupied_recall},
-          {"free_accuracy", s.free_accuracy},
-          {"coverage", s.coverage},
-          {"occupied_cells", s.occupied_cells},
-          {"free_cells", s.free_cells},
-          {"seen_cells", s.seen_cells},
-          {"visible_surface_points", s.visible_surface_points}};
-}
-
 }  // namespace
 
 OutputPaths OutputPaths::In(const std::string& dir) {

@@ -7,41 +7,14 @@
 #include <vector>
 
 #include "common/angle.h"
+#include "server/mapping/testing/box_sweep.h"
 
 namespace nxtmap {
 namespace {
 
-constexpr double kBoxHalf_m = 0.45;  // a square box of walls around the start
+using test_data::BoxSweep;
 
 GridGeometry Arena() { return GridGeometry::Centred({0.0, 0.0}, GridOptions{}); }
-
-// The range to the box's walls along the sensor's axis; no echo beyond R.
-std::optional<double> RangeInBox(const Pose2& sensor, const SonarOptions& sonar) {
-  const double c = std::cos(sensor.theta), s = std::sin(sensor.theta);
-  double t = 1e9;
-  if (c > 1e-12) t = std::min(t, (kBoxHalf_m - sensor.x) / c);
-  if (c < -1e-12) t = std::min(t, (-kBoxHalf_m - sensor.x) / c);
-  if (s > 1e-12) t = std::min(t, (kBoxHalf_m - sensor.y) / s);
-  if (s < -1e-12) t = std::min(t, (-kBoxHalf_m - sensor.y) / s);
-  if (t >= sonar.range_m) return std::nullopt;
-  return t;
-}
-
-// A sweep of kSweepReadings readings 15 degrees apart, the robot turning in place; `truth`
-// is the real pose and `odom` what the odometry reads there.
-std::vector<SonarReading> Sweep(const Pose2& truth, const Pose2& odom) {
-  std::vector<SonarReading> readings;
-  for (int i = 0; i < kSweepReadings; ++i) {
-    const double turn = i * kSweepStepRad;
-    SonarReading r;
-    r.bearing_rad = 0.0;
-    r.odom_pose = MakePose(odom.x, odom.y, odom.theta + turn);
-    r.range_m = RangeInBox(SensorPose(MakePose(truth.x, truth.y, truth.theta + turn), 0.0),
-                           SonarOptions{});
-    readings.push_back(r);
-  }
-  return readings;
-}
 
 ParticleSetOptions SmallSet(int maps, int threads) {
   ParticleSetOptions o;
@@ -89,7 +62,7 @@ TEST(ParticleSetTest, ReadingsArePlacedByTheOdometryChangeSinceTheMapPose) {
 
 TEST(ParticleSetTest, FirstSweepIsAppliedWithoutWeighting) {
   ParticleSet set(Arena(), {0, 0, 0}, {0, 0, 0}, SmallSet(5, 1));
-  set.ApplyFirstSweep(Sweep({0, 0, 0}, {0, 0, 0}));
+  set.ApplyFirstSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
   for (const Particle& p : set.particles()) {
     EXPECT_EQ(p.weight, 0.0);
     EXPECT_GT(p.grid.TouchedTileCount(), 0u);
@@ -104,21 +77,21 @@ TEST(ParticleSetTest, SweepIsWeightedAgainstTheGridBeforeIt) {
   // An unknown map (P = 0.5 everywhere) weighs every reading at most 0.5; had the sweep
   // been applied first, its own surface would match it.
   ParticleSet set(Arena(), {0, 0, 0}, {0, 0, 0}, SmallSet(3, 1));
-  set.WeightSweep(Sweep({0, 0, 0}, {0, 0, 0}));
+  set.WeightSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
   for (const Particle& p : set.particles()) {
     EXPECT_GT(p.weight, 0.3);
     EXPECT_LE(p.weight, 0.5);
   }
   // The same sweep weighed after being applied matches well.
-  set.ApplySweep(Sweep({0, 0, 0}, {0, 0, 0}));
-  set.WeightSweep(Sweep({0, 0, 0}, {0, 0, 0}));
+  set.ApplySweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
+  set.WeightSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
   EXPECT_GT(set[0].weight, 0.7);
 }
 
 TEST(ParticleSetTest, SweepWithNoEchoWeighsZeroAndResamplesNothing) {
   ParticleSet set(Arena(), {0, 0, 0}, {0, 0, 0}, SmallSet(4, 1));
-  set.ApplyFirstSweep(Sweep({0, 0, 0}, {0, 0, 0}));
-  std::vector<SonarReading> silent = Sweep({0, 0, 0}, {0, 0, 0});
+  set.ApplyFirstSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
+  std::vector<SonarReading> silent = BoxSweep({0, 0, 0}, {0, 0, 0});
   for (SonarReading& r : silent) r.range_m.reset();
   Rng rng(1);
   const ResampleResult result = set.ProcessSweep(silent, rng);
@@ -184,11 +157,11 @@ ParticleSet RunSession(int threads) {
   ParticleSetOptions options = SmallSet(24, threads);
   ParticleSet set(Arena(), {0, 0, 0}, {0, 0, 0}, options);
   Rng rng(77);
-  set.ApplyFirstSweep(Sweep({0, 0, 0}, {0, 0, 0}));
+  set.ApplyFirstSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
   set.ApplyMotion({0.1, 0.0, 0.0}, rng);
-  set.ProcessSweep(Sweep({0.1, 0.01, 0.02}, {0.1, 0, 0}), rng);
+  set.ProcessSweep(BoxSweep({0.1, 0.01, 0.02}, {0.1, 0, 0}), rng);
   set.ApplyMotion({0.1, 0.1, kPi / 2}, rng);
-  set.ProcessSweep(Sweep({0.11, 0.1, kPi / 2 + 0.03}, {0.1, 0.1, kPi / 2}), rng);
+  set.ProcessSweep(BoxSweep({0.11, 0.1, kPi / 2 + 0.03}, {0.1, 0.1, kPi / 2}), rng);
   return set;
 }
 
@@ -219,10 +192,10 @@ TEST(ParticleSetTest, BetterPosesWeighMore) {
   options.motion.c = 0.3;  // wide enough that some maps land near the truth
   ParticleSet set(Arena(), {0, 0, 0}, {0, 0, 0}, options);
   Rng rng(8);
-  set.ApplyFirstSweep(Sweep({0, 0, 0}, {0, 0, 0}));
+  set.ApplyFirstSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
   set.ApplyMotion({0.1, 0.0, 0.0}, rng);
   const Pose2 truth{0.13, 0.0, 0.0};
-  set.WeightSweep(Sweep(truth, {0.1, 0, 0}));
+  set.WeightSweep(BoxSweep(truth, {0.1, 0, 0}));
   const Particle& best = set.Best();
   std::vector<double> errors;
   for (const Particle& p : set.particles()) errors.push_back(Distance(p.pose.Position(), truth.Position()));

@@ -16,36 +16,13 @@
 #include "common/rng.h"
 #include "server/mapping/particle_set.h"
 #include "server/mapping/resampling.h"
+#include "server/mapping/testing/box_sweep.h"
 #include "server/mapping/testing/reference_models.h"
 
 namespace nxtmap {
 namespace {
 
-constexpr double kBoxHalf_m = 0.45;  // walls of a 0.9 m box around the start node
-
-// Range to the box walls along the sensor axis; nothing beyond R (mixes echoes and none).
-std::optional<double> RangeInBox(const Pose2& sensor, const SonarOptions& sonar) {
-  const double c = std::cos(sensor.theta), s = std::sin(sensor.theta);
-  double t = 1e9;
-  if (c > 1e-12) t = std::min(t, (kBoxHalf_m - sensor.x) / c);
-  if (c < -1e-12) t = std::min(t, (-kBoxHalf_m - sensor.x) / c);
-  if (s > 1e-12) t = std::min(t, (kBoxHalf_m - sensor.y) / s);
-  if (s < -1e-12) t = std::min(t, (-kBoxHalf_m - sensor.y) / s);
-  if (t >= sonar.range_m) return std::nullopt;
-  return t;
-}
-
-std::vector<SonarReading> Sweep(const Pose2& truth, const Pose2& odom) {
-  std::vector<SonarReading> readings;
-  for (int i = 0; i < kSweepReadings; ++i) {
-    const double turn = i * kSweepStepRad;
-    SonarReading r;
-    r.odom_pose = MakePose(odom.x, odom.y, odom.theta + turn);
-    r.range_m = RangeInBox(MakePose(truth.x, truth.y, truth.theta + turn), SonarOptions{});
-    readings.push_back(r);
-  }
-  return readings;
-}
+using test_data::BoxSweep;
 
 double PeakRssMb() {
   rusage usage{};
@@ -65,9 +42,9 @@ Scenario MakeScenario(int maps, double side_m) {
   options.grid.width_m = side_m;
   options.grid.height_m = side_m;
   Scenario s{ParticleSet(GridGeometry::Centred({0, 0}, options.grid), {0, 0, 0}, {0, 0, 0}, options),
-             Sweep({0.1, 0.005, 0.01}, {0.1, 0, 0})};
+             BoxSweep({0.1, 0.005, 0.01}, {0.1, 0, 0})};
   Rng rng(1);
-  s.set.ApplyFirstSweep(Sweep({0, 0, 0}, {0, 0, 0}));
+  s.set.ApplyFirstSweep(BoxSweep({0, 0, 0}, {0, 0, 0}));
   s.set.ApplyMotion({0.1, 0, 0}, rng);
   return s;
 }

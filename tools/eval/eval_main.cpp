@@ -90,19 +90,12 @@ int main(int argc, char** argv) {
   }
   const nxtmap::app::MapScores s =
       nxtmap::app::ScoreMap(*world, *map, nxtmap::app::Viewpoints(rows), options);
-  nlohmann::json j = {{"world", world->name},
-                      {"map", map_path},
-                      {"tolerance_m", options.tolerance_m},
-                      {"range_m", options.sonar_range_m},
-                      {"viewpoints", nxtmap::app::Viewpoints(rows).size()},
-                      {"occupied_precision", s.occupied_precision},
-                      {"occupied_recall", s.occupied_recall},
-                      {"free_accuracy", s.free_accuracy},
-                      {"coverage", s.coverage},
-                      {"occupied_cells", s.occupied_cells},
-                      {"free_cells", s.free_cells},
-                      {"seen_cells", s.seen_cells},
-                      {"visible_surface_points", s.visible_surface_points}};
+  nlohmann::json j = nxtmap::app::ToJson(s);
+  j["world"] = world->name;
+  j["map"] = map_path;
+  j["tolerance_m"] = options.tolerance_m;
+  j["range_m"] = options.sonar_range_m;
+  j["viewpoints"] = nxtmap::app::Viewpoints(rows).size();
   std::printf("world %s, map %s (%dx%d cells of %.3f m)\n", world->name.c_str(), map_path.c_str(),
               map->width(), map->height(), map->resolution_m());
   std::printf("occupied precision %.3f  (%d occupied cells)\n", s.occupied_precision,
