@@ -2,17 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "common/testing/error_of.h"
+
 namespace nxtmap {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::ErrorOf;
 
 TEST(ConfigTest, ReadsValuesAndFallsBack) {
   const ConfigReader r(ParseYamlText("mapping:\n  particles: 50\n  cell_m: 0.02\n", "t.yaml"), "",

@@ -2,19 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
+#include "common/testing/error_of.h"
 
 namespace nxtmap {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::ErrorOf;
 
 SessionOptions Load(const std::string& text) {
   return LoadSessionOptions(ParseYamlText(text, "t.yaml"), "t.yaml");
