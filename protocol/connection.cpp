@@ -262,27 +262,36 @@ Error RefusedError(MessageType command, const ErrorMessage& e) {
                                            ToString(e.kind) + "): " + e.text);
 }
 
-// The next message that is not a heartbeat, or a kTimeout error naming what was awaited.
-Result<Message> NextReply(Connection& c, TimePoint deadline, const std::string& awaited) {
+}  // namespace
+
+Result<Message> NextReply(Connection& connection, TimePoint deadline, const std::string& awaited,
+                          const std::atomic<bool>* cancel) {
   for (;;) {
-    Result<std::optional<Message>> got = c.Receive(Remaining(c, deadline));
+    if (cancel != nullptr && cancel->load()) {
+      return MakeError(ErrorCode::kCancelled, "stopped on request while waiting for " + awaited);
+    }
+    Duration wait = Remaining(connection, deadline);
+    if (cancel != nullptr) wait = std::min(wait, kCancelPollInterval);
+    Result<std::optional<Message>> got = connection.Receive(wait);
     if (!got.ok()) return got.error();
-    if (!got->has_value()) return MakeError(ErrorCode::kTimeout, "no " + awaited);
+    if (!got->has_value()) {
+      if (connection.now() >= deadline) return MakeError(ErrorCode::kTimeout, "no " + awaited);
+      continue;  // one slice of a cancellable wait passed
+    }
     if (std::holds_alternative<Heartbeat>(**got)) continue;
     return std::move(**got);
   }
 }
 
-}  // namespace
-
 Result<Message> Request(Connection& connection, const Message& command, MessageType reply,
-                        Duration timeout) {
+                        Duration timeout, const std::atomic<bool>* cancel) {
   const TimePoint deadline = connection.now() + timeout;
   const MessageType sent = TypeOf(command);
   if (Status s = connection.SendReliable(command); !s.ok()) return s.error();
   Result<Message> got = NextReply(connection, deadline,
                                   std::string(ToString(reply)) + " reply to " + ToString(sent) +
-                                      " within " + Millis(timeout));
+                                      " within " + Millis(timeout),
+                                  cancel);
   if (!got.ok()) return got;
   if (const auto* e = std::get_if<ErrorMessage>(&*got)) return RefusedError(sent, *e);
   if (TypeOf(*got) != reply) {
@@ -294,7 +303,8 @@ Result<Message> Request(Connection& connection, const Message& command, MessageT
 }
 
 Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
-                                               const SweepRequest& request, Duration timeout) {
+                                               const SweepRequest& request, Duration timeout,
+                                               const std::atomic<bool>* cancel) {
   const TimePoint deadline = connection.now() + timeout;
   if (Status s = connection.SendReliable(request); !s.ok()) return s.error();
   std::vector<std::optional<SonarReading>> slots(static_cast<std::size_t>(request.count));
@@ -303,7 +313,8 @@ Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
     Result<Message> got = NextReply(connection, deadline,
                                     "complete SWEEP_READINGS (" + std::to_string(filled) + " of " +
                                         std::to_string(request.count) + " in) within " +
-                                        Millis(timeout));
+                                        Millis(timeout),
+                                    cancel);
     if (!got.ok()) return got.error();
     if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
       return RefusedError(MessageType::kSweepRequest, *e);

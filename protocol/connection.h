@@ -7,11 +7,14 @@
 // the Connection sleeps the rest on its Clock, so with a FakeClock and a stream whose
 // reads return at once, time advances without real waiting (see connection_test.cpp).
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "common/byte_stream.h"
@@ -95,16 +98,30 @@ class Connection {
   std::unique_ptr<Impl> impl_;
 };
 
+// Request, RequestSweep and NextReply take an optional `cancel` flag (null: none; it must
+// outlive the call). While one is given, the wait is cut into kCancelPollInterval slices
+// and the flag is looked at before each: once it is raised, the call ends at once with a
+// kCancelled error "stopped on request while waiting for <what was awaited>" (a Ctrl-C
+// need not wait for a whole move or sweep). The command itself is sent, and its
+// acknowledgement awaited, either way: the caller stops the robot next.
+inline constexpr Duration kCancelPollInterval = std::chrono::milliseconds(50);
+
+// The next delivered message that is not a heartbeat, before `deadline`; else a kTimeout
+// error "no <awaited>" (or kCancelled, above).
+Result<Message> NextReply(Connection& connection, TimePoint deadline, const std::string& awaited,
+                          const std::atomic<bool>* cancel = nullptr);
+
 // Sends `command` reliably and waits up to `timeout` for a reply of type `reply`.
 // Heartbeats meanwhile are skipped; an ErrorMessage reply becomes a kDevice error naming
 // its text; any other message is a kProtocol error naming what came instead.
 Result<Message> Request(Connection& connection, const Message& command, MessageType reply,
-                        Duration timeout);
+                        Duration timeout, const std::atomic<bool>* cancel = nullptr);
 
 // A whole sweep: sends `request`, gathers SweepReadings frames until `total` readings are
 // in (in index order), or fails on timeout / error / inconsistent frames.
 Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
-                                               const SweepRequest& request, Duration timeout);
+                                               const SweepRequest& request, Duration timeout,
+                                               const std::atomic<bool>* cancel = nullptr);
 
 // Robot side of a sweep: sends `readings` reliably as SweepReadings frames (SplitSweep).
 Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings);

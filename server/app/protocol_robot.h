@@ -1,10 +1,10 @@
 #pragma once
 // The Robot of the session flow (server/session/robot.h) over the nxtmap link: each call is
-// one reliable command and its reply, with a timeout per kind of command. It follows
-// protocol::Request / RequestSweep (protocol/connection.h) exactly (heartbeats skipped, an
-// ErrorMessage becomes kDevice, any other message kProtocol), but waits in short slices so
-// that a stop request (Ctrl-C) ends the wait at once with kCancelled instead of after a
-// whole move or sweep. A failure is an Error whose message names the command
+// one reliable command and its reply, with a timeout per kind of command: protocol::Request
+// and RequestSweep (protocol/connection.h: heartbeats skipped, an ErrorMessage becomes
+// kDevice, any other message kProtocol), given the stop flag, so that a stop request
+// (Ctrl-C) ends the wait at once with kCancelled instead of after a whole move or sweep.
+// A failure is an Error whose message names the command
 // ("MOVE_TO (0.300, 0.000, 90.0 deg): timeout: ..."); its code is kept, so the caller can
 // tell a lost link (kTimeout, kDisconnected) from a robot's refusal (kDevice).
 
@@ -44,10 +44,7 @@ class ProtocolRobot final : public Robot {
   Result<Pose2> Stop();
 
  private:
-  // The next message other than a heartbeat before `deadline`; kTimeout naming `awaited`,
-  // kCancelled when the stop flag is raised.
-  Result<protocol::Message> NextReply(TimePoint deadline, const std::string& awaited,
-                                      bool honour_stop);
+  // protocol::Request with the stop flag; errors named after `command`.
   Result<protocol::Message> Call(const protocol::Message& command, protocol::MessageType reply,
                                  Duration timeout);
 
