@@ -4,6 +4,7 @@
 add_library(nxtmap_mapping
   grid_geometry.cpp
   occupancy_grid.cpp
+  tile_pool.cpp
   motion_model.cpp
   sonar_inserter.cpp
   map_weighting.cpp
@@ -12,6 +13,9 @@ add_library(nxtmap_mapping
   particle_set.cpp
 )
 target_link_libraries(nxtmap_mapping PUBLIC nxtmap_common)
+# The fast models must round exactly as the seed's literal loops (the property tests match
+# them to 1e-9): no fused multiply-add where the code says multiply, then add.
+target_compile_options(nxtmap_mapping PRIVATE -ffp-contract=off)
 
 if(BUILD_TESTING)
   # Unit tests beside the code, and the fast-versus-literal-seed property tests
@@ -19,6 +23,7 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME mapping_test
     SOURCES grid_geometry_test.cpp occupancy_grid_test.cpp motion_model_test.cpp
             perception_model_test.cpp fast_math_test.cpp sonar_inserter_test.cpp map_weighting_test.cpp
+            tile_pool_test.cpp
             resampling_test.cpp parallel_for_test.cpp particle_set_test.cpp
     LIBS nxtmap_mapping)
 endif()

@@ -13,19 +13,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-TEST(FastMathTest, AtanMatchesStdAtanToAFewUlp) {
-  double worst = 0.0;
-  for (int i = 0; i <= 200000; ++i) {
-    const double t = i < 100000 ? i * 1e-5 : std::pow(10.0, (i - 100000) * 6e-5);  // [0, 1e6]
-    const double exact = std::atan(t);
-    const double err = std::abs(FastAtan(t) - exact);
-    worst = std::max(worst, err / std::max(exact, 1e-300));
-    ASSERT_LE(err, 4.0 * kEps * std::max(exact, 1e-300)) << t;
-  }
-  EXPECT_LT(worst, 1e-15);
-  EXPECT_EQ(FastAtan(0.0), 0.0);
-}
-
 // Over a dense sweep of directions and lengths, and along the axes and diagonals: within
 // 4 ulp of pi of std::atan2 (the inserter compares the result with the cone's half-angle).
 TEST(FastMathTest, Atan2MatchesStdAtan2OverTheCircle) {

@@ -6,7 +6,8 @@
 // Storage: fixed-size square tiles held by shared_ptr, allocated on first write and cloned
 // on the first write after a copy (copy-on-write). Copying a grid copies tile pointers, so
 // resampling (seed Algorithm 5) costs no cell copies, and an untouched 10 m x 10 m grid
-// costs only its tile table. A null tile is unknown (all cells L = 0).
+// costs only its tile table. A null tile is unknown (all cells L = 0). Tiles come from the
+// grid's TilePool when it has one (copies share it), else from the heap.
 
 #include <array>
 #include <cstddef>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "server/mapping/grid_geometry.h"
+#include "server/mapping/tile_pool.h"
 
 namespace nxtmap {
 
@@ -41,7 +43,7 @@ class OccupancyGrid {
     int y = 0;
   };
 
-  explicit OccupancyGrid(const GridGeometry& geometry);
+  explicit OccupancyGrid(const GridGeometry& geometry, std::shared_ptr<TilePool> pool = nullptr);
 
   const GridGeometry& geometry() const { return geometry_; }
   int tiles_x() const { return tiles_x_; }
@@ -102,6 +104,7 @@ class OccupancyGrid {
   }
 
  private:
+  std::shared_ptr<Tile> NewTile(const Tile& cells) const;
   std::size_t TileSlot(CellIndex c) const { return TileSlot(TileOf(c)); }
   std::size_t TileSlot(TileIndex t) const {
     return static_cast<std::size_t>(t.y) * static_cast<std::size_t>(tiles_x_) +
@@ -112,6 +115,7 @@ class OccupancyGrid {
   int tiles_x_;
   int tiles_y_;
   std::vector<std::shared_ptr<Tile>> tiles_;
+  std::shared_ptr<TilePool> pool_;
 };
 
 }  // namespace nxtmap

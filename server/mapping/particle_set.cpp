@@ -15,7 +15,7 @@ ParticleSet::ParticleSet(const GridGeometry& geometry, const Pose2& start_pose,
     : geometry_(geometry), options_(options), odom_reference_(start_odom) {
   NXTMAP_CHECK(options.map_count > 0, "a particle set needs at least one map");
   particles_.assign(static_cast<std::size_t>(options.map_count),
-                    Particle{OccupancyGrid(geometry), start_pose, 0.0});
+                    Particle{OccupancyGrid(geometry, std::make_shared<TilePool>()), start_pose, 0.0});
 }
 
 // Seed Algorithm 1, motion step. The per-map seeds come from `rng` in map order, so map i
@@ -66,7 +66,7 @@ void ParticleSet::ApplySweep(std::span<const SonarReading> readings) {
     for (const SonarReading& reading : readings) {
       cones.push_back({ReadingSensorPose(i, reading), reading.range_m});
     }
-    InsertReadings(particles_[i].grid, cones, options_.sonar);
+    InsertReadings(particles_[i].grid, cones, options_.sonar, options_.simd_level);
   });
 }
 

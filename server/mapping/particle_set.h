@@ -24,6 +24,7 @@
 #include "server/mapping/occupancy_grid.h"
 #include "server/mapping/perception_model.h"
 #include "server/mapping/resampling.h"
+#include "server/mapping/sonar_inserter.h"
 
 namespace nxtmap {
 
@@ -50,6 +51,9 @@ struct ParticleSetOptions {
   // Threads of the parallel loop over maps (1 = the caller's thread only). The result is
   // bit-identical for any value.
   int thread_count = 1;
+  // The inserter's inner loops (sonar_inserter.h): the same maps, bit for bit, for any
+  // level the CPU runs; kBest is the fastest.
+  SimdLevel simd_level = SimdLevel::kBest;
 };
 
 class ParticleSet {

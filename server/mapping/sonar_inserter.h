@@ -25,10 +25,20 @@ struct ConeReading {
 void InsertReading(OccupancyGrid& grid, const Pose2& sensor_pose,
                    const std::optional<double>& range_m, const SonarOptions& options);
 
+// Which inner loops the inserter runs: one cell at a time, four (AVX2) or eight (AVX-512)
+// when this build has them (x86-64 with GCC). All give the same cells, bit for bit; kBest
+// is the widest the CPU runs.
+enum class SimdLevel { kBest, kScalar, kAvx2, kAvx512 };
+
+// Whether this build has `level`'s loops and the CPU runs them (kScalar and kBest: always).
+bool CpuRuns(SimdLevel level);
+SimdLevel BestSimdLevel();
+
 // InsertReading of every reading, in order, with the same cells as a result. Consecutive
 // readings taken from the same sensor position (a sweep turning in place) share each
-// cell's distance and bearing, computed once for all of them.
+// cell's distance and bearing, computed once for all of them. `level` must be one the CPU
+// runs (CpuRuns).
 void InsertReadings(OccupancyGrid& grid, std::span<const ConeReading> readings,
-                    const SonarOptions& options);
+                    const SonarOptions& options, SimdLevel level = SimdLevel::kBest);
 
 }  // namespace nxtmap

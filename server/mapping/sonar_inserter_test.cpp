@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "common/rng.h"
@@ -12,6 +14,26 @@ namespace nxtmap {
 namespace {
 
 const SonarOptions kSonar;
+
+// kScalar and every wider level this CPU runs.
+std::vector<SimdLevel> RunnableLevels() {
+  std::vector<SimdLevel> levels;
+  for (const SimdLevel l : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (CpuRuns(l)) levels.push_back(l);
+  }
+  return levels;
+}
+
+// The cells' bits (float cells widen to double exactly): equal bits, equal maps.
+std::vector<std::uint64_t> CellBits(const OccupancyGrid& grid) {
+  std::vector<std::uint64_t> bits;
+  for (int y = 0; y < grid.geometry().height(); ++y) {
+    for (int x = 0; x < grid.geometry().width(); ++x) {
+      bits.push_back(std::bit_cast<std::uint64_t>(grid.LogOdds({x, y})));
+    }
+  }
+  return bits;
+}
 
 GridGeometry Arena() { return GridGeometry::Centred({0.0, 0.0}, GridOptions{}); }
 
@@ -116,8 +138,9 @@ TEST(SonarInserterTest, MatchesTheLiteralSeedLoop) {
   widest.half_angle_rad = DegToRad(85.0);
   widest.p_max = 0.9;
   const SonarOptions sonars[] = {kSonar, kSonar, kSonar, kSonar, wider, widest};
-  for (int trial = 0; trial < 6; ++trial) {
-    const SonarOptions& sonar = sonars[trial];
+  for (int trial = 0; trial < 6 * static_cast<int>(RunnableLevels().size()); ++trial) {
+    const SimdLevel level = RunnableLevels()[static_cast<std::size_t>(trial / 6)];
+    const SonarOptions& sonar = sonars[trial % 6];
     OccupancyGrid fast(geometry);
     for (int i = 0; i < 300; ++i) {
       fast.SetLogOdds({static_cast<int>(rng.UniformIndex(50)), static_cast<int>(rng.UniformIndex(45))},
@@ -138,12 +161,14 @@ TEST(SonarInserterTest, MatchesTheLiteralSeedLoop) {
       } else {
         range = rng.Uniform(0.06, 0.5);
       }
-      InsertReading(fast, sensor, range, sonar);
+      const ConeReading reading{sensor, range};
+      InsertReadings(fast, {&reading, 1}, sonar, level);
       reference::ApplyReading(slow, sensor, range, sonar);
     }
     for (int y = 0; y < geometry.height(); ++y) {
       for (int x = 0; x < geometry.width(); ++x) {
-        ASSERT_NEAR(fast.LogOdds({x, y}), slow.LogOdds({x, y}), 1e-9) << x << "," << y;
+        ASSERT_NEAR(fast.LogOdds({x, y}), slow.LogOdds({x, y}), 1e-9)
+            << x << "," << y << " level " << static_cast<int>(level);
       }
     }
   }
@@ -188,6 +213,56 @@ TEST(SonarInserterTest, SweepInPlaceMatchesReadingByReadingAndTheSeedLoop) {
       }
     }
   }
+}
+
+// The wide inner loops (AVX2, AVX-512) against the one-cell loop, bit for bit: sweeps in
+// place and moving readings, narrow to very wide cones, grids whose rows end mid-block
+// and mid-tile, sensors near and beyond the edges, cells on the sensor's own row and column.
+TEST(SonarInserterTest, EveryLevelGivesTheSameCellsBitForBit) {
+  const std::vector<SimdLevel> levels = RunnableLevels();
+  if (levels.size() < 2) GTEST_SKIP() << "this CPU runs only the one-cell loop";
+  Rng rng(4242);
+  SonarOptions narrow = kSonar, wide = kSonar, widest = kSonar, far = kSonar;
+  narrow.half_angle_rad = DegToRad(3.0);
+  wide.half_angle_rad = DegToRad(85.0);
+  widest.half_angle_rad = DegToRad(120.0);
+  far.range_m = 2.5;  // rows of more than a tile and of several blocks
+  const GridGeometry geometries[] = {GridGeometry(Vec2{-0.5, -0.4}, 0.02, 67, 45),
+                                     GridGeometry(Vec2{-1.0, -1.0}, 0.02, 100, 100),
+                                     GridGeometry(Vec2{-3.01, -2.97}, 0.05, 123, 117)};
+  int cells_changed = 0;
+  for (const GridGeometry& geometry : geometries) {
+    for (const SonarOptions& sonar : {kSonar, narrow, wide, widest, far}) {
+      OccupancyGrid prior(geometry);
+      for (int i = 0; i < 200; ++i) {
+        prior.SetLogOdds({static_cast<int>(rng.UniformIndex(static_cast<std::uint64_t>(geometry.width()))),
+                          static_cast<int>(rng.UniformIndex(static_cast<std::uint64_t>(geometry.height())))},
+                         rng.Uniform(-25.0, 25.0));  // some at the bound
+      }
+      std::vector<ConeReading> readings;
+      for (int k = 0; k < 30; ++k) {
+        // Runs in place (shared apex), at cell centres (the sensor's own cell), and anywhere.
+        Vec2 at{rng.Uniform(-1.2, 1.2), rng.Uniform(-1.2, 1.2)};
+        if (k % 10 < 5 && !readings.empty()) at = {readings.back().sensor_pose.x, readings.back().sensor_pose.y};
+        if (k % 10 == 7) at = geometry.CellCentre({geometry.width() / 2, geometry.height() / 3});
+        std::optional<double> range;
+        if (rng.Uniform() < 0.75) range = rng.Uniform(0.0, sonar.range_m * 1.1);
+        readings.push_back({MakePose(at.x, at.y, rng.Uniform(-kPi, kPi)), range});
+      }
+      OccupancyGrid scalar = prior;
+      InsertReadings(scalar, readings, sonar, SimdLevel::kScalar);
+      const std::vector<std::uint64_t> expected = CellBits(scalar);
+      const std::vector<std::uint64_t> before = CellBits(prior);
+      for (std::size_t i = 0; i < expected.size(); ++i) cells_changed += expected[i] != before[i];
+      for (const SimdLevel level : levels) {
+        OccupancyGrid wide_grid = prior;
+        InsertReadings(wide_grid, readings, sonar, level);
+        ASSERT_EQ(CellBits(wide_grid), expected) << "level " << static_cast<int>(level);
+        EXPECT_EQ(wide_grid.TouchedTileCount(), scalar.TouchedTileCount());
+      }
+    }
+  }
+  EXPECT_GT(cells_changed, 10000);  // the sweeps did update many cells
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "common/rng.h"
 #include "server/mapping/particle_set.h"
 #include "server/mapping/resampling.h"
+#include "server/mapping/sonar_inserter.h"
 #include "server/mapping/testing/box_sweep.h"
 #include "server/mapping/testing/reference_models.h"
 
@@ -36,9 +37,10 @@ struct Scenario {
   std::vector<SonarReading> readings;
 };
 
-Scenario MakeScenario(int maps, double side_m) {
+Scenario MakeScenario(int maps, double side_m, SimdLevel simd = SimdLevel::kBest) {
   ParticleSetOptions options;
   options.map_count = maps;
+  options.simd_level = simd;
   options.grid.width_m = side_m;
   options.grid.height_m = side_m;
   Scenario s{ParticleSet(GridGeometry::Centred({0, 0}, options.grid), {0, 0, 0}, {0, 0, 0}, options),
@@ -49,10 +51,18 @@ Scenario MakeScenario(int maps, double side_m) {
   return s;
 }
 
-void FastSweep(benchmark::State& state, int maps, double side_m) {
-  const Scenario base = MakeScenario(maps, side_m);
+void FastSweep(benchmark::State& state, int maps, double side_m,
+               SimdLevel simd = SimdLevel::kBest) {
+  if (!CpuRuns(simd)) {
+    state.SkipWithError("this CPU (or build) does not run that SimdLevel");
+    return;
+  }
+  const Scenario base = MakeScenario(maps, side_m, simd);
   ParticleSet set = base.set;
   Rng rng(2);
+  // One sweep untimed, as a running session has had: its clones and the resampling give the
+  // tile pool the blocks that every later sweep recycles.
+  set.ProcessSweep(base.readings, rng);
   for (auto _ : state) {
     state.PauseTiming();
     set = base.set;  // every iteration starts from the same maps (tiles shared, as after resampling)
@@ -105,10 +115,21 @@ void ReferenceSweep(benchmark::State& state, int maps, double side_m) {
 void BM_ArenaSweep100_Fast(benchmark::State& state) { FastSweep(state, 100, 1.6); }
 void BM_ArenaSweep100_Reference(benchmark::State& state) { ReferenceSweep(state, 100, 1.6); }
 void BM_FlatSweep1000_Fast(benchmark::State& state) { FastSweep(state, 1000, 10.0); }
+// The same sweep with each of the inserter's inner loops (the maps are the same).
+void BM_FlatSweep1000_Scalar(benchmark::State& state) {
+  FastSweep(state, 1000, 10.0, SimdLevel::kScalar);
+}
+void BM_FlatSweep1000_Avx2(benchmark::State& state) { FastSweep(state, 1000, 10.0, SimdLevel::kAvx2); }
+void BM_FlatSweep1000_Avx512(benchmark::State& state) {
+  FastSweep(state, 1000, 10.0, SimdLevel::kAvx512);
+}
 
 BENCHMARK(BM_ArenaSweep100_Fast)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArenaSweep100_Reference)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FlatSweep1000_Fast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlatSweep1000_Scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlatSweep1000_Avx2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlatSweep1000_Avx512)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace nxtmap
