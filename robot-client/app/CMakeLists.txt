@@ -12,9 +12,13 @@ add_library(nxtmap_robot
 target_link_libraries(nxtmap_robot
   PUBLIC nxtmap_protocol nxtmap_transport nxtmap_robot_hardware nxtmap_common)
 
+# The simulated robot as a driver, alone (the server's in-process simulator uses it too).
+add_library(nxtmap_sim_driver sim_driver.cpp)
+target_link_libraries(nxtmap_sim_driver PUBLIC nxtmap_robot nxtmap_sim)
+
 # The robots nxtmap-robot can drive (simulated, NXT), for the program and the tests.
 add_library(nxtmap_robot_drivers robot_drivers.cpp)
-target_link_libraries(nxtmap_robot_drivers PUBLIC nxtmap_robot nxtmap_sim nxtmap_nxt)
+target_link_libraries(nxtmap_robot_drivers PUBLIC nxtmap_sim_driver nxtmap_robot nxtmap_nxt)
 
 # The conformance suite as a library, so tests can run it in process.
 add_library(nxtmap_conformance

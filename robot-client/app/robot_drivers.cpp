@@ -2,69 +2,16 @@
 
 #include <utility>
 
-#include "common/fake_clock.h"
-#include "common/rng.h"
+#include "common/clock.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
-#include "robot-client/app/scaled_clock.h"
 #include "robot-client/nxt/nxt_brick.h"
 #include "robot-client/nxt/nxt_drive.h"
 #include "robot-client/nxt/nxt_ultrasonic.h"
-#include "robot-client/sim/sim_drive.h"
-#include "robot-client/sim/sim_robot.h"
-#include "robot-client/sim/sim_sonar.h"
 #include "robot-client/sim/world.h"
 
 namespace nxtmap::robot {
 namespace {
-
-// The sonar's generator is seeded apart from the motion's, so changing how often the
-// sonar pings does not change the motion noise of a run.
-constexpr std::uint64_t kSonarSeedOffset = 0x9E3779B97F4A7C15ull;
-
-class SimDriver final : public RobotDriver {
- public:
-  SimDriver(sim::World world, const DriverOptions& options)
-      : world_(std::move(world)),
-        truth_log_path_(options.truth_log),
-        motion_rng_(options.seed),
-        sonar_rng_(options.seed + kSonarSeedOffset),
-        scaled_(options.speed > 0.0 ? options.speed : 1.0),
-        clock_(options.realtime      ? static_cast<Clock*>(&steady_)
-               : options.speed > 0.0 ? static_cast<Clock*>(&scaled_)
-                                     : &fake_),
-        body_(world_, sim::SimRobotOptions{}, motion_rng_),
-        drive_(body_, *clock_),
-        sonar_(body_, sonar_options_, sonar_rng_, Pose2{}, clock_) {}
-
-  RobotHardware hardware() override { return {drive_, sonar_, *clock_, {}}; }
-
-  void Describe(protocol::Capabilities& capabilities) const override {
-    capabilities.sonar_range_m = sonar_options_.max_range_m;
-    capabilities.sonar_half_angle_rad = sonar_options_.half_angle_rad;
-    capabilities.sonar_error_m = sonar_options_.max_error_m;
-  }
-
-  Status Finish() override {
-    (void)drive_.Stop();
-    if (truth_log_path_.empty()) return Status::Ok();
-    return drive_.truth_log().WriteCsvFile(truth_log_path_);
-  }
-
- private:
-  sim::World world_;
-  std::string truth_log_path_;
-  Rng motion_rng_;
-  Rng sonar_rng_;
-  SteadyClock steady_;
-  FakeClock fake_;
-  ScaledClock scaled_;
-  Clock* clock_;
-  sim::SimSonarOptions sonar_options_;
-  sim::SimRobot body_;
-  sim::SimDrive drive_;
-  sim::SimSonar sonar_;
-};
 
 // A LEGO NXT over direct commands: the brick's byte stream, the brick client, the drive
 // and the ultrasonic sensor, all on the real clock.
@@ -154,12 +101,6 @@ Result<std::unique_ptr<RobotDriver>> MakeNxtDriver(const DriverOptions& options)
     return MakeError(s.error().code, "NXT at " + options.nxt_uri + ": " + s.error().message);
   }
   return std::unique_ptr<RobotDriver>(std::move(driver));
-}
-
-Result<std::unique_ptr<RobotDriver>> MakeSimDriver(const DriverOptions& options) {
-  Result<sim::World> world = sim::LoadWorld(options.world);
-  if (!world) return MakeError(world.error().code, "--world: " + world.error().message);
-  return std::unique_ptr<RobotDriver>(new SimDriver(std::move(world).value(), options));
 }
 
 Result<std::unique_ptr<RobotDriver>> MakeDriver(const DriverOptions& options) {

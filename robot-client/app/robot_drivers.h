@@ -1,52 +1,23 @@
 #pragma once
 // The robots nxtmap-robot can drive, built from the command line: the simulated robot in
-// a world (robot-client/sim/) or a LEGO NXT over direct commands (robot-client/nxt/).
-// A RobotDriver owns every part (world, generator, clock, drive, sonar, brick link) and
-// lends them to the command loop as RobotHardware.
+// a world (robot-client/sim/, sim_driver.h) or a LEGO NXT over direct commands
+// (robot-client/nxt/). The RobotDriver interface and DriverOptions are in robot_driver.h.
 
-#include <cstdint>
 #include <memory>
 #include <string>
 
 #include "common/result.h"
-#include "protocol/messages.h"
-#include "robot-client/app/command_loop.h"
+#include "robot-client/app/robot_driver.h"
+#include "robot-client/app/sim_driver.h"
 
 namespace nxtmap::robot {
-
-struct DriverOptions {
-  std::string driver = "sim";  // "sim" or "nxt"
-  // sim
-  std::string world = "default";  // a built-in arena or a world file
-  std::uint64_t seed = 1;
-  bool realtime = false;  // motions take real time; else as fast as possible
-  double speed = 0.0;     // > 0: robot time runs this many times real time
-  std::string truth_log;  // CSV written by Finish(), when set
-  // nxt
-  std::string nxt_uri;  // the byte stream to the brick
-  std::string left_motor = "B";
-  std::string right_motor = "C";
-  int sonar_port = 4;  // 1..4
-  double wheel_diameter_m = 0.056;
-  double track_width_m = 0.12;
-};
-
-class RobotDriver {
- public:
-  virtual ~RobotDriver() = default;
-  virtual RobotHardware hardware() = 0;
-  // Fills in what the robot tells the server about itself (wheel, track, sonar).
-  virtual void Describe(protocol::Capabilities& capabilities) const = 0;
-  // Stops the motors and writes what is due at exit (the sim's truth log).
-  virtual Status Finish() = 0;
-};
 
 // Builds the driver named by options.driver; errors name the bad option (an unknown
 // world, an NXT that does not answer).
 Result<std::unique_ptr<RobotDriver>> MakeDriver(const DriverOptions& options);
 
-// The simulated robot alone (tests use it in process).
-Result<std::unique_ptr<RobotDriver>> MakeSimDriver(const DriverOptions& options);
+// MakeSimDriver, the simulated robot alone, is in sim_driver.h.
+
 // A LEGO NXT on options.nxt_uri: opens the stream, reads the motors, sets up the sonar.
 Result<std::unique_ptr<RobotDriver>> MakeNxtDriver(const DriverOptions& options);
 

@@ -27,7 +27,8 @@ add_library(nxtmap_app
 )
 target_include_directories(nxtmap_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nxtmap_app
-  PUBLIC nxtmap_session nxtmap_protocol nxtmap_transport nxtmap_robot nxtmap_sim nxtmap_common
+  PUBLIC nxtmap_session nxtmap_protocol nxtmap_transport nxtmap_robot nxtmap_sim_driver nxtmap_sim
+         nxtmap_common
          nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG)
 

@@ -3,21 +3,13 @@
 #include <utility>
 
 #include "common/clock.h"
-#include "common/fake_clock.h"
-#include "common/rng.h"
 #include "protocol/connection.h"
 #include "protocol/transport/socket_pair.h"
 #include "robot-client/app/command_loop.h"
-#include "robot-client/sim/sim_drive.h"
-#include "robot-client/sim/sim_robot.h"
-#include "robot-client/sim/sim_sonar.h"
+#include "robot-client/app/sim_driver.h"
 
 namespace nxtmap::app {
 namespace {
-
-// As robot-client/app/robot_drivers.cpp: the sonar's generator is seeded apart from the
-// motion's, so how often the sonar pings does not change the motion noise of a run.
-constexpr std::uint64_t kSonarSeedOffset = 0x9E3779B97F4A7C15ull;
 
 // The decorators below serialise every call of the robot thread into the simulator with
 // the truth queries of the session thread (one recursive lock: a drive call may read the
@@ -31,22 +23,12 @@ class LockedClock final : public Clock {
   }
   void SleepFor(Duration d) override {
     std::unique_lock lock(mutex_);
-    inner_.SleepFor(d);  // a FakeClock advances at once; a SteadyClock really sleeps...
+    inner_.SleepFor(d);  // a FakeClock advances at once (the real-time clock is not locked)
   }
 
  private:
   Clock& inner_;
   std::recursive_mutex& mutex_;
-};
-
-// ...so the real-time clock sleeps outside the lock.
-class UnlockedSleepClock final : public Clock {
- public:
-  TimePoint Now() const override { return steady_.Now(); }
-  void SleepFor(Duration d) override { steady_.SleepFor(d); }
-
- private:
-  SteadyClock steady_;
 };
 
 class LockedDrive final : public robot::Drive {
@@ -96,33 +78,28 @@ class LockedSensor final : public robot::RangeSensor {
   std::recursive_mutex& mutex_;
 };
 
+// The simulated robot of nxtmap-robot --driver sim with the host's seed and clock.
+robot::DriverOptions DriverOptionsFor(const SimHostOptions& options) {
+  robot::DriverOptions driver;
+  driver.seed = options.seed;
+  driver.realtime = options.realtime;
+  return driver;
+}
+
 }  // namespace
 
 struct SimHost::Parts {
-  Parts(const sim::World& w, const SimHostOptions& options)
-      : world(w),
-        motion_rng(options.seed),
-        sonar_rng(options.seed + kSonarSeedOffset),
-        sim_clock(options.realtime ? static_cast<Clock*>(&realtime_clock) : &fast_clock),
-        body(world, sim::SimRobotOptions{}, motion_rng),
-        drive(body, *sim_clock),
-        sonar(body, sonar_options, sonar_rng, Pose2{}, sim_clock),
-        locked_clock(*sim_clock, mutex),
-        locked_drive(drive, mutex),
-        locked_sensor(sonar, mutex),
+  Parts(const sim::World& world, const SimHostOptions& options)
+      : driver(world, DriverOptionsFor(options)),
+        hardware(driver.hardware()),
+        locked_clock(hardware.clock, mutex),
+        locked_drive(hardware.drive, mutex),
+        locked_sensor(hardware.sensor, mutex),
         realtime(options.realtime) {}
 
   mutable std::recursive_mutex mutex;
-  sim::World world;
-  Rng motion_rng;
-  Rng sonar_rng;
-  FakeClock fast_clock;
-  UnlockedSleepClock realtime_clock;
-  Clock* sim_clock;
-  sim::SimSonarOptions sonar_options;
-  sim::SimRobot body;
-  sim::SimDrive drive;
-  sim::SimSonar sonar;
+  robot::SimDriver driver;
+  robot::RobotHardware hardware;  // the driver's, unlocked
   LockedClock locked_clock;
   LockedDrive locked_drive;
   LockedSensor locked_sensor;
@@ -138,10 +115,9 @@ struct SimHost::Parts {
     protocol::Connection connection(*robot_end, link_clock);
     robot::RobotOptions robot_options;
     robot_options.name = "nxtmap-sim";
-    robot_options.capabilities.sonar_range_m = sonar_options.max_range_m;
-    robot_options.capabilities.sonar_half_angle_rad = sonar_options.half_angle_rad;
-    robot_options.capabilities.sonar_error_m = sonar_options.max_error_m;
-    Clock& clock = realtime ? static_cast<Clock&>(realtime_clock) : locked_clock;
+    driver.Describe(robot_options.capabilities);
+    // A real-time clock sleeps outside the lock, so the session thread is not held up.
+    Clock& clock = realtime ? hardware.clock : static_cast<Clock&>(locked_clock);
     robot::CommandLoop loop(connection, {locked_drive, locked_sensor, clock, {}}, link_clock,
                             robot_options);
     Status result;
@@ -181,10 +157,10 @@ std::unique_ptr<ByteStream> SimHost::TakeServerStream() { return std::move(serve
 
 SimTruth SimHost::Truth() const {
   std::lock_guard lock(parts_->mutex);
-  return {parts_->drive.robot_time_s(), parts_->body.true_pose()};
+  return {parts_->driver.robot_time_s(), parts_->driver.true_pose()};
 }
 
-const sim::World& SimHost::world() const { return parts_->world; }
+const sim::World& SimHost::world() const { return parts_->driver.world(); }
 
 std::optional<Status> SimHost::RobotStatus() const {
   std::lock_guard lock(parts_->status_mutex);

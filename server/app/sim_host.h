@@ -1,10 +1,11 @@
 #pragma once
 // The simulated robot in process (--robot sim:WORLD): the robot client's own CommandLoop
-// (robot-client/app/) with the simulator's drive and sonar (robot-client/sim/), on a
-// thread of its own, behind a real byte stream (an AF_UNIX socket pair), so the server
-// runs exactly the protocol code it runs against a real robot. The robot's motions run on
-// a simulated clock: as fast as possible by default (a FakeClock advanced by the loop's
-// own waits), or in real time. The server-side end of the stream is handed out once.
+// (robot-client/app/) driving nxtmap-robot's simulated robot (robot::SimDriver,
+// robot-client/app/sim_driver.h: the same seeds and clocks), on a thread of its own,
+// behind a real byte stream (an AF_UNIX socket pair), so the server runs exactly the
+// protocol code it runs against a real robot. The robot's motions run on a simulated
+// clock: as fast as possible by default (a FakeClock advanced by the loop's own waits), or
+// in real time. The server-side end of the stream is handed out once.
 //
 // Thread safety: the robot thread owns the simulator; the accessors below take the same
 // lock as every drive, sonar and clock call of the robot thread, so the session thread can
