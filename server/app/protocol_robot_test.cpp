@@ -129,15 +129,20 @@ TEST(ProtocolRobotTest, RefusalIsADeviceErrorNamingTheCommand) {
   EXPECT_NE(r.error().message.find("motor B stalled"), std::string::npos) << r.error().message;
 }
 
-TEST(ProtocolRobotTest, SilentRobotTimesOutNamingTheCommand) {
+// A link to a robot end that acknowledges every command and answers none.
+struct SilentRobotLink {
   Link link;
-  FakeRobotEnd robot_end(*link.robot,
-                         [](protocol::Connection&, const protocol::Message&) { return false; });
+  FakeRobotEnd robot_end{*link.robot,
+                         [](protocol::Connection&, const protocol::Message&) { return false; }};
   SteadyClock clock;
-  protocol::Connection connection(*link.server, clock);
+  protocol::Connection connection{*link.server, clock};
+};
+
+TEST(ProtocolRobotTest, SilentRobotTimesOutNamingTheCommand) {
+  SilentRobotLink silent;
   ProtocolRobotOptions options;
   options.reply_timeout = 300ms;
-  ProtocolRobot robot(connection, options);
+  ProtocolRobot robot(silent.connection, options);
   Result<Pose2> r = robot.GetPose();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kTimeout);
@@ -145,13 +150,9 @@ TEST(ProtocolRobotTest, SilentRobotTimesOutNamingTheCommand) {
 }
 
 TEST(ProtocolRobotTest, StopFlagCutsAWaitShort) {
-  Link link;
-  FakeRobotEnd robot_end(*link.robot,
-                         [](protocol::Connection&, const protocol::Message&) { return false; });
-  SteadyClock clock;
-  protocol::Connection connection(*link.server, clock);
+  SilentRobotLink silent;
   std::atomic<bool> stop{false};
-  ProtocolRobot robot(connection, {}, &stop);  // a 60 s move timeout
+  ProtocolRobot robot(silent.connection, {}, &stop);  // a 60 s move timeout
   std::thread stopper([&] {
     std::this_thread::sleep_for(200ms);
     stop = true;
@@ -161,6 +162,11 @@ TEST(ProtocolRobotTest, StopFlagCutsAWaitShort) {
   stopper.join();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kCancelled);
+  EXPECT_EQ(r.error().message.rfind("MOVE_TO (0.300, 0.000, 0.0 deg): cancelled: stopped on "
+                                    "request while waiting for MOVE_RESULT",
+                                    0),
+            0u)
+      << r.error().message;
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
 }
 
