@@ -59,8 +59,8 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   }
   if (options.connect_timeout_override) config.connect_timeout = *options.connect_timeout_override;
 
-  // 2. The robot endpoint; in simulation the world, whose start is the centre node so that
-  // the map's frame is the world's frame.
+  // 2. The robot endpoint; in simulation the world, whose start pose is the centre node and
+  // the start heading, so that the map's frame is the world's frame.
   Result<transport::EndpointUri> uri = transport::ParseEndpointUri(options.robot);
   if (!uri.ok()) return MakeError(ErrorCode::kInvalidArgument, "--robot: " + uri.error().message);
   if (uri->kind == transport::EndpointKind::kSim) {
@@ -69,11 +69,7 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
       return MakeError(w.error().code, "--robot " + options.robot + ": " + w.error().message);
     live->world_ = std::make_shared<const sim::World>(std::move(w).value());
     config.session.explore.area.centre = live->world_->start.Position();
-    if (std::abs(live->world_->start.theta) > 1e-9) {
-      info("warning: the world's start heading is " +
-           std::to_string(RadToDeg(live->world_->start.theta)) +
-           " deg; the maps start at heading 0, so the map is rotated against the world");
-    }
+    config.session.start_heading_rad = NormaliseAngle(live->world_->start.theta);
   } else if (uri->kind == transport::EndpointKind::kTcpListen) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "--robot: " + options.robot +

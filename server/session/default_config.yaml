@@ -42,3 +42,4 @@ session:                   # seed Figure 4.2
     step_deg: 15
   max_back_off_attempts: 3 # moves back to the previous node after a blocked move
   synchronise_to: best     # pose the robot is set to after a sweep: best (seed) or weighted_mean
+  start_heading_deg: 0     # the robot's heading at the start node in the map frame (sim: the world's)

@@ -157,7 +157,7 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
   o.explore = ReadExploreOptions(root.Section(kExploreSection));
 
   const ConfigReader s = root.Section(kSessionSection);
-  s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts", "synchronise_to"});
+  s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts", "synchronise_to", "start_heading_deg"});
   const std::string sync = s.Get<std::string>("synchronise_to", "best");
   if (sync == "best") {
     o.synchronise_to = SynchroniseTo::kBestMap;
@@ -169,6 +169,8 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
   o.seed = s.Get<unsigned long>("seed", o.seed);
   o.max_back_off_attempts =
       s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, Positive<int>());
+  o.start_heading_rad = GetDegreesAsRadians(s, "start_heading_deg", o.start_heading_rad,
+                                            Between(-360.0, true, 360.0, true));
   const ConfigReader sweep = s.Section("sweep");
   sweep.RejectUnknownKeys({"count", "step_deg"});
   o.sweep.count = sweep.Get<int>("count", o.sweep.count, Positive<int>());
@@ -235,7 +237,8 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "    step_deg: " << Degrees(o.sweep.step_rad) << "\n"
     << "  max_back_off_attempts: " << o.max_back_off_attempts << "\n"
     << "  synchronise_to: "
-    << (o.synchronise_to == SynchroniseTo::kWeightedMean ? "weighted_mean" : "best") << "\n";
+    << (o.synchronise_to == SynchroniseTo::kWeightedMean ? "weighted_mean" : "best") << "\n"
+    << "  start_heading_deg: " << Degrees(o.start_heading_rad) << "\n";
   return y.str();
 }
 

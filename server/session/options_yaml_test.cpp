@@ -46,6 +46,7 @@ void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.max_back_off_attempts, b.max_back_off_attempts);
   EXPECT_EQ(a.synchronise_to, b.synchronise_to);
+  EXPECT_EQ(a.start_heading_rad, b.start_heading_rad);
 }
 
 TEST(OptionsYamlTest, EmptyDocumentGivesDefaults) {
@@ -92,6 +93,7 @@ session:
   sweep: {count: 12, step_deg: 30}
   max_back_off_attempts: 5
   synchronise_to: weighted_mean
+  start_heading_deg: -90
 )");
   EXPECT_EQ(o.mapping.map_count, 50);
   EXPECT_EQ(o.mapping.thread_count, 2);
@@ -116,6 +118,7 @@ session:
   EXPECT_EQ(o.sweep.step_rad, DegToRad(30.0));
   EXPECT_EQ(o.max_back_off_attempts, 5);
   EXPECT_EQ(o.synchronise_to, SynchroniseTo::kWeightedMean);
+  EXPECT_EQ(o.start_heading_rad, DegToRad(-90.0));
 }
 
 TEST(OptionsYamlTest, WrittenOptionsLoadBackExactly) {
@@ -130,6 +133,7 @@ TEST(OptionsYamlTest, WrittenOptionsLoadBackExactly) {
   o.sweep.step_rad = DegToRad(7.5);
   o.seed = 1234567890123ull;
   o.synchronise_to = SynchroniseTo::kWeightedMean;
+  o.start_heading_rad = DegToRad(33.3);
   ExpectSame(Load(SessionOptionsToYaml(o)), o);
   // An angle no degree value maps to exactly (0.3 rad) comes back to within an ulp.
   o.mapping.sonar.half_angle_rad = 0.3;
@@ -173,6 +177,7 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
       {"session:\n  sweep:\n    step_deg: 400\n", "session.sweep.step_deg: must be in (0, 360]"},
       {"session:\n  max_back_off_attempts: 0\n", "session.max_back_off_attempts: must be > 0"},
       {"session:\n  synchronise_to: median\n", "session.synchronise_to: expected best or weighted_mean, got 'median'"},
+      {"session:\n  start_heading_deg: 400\n", "session.start_heading_deg: must be in [-360, 360], got '400'"},
       {"mapping: 3\n", "mapping: expected a mapping of keys to values"},
   };
   for (const Case& c : cases) {

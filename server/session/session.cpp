@@ -15,9 +15,10 @@ namespace {
 // direction of travel that atan2 cannot give.
 constexpr double kSamePlace_m = 1e-9;
 
-Pose2 StartPose(const SearchNodes& nodes) {
+// The centre node, facing options.start_heading_rad.
+Pose2 StartPose(const SearchNodes& nodes, const SessionOptions& options) {
   const Vec2 p = nodes.node(nodes.CentreNode()).position;
-  return MakePose(p.x, p.y, 0.0);
+  return MakePose(p.x, p.y, options.start_heading_rad);
 }
 
 }  // namespace
@@ -43,10 +44,10 @@ Session::Session(const SessionOptions& options, Robot& robot, Rng& rng)
       rng_(rng),
       nodes_(options.explore),
       maps_(GridGeometry::Centred(options.explore.area.centre, options.mapping.grid),
-            StartPose(nodes_), StartPose(nodes_), options.mapping),
+            StartPose(nodes_, options), StartPose(nodes_, options), options.mapping),
       current_node_(nodes_.CentreNode()),
-      robot_odom_(StartPose(nodes_)),
-      dead_reckoned_(StartPose(nodes_)) {
+      robot_odom_(StartPose(nodes_, options)),
+      dead_reckoned_(StartPose(nodes_, options)) {
   NXTMAP_CHECK(options.sweep.count > 0, "a sweep needs at least one reading");
   NXTMAP_CHECK(options.max_back_off_attempts > 0, "max_back_off_attempts must be > 0");
   odometry_path_.push_back(dead_reckoned_);
@@ -89,7 +90,7 @@ int Session::Run(int max_steps) {
 // "connect; initialise maps, nodes, start pose": the link is up when the Robot exists; the
 // maps and nodes were built by the constructor; here the robot learns the start pose.
 void Session::DoSetStartPose() {
-  const Pose2 start = StartPose(nodes_);
+  const Pose2 start = StartPose(nodes_, options_);
   const Status status = robot_.SetPose(start);
   if (!status.ok()) return Fail(status.error());
   robot_odom_ = start;

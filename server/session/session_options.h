@@ -33,6 +33,10 @@ struct SessionOptions {
   std::uint64_t seed = 1;
   int max_back_off_attempts = kDefaultBackOffAttempts;
   SynchroniseTo synchronise_to = SynchroniseTo::kBestMap;
+  // The robot's heading at the start node in the map frame (the seed's maps start at 0: the
+  // map's x axis is the way the robot first faces). A simulated session sets the world's
+  // start heading, so the maps come out in the world's frame.
+  double start_heading_rad = 0.0;
 };
 
 }  // namespace nxtmap

@@ -102,6 +102,31 @@ TEST(SessionTest, VisitsEveryReachableNodeInAnOpenRoom) {
   EXPECT_NEAR(AngleDiff(dead_reckoned.theta, robot.true_pose().theta), 0.0, 1e-9);
 }
 
+// A robot that starts facing +y (start_heading 90 degrees): the maps start there too, so
+// the session's frame is the room's: it is told its start pose with that heading, visits
+// every node at the room's positions, and its dead reckoning ends where it truly is.
+TEST(SessionTest, StartHeadingPutsTheMapsInTheRoomsFrame) {
+  SessionOptions options = TestOptions();
+  options.start_heading_rad = DegToRad(90.0);
+  ScriptedRobot robot(SquareRoom(1.6), MakePose(0.0, 0.0, DegToRad(90.0)));
+  Rng rng(7);
+  Session session(options, robot, rng);
+  session.Run(1000);
+  ASSERT_TRUE(session.IsFinished()) << ToString(session.phase());
+  ASSERT_FALSE(robot.requests().empty());
+  EXPECT_EQ(robot.requests()[0].kind, RequestKind::kSetPose);
+  EXPECT_EQ(robot.requests()[0].pose, MakePose(0.0, 0.0, DegToRad(90.0)));
+  const auto snap = session.snapshot();
+  EXPECT_EQ(snap->counters.nodes_explored, 9);
+  EXPECT_EQ(snap->counters.blocked_moves, 0);
+  const Pose2 dead_reckoned = snap->odometry_path.back();
+  EXPECT_NEAR(Distance(dead_reckoned.Position(), robot.true_pose().Position()), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDiff(dead_reckoned.theta, robot.true_pose().theta), 0.0, 1e-9);
+  // (With the maps at heading 0 instead, the map frame would be the room's turned by 90
+  // degrees and these positions would differ.)
+  EXPECT_GT(Norm(robot.true_pose().Position()), 0.2);
+}
+
 TEST(SessionTest, WeightsAndResamplesWhereWallsAreInRange) {
   // A 1.1 m room: from every node some wall is within the sonar's 0.5 m, so sweeps weigh
   // the maps and some pass the seed's threshold of 0.7.

@@ -206,6 +206,31 @@ TEST_F(SmallSessionTest, EvalScoresTheMapAndWritesJson) {
   EXPECT_GT(j["coverage"].get<double>(), 0.5);
 }
 
+// A world whose robot starts turned by 30 degrees: the maps start at the world's heading,
+// so the map and the estimated path are in the world's frame and score as well as on the
+// unturned arena (a map left at heading 0 would lie turned against the world: recall about
+// 0.6, path RMS about 0.14 m).
+TEST(TurnedStartTest, MapComesOutInTheWorldsFrame) {
+  const std::string out = FreshDir("turned").string();
+  const ProcessRun r = Shell(kServer + " --headless --robot sim:" + kData +
+                             "/small_turned.yaml --config " + kData + "/small_config.yaml --seed 3 --out " +
+                             out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+  EXPECT_EQ(m["nodes_explored"], 8);
+  EXPECT_GT(m["scores"]["filter"]["occupied_recall"].get<double>(), 0.75);
+  EXPECT_GT(m["scores"]["filter"]["occupied_precision"].get<double>(), 0.55);
+  EXPECT_LT(m["scores"]["filter"]["path_rms_m"].get<double>(), 0.08);
+  // The effective config the log records says so (a replay starts the same way).
+  EXPECT_NE(Slurp(out + "/session.log").find("start_heading_deg: 30"), std::string::npos);
+  const std::string replay_out = FreshDir("turned_replay").string();
+  const ProcessRun replay = Shell(kReplay + " " + out + "/session.log --out " + replay_out);
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), Slurp(out + "/map.pgm"));
+  fs::remove_all(out);
+  fs::remove_all(replay_out);
+}
+
 TEST(StoppedSessionTest, SigintStopsTheRobotSavesEverythingAndReplays) {
   const std::string out = FreshDir("stopped").string();
   const std::string log = out + ".txt";
