@@ -13,7 +13,7 @@
 namespace nxtmap {
 namespace {
 
-// What ApplyReadingToRow (cone_row_kernels.inc) needs of the sonar and of one reading.
+// What ApplyReadingsToRow (cone_row_kernels.inc) needs of the sonar and of one reading.
 struct ConeConstants {
   double half_angle_rad, inv_half_angle, p_max;
   const double* log_inv_c;  // FastLog's tables
@@ -28,6 +28,9 @@ struct RowStretch {
   int first, last;  // row cells, inclusive
 };
 
+// The inner loops, one text compiled once a lane type: the wide ones under their target
+// pragma (only called when the CPU runs them, KernelsFor), in this file's anonymous
+// namespace so that no inline function built for AVX reaches another file.
 namespace scalar_kernels {
 using Lanes = ScalarLanes;
 #include "server/mapping/fast_math_lanes.inc"
@@ -84,7 +87,7 @@ struct GroupReading {
 };
 
 // Slack of the geometric bounds (rows and columns a cone can reach) against rounding; the
-// exact per-cell test of ApplyReadingToRow follows them.
+// exact per-cell test of ApplyReadingsToRow follows them.
 constexpr double kEdgeSlack = 1e-9;
 constexpr double kColumnSlack = 1e-6;  // of a cell
 
