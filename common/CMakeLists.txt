@@ -3,6 +3,7 @@
 add_library(nxtmap_common
   clock.cpp
   config.cpp
+  config_values.cpp
   memory_stream.cpp
   result.cpp
 )

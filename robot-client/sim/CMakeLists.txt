@@ -21,6 +21,7 @@ add_library(nxtmap_sim
   geometry.cpp
   motion_noise.cpp
   sim_drive.cpp
+  sim_options_yaml.cpp
   sim_robot.cpp
   sim_sonar.cpp
   truth_log.cpp
@@ -33,6 +34,7 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME sim_test
     SOURCES world_file_test.cpp arenas_test.cpp geometry_test.cpp motion_noise_test.cpp
             sim_robot_test.cpp sim_drive_test.cpp sim_sonar_test.cpp truth_log_test.cpp
+            sim_options_yaml_test.cpp
     LIBS nxtmap_sim)
   target_compile_definitions(sim_test PRIVATE
     NXTMAP_SIM_ARENA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/arenas")

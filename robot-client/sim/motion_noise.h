@@ -23,6 +23,8 @@ struct MotionNoiseOptions {
   // Systematic errors (a wheel diameter or track width set wrong), 0 by default.
   double rotation_bias = 0.0;
   double distance_bias = 0.0;
+
+  friend bool operator==(const MotionNoiseOptions&, const MotionNoiseOptions&) = default;
 };
 
 // The error factors of one motion.

@@ -21,6 +21,8 @@ struct SimDriveOptions {
   // Integration steps (the body moves in chords of at most these).
   double max_step_m = 0.005;
   double max_step_rad = DegToRad(1.0);
+
+  friend bool operator==(const SimDriveOptions&, const SimDriveOptions&) = default;
 };
 
 class SimDrive final : public robot::Drive {

@@ -19,6 +19,8 @@ namespace nxtmap::sim {
 struct SimRobotOptions {
   double radius_m = 0.08;  // the NXT tribot's footprint, as a disc
   MotionNoiseOptions noise;
+
+  friend bool operator==(const SimRobotOptions&, const SimRobotOptions&) = default;
 };
 
 // Ok when a disc of `radius_m` at the world's start pose overlaps no surface; else

@@ -30,6 +30,8 @@ struct SimSonarOptions {
   double smooth_max_incidence_rad = DegToRad(25.0);
   double soft_echo_probability = 0.3;             // per soft surface per ping
   double spurious_probability = 0.01;             // a uniform random range in (0, max_range]
+
+  friend bool operator==(const SimSonarOptions&, const SimSonarOptions&) = default;
 };
 
 // One ping from a sensor at `sensor_pose` (position and acoustic axis) in `world`.
@@ -41,13 +43,16 @@ std::optional<double> SimulatePing(const std::vector<Obstacle>& surfaces,
                                    const Pose2& sensor_pose, const SimSonarOptions& options,
                                    Rng& rng);
 
+// The robot time one ping of the NXT's sensor takes.
+inline constexpr double kDefaultPingDurationS = 0.03;
+
 // A RangeSensor on the simulated body: pings from the body's true pose composed with the
 // sensor's `mount` (identity: at the centre, looking forward). With a `clock`, each ping
 // takes `ping_duration_s` of robot time (clock->SleepFor).
 class SimSonar final : public robot::RangeSensor {
  public:
   SimSonar(const SimRobot& robot, SimSonarOptions options, Rng& rng, Pose2 mount = {},
-           Clock* clock = nullptr, double ping_duration_s = 0.03);
+           Clock* clock = nullptr, double ping_duration_s = kDefaultPingDurationS);
   Result<std::optional<double>> Ping() override;
 
  private:
