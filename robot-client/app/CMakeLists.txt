@@ -17,7 +17,7 @@ add_library(nxtmap_sim_driver sim_driver.cpp)
 target_link_libraries(nxtmap_sim_driver PUBLIC nxtmap_robot nxtmap_sim)
 
 # The robots nxtmap-robot can drive (simulated, NXT), for the program and the tests.
-add_library(nxtmap_robot_drivers robot_drivers.cpp)
+add_library(nxtmap_robot_drivers robot_config.cpp robot_drivers.cpp)
 target_link_libraries(nxtmap_robot_drivers PUBLIC nxtmap_sim_driver nxtmap_robot nxtmap_nxt)
 
 # The conformance suite as a library, so tests can run it in process.
@@ -41,4 +41,7 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME robot_app_test
     SOURCES command_loop_test.cpp move_executor_test.cpp sweep_executor_test.cpp
     LIBS nxtmap_robot)
+  nxtmap_add_test(NAME robot_driver_test
+    SOURCES sim_driver_test.cpp robot_config_test.cpp
+    LIBS nxtmap_robot_drivers)
 endif()

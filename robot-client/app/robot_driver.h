@@ -10,6 +10,7 @@
 #include "common/result.h"
 #include "protocol/messages.h"
 #include "robot-client/app/command_loop.h"
+#include "robot-client/sim/sim_options.h"
 
 namespace nxtmap::robot {
 
@@ -21,6 +22,7 @@ struct DriverOptions {
   bool realtime = false;  // motions take real time; else as fast as possible
   double speed = 0.0;     // > 0: robot time runs this many times real time
   std::string truth_log;  // CSV written by Finish(), when set
+  sim::SimOptions sim;    // the body, motion noise, speeds and sonar (a config's `sim` section)
   // nxt
   std::string nxt_uri;  // the byte stream to the brick
   std::string left_motor = "B";

@@ -12,8 +12,10 @@
 #include <string>
 
 #include "common/clock.h"
+#include "common/config.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "robot-client/app/link_sources.h"
+#include "robot-client/app/robot_config.h"
 #include "robot-client/app/robot_drivers.h"
 #include "robot-client/app/robot_host.h"
 
@@ -35,7 +37,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "nxtmap-robot: the nxtmap robot client. Takes the server's commands over the nxtmap "
       "link and drives a simulated robot or a LEGO NXT (stock firmware, direct commands)."};
-  std::string listen_uri, connect_uri;
+  std::string listen_uri, connect_uri, config_path;
   robot::DriverOptions driver;
   robot::HostOptions host;
   double stop_distance_m = host.robot.move.stop_distance_m;
@@ -64,6 +66,10 @@ int main(int argc, char** argv) {
                  "sim: robot time runs this many times real time (default: as fast as possible)")
       ->check(CLI::PositiveNumber)
       ->excludes(realtime);
+  app.add_option("--config", config_path,
+                 "sim: the simulated robot's options (noise, speeds, sonar) from this YAML "
+                 "file's `sim` section, the server's config file format (its other sections "
+                 "are not read; with --driver nxt the file is checked but unused)");
   app.add_option("--truth-log", driver.truth_log,
                  "sim: write the truth log (time, true pose, odometry pose) as CSV here on exit");
   app.add_option("--nxt", driver.nxt_uri,
@@ -103,6 +109,13 @@ int main(int argc, char** argv) {
 
   if (listen_uri.empty() && connect_uri.empty()) {
     return Fail("give --listen tcp://HOST:PORT or --connect URI (see --help)");
+  }
+  if (!config_path.empty()) {
+    try {
+      driver.sim = robot::LoadRobotConfigFile(config_path);
+    } catch (const ConfigError& e) {
+      return Fail(e.what());
+    }
   }
   host.robot.move.stop_distance_m = stop_distance_m;
   host.robot.watchdog = std::chrono::milliseconds(watchdog_ms);

@@ -22,9 +22,10 @@ SimDriver::SimDriver(sim::World world, const DriverOptions& options)
       clock_(options.realtime      ? static_cast<Clock*>(&steady_)
              : options.speed > 0.0 ? static_cast<Clock*>(&scaled_)
                                    : &fake_),
-      body_(world_, sim::SimRobotOptions{}, motion_rng_),
-      drive_(body_, *clock_),
-      sonar_(body_, sonar_options_, sonar_rng_, Pose2{}, clock_) {}
+      sonar_options_(options.sim.sonar),
+      body_(world_, options.sim.robot, motion_rng_),
+      drive_(body_, *clock_, options.sim.drive),
+      sonar_(body_, sonar_options_, sonar_rng_, Pose2{}, clock_, options.sim.ping_duration_s) {}
 
 RobotHardware SimDriver::hardware() { return {drive_, sonar_, *clock_, {}}; }
 

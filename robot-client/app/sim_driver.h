@@ -24,8 +24,8 @@ namespace nxtmap::robot {
 
 class SimDriver final : public RobotDriver {
  public:
-  // Uses options.seed, realtime, speed and truth_log; options.world is not read (the
-  // world is given).
+  // Uses options.seed, realtime, speed, truth_log and sim (the simulator's options);
+  // options.world is not read (the world is given).
   SimDriver(sim::World world, const DriverOptions& options);
   SimDriver(const SimDriver&) = delete;
   SimDriver& operator=(const SimDriver&) = delete;
@@ -36,6 +36,8 @@ class SimDriver final : public RobotDriver {
 
   const sim::World& world() const { return world_; }
   const Pose2& true_pose() const { return body_.true_pose(); }
+  // The odometry the drive reports (the commanded motion, as the wheels count it).
+  const Pose2& odometry_pose() const { return drive_.odometry_pose(); }
   double robot_time_s() const { return drive_.robot_time_s(); }
 
  private:
