@@ -7,10 +7,13 @@ set(CMAKE_AUTOMOC ON)
 add_library(nxtmap_gui STATIC
   cell_palette.cpp
   gui_session_core.cpp
+  gui_settings.cpp
   main_window.cpp
   map_files.cpp
   map_set_panel.cpp
   map_view.cpp
+  replay_bar.cpp
+  replay_pacer.cpp
   robot_chooser.cpp
   run_gui.cpp
   session_worker.cpp
@@ -30,7 +33,7 @@ if(BUILD_TESTING)
   target_link_libraries(nxtmap_qt_test_main PUBLIC Qt5::Widgets GTest::gtest)
   nxtmap_add_test(NAME gui_test
     SOURCES map_view_test.cpp map_set_panel_test.cpp robot_chooser_test.cpp snapshot_bridge_test.cpp
-            gui_session_test.cpp
+            gui_session_test.cpp replay_pacer_test.cpp replay_control_test.cpp gui_settings_test.cpp
     LIBS nxtmap_gui nxtmap_qt_test_main Qt5::Test
     TIMEOUT 120)
 endif()

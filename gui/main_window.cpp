@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -13,14 +14,17 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <filesystem>
 
+#include "gui/gui_settings.h"
 #include "gui/map_files.h"
 #include "gui/map_set_panel.h"
 #include "gui/map_view.h"
+#include "gui/replay_bar.h"
 #include "gui/robot_chooser.h"
 #include "server/app/app_config.h"
 #include "server/app/session_outputs.h"
@@ -33,10 +37,16 @@ constexpr int kMaxParticles = 100000;
 
 QString Q(const std::string& s) { return QString::fromStdString(s); }
 
+// Where a save dialog opens: `name` in the folder last saved to (or the working folder).
+QString SaveDialogStart(const QSettings& settings, const QString& name) {
+  const QString folder = LastFolder(settings, FolderKind::kSave);
+  return folder.isEmpty() ? name : QDir(folder).filePath(name);
+}
+
 }  // namespace
 
 MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
-    : QMainWindow(parent), worker_(bridge_), defaults_(defaults) {
+    : QMainWindow(parent), worker_(bridge_), defaults_(defaults), settings_(OpenGuiSettings()) {
   setWindowTitle(tr("nxtmap: sonar mapping with a LEGO NXT"));
   view_ = new MapView(this);
   view_->setObjectName("map_view");
@@ -62,6 +72,7 @@ MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
 
+  BuildReplayBar();
   BuildMenus();
   BuildStatusBar();
 
@@ -70,13 +81,15 @@ MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
   connect(&bridge_, &SnapshotBridge::PhaseChanged, this, &MainWindow::OnPhase);
   connect(&bridge_, &SnapshotBridge::LogLines, this, &MainWindow::OnLogLines);
   connect(&bridge_, &SnapshotBridge::SessionEnded, this, &MainWindow::OnEnded);
+  connect(&bridge_, &SnapshotBridge::ReplayProgressChanged, this, &MainWindow::OnReplayProgress);
   connect(view_, &MapView::CursorMoved, this, [this](QPointF w) {
     cursor_label_->setText(tr("x %1 m, y %2 m").arg(w.x(), 0, 'f', 3).arg(w.y(), 0, 'f', 3));
   });
 
   if (!defaults.config_path.empty()) LoadConfig(Q(defaults.config_path));
-  UpdateButtons();
   resize(1280, 800);
+  RestoreSettings();
+  UpdateButtons();
 }
 
 MainWindow::~MainWindow() = default;
@@ -129,9 +142,11 @@ QWidget* MainWindow::BuildSessionDock() {
   config_layout->addWidget(parameters_, 1);
   layout->addWidget(config_box, 1);
   connect(load_config_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load config"), QString(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load config"), LastFolder(*settings_, FolderKind::kConfig),
                                                       tr("YAML (*.yaml *.yml);;All files (*)"));
-    if (!path.isEmpty()) LoadConfig(path);
+    if (path.isEmpty()) return;
+    RememberFolder(*settings_, FolderKind::kConfig, path);
+    LoadConfig(path);
   });
 
   auto* buttons = new QGroupBox(tr("Control"), panel);
@@ -148,6 +163,8 @@ QWidget* MainWindow::BuildSessionDock() {
   stop_ = make(tr("Stop"), "stop", 1, 1);
   pause_ = make(tr("Pause"), "pause", 2, 0);
   resume_ = make(tr("Resume"), "resume", 2, 1);
+  pause_->setToolTip(tr("Pause the session after the robot's current command, or the replay before its next step (Space)"));
+  resume_->setToolTip(tr("Resume the paused session or replay (Space)"));
   estop_ = new QPushButton(tr("EMERGENCY STOP"), buttons);
   estop_->setObjectName("emergency_stop");
   estop_->setStyleSheet("QPushButton { background: #c0141e; color: white; font-weight: bold; padding: 8px; }");
@@ -186,13 +203,98 @@ void MainWindow::BuildMenus() {
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
+  QMenu* session = menuBar()->addMenu(tr("&Session"));
+  session->addAction(pause_resume_);
+  session->addAction(replay_bar_->step_action());
+  session->addAction(replay_bar_->slower_action());
+  session->addAction(replay_bar_->faster_action());
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Fit to window"), this, [this] { view_->FitToWindow(); }, QKeySequence(Qt::Key_F));
-  QAction* seed_palette = view->addAction(tr("Seed &palette (orange/white)"));
-  seed_palette->setCheckable(true);
-  connect(seed_palette, &QAction::toggled, this, [this](bool on) {
+  view->addAction(tr("&Fit to window"), this, [this] { view_->FitToWindow(); }, QKeySequence(Qt::Key_F))
+      ->setObjectName("fit");
+  QAction* zoom_in = view->addAction(tr("Zoom &in"), this, [this] { view_->ZoomIn(); });
+  zoom_in->setObjectName("zoom_in");
+  zoom_in->setShortcuts({QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal), QKeySequence::ZoomIn});
+  QAction* zoom_out = view->addAction(tr("Zoom &out"), this, [this] { view_->ZoomOut(); });
+  zoom_out->setObjectName("zoom_out");
+  zoom_out->setShortcuts({QKeySequence(Qt::Key_Minus), QKeySequence::ZoomOut});
+  const auto toggle = [&](const QString& text, const char* name, Qt::Key key, bool on) {
+    QAction* a = view->addAction(text);
+    a->setObjectName(name);
+    a->setCheckable(true);
+    a->setChecked(on);
+    if (key != Qt::Key_unknown) a->setShortcut(QKeySequence(key));
+    return a;
+  };
+  follow_robot_ = toggle(tr("Follow &robot"), "follow_robot", Qt::Key_R, view_->follow_robot());
+  follow_robot_->setToolTip(tr("Keep the robot at the centre (R); dragging the map turns it off"));
+  connect(follow_robot_, &QAction::toggled, view_, &MapView::SetFollowRobot);
+  connect(view_, &MapView::FollowRobotChanged, follow_robot_, &QAction::setChecked);
+  show_particles_ = toggle(tr("Show the maps' &poses"), "show_particles", Qt::Key_P, view_->show_particles());
+  connect(show_particles_, &QAction::toggled, view_, &MapView::SetShowParticles);
+  show_paths_ = toggle(tr("Show the pa&ths"), "show_paths", Qt::Key_T, view_->show_paths());
+  connect(show_paths_, &QAction::toggled, view_, &MapView::SetShowPaths);
+  seed_palette_ = toggle(tr("Seed &palette (orange/white)"), "seed_palette", Qt::Key_unknown, false);
+  connect(seed_palette_, &QAction::toggled, this, [this](bool on) {
     view_->SetPalette(on ? CellPalette::kSeed : CellPalette::kRvizMap);
   });
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+  view->addAction(replay_bar_->toggleViewAction());
+}
+
+void MainWindow::BuildReplayBar() {
+  pause_resume_ = new QAction(tr("Pause"), this);
+  pause_resume_->setObjectName("pause_resume");
+  pause_resume_->setShortcut(QKeySequence(Qt::Key_Space));
+  pause_resume_->setToolTip(tr("Pause or resume the session or the replay (Space)"));
+  connect(pause_resume_, &QAction::triggered, this, &MainWindow::TogglePause);
+  replay_bar_ = new ReplayBar(pause_resume_, this);
+  addToolBar(Qt::BottomToolBarArea, replay_bar_);
+  connect(replay_bar_, &ReplayBar::StepRequested, this, [this] {
+    if (worker_.StepReplay()) UpdateButtons();
+  });
+  connect(replay_bar_, &ReplayBar::SpeedChanged, this, [this](double speed) { worker_.SetReplaySpeed(speed); });
+  connect(replay_bar_, &ReplayBar::SeekRequested, this, [this](int step) { worker_.SeekReplay(step); });
+}
+
+void MainWindow::RestoreSettings() {
+  const WindowLayout layout = ReadWindowLayout(*settings_);
+  if (!layout.geometry.isEmpty()) restoreGeometry(layout.geometry);
+  if (!layout.state.isEmpty()) restoreState(layout.state);
+  const ViewToggles t = ReadViewToggles(*settings_);
+  seed_palette_->setChecked(t.seed_palette);
+  show_particles_->setChecked(t.particles);
+  show_paths_->setChecked(t.paths);
+  follow_robot_->setChecked(t.follow_robot);
+  const double speed = ReadReplaySpeed(*settings_);
+  replay_bar_->SetSpeed(speed);
+  worker_.SetReplaySpeed(replay_bar_->speed());
+}
+
+void MainWindow::SaveSettings() {
+  WriteWindowLayout(*settings_, {saveGeometry(), saveState()});
+  WriteViewToggles(*settings_, {seed_palette_->isChecked(), show_particles_->isChecked(), show_paths_->isChecked(),
+                                follow_robot_->isChecked()});
+  WriteReplaySpeed(*settings_, replay_bar_->speed());
+  settings_->sync();
+}
+
+bool MainWindow::TogglePause() {
+  bool done = false;
+  switch (phase_) {
+    case WorkerPhase::kRunning: done = worker_.Pause(); break;
+    case WorkerPhase::kPaused: done = worker_.Resume(); break;
+    case WorkerPhase::kReplaying: done = worker_.replay_paused() ? worker_.Resume() : worker_.Pause(); break;
+    default: break;
+  }
+  if (done) OnPhase(worker_.phase());
+  return done;
+}
+
+void MainWindow::OnReplayProgress(const ReplayProgress& progress) {
+  replay_bar_->SetProgress(progress);
+  UpdateButtons();
 }
 
 void MainWindow::BuildStatusBar() {
@@ -274,6 +376,7 @@ QString MainWindow::log_text() const { return log_->toPlainText(); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   worker_.EmergencyStop();
+  SaveSettings();
   event->accept();
 }
 
@@ -306,7 +409,7 @@ void MainWindow::OnLink(const LinkReport& r) {
 
 void MainWindow::OnPhase(WorkerPhase phase) {
   phase_ = phase;
-  phase_label_->setText(tr("session: %1").arg(ToString(phase)));
+  replay_bar_->SetActive(phase == WorkerPhase::kReplaying);
   UpdateButtons();
 }
 
@@ -315,8 +418,12 @@ void MainWindow::UpdateButtons() {
   connect_->setEnabled(p == WorkerPhase::kIdle);
   disconnect_->setEnabled(p == WorkerPhase::kConnected || p == WorkerPhase::kConnecting);
   start_->setEnabled(p == WorkerPhase::kConnected);
-  pause_->setEnabled(p == WorkerPhase::kRunning || p == WorkerPhase::kReplaying);
-  resume_->setEnabled(p == WorkerPhase::kPaused || p == WorkerPhase::kReplaying);
+  const bool replay_paused = p == WorkerPhase::kReplaying && worker_.replay_paused();
+  pause_->setEnabled(p == WorkerPhase::kRunning || (p == WorkerPhase::kReplaying && !replay_paused));
+  resume_->setEnabled(p == WorkerPhase::kPaused || replay_paused);
+  pause_resume_->setEnabled(pause_->isEnabled() || resume_->isEnabled());
+  pause_resume_->setText(resume_->isEnabled() ? tr("Resume") : tr("Pause"));
+  phase_label_->setText(replay_paused ? tr("session: replaying (paused)") : tr("session: %1").arg(ToString(p)));
   stop_->setEnabled(p == WorkerPhase::kRunning || p == WorkerPhase::kPaused || p == WorkerPhase::kReplaying);
   estop_->setEnabled(true);  // always
   const bool editable = p == WorkerPhase::kIdle;
@@ -356,9 +463,10 @@ bool MainWindow::MayWrite(const std::vector<std::string>& paths) {
 
 void MainWindow::SaveMapAs() {
   if (!view_->snapshot()) return AppendLog(tr("no map to save yet"), true);
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save map as"), "map.yaml", tr("ROS map (*.yaml)"),
-                                                    nullptr, QFileDialog::DontConfirmOverwrite);
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save map as"), SaveDialogStart(*settings_, "map.yaml"),
+                                                    tr("ROS map (*.yaml)"), nullptr, QFileDialog::DontConfirmOverwrite);
   if (path.isEmpty()) return;
+  RememberFolder(*settings_, FolderKind::kSave, path);
   const std::string stem = RosMapStem(path.toStdString());
   if (!MayWrite(RosMapFiles(stem))) return;
   const Status s = SaveRosMap(*view_->snapshot(), view_->shown_map(), stem);
@@ -367,9 +475,10 @@ void MainWindow::SaveMapAs() {
 
 void MainWindow::SaveMapPictureAs() {
   if (!view_->snapshot()) return AppendLog(tr("no map to save yet"), true);
-  QString path = QFileDialog::getSaveFileName(this, tr("Save map picture as"), "map.png", tr("PNG (*.png)"), nullptr,
-                                              QFileDialog::DontConfirmOverwrite);
+  QString path = QFileDialog::getSaveFileName(this, tr("Save map picture as"), SaveDialogStart(*settings_, "map.png"),
+                                              tr("PNG (*.png)"), nullptr, QFileDialog::DontConfirmOverwrite);
   if (path.isEmpty()) return;
+  RememberFolder(*settings_, FolderKind::kSave, path);
   if (!path.endsWith(".png")) path += ".png";
   if (!MayWrite({path.toStdString()})) return;
   const Status s = SaveMapPicture(*view_->snapshot(), view_->shown_map(), path.toStdString());
@@ -379,19 +488,22 @@ void MainWindow::SaveMapPictureAs() {
 void MainWindow::SaveSessionLogAs() {
   const std::string from = app::OutputPaths::In(last_out_dir_).session_log;
   if (last_out_dir_.empty() || !std::filesystem::exists(from)) return AppendLog(tr("no session log yet"), true);
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save session log as"), "session.log",
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save session log as"), SaveDialogStart(*settings_, "session.log"),
                                                     tr("Session logs (*.log);;All files (*)"), nullptr,
                                                     QFileDialog::DontConfirmOverwrite);
   if (path.isEmpty()) return;
+  RememberFolder(*settings_, FolderKind::kSave, path);
   if (!MayWrite({path.toStdString()})) return;
   const Status s = CopyWholeFile(from, path.toStdString());
   AppendLog(s.ok() ? tr("session log saved: %1").arg(path) : Q(s.error().ToString()), !s.ok());
 }
 
 void MainWindow::OpenSessionLog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open session log"), QString(),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open session log"),
+                                                    LastFolder(*settings_, FolderKind::kSessionLog),
                                                     tr("Session logs (*.log);;All files (*)"));
   if (path.isEmpty()) return;
+  RememberFolder(*settings_, FolderKind::kSessionLog, path);
   if (!ReplayLog(path, Q(app::DefaultOutDir() + "-replay"))) {
     AppendLog(tr("a session is running: stop it before replaying"), true);
   }

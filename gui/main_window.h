@@ -4,9 +4,12 @@
 // always enabled), the map set, and the log pane; a status bar with the link's state,
 // round-trip time, frames lost and CRC errors, the session's progress and the cursor's
 // position. The session runs on a SessionWorker thread; its reports arrive through a
-// SnapshotBridge at most 30 times a second.
+// SnapshotBridge at most 30 times a second. A replay has its controls in a tool bar under
+// the map (replay_bar.h). The layout, the view toggles, the replay speed and the folders
+// last used are remembered between runs (gui_settings.h).
 
 #include <QMainWindow>
+#include <memory>
 #include <optional>
 
 #include "gui/snapshot_bridge.h"
@@ -18,12 +21,15 @@ class QPlainTextEdit;
 class QPushButton;
 class QSpinBox;
 class QCheckBox;
+class QAction;
+class QSettings;
 
 namespace nxtmap::gui {
 
 class MapView;
 class MapSetPanel;
 class RobotChooser;
+class ReplayBar;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -42,10 +48,18 @@ class MainWindow : public QMainWindow {
   bool StartSession();
   void EmergencyStop();
   bool ReplayLog(const QString& log_path, const QString& out_dir);
+  // Space: pauses or resumes the running session or replay; false when there is none.
+  bool TogglePause();
   // Loads a config file and shows its parameters; false (and a message) when it is bad.
   bool LoadConfig(const QString& path);
 
+  // Writes the layout, the view toggles and the replay speed to the settings (also done
+  // when the window closes).
+  void SaveSettings();
+
   MapView& map_view() { return *view_; }
+  ReplayBar& replay_bar() { return *replay_bar_; }
+  QSettings& settings() { return *settings_; }
   MapSetPanel& map_set() { return *map_set_; }
   SessionWorker& worker() { return worker_; }
   SnapshotBridge& bridge() { return bridge_; }
@@ -60,6 +74,10 @@ class MainWindow : public QMainWindow {
   QWidget* BuildSessionDock();
   void BuildMenus();
   void BuildStatusBar();
+  void BuildReplayBar();
+  // Applies the stored layout, view toggles and replay speed.
+  void RestoreSettings();
+  void OnReplayProgress(const ReplayProgress& progress);
   void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot);
   void OnLink(const LinkReport& report);
   void OnPhase(WorkerPhase phase);
@@ -82,6 +100,7 @@ class MainWindow : public QMainWindow {
   std::string config_path_;
   std::string last_out_dir_;
   app::RunOptions defaults_;
+  std::unique_ptr<QSettings> settings_;
 
   MapView* view_ = nullptr;
   MapSetPanel* map_set_ = nullptr;
@@ -94,6 +113,9 @@ class MainWindow : public QMainWindow {
   QPlainTextEdit* parameters_ = nullptr;
   QPushButton *connect_ = nullptr, *disconnect_ = nullptr, *start_ = nullptr, *pause_ = nullptr,
               *resume_ = nullptr, *stop_ = nullptr, *estop_ = nullptr, *load_config_ = nullptr;
+  ReplayBar* replay_bar_ = nullptr;
+  QAction *pause_resume_ = nullptr, *seed_palette_ = nullptr, *show_particles_ = nullptr, *show_paths_ = nullptr,
+          *follow_robot_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QLabel *phase_label_ = nullptr, *link_label_ = nullptr, *rtt_label_ = nullptr, *lost_label_ = nullptr,
          *crc_label_ = nullptr, *nodes_label_ = nullptr, *sweeps_label_ = nullptr,

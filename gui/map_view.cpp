@@ -15,6 +15,7 @@ constexpr double kHeadingSectorRad = 0.6;     // half the heading sector's angle
 constexpr double kPoseArrow_m = 0.05;         // length of a map pose's arrow
 constexpr double kArrowHeadRad = 2.6;         // the arrow head's barbs, from the heading
 constexpr double kWheelZoomPerNotch = 1.25;   // 120 angle units = one wheel notch
+constexpr double kKeyZoomStep = 1.25;         // + and -
 constexpr double kMinScale = 5.0, kMaxScale = 20000.0;  // pixels per metre
 constexpr double kFitMargin = 0.95;
 
@@ -47,9 +48,44 @@ void MapView::SetSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) {
   image_grid_ = nullptr;
   if (snapshot_ && (follow_best_ || shown_ >= snapshot_->map_count())) shown_ = snapshot_->session->best_index;
   RebuildImage();
-  if (fitted_) FitToWindow();
+  if (follow_robot_) {
+    CentreRobot();
+  } else if (fitted_) {
+    FitToWindow();
+  }
   update();
 }
+
+void MapView::SetFollowRobot(bool on) {
+  if (on == follow_robot_) return;
+  follow_robot_ = on;
+  if (on) {
+    fitted_ = false;
+    CentreRobot();
+  }
+  update();
+  emit FollowRobotChanged(on);
+}
+
+void MapView::CentreRobot() {
+  if (!follow_robot_ || !snapshot_ || shown_ >= snapshot_->session->maps.size()) return;
+  const Pose2& r = snapshot_->session->maps[shown_].pose;
+  centre_m_ = {r.x, r.y};
+  update();
+}
+
+void MapView::SetShowParticles(bool on) {
+  show_particles_ = on;
+  update();
+}
+
+void MapView::SetShowPaths(bool on) {
+  show_paths_ = on;
+  update();
+}
+
+void MapView::ZoomIn() { ZoomAt(QPointF(width() / 2.0, height() / 2.0), kKeyZoomStep); }
+void MapView::ZoomOut() { ZoomAt(QPointF(width() / 2.0, height() / 2.0), 1.0 / kKeyZoomStep); }
 
 void MapView::ShowMap(std::size_t index) {
   if (!snapshot_ || snapshot_->map_count() == 0) return;
@@ -58,6 +94,7 @@ void MapView::ShowMap(std::size_t index) {
   shown_ = index;
   follow_best_ = index == snapshot_->session->best_index;
   RebuildImage();
+  CentreRobot();
   update();
   if (changed) emit ShownMapChanged(shown_);
 }
@@ -91,6 +128,7 @@ QPointF MapView::ScreenToWorld(QPointF s) const {
 }
 
 void MapView::ZoomAt(QPointF anchor, double factor) {
+  if (follow_robot_) anchor = QPointF(width() / 2.0, height() / 2.0);  // the robot stays centred
   const QPointF w = ScreenToWorld(anchor);
   scale_px_per_m_ = std::clamp(scale_px_per_m_ * factor, kMinScale, kMaxScale);
   // Put w back under the anchor.
@@ -101,6 +139,7 @@ void MapView::ZoomAt(QPointF anchor, double factor) {
 }
 
 void MapView::FitToWindow() {
+  SetFollowRobot(false);
   fitted_ = true;
   if (!snapshot_) return;
   const GridGeometry& g = snapshot_->session->best_grid.geometry();
@@ -162,14 +201,17 @@ void MapView::DrawOverlays(QPainter& p) const {
     p.setBrush(Qt::NoBrush);
     p.drawPolyline(line);
   };
-  draw_path(s.odometry_path, kOdometryPath);
-  draw_path(s.estimated_path, kEstimatedPath);
+  if (show_paths_) {
+    draw_path(s.odometry_path, kOdometryPath);
+    draw_path(s.estimated_path, kEstimatedPath);
+  }
 
   // Every map's pose, as one batch of lines (a thousand maps paint in a few milliseconds).
   QVector<QLineF> arrows;
-  arrows.reserve(static_cast<int>(3 * s.maps.size()));
+  arrows.reserve(show_particles_ ? static_cast<int>(3 * s.maps.size()) : 0);
   const double head = 0.4 * kPoseArrow_m;
   for (const MapSummary& m : s.maps) {
+    if (!show_particles_) break;
     const double tip_x = m.pose.x + kPoseArrow_m * std::cos(m.pose.theta);
     const double tip_y = m.pose.y + kPoseArrow_m * std::sin(m.pose.theta);
     const QPointF tip = WorldToScreen({tip_x, tip_y});
@@ -244,6 +286,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
     drag_last_ = event->localPos();
     centre_m_ -= QPointF(d.x() / scale_px_per_m_, -d.y() / scale_px_per_m_);
     fitted_ = false;
+    if (d != QPointF()) SetFollowRobot(false);  // a manual pan
     update();
   }
   emit CursorMoved(ScreenToWorld(event->localPos()));

@@ -5,7 +5,9 @@
 // map's pose as a small arrow, the robot (the shown map's pose) as a disc with a heading
 // sector, and the last sonar reading as its cone and endpoint. The wheel zooms around the
 // cursor, dragging pans, FitToWindow shows the whole grid; the cursor's world position is
-// announced in metres. World y points up on screen.
+// announced in metres. World y points up on screen. Following the robot keeps the robot
+// (the shown map's pose) at the centre through later snapshots; a manual pan or a fit
+// turns it off. The maps' pose arrows and the two paths can be hidden.
 
 #include <QImage>
 #include <QPointF>
@@ -40,12 +42,27 @@ class MapView : public QWidget {
   QPointF ScreenToWorld(QPointF screen) const;
   // Multiplies the scale by `factor`, keeping the world point under `screen_anchor` still.
   void ZoomAt(QPointF screen_anchor, double factor);
+  // Zooms by one step around the widget's centre (the keyboard's + and -).
+  void ZoomIn();
+  void ZoomOut();
   // Shows the whole grid; the view then follows resizes until the user zooms or pans.
+  // Turns following the robot off.
   void FitToWindow();
+  QPointF centre() const { return centre_m_; }
+
+  // Centres the robot now and after every snapshot, keeping the scale; off leaves the
+  // view where it is.
+  void SetFollowRobot(bool on);
+  bool follow_robot() const { return follow_robot_; }
+  void SetShowParticles(bool on);
+  bool show_particles() const { return show_particles_; }
+  void SetShowPaths(bool on);
+  bool show_paths() const { return show_paths_; }
 
  signals:
   void CursorMoved(QPointF world_m);
   void ShownMapChanged(std::size_t index);
+  void FollowRobotChanged(bool on);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -58,6 +75,8 @@ class MapView : public QWidget {
  private:
   void RebuildImage();
   void DrawOverlays(class QPainter& painter) const;
+  // Centres the shown map's pose (when following it and there is one).
+  void CentreRobot();
 
   std::shared_ptr<const ViewSnapshot> snapshot_;
   std::size_t shown_ = 0;
@@ -68,6 +87,9 @@ class MapView : public QWidget {
   double scale_px_per_m_ = 200.0;
   QPointF centre_m_{0.0, 0.0};  // the world point at the widget's centre
   bool fitted_ = true;          // follow the grid's bounds until the user zooms or pans
+  bool follow_robot_ = false;
+  bool show_particles_ = true;
+  bool show_paths_ = true;
   bool dragging_ = false;
   QPointF drag_last_;
 };

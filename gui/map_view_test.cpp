@@ -5,6 +5,8 @@
 #include <QMouseEvent>
 #include <QTest>
 #include <QWheelEvent>
+#include <cmath>
+#include <vector>
 
 #include "gui/gui_test_support.h"
 
@@ -126,6 +128,99 @@ TEST(MapViewTest, CursorPositionIsAnnouncedInMetres) {
   Mouse(v.view, QEvent::MouseMove, target, Qt::NoButton);
   EXPECT_NEAR(last.x(), 0.25, 0.01);
   EXPECT_NEAR(last.y(), 0.75, 0.01);
+}
+
+// The test snapshot with every map's pose moved to (x, y).
+std::shared_ptr<const ViewSnapshot> SnapshotWithRobotAt(double x, double y) {
+  auto v = std::make_shared<ViewSnapshot>(*testing::MakeTestSnapshot());
+  auto session = std::make_shared<SessionSnapshot>(*v->session);
+  for (MapSummary& m : session->maps) m.pose = Pose2{x, y, 0.5};
+  v->session = session;
+  return v;
+}
+
+TEST(MapViewTest, FollowRobotKeepsTheRobotCentredAndAPanTurnsItOff) {
+  ShownView v;
+  v.view.ZoomAt({50.0, 50.0}, 3.0);  // somewhere else, zoomed in
+  const double scale = v.view.scale();
+  std::vector<bool> announced;
+  QObject::connect(&v.view, &MapView::FollowRobotChanged, [&](bool on) { announced.push_back(on); });
+
+  v.view.SetFollowRobot(true);
+  EXPECT_NEAR(v.view.centre().x(), 0.5, 1e-9);
+  EXPECT_NEAR(v.view.centre().y(), 0.5, 1e-9);
+  v.view.SetSnapshot(SnapshotWithRobotAt(0.7, 0.3));
+  EXPECT_NEAR(v.view.centre().x(), 0.7, 1e-9);
+  EXPECT_NEAR(v.view.centre().y(), 0.3, 1e-9);
+  EXPECT_DOUBLE_EQ(v.view.scale(), scale);  // the zoom is kept
+  v.view.ZoomIn();                          // zooms about the robot
+  EXPECT_NEAR(v.view.centre().x(), 0.7, 1e-9);
+  EXPECT_GT(v.view.scale(), scale);
+
+  // A manual pan: following stops, and the view stays where the user put it.
+  Mouse(v.view, QEvent::MouseButtonPress, {200.0, 200.0}, Qt::LeftButton);
+  Mouse(v.view, QEvent::MouseMove, {240.0, 220.0}, Qt::NoButton);
+  Mouse(v.view, QEvent::MouseButtonRelease, {240.0, 220.0}, Qt::LeftButton);
+  EXPECT_FALSE(v.view.follow_robot());
+  const QPointF panned = v.view.centre();
+  EXPECT_GT(std::abs(panned.x() - 0.7), 0.01);
+  v.view.SetSnapshot(SnapshotWithRobotAt(0.2, 0.8));
+  EXPECT_EQ(v.view.centre(), panned);
+  EXPECT_EQ(announced, (std::vector<bool>{true, false}));
+}
+
+TEST(MapViewTest, TurningFollowOffLeavesTheViewWhereItIs) {
+  ShownView v;
+  v.view.SetFollowRobot(true);
+  v.view.SetSnapshot(SnapshotWithRobotAt(0.7, 0.3));
+  v.view.SetFollowRobot(false);
+  v.view.SetSnapshot(SnapshotWithRobotAt(0.2, 0.8));
+  EXPECT_NEAR(v.view.centre().x(), 0.7, 1e-9);
+  EXPECT_NEAR(v.view.centre().y(), 0.3, 1e-9);
+}
+
+TEST(MapViewTest, KeyboardZoomStepsAboutTheCentreAndIsUndone) {
+  ShownView v;
+  const QPointF centre = v.view.centre();
+  const double scale = v.view.scale();
+  v.view.ZoomIn();
+  EXPECT_NEAR(v.view.scale(), scale * 1.25, 1e-9);
+  v.view.ZoomOut();
+  EXPECT_NEAR(v.view.scale(), scale, 1e-9);
+  EXPECT_NEAR(v.view.centre().x(), centre.x(), 1e-9);
+  EXPECT_NEAR(v.view.centre().y(), centre.y(), 1e-9);
+}
+
+TEST(MapViewTest, HiddenPosesAndPathsAreNotPainted) {
+  ShownView v;
+  auto snapshot = std::make_shared<ViewSnapshot>(*testing::MakeTestSnapshot());
+  auto session = std::make_shared<SessionSnapshot>(*snapshot->session);
+  // A path across the free cell, far from the robot; it paints over the cell's white.
+  const Vec2 free = session->best_grid.geometry().CellCentre(kFreeCell);
+  session->estimated_path = {Pose2{free.x - 0.2, free.y, 0.0}, Pose2{free.x + 0.2, free.y, 0.0}};
+  const QRgb free_colour = PixelAtCell(v.view, kFreeCell);  // no path yet
+  snapshot->session = session;
+  v.view.SetSnapshot(snapshot);
+  EXPECT_NE(PixelAtCell(v.view, kFreeCell), free_colour);
+  v.view.SetShowPaths(false);
+  EXPECT_EQ(PixelAtCell(v.view, kFreeCell), free_colour);
+
+  // Map 0's pose arrow, away from the robot (map 1's pose): painted only when shown.
+  session->maps[0].pose = Pose2{0.2, 0.2, 0.0};
+  v.view.SetSnapshot(snapshot);
+  const QImage with_poses = v.view.grab().toImage();
+  v.view.SetShowParticles(false);
+  const QImage without_poses = v.view.grab().toImage();
+  EXPECT_NE(with_poses, without_poses);
+  const QPointF arrow = v.view.WorldToScreen({0.2 + 0.025, 0.2});
+  int differing = 0;
+  for (int dx = -2; dx <= 2; ++dx) {
+    for (int dy = -2; dy <= 2; ++dy) {
+      const QPoint at(static_cast<int>(arrow.x()) + dx, static_cast<int>(arrow.y()) + dy);
+      if (with_poses.pixel(at) != without_poses.pixel(at)) ++differing;
+    }
+  }
+  EXPECT_GT(differing, 0);
 }
 
 }  // namespace

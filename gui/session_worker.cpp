@@ -98,6 +98,10 @@ bool SessionWorker::BeginThread(WorkerPhase phase) {
   if (thread_.joinable()) thread_.join();
   phase_ = phase;
   start_requested_ = disconnect_requested_ = paused_ = false;
+  replay_steps_allowed_ = 0;
+  seek_to_.reset();
+  restart_replay_ = false;
+  replay_at_ = 0;
   end_requested_.store(false);
   emergency_.store(false);
   return true;
@@ -154,7 +158,9 @@ bool SessionWorker::Pause() {
     now = phase_;
   }
   sink_.OnPhase(now);
-  sink_.OnLog("pause requested: the session pauses after the robot's current command", false);
+  sink_.OnLog(now == WorkerPhase::kReplaying ? "replay paused before its next step"
+                                             : "pause requested: the session pauses after the robot's current command",
+              false);
   return true;
 }
 
@@ -164,12 +170,48 @@ bool SessionWorker::Resume() {
     std::lock_guard lock(mu_);
     if (!paused_) return false;
     paused_ = false;
+    replay_steps_allowed_ = 0;
     if (phase_ == WorkerPhase::kPaused) phase_ = WorkerPhase::kRunning;
     now = phase_;
     cv_.notify_all();
   }
   sink_.OnPhase(now);
   return true;
+}
+
+bool SessionWorker::StepReplay() {
+  std::lock_guard lock(mu_);
+  if (phase_ != WorkerPhase::kReplaying) return false;
+  paused_ = true;
+  ++replay_steps_allowed_;
+  cv_.notify_all();
+  return true;
+}
+
+bool SessionWorker::SeekReplay(int step) {
+  std::lock_guard lock(mu_);
+  if (phase_ != WorkerPhase::kReplaying || step < 0) return false;
+  if (step < replay_at_) restart_replay_ = true;  // kept if one is pending already
+  seek_to_ = step;
+  replay_steps_allowed_ = 0;
+  cv_.notify_all();
+  return true;
+}
+
+void SessionWorker::SetReplaySpeed(double speed) {
+  std::lock_guard lock(mu_);
+  replay_speed_ = speed > 0.0 ? speed : kAsFastAsPossible;
+  cv_.notify_all();
+}
+
+double SessionWorker::replay_speed() const {
+  std::lock_guard lock(mu_);
+  return replay_speed_;
+}
+
+bool SessionWorker::replay_paused() const {
+  std::lock_guard lock(mu_);
+  return phase_ == WorkerPhase::kReplaying && paused_;
 }
 
 bool SessionWorker::Stop() {
@@ -316,31 +358,107 @@ void SessionWorker::RunConnection(app::RunOptions options) {
   SetPhase(WorkerPhase::kIdle);
 }
 
+void SessionWorker::BeforeReplayStep(const app::ReplayStep& step, ReplayPacer& pacer,
+                                     std::atomic<bool>& run_stop) {
+  std::unique_lock lock(mu_);
+  replay_at_ = step.index;
+  const auto report = [&](bool holding, bool seeking) {
+    const ReplayProgress progress{step.index, step.total, step.log_time_s, step.log_end_s, paused_, holding, seeking};
+    lock.unlock();
+    sink_.OnReplayProgress(progress);
+    lock.lock();
+  };
+  bool held = false;
+  for (;;) {
+    if (end_requested_.load() || restart_replay_) {
+      run_stop.store(true);
+      break;
+    }
+    if (seek_to_) {
+      if (step.index < *seek_to_) {
+        report(false, true);
+        return;  // no pacing, no hold on the way
+      }
+      seek_to_.reset();
+      pacer.Restart();
+    }
+    if (paused_ && replay_steps_allowed_ > 0) {
+      --replay_steps_allowed_;
+      pacer.Restart();
+      break;
+    }
+    if (paused_) {
+      if (!held) {
+        held = true;
+        holding_.store(true);
+        report(true, false);
+        continue;  // the state may have changed while reporting
+      }
+      cv_.wait(lock);  // Resume, StepReplay, SeekReplay, Stop or EmergencyStop wake it
+      continue;
+    }
+    if (held) {
+      held = false;
+      holding_.store(false);
+      pacer.Restart();  // resumed: a new stretch
+    }
+    const Duration wait = pacer.WaitBefore(step.log_time_s, replay_speed_);
+    if (wait <= Duration::zero()) break;
+    // A pause, a new speed, a seek or a stop wakes it early; the loop then looks again.
+    cv_.wait_for(lock, wait);
+  }
+  holding_.store(false);
+  const bool paused = paused_;
+  lock.unlock();
+  sink_.OnReplayProgress({step.index, step.total, step.log_time_s, step.log_end_s, paused, false, false});
+}
+
 void SessionWorker::RunReplay(const std::string& log_path, const std::string& out_dir) {
-  // app::ReplaySessionLog (server/app/replay.cpp) itself, with the GUI's hooks.
+  // app::ReplaySessionLog (server/app/replay.cpp) itself, with the GUI's hooks; a seek back
+  // ends the run and replays again from the start (the replay is deterministic).
   ForwardInfo info(sink_);
   GuiCoreHooks hooks;
   hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink_.OnSnapshot(std::move(v)); };
   hooks.log = [&](const std::string& line, bool error) { sink_.OnLog(line, error); };
-  hooks.before_step = [&] { WaitWhilePaused({}); };
+  SteadyClock clock;
+  ReplayPacer pacer(clock);
+  std::atomic<bool> run_stop{false};
   app::ReplayOptions options;
   options.observer = &info;
-  options.stop = &end_requested_;
+  options.stop = &run_stop;
   options.program = "nxtmap-server 0.1.0 (GUI replay)";
   options.prepare = [&](app::CoreInputs& in, const std::shared_ptr<const sim::World>& world) {
     sink_.OnLog("replaying " + log_path + " into " + out_dir, false);
     AttachGuiHooks(in, hooks, world);
   };
-  Result<app::RunSummary> summary = app::ReplaySessionLog(log_path, out_dir, options);
-  if (!summary.ok()) {
-    sink_.OnLog(summary.error().ToString(), true);
+  options.before_step = [&](const app::ReplayStep& step) { BeforeReplayStep(step, pacer, run_stop); };
+  for (;;) {
+    Result<app::RunSummary> summary = app::ReplaySessionLog(log_path, out_dir, options);
+    std::optional<int> again;
+    {
+      std::lock_guard lock(mu_);
+      if (restart_replay_ && !end_requested_.load()) again = seek_to_.value_or(0);
+      restart_replay_ = false;
+      replay_at_ = 0;
+    }
+    if (summary.ok() && again) {
+      sink_.OnLog("seeking back to step " + std::to_string(*again) + ": the replay starts again from the log's start",
+                  false);
+      run_stop.store(false);
+      pacer.Restart();
+      continue;
+    }
+    if (!summary.ok()) {
+      sink_.OnLog(summary.error().ToString(), true);
+      SetPhase(WorkerPhase::kIdle);
+      return;
+    }
+    sink_.OnLog(std::string("replay ") + ToString(summary->end) + ": " + summary->message + "; outputs in " + out_dir,
+                false);
+    sink_.OnSummary(*summary);
     SetPhase(WorkerPhase::kIdle);
     return;
   }
-  sink_.OnLog(std::string("replay ") + ToString(summary->end) + ": " + summary->message + "; outputs in " + out_dir,
-              false);
-  sink_.OnSummary(*summary);
-  SetPhase(WorkerPhase::kIdle);
 }
 
 }  // namespace nxtmap::gui

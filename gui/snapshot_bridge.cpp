@@ -12,6 +12,7 @@ SnapshotBridge::SnapshotBridge(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::shared_ptr<const ViewSnapshot>>();
   qRegisterMetaType<LinkReport>();
   qRegisterMetaType<WorkerPhase>();
+  qRegisterMetaType<ReplayProgress>();
   timer_.setSingleShot(true);
   connect(&timer_, &QTimer::timeout, this, &SnapshotBridge::Deliver);
 }
@@ -69,10 +70,17 @@ void SnapshotBridge::OnSummary(const app::RunSummary& summary) {
   Schedule();
 }
 
+void SnapshotBridge::OnReplayProgress(const ReplayProgress& progress) {
+  std::lock_guard lock(mu_);
+  progress_ = progress;
+  Schedule();
+}
+
 void SnapshotBridge::Deliver() {
   std::shared_ptr<const ViewSnapshot> snapshot;
   std::optional<LinkReport> link;
   std::optional<WorkerPhase> phase;
+  std::optional<ReplayProgress> progress;
   std::vector<LogLine> lines;
   std::vector<app::RunSummary> summaries;
   {
@@ -82,6 +90,7 @@ void SnapshotBridge::Deliver() {
     snapshot_.reset();
     link = std::exchange(link_, std::nullopt);
     phase = std::exchange(phase_, std::nullopt);
+    progress = std::exchange(progress_, std::nullopt);
     if (dropped_lines_ > 0) {
       lines.push_back({QString("(%1 log lines dropped)").arg(dropped_lines_), true});
       dropped_lines_ = 0;
@@ -95,6 +104,7 @@ void SnapshotBridge::Deliver() {
   if (!lines.empty()) emit LogLines(lines);
   if (snapshot) emit SnapshotReady(std::move(snapshot));
   if (link) emit LinkChanged(*link);
+  if (progress) emit ReplayProgressChanged(*progress);
   if (phase) emit PhaseChanged(*phase);
   for (const app::RunSummary& s : summaries) emit SessionEnded(s);
 }

@@ -37,6 +37,7 @@ class SnapshotBridge : public QObject, public WorkerSink {
   void OnLog(const std::string& line, bool error) override;
   void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) override;
   void OnSummary(const app::RunSummary& summary) override;
+  void OnReplayProgress(const ReplayProgress& progress) override;
 
   // Deliveries so far (tests and the latency tool).
   int deliveries() const { return deliveries_; }
@@ -47,6 +48,7 @@ class SnapshotBridge : public QObject, public WorkerSink {
   void PhaseChanged(nxtmap::gui::WorkerPhase phase);
   void LogLines(const std::vector<nxtmap::gui::LogLine>& lines);
   void SessionEnded(const nxtmap::app::RunSummary& summary);
+  void ReplayProgressChanged(const nxtmap::gui::ReplayProgress& progress);
 
  private:
   // Worker side: makes sure one delivery is queued.
@@ -59,6 +61,7 @@ class SnapshotBridge : public QObject, public WorkerSink {
   std::shared_ptr<const ViewSnapshot> snapshot_;
   std::optional<LinkReport> link_;
   std::optional<WorkerPhase> phase_;
+  std::optional<ReplayProgress> progress_;
   std::deque<LogLine> lines_;
   std::size_t dropped_lines_ = 0;
   std::vector<app::RunSummary> summaries_;
@@ -73,3 +76,4 @@ class SnapshotBridge : public QObject, public WorkerSink {
 Q_DECLARE_METATYPE(std::shared_ptr<const nxtmap::gui::ViewSnapshot>)
 Q_DECLARE_METATYPE(nxtmap::gui::LinkReport)
 Q_DECLARE_METATYPE(nxtmap::gui::WorkerPhase)
+Q_DECLARE_METATYPE(nxtmap::gui::ReplayProgress)

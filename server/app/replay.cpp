@@ -1,12 +1,60 @@
 #include "server/app/replay.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
+#include "protocol/frame_parser.h"
+#include "protocol/messages.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "server/app/replay_robot.h"
 #include "server/app/session_core.h"
 
 namespace nxtmap::app {
+namespace {
+
+bool IsReplayedCommand(std::uint8_t type) {
+  switch (static_cast<protocol::MessageType>(type)) {
+    case protocol::MessageType::kMoveTo:
+    case protocol::MessageType::kGetPose:
+    case protocol::MessageType::kSetPose:
+    case protocol::MessageType::kSweepRequest:
+    case protocol::MessageType::kReadingRequest:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// When each command ReplayRobot::RemainingCommands counts was sent, in log order: the
+// outgoing command frames, less retransmitted duplicates within a connection (dropped as
+// ReplayRobot::FromLog drops them) and STOPs.
+std::vector<double> CommandTimes(const SessionLog& log) {
+  std::vector<double> times;
+  int connection = -1;
+  bool any_reliable = false;  // in this connection
+  std::uint8_t last_reliable_seq = 0;
+  for (const LoggedFrame& f : log.frames) {
+    if (f.direction != protocol::FrameDirection::kOutgoing) continue;
+    protocol::FrameParser parser;
+    parser.Feed(f.bytes);
+    const std::optional<protocol::Frame> frame = parser.Next();
+    if (!frame) continue;
+    if (connection != f.connection) {
+      connection = f.connection;
+      any_reliable = false;
+    }
+    if (frame->header.ack_requested()) {
+      if (frame->header.retransmit() && any_reliable && last_reliable_seq == frame->header.seq) continue;
+      any_reliable = true;
+      last_reliable_seq = frame->header.seq;
+    }
+    if (IsReplayedCommand(frame->header.type)) times.push_back(static_cast<double>(f.t_ns) * 1e-9);
+  }
+  return times;
+}
+
+}  // namespace
 
 Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
                                     RunObserver* observer) {
@@ -80,6 +128,21 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
       {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
       {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
   if (options.prepare) options.prepare(in, world);
+  if (options.before_step) {
+    const std::vector<double> times = CommandTimes(*log);
+    const double end_s = log->frames.empty() ? 0.0 : static_cast<double>(log->frames.back().t_ns) * 1e-9;
+    const int total = robot->RemainingCommands();
+    in.before_step = [&options, &robot, times, end_s, total, inner = std::move(in.before_step)] {
+      ReplayStep step;
+      step.total = total;
+      step.index = std::clamp(total - robot->RemainingCommands(), 0, total);
+      const auto at = static_cast<std::size_t>(step.index);
+      step.log_time_s = at < times.size() ? times[at] : end_s;
+      step.log_end_s = end_s;
+      options.before_step(step);
+      if (inner) inner();
+    };
+  }
   RunSummary summary = RunSessionCore(in);
   summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
   if (Status s = WriteJson(paths.metrics_json, summary.metrics); !s.ok() && observer != nullptr) {

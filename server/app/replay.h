@@ -20,6 +20,17 @@ namespace nxtmap::app {
 Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
                                     RunObserver* observer = nullptr);
 
+// Where a replay is, just before one of its session's steps (each Step makes one robot
+// request: a move, a pose query or a whole sweep), for pacing and progress (the GUI).
+struct ReplayStep {
+  int index = 0;  // the log's commands replayed so far: 0 before the first step
+  int total = 0;  // the log's commands (resent copies after a reconnect count too)
+  // When the live session sent the command this step replays, and the log's last frame, in
+  // seconds since the log was opened.
+  double log_time_s = 0.0;
+  double log_end_s = 0.0;
+};
+
 struct ReplayOptions {
   RunObserver* observer = nullptr;  // may be null
   const std::atomic<bool>* stop = nullptr;  // may be null: ends the replay before a request
@@ -27,6 +38,10 @@ struct ReplayOptions {
   // Optional: called with the core's inputs just before the run, and the world (null when
   // none), e.g. to set CoreInputs::make_observer and before_step (the GUI).
   std::function<void(CoreInputs& in, const std::shared_ptr<const sim::World>& world)> prepare;
+  // Optional: called before every step (before the before_step `prepare` may have set, and
+  // `stop` read again after both); it may wait, e.g. to pace or pause the replay. It only
+  // watches: the replay's steps and outputs are the same with or without it.
+  std::function<void(const ReplayStep& step)> before_step;
 };
 Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
                                     const ReplayOptions& options);

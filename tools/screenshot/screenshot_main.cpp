@@ -1,14 +1,51 @@
 // nxtmap-gui-screenshot: runs one whole simulated session in the GUI, as a user would
-// (connect, start, wait for the end), then saves a picture of the main window. Run it
-// under Xvfb with tools/screenshot/screenshot, or with QT_QPA_PLATFORM=offscreen.
+// (connect, start, wait for the end), then saves a picture of the main window; or, with
+// --replay, replays a session log and saves the picture with the replay paused at
+// --pause-at. Run it under Xvfb with tools/screenshot/screenshot, or with
+// QT_QPA_PLATFORM=offscreen. Its window settings go to a temporary folder, not the user's.
 
 #include <CLI/CLI.hpp>
 #include <QApplication>
+#include <QLabel>
+#include <QSettings>
+#include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <iostream>
 
 #include "gui/main_window.h"
 #include "gui/map_view.h"
+#include "gui/replay_bar.h"
+#include "server/app/session_outputs.h"
+
+namespace {
+
+// Replays `log`, seeks to `pause_at` with the replay paused, and saves the picture.
+int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, int pause_at, const std::string& png,
+                     int timeout_ms) {
+  using nxtmap::gui::WorkerPhase;
+  const std::string out = nxtmap::app::DefaultOutDir() + "-replay";
+  if (!window.ReplayLog(QString::fromStdString(log), QString::fromStdString(out)) || !window.TogglePause()) {
+    std::cerr << "nxtmap-gui-screenshot: cannot replay " << log << "\n";
+    return 3;
+  }
+  window.worker().SeekReplay(pause_at);
+  nxtmap::gui::ReplayBar& bar = window.replay_bar();
+  if (!QTest::qWaitFor([&] { return window.worker().holding() && bar.slider()->value() == pause_at; }, timeout_ms)) {
+    std::cerr << "nxtmap-gui-screenshot: the replay did not pause at step " << pause_at << ":\n"
+              << window.log_text().toStdString() << "\n";
+    return 4;
+  }
+  QTest::qWait(300);  // the last deliveries and a repaint
+  const bool saved = window.grab().save(QString::fromStdString(png));
+  std::cout << "replay paused at: " << bar.position_label()->text().toStdString() << "\nscreenshot: " << png
+            << "\n";
+  window.EmergencyStop();
+  const bool ended = QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, timeout_ms);
+  return saved && ended ? 0 : 5;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   nxtmap::app::RunOptions options;
@@ -18,6 +55,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   int width = 1280, height = 800;
   double timeout_s = 600.0;
+  std::string replay_log;
+  int pause_at = 20;
   CLI::App cli{"nxtmap-gui-screenshot: runs a whole simulated session in the GUI and saves a screenshot "
                "of the main window at the end"};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
@@ -27,16 +66,21 @@ int main(int argc, char** argv) {
   cli.add_option("--png", png, "The screenshot's path")->default_val("gui-screenshot.png");
   cli.add_option("--size", width, "Window width in pixels")->default_val(1280);
   cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(600.0);
+  cli.add_option("--replay", replay_log, "Replay this session log instead of running a session");
+  cli.add_option("--pause-at", pause_at, "With --replay: the step to pause the replay at")->default_val(20);
   CLI11_PARSE(cli, argc, argv);
   options.particles = particles;
   options.seed = seed;
   height = width * 10 / 16;
 
   QApplication app(argc, argv);
+  QTemporaryDir settings_dir;  // the same picture whatever the user's settings
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_dir.path());
   nxtmap::gui::MainWindow window(options);
   window.resize(width, height);
   window.show();
   const int timeout_ms = static_cast<int>(timeout_s * 1000.0);
+  if (!replay_log.empty()) return ReplayScreenshot(window, replay_log, pause_at, png, timeout_ms);
   using nxtmap::gui::WorkerPhase;
   if (!window.ConnectRobot() ||
       !QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected || window.phase() == WorkerPhase::kIdle; },
