@@ -38,7 +38,8 @@ install(TARGETS nxtmap-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME app_test
-    SOURCES map_scores_test.cpp odometry_recorder_test.cpp png_writer_test.cpp protocol_robot_test.cpp
-            ros_map_test.cpp session_log_test.cpp trajectory_csv_test.cpp
+    SOURCES app_config_test.cpp map_scores_test.cpp odometry_recorder_test.cpp png_writer_test.cpp
+            protocol_robot_test.cpp ros_map_test.cpp session_log_test.cpp sim_host_test.cpp
+            trajectory_csv_test.cpp
     LIBS nxtmap_app PNG::PNG)
 endif()

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "robot-client/sim/sim_options_yaml.h"
 #include "server/session/options_yaml.h"
 
 namespace nxtmap::app {
@@ -21,7 +22,8 @@ std::string Seconds(Duration d) {
 
 AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) {
   const ConfigReader reader(root, "", source_name);
-  reader.RejectUnknownKeys({kMappingSection, kExploreSection, kSessionSection, kAppSection});
+  reader.RejectUnknownKeys(
+      {kMappingSection, kExploreSection, kSessionSection, kAppSection, sim::kSimSection});
   AppConfig c;
   c.session = ReadSessionOptions(reader);
   const ConfigReader app = reader.Section(kAppSection);
@@ -33,6 +35,7 @@ AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) 
   c.robot.reply_timeout = ReadSeconds(app, "reply_timeout_s", c.robot.reply_timeout);
   c.reconnect_for = FromSeconds(
       app.Get<double>("reconnect_for_s", ToSeconds(c.reconnect_for), NonNegative<double>()));
+  c.sim = sim::ReadSimOptions(reader.Section(sim::kSimSection));
   return c;
 }
 
@@ -50,7 +53,8 @@ std::string AppConfigToYaml(const AppConfig& c) {
          "\n  move_timeout_s: " + Seconds(c.robot.move_timeout) +
          "\n  sweep_timeout_s: " + Seconds(c.robot.sweep_timeout) +
          "\n  reply_timeout_s: " + Seconds(c.robot.reply_timeout) +
-         "\n  reconnect_for_s: " + Seconds(c.reconnect_for) + "\n";
+         "\n  reconnect_for_s: " + Seconds(c.reconnect_for) + "\n" +
+         sim::SimOptionsToYaml(c.sim);
 }
 
 }  // namespace nxtmap::app

@@ -7,11 +7,15 @@
 //     sweep_timeout_s: 120     # one sweep until its last reading
 //     reply_timeout_s: 10      # GET_POSE, SET_POSE, STOP
 //     reconnect_for_s: 30      # a dropped link is reopened for this long (0: never)
+// and the simulated robot's `sim` section (robot-client/sim/sim_options_yaml.h: body,
+// motion noise, drive speeds, sonar), used only with --robot sim:WORLD (accepted and
+// unused with a real robot).
 // A bad value or unknown key throws ConfigError naming the key path.
 
 #include <string>
 
 #include "common/config.h"
+#include "robot-client/sim/sim_options.h"
 #include "server/app/protocol_robot.h"
 #include "server/session/session_options.h"
 
@@ -24,6 +28,7 @@ struct AppConfig {
   Duration connect_timeout = std::chrono::seconds(5);
   Duration reconnect_for = std::chrono::seconds(30);
   ProtocolRobotOptions robot;
+  sim::SimOptions sim;  // the in-process simulated robot's (sim:WORLD only)
 };
 
 // Reads a config document (null: every default).

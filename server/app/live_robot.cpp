@@ -113,7 +113,7 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   RobotLinkOptions link_options{config.connect_timeout, config.reconnect_for, config.robot};
   if (live->world_) {
     Result<std::unique_ptr<SimHost>> host =
-        SimHost::Start(*live->world_, {config.session.seed, options.realtime_sim});
+        SimHost::Start(*live->world_, {config.session.seed, options.realtime_sim, config.sim});
     if (!host.ok()) return host.error();
     live->sim_host_ = std::move(host).value();
     opener = [host = live->sim_host_.get(), wrap](Duration) -> Result<std::unique_ptr<ByteStream>> {

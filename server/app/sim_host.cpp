@@ -78,11 +78,13 @@ class LockedSensor final : public robot::RangeSensor {
   std::recursive_mutex& mutex_;
 };
 
-// The simulated robot of nxtmap-robot --driver sim with the host's seed and clock.
+// The simulated robot of nxtmap-robot --driver sim with the host's seed, clock and
+// simulator options.
 robot::DriverOptions DriverOptionsFor(const SimHostOptions& options) {
   robot::DriverOptions driver;
   driver.seed = options.seed;
   driver.realtime = options.realtime;
+  driver.sim = options.sim;
   return driver;
 }
 

@@ -21,6 +21,7 @@
 
 #include "common/byte_stream.h"
 #include "common/result.h"
+#include "robot-client/sim/sim_options.h"
 #include "robot-client/sim/world.h"
 
 namespace nxtmap::app {
@@ -28,6 +29,7 @@ namespace nxtmap::app {
 struct SimHostOptions {
   std::uint64_t seed = 1;  // the simulator's generators (motion and sonar noise)
   bool realtime = false;   // motions take real time; else as fast as possible
+  sim::SimOptions sim;     // the body, motion noise, speeds and sonar (the config's `sim`)
 };
 
 struct SimTruth {
