@@ -340,4 +340,58 @@ TEST(BadInputTest, EvalOfAMissingMap) {
   EXPECT_NE(r.output.find("/nonexistent/map.yaml"), std::string::npos) << r.output;
 }
 
+// The config's sim section reaches the in-process simulator: a much noisier configured
+// motion takes the odometry further from the truth than the default on the same seed; the
+// log records the section, so its replay reproduces the map and a re-run from the logged
+// config reproduces the session.
+TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
+  const std::string plain = FreshDir("sim_plain").string();
+  const std::string noisy = FreshDir("sim_noisy").string();
+  const std::string world = " --headless --robot sim:" + kData + "/small.yaml --seed 3 --out ";
+  ProcessRun r = Shell(kServer + world + plain + " --config " + kData + "/small_config.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = Shell(kServer + world + noisy + " --config " + kData + "/noisy_sim_config.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto odometry_rms = [](const std::string& out) {
+    const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+    return m["scores"]["odometry_only"]["path_rms_m"].get<double>();
+  };
+  // Measured: 0.0076 m by default, 0.032 m noisy.
+  EXPECT_GT(odometry_rms(noisy), 2.0 * odometry_rms(plain));
+
+  std::string logged_yaml;
+  std::istringstream log(Slurp(noisy + "/session.log"));
+  for (std::string line; std::getline(log, line);) {
+    const auto record = nlohmann::json::parse(line);
+    if (record["type"] == "config") logged_yaml = record["yaml"].get<std::string>();
+  }
+  EXPECT_NE(logged_yaml.find("sim:\n  radius_m: 0.08\n  motion_noise:\n"
+                             "    rotation_sigma_rad_per_rad: 0.08\n"),
+            std::string::npos) << logged_yaml;
+
+  const std::string replay_out = FreshDir("sim_noisy_replay").string();
+  r = Shell(kReplay + " " + noisy + "/session.log --out " + replay_out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), Slurp(noisy + "/map.pgm"));
+
+  const std::string rerun = FreshDir("sim_noisy_rerun").string();
+  const std::string logged_config = rerun + "_config.yaml";
+  std::ofstream(logged_config) << logged_yaml;
+  r = Shell(kServer + world + rerun + " --config " + logged_config);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Slurp(rerun + "/trajectory.csv"), Slurp(noisy + "/trajectory.csv"));
+  EXPECT_EQ(Slurp(rerun + "/map.pgm"), Slurp(noisy + "/map.pgm"));
+  for (const std::string& dir : {plain, noisy, replay_out, rerun, logged_config}) {
+    fs::remove_all(dir);
+  }
+}
+
+TEST(BadInputTest, MalformedSimValueNamesTheKey) {
+  const ProcessRun r = Shell(kServer + " --headless --robot sim:default --config " + kData +
+                             "/bad_sim_value.yaml --out " + FreshDir("badsim").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("sim.sonar.spurious_probability: must be in [0, 1], got '2' (line 3)"),
+            std::string::npos) << r.output;
+}
+
 }  // namespace

@@ -1,0 +1,3 @@
+sim:
+  sonar:
+    spurious_probability: 2
