@@ -40,7 +40,8 @@ ReplayBar::ReplayBar(QAction* pause_resume, QWidget* parent) : QToolBar(tr("Repl
   speed_ = new QComboBox(this);
   speed_->setObjectName("replay_speed");
   for (const SpeedChoice& c : kSpeeds) speed_->addItem(tr(c.label), c.speed);
-  speed_->setToolTip(tr("Pace of the replay, by the times recorded in the session log ([ slower, ] faster)"));
+  speed_->setToolTip(tr("Pace of the replay, a multiple of the live session's on the robot's clock as the session "
+                        "log records it ([ slower, ] faster)"));
   SetSpeed(kAsFastAsPossible);
   addWidget(speed_);
   connect(speed_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { emit SpeedChanged(speed()); });
@@ -86,11 +87,11 @@ void ReplayBar::SetProgress(const ReplayProgress& p) {
   slider_->setMaximum(std::max(0, p.steps));
   if (!slider_->isSliderDown()) slider_->setValue(p.step);
   const QString state = p.seeking ? tr(", seeking") : p.paused ? tr(", paused") : QString();
-  position_->setText(tr("step %1 of %2, log %3 / %4%5")
+  position_->setText(tr("step %1 of %2, robot time %3 / %4%5")
                          .arg(p.step)
                          .arg(p.steps)
-                         .arg(Clock(p.log_time_s))
-                         .arg(Clock(p.log_end_s))
+                         .arg(Clock(p.robot_time_s))
+                         .arg(Clock(p.robot_end_s))
                          .arg(state));
 }
 

@@ -227,21 +227,27 @@ TEST_F(ReplayControlTest, TheStepHookSeesEveryStepInLogOrderAndChangesNoOutput) 
     EXPECT_EQ(steps[i].total, steps[0].total);
     if (i > 0) {
       EXPECT_GE(steps[i].log_time_s, steps[i - 1].log_time_s);
+      EXPECT_GE(steps[i].robot_time_s, steps[i - 1].robot_time_s);
     }
     EXPECT_LE(steps[i].log_time_s, steps[i].log_end_s);
+    EXPECT_LE(steps[i].robot_time_s, steps[i].robot_end_s);
   }
+  EXPECT_DOUBLE_EQ(steps[0].robot_time_s, 0.0);
+  // The simulated robot's clock, not the server's: the session ran as fast as possible, its
+  // robot (sweeps of 23 readings, moves at the simulated speed) took far longer.
+  EXPECT_GT(steps.back().robot_time_s, 10.0 * (steps.back().log_time_s - steps.front().log_time_s));
   // Every step but the last (which finds nothing left to explore) makes one request.
   EXPECT_GE(steps[0].total + 1, static_cast<int>(steps.size()));
 
-  // The pacing these steps ask for (a fake clock, no work): the logged span over the speed.
-  const double span = steps.back().log_time_s - steps.front().log_time_s;
+  // The pacing these steps ask for (a fake clock, no work): the robot's span over the speed.
+  const double span = steps.back().robot_time_s - steps.front().robot_time_s;
   ASSERT_GT(span, 0.0);
   for (double speed : {0.25, 1.0, 4.0, kAsFastAsPossible}) {
     FakeClock clock;
     ReplayPacer pacer(clock);
     double waited = 0.0;
     for (const app::ReplayStep& s : steps) {
-      const Duration wait = pacer.WaitBefore(s.log_time_s, speed);
+      const Duration wait = pacer.WaitBefore(s.robot_time_s, speed);
       waited += ToSeconds(wait);
       clock.Advance(wait);
     }

@@ -1,7 +1,8 @@
 #pragma once
-// Pacing a replay by the log's own clock (gui.md 4.6 item 10): before each step, how long
-// to wait so that the step starts when it started in the live session, scaled by the
-// speed, counting the replay's own work since the stretch began. A stretch begins at the
+// Pacing a replay by the session's own clock (gui.md 4.6 item 10; the robot's time of
+// each step, app::ReplayStep::robot_time_s): before each step, how long to wait so that
+// the step starts when it started in the live session, scaled by the speed, counting the
+// replay's own work since the stretch began. A stretch begins at the
 // first step, after a pause, a single step, a seek or a change of speed, so that none of
 // those make the replay rush to catch up.
 
@@ -16,9 +17,9 @@ class ReplayPacer {
  public:
   explicit ReplayPacer(const Clock& clock) : clock_(clock) {}
 
-  // The wait before the step whose command the live session sent at `log_time_s`, at
-  // `speed` (> 0, or kAsFastAsPossible); zero when that moment has passed already.
-  Duration WaitBefore(double log_time_s, double speed);
+  // The wait before the step the live session made at `session_time_s`, at `speed` (> 0,
+  // or kAsFastAsPossible); zero when that moment has passed already.
+  Duration WaitBefore(double session_time_s, double speed);
   // The next step begins a new stretch (no wait before it).
   void Restart() { anchored_ = false; }
 

@@ -363,7 +363,7 @@ void SessionWorker::BeforeReplayStep(const app::ReplayStep& step, ReplayPacer& p
   std::unique_lock lock(mu_);
   replay_at_ = step.index;
   const auto report = [&](bool holding, bool seeking) {
-    const ReplayProgress progress{step.index, step.total, step.log_time_s, step.log_end_s, paused_, holding, seeking};
+    const ReplayProgress progress{step.index, step.total, step.robot_time_s, step.robot_end_s, paused_, holding, seeking};
     lock.unlock();
     sink_.OnReplayProgress(progress);
     lock.lock();
@@ -402,7 +402,7 @@ void SessionWorker::BeforeReplayStep(const app::ReplayStep& step, ReplayPacer& p
       holding_.store(false);
       pacer.Restart();  // resumed: a new stretch
     }
-    const Duration wait = pacer.WaitBefore(step.log_time_s, replay_speed_);
+    const Duration wait = pacer.WaitBefore(step.robot_time_s, replay_speed_);
     if (wait <= Duration::zero()) break;
     // A pause, a new speed, a seek or a stop wakes it early; the loop then looks again.
     cv_.wait_for(lock, wait);
@@ -410,7 +410,7 @@ void SessionWorker::BeforeReplayStep(const app::ReplayStep& step, ReplayPacer& p
   holding_.store(false);
   const bool paused = paused_;
   lock.unlock();
-  sink_.OnReplayProgress({step.index, step.total, step.log_time_s, step.log_end_s, paused, false, false});
+  sink_.OnReplayProgress({step.index, step.total, step.robot_time_s, step.robot_end_s, paused, false, false});
 }
 
 void SessionWorker::RunReplay(const std::string& log_path, const std::string& out_dir) {

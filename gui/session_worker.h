@@ -47,8 +47,10 @@ struct LinkReport {
 struct ReplayProgress {
   int step = 0;   // the log's commands replayed so far (app::ReplayStep::index)
   int steps = 0;  // the log's commands
-  double log_time_s = 0.0;  // the live session's time of the next step, since the log opened
-  double log_end_s = 0.0;   // the log's length
+  // The robot's clock at the next step and at the log's end (app::ReplayStep), by which
+  // the replay is paced.
+  double robot_time_s = 0.0;
+  double robot_end_s = 0.0;
   bool paused = false;      // paused by the user (Pause, or StepReplay)
   bool holding = false;     // waiting before the next step for Resume, StepReplay or a seek
   bool seeking = false;     // running to a seek target as fast as possible
@@ -90,8 +92,8 @@ class SessionWorker {
   // replay is deterministic), and keeps the pause as it was.
   bool StepReplay();
   bool SeekReplay(int step);
-  // Any phase, for this and later replays: a multiple of the live session's pace (by the
-  // log's recorded frame times), or kAsFastAsPossible (replay_pacer.h; the default).
+  // Any phase, for this and later replays: a multiple of the live session's pace (on the
+  // robot's clock as the log records it), or kAsFastAsPossible (replay_pacer.h; the default).
   void SetReplaySpeed(double speed);
   double replay_speed() const;
   bool replay_paused() const;

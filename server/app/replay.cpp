@@ -54,6 +54,40 @@ std::vector<double> CommandTimes(const SessionLog& log) {
   return times;
 }
 
+// The robot's clock at log time `t_s`, from `log`'s sweep notes (ReplayStep::robot_time_s):
+// 0 at `start_s` (the first command), each note's robot time at its log time, linear in
+// between, and running at the log's rate after the last note.
+class RobotClockOfLog {
+ public:
+  RobotClockOfLog(const SessionLog& log, double start_s) {
+    points_.push_back({start_s, 0.0});
+    for (const SweepNote& n : log.sweeps) {
+      const double t = static_cast<double>(n.t_ns) * 1e-9;
+      if (t >= points_.back().log_s && n.robot_time_s >= points_.back().robot_s) {
+        points_.push_back({t, n.robot_time_s});
+      }
+    }
+  }
+
+  double At(double t_s) const {
+    if (t_s <= points_.front().log_s) return points_.front().robot_s;
+    const auto after = std::upper_bound(points_.begin(), points_.end(), t_s,
+                                        [](double t, const Point& p) { return t < p.log_s; });
+    if (after == points_.end()) return points_.back().robot_s + (t_s - points_.back().log_s);
+    const Point& a = *(after - 1);
+    const Point& b = *after;
+    if (b.log_s <= a.log_s) return b.robot_s;
+    return a.robot_s + (b.robot_s - a.robot_s) * (t_s - a.log_s) / (b.log_s - a.log_s);
+  }
+
+ private:
+  struct Point {
+    double log_s;
+    double robot_s;
+  };
+  std::vector<Point> points_;
+};
+
 }  // namespace
 
 Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::string& out_dir,
@@ -132,13 +166,16 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
     const std::vector<double> times = CommandTimes(*log);
     const double end_s = log->frames.empty() ? 0.0 : static_cast<double>(log->frames.back().t_ns) * 1e-9;
     const int total = robot->RemainingCommands();
-    in.before_step = [&options, &robot, times, end_s, total, inner = std::move(in.before_step)] {
+    const RobotClockOfLog robot_clock(*log, times.empty() ? 0.0 : times.front());
+    in.before_step = [&options, &robot, times, end_s, total, robot_clock, inner = std::move(in.before_step)] {
       ReplayStep step;
       step.total = total;
       step.index = std::clamp(total - robot->RemainingCommands(), 0, total);
       const auto at = static_cast<std::size_t>(step.index);
       step.log_time_s = at < times.size() ? times[at] : end_s;
       step.log_end_s = end_s;
+      step.robot_time_s = robot_clock.At(step.log_time_s);
+      step.robot_end_s = robot_clock.At(end_s);
       options.before_step(step);
       if (inner) inner();
     };

@@ -29,6 +29,12 @@ struct ReplayStep {
   // seconds since the log was opened.
   double log_time_s = 0.0;
   double log_end_s = 0.0;
+  // The same two moments on the robot's clock (the simulator's, else the server's since the
+  // session started: session_log.h SweepNote), which the log has after every sweep: exact
+  // at the sweeps, interpolated by log time between them, from 0 at the first command.
+  // A simulated session run as fast as possible has its time here, not in log_time_s.
+  double robot_time_s = 0.0;
+  double robot_end_s = 0.0;
 };
 
 struct ReplayOptions {
