@@ -5,29 +5,10 @@
 #include <sstream>
 
 #include "common/angle.h"
+#include "common/config_values.h"
 
 namespace nxtmap {
 namespace {
-
-// Validators that also refuse NaN and infinity (a YAML `.inf` is a number).
-Validator<double> Finite(Validator<double> also = {}) {
-  return [also](const double& v) {
-    if (!std::isfinite(v)) return std::string("must be a finite number");
-    return also ? also(v) : std::string{};
-  };
-}
-Validator<double> PositiveFinite() { return Finite(Positive<double>()); }
-Validator<double> NonNegativeFinite() { return Finite(NonNegative<double>()); }
-// lo < v < hi (open) or lo <= v <= hi (closed) on each side as asked.
-Validator<double> Between(double lo, bool lo_closed, double hi, bool hi_closed) {
-  return Finite([=](const double& v) {
-    const bool ok = (lo_closed ? v >= lo : v > lo) && (hi_closed ? v <= hi : v < hi);
-    if (ok) return std::string{};
-    std::ostringstream s;
-    s << "must be in " << (lo_closed ? "[" : "(") << lo << ", " << hi << (hi_closed ? "]" : ")");
-    return s.str();
-  });
-}
 
 const char* MethodName(ResamplingMethod method) {
   switch (method) {
@@ -35,44 +16,6 @@ const char* MethodName(ResamplingMethod method) {
     case ResamplingMethod::kSystematic: return "systematic";
   }
   return "seed_threshold";
-}
-
-// Degrees in a file, radians inside: an absent key keeps `fallback_rad` exactly.
-double GetDegreesAsRadians(const ConfigReader& r, const std::string& key, double fallback_rad,
-                           const Validator<double>& check_deg) {
-  if (!r.Has(key)) return fallback_rad;
-  return DegToRad(r.Require<double>(key, check_deg));
-}
-
-// The shortest text that reads back as exactly `v`.
-std::string Number(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-// `rad` in degrees, written so that DegToRad of the text gives back exactly `rad`: the
-// fewest decimals that do (so the default 20 degrees is "20", not "20.000000000000004"),
-// else the shortest form of a double within a few ulps of RadToDeg(rad) that does. Any
-// angle read from a file (a DegToRad value) has such a text; others come back to 1 ulp.
-std::string Degrees(double rad) {
-  const double deg = RadToDeg(rad);
-  char buf[64];
-  for (int decimals = 0; decimals <= 17; ++decimals) {
-    const auto res = std::to_chars(buf, buf + sizeof buf, deg, std::chars_format::fixed, decimals);
-    double back = 0.0;
-    std::from_chars(buf, res.ptr, back);
-    if (DegToRad(back) == rad) return std::string(buf, res.ptr);
-  }
-  constexpr int kUlps = 8;
-  double up = deg, down = deg;
-  for (int i = 0; i < kUlps; ++i) {
-    up = std::nextafter(up, HUGE_VAL);
-    down = std::nextafter(down, -HUGE_VAL);
-    if (DegToRad(up) == rad) return Number(up);
-    if (DegToRad(down) == rad) return Number(down);
-  }
-  return Number(deg);
 }
 
 }  // namespace
@@ -103,9 +46,9 @@ ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
   sonar.RejectUnknownKeys({"range_m", "half_angle_deg", "error_m", "p_max"});
   o.sonar.range_m = sonar.Get<double>("range_m", o.sonar.range_m, PositiveFinite());
   o.sonar.half_angle_rad = GetDegreesAsRadians(sonar, "half_angle_deg", o.sonar.half_angle_rad,
-                                               Between(0.0, false, 90.0, false));
+                                               FiniteBetween(0.0, false, 90.0, false));
   o.sonar.error_m = sonar.Get<double>("error_m", o.sonar.error_m, NonNegativeFinite());
-  o.sonar.p_max = sonar.Get<double>("p_max", o.sonar.p_max, Between(0.5, false, 1.0, false));
+  o.sonar.p_max = sonar.Get<double>("p_max", o.sonar.p_max, FiniteBetween(0.5, false, 1.0, false));
 
   const ConfigReader weighting = r.Section("weighting");
   weighting.RejectUnknownKeys({"sigma_m"});
@@ -124,10 +67,10 @@ ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
     }
   }
   o.resampling.threshold =
-      resampling.Get<double>("threshold", o.resampling.threshold, Between(0.0, true, 1.0, true));
+      resampling.Get<double>("threshold", o.resampling.threshold, FiniteBetween(0.0, true, 1.0, true));
   o.resampling.min_effective_fraction =
       resampling.Get<double>("min_effective_fraction", o.resampling.min_effective_fraction,
-                             Between(0.0, false, 1.0, true));
+                             FiniteBetween(0.0, false, 1.0, true));
   return o;
 }
 
@@ -170,12 +113,12 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
   o.max_back_off_attempts =
       s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, Positive<int>());
   o.start_heading_rad = GetDegreesAsRadians(s, "start_heading_deg", o.start_heading_rad,
-                                            Between(-360.0, true, 360.0, true));
+                                            FiniteBetween(-360.0, true, 360.0, true));
   const ConfigReader sweep = s.Section("sweep");
   sweep.RejectUnknownKeys({"count", "step_deg"});
   o.sweep.count = sweep.Get<int>("count", o.sweep.count, Positive<int>());
   o.sweep.step_rad = GetDegreesAsRadians(sweep, "step_deg", o.sweep.step_rad,
-                                         Between(0.0, false, 360.0, true));
+                                         FiniteBetween(0.0, false, 360.0, true));
 
   // The nodes must lie on the grid: the region (area shrunk by the border) inside the
   // grid of mapping.grid centred on the area's centre.
@@ -203,42 +146,42 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "  maps: " << m.map_count << "\n"
     << "  threads: " << m.thread_count << "\n"
     << "  grid:\n"
-    << "    cell_m: " << Number(m.grid.resolution_m) << "\n"
-    << "    width_m: " << Number(m.grid.width_m) << "\n"
-    << "    height_m: " << Number(m.grid.height_m) << "\n"
+    << "    cell_m: " << NumberText(m.grid.resolution_m) << "\n"
+    << "    width_m: " << NumberText(m.grid.width_m) << "\n"
+    << "    height_m: " << NumberText(m.grid.height_m) << "\n"
     << "  motion_noise:\n"
-    << "    a_rad_per_rad: " << Number(m.motion.a) << "\n"
-    << "    b_rad_per_m: " << Number(m.motion.b) << "\n"
-    << "    c_m_per_m: " << Number(m.motion.c) << "\n"
-    << "    d_m_per_rad: " << Number(m.motion.d) << "\n"
+    << "    a_rad_per_rad: " << NumberText(m.motion.a) << "\n"
+    << "    b_rad_per_m: " << NumberText(m.motion.b) << "\n"
+    << "    c_m_per_m: " << NumberText(m.motion.c) << "\n"
+    << "    d_m_per_rad: " << NumberText(m.motion.d) << "\n"
     << "  sonar:\n"
-    << "    range_m: " << Number(m.sonar.range_m) << "\n"
-    << "    half_angle_deg: " << Degrees(m.sonar.half_angle_rad) << "\n"
-    << "    error_m: " << Number(m.sonar.error_m) << "\n"
-    << "    p_max: " << Number(m.sonar.p_max) << "\n"
+    << "    range_m: " << NumberText(m.sonar.range_m) << "\n"
+    << "    half_angle_deg: " << DegreesText(m.sonar.half_angle_rad) << "\n"
+    << "    error_m: " << NumberText(m.sonar.error_m) << "\n"
+    << "    p_max: " << NumberText(m.sonar.p_max) << "\n"
     << "  weighting:\n"
-    << "    sigma_m: " << Number(m.weighting.sigma_m) << "\n"
+    << "    sigma_m: " << NumberText(m.weighting.sigma_m) << "\n"
     << "  resampling:\n"
     << "    method: " << MethodName(m.resampling.method) << "\n"
-    << "    threshold: " << Number(m.resampling.threshold) << "\n"
-    << "    min_effective_fraction: " << Number(m.resampling.min_effective_fraction) << "\n";
+    << "    threshold: " << NumberText(m.resampling.threshold) << "\n"
+    << "    min_effective_fraction: " << NumberText(m.resampling.min_effective_fraction) << "\n";
   const ExploreOptions& e = o.explore;
   y << "explore:\n"
     << "  area:\n"
-    << "    centre_m: [" << Number(e.area.centre.x) << ", " << Number(e.area.centre.y) << "]\n"
-    << "    width_m: " << Number(e.area.width_m) << "\n"
-    << "    height_m: " << Number(e.area.height_m) << "\n"
-    << "  border_m: " << Number(e.border_m) << "\n"
-    << "  spacing_m: " << Number(e.spacing_m) << "\n";
+    << "    centre_m: [" << NumberText(e.area.centre.x) << ", " << NumberText(e.area.centre.y) << "]\n"
+    << "    width_m: " << NumberText(e.area.width_m) << "\n"
+    << "    height_m: " << NumberText(e.area.height_m) << "\n"
+    << "  border_m: " << NumberText(e.border_m) << "\n"
+    << "  spacing_m: " << NumberText(e.spacing_m) << "\n";
   y << "session:\n"
     << "  seed: " << o.seed << "\n"
     << "  sweep:\n"
     << "    count: " << o.sweep.count << "\n"
-    << "    step_deg: " << Degrees(o.sweep.step_rad) << "\n"
+    << "    step_deg: " << DegreesText(o.sweep.step_rad) << "\n"
     << "  max_back_off_attempts: " << o.max_back_off_attempts << "\n"
     << "  synchronise_to: "
     << (o.synchronise_to == SynchroniseTo::kWeightedMean ? "weighted_mean" : "best") << "\n"
-    << "  start_heading_deg: " << Degrees(o.start_heading_rad) << "\n";
+    << "  start_heading_deg: " << DegreesText(o.start_heading_rad) << "\n";
   return y.str();
 }
 
