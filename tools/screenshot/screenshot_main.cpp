@@ -21,16 +21,26 @@
 namespace {
 
 // Replays `log`, seeks to `pause_at` with the replay paused, and saves the picture.
-int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, int pause_at, const std::string& png,
-                     int timeout_ms) {
+// At `speed` (0: as fast as possible) the replay runs to `pause_at` and is paused there;
+// else it is paused at once and seeks there.
+int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, int pause_at, double speed,
+                     const std::string& png, int timeout_ms) {
   using nxtmap::gui::WorkerPhase;
+  nxtmap::gui::ReplayBar& bar = window.replay_bar();
+  bar.SetSpeed(speed);
   const std::string out = nxtmap::app::DefaultOutDir() + "-replay";
-  if (!window.ReplayLog(QString::fromStdString(log), QString::fromStdString(out)) || !window.TogglePause()) {
+  if (!window.ReplayLog(QString::fromStdString(log), QString::fromStdString(out))) {
     std::cerr << "nxtmap-gui-screenshot: cannot replay " << log << "\n";
     return 3;
   }
+  if (speed > 0.0) {
+    if (!QTest::qWaitFor([&] { return bar.slider()->value() >= pause_at - 1; }, timeout_ms)) {
+      std::cerr << "nxtmap-gui-screenshot: the replay did not reach step " << pause_at << "\n";
+      return 4;
+    }
+  }
+  window.TogglePause();
   window.worker().SeekReplay(pause_at);
-  nxtmap::gui::ReplayBar& bar = window.replay_bar();
   if (!QTest::qWaitFor([&] { return window.worker().holding() && bar.slider()->value() == pause_at; }, timeout_ms)) {
     std::cerr << "nxtmap-gui-screenshot: the replay did not pause at step " << pause_at << ":\n"
               << window.log_text().toStdString() << "\n";
@@ -57,6 +67,7 @@ int main(int argc, char** argv) {
   double timeout_s = 600.0;
   std::string replay_log;
   int pause_at = 20;
+  double speed = 0.0;
   CLI::App cli{"nxtmap-gui-screenshot: runs a whole simulated session in the GUI and saves a screenshot "
                "of the main window at the end"};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
@@ -68,6 +79,7 @@ int main(int argc, char** argv) {
   cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(600.0);
   cli.add_option("--replay", replay_log, "Replay this session log instead of running a session");
   cli.add_option("--pause-at", pause_at, "With --replay: the step to pause the replay at")->default_val(20);
+  cli.add_option("--speed", speed, "With --replay: play at this speed up to --pause-at (default: seek there)");
   CLI11_PARSE(cli, argc, argv);
   options.particles = particles;
   options.seed = seed;
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
   window.resize(width, height);
   window.show();
   const int timeout_ms = static_cast<int>(timeout_s * 1000.0);
-  if (!replay_log.empty()) return ReplayScreenshot(window, replay_log, pause_at, png, timeout_ms);
+  if (!replay_log.empty()) return ReplayScreenshot(window, replay_log, pause_at, speed, png, timeout_ms);
   using nxtmap::gui::WorkerPhase;
   if (!window.ConnectRobot() ||
       !QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected || window.phase() == WorkerPhase::kIdle; },
