@@ -142,8 +142,9 @@ QWidget* MainWindow::BuildSessionDock() {
   config_layout->addWidget(parameters_, 1);
   layout->addWidget(config_box, 1);
   connect(load_config_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load config"), LastFolder(*settings_, FolderKind::kConfig),
-                                                      tr("YAML (*.yaml *.yml);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load config"), LastFolder(*settings_, FolderKind::kConfig),
+                                     tr("YAML (*.yaml *.yml);;All files (*)"));
     if (path.isEmpty()) return;
     RememberFolder(*settings_, FolderKind::kConfig, path);
     LoadConfig(path);
@@ -163,7 +164,8 @@ QWidget* MainWindow::BuildSessionDock() {
   stop_ = make(tr("Stop"), "stop", 1, 1);
   pause_ = make(tr("Pause"), "pause", 2, 0);
   resume_ = make(tr("Resume"), "resume", 2, 1);
-  pause_->setToolTip(tr("Pause the session after the robot's current command, or the replay before its next step (Space)"));
+  pause_->setToolTip(
+      tr("Pause the session after the robot's current command, or the replay before its next step (Space)"));
   resume_->setToolTip(tr("Resume the paused session or replay (Space)"));
   estop_ = new QPushButton(tr("EMERGENCY STOP"), buttons);
   estop_->setObjectName("emergency_stop");
@@ -488,9 +490,9 @@ void MainWindow::SaveMapPictureAs() {
 void MainWindow::SaveSessionLogAs() {
   const std::string from = app::OutputPaths::In(last_out_dir_).session_log;
   if (last_out_dir_.empty() || !std::filesystem::exists(from)) return AppendLog(tr("no session log yet"), true);
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save session log as"), SaveDialogStart(*settings_, "session.log"),
-                                                    tr("Session logs (*.log);;All files (*)"), nullptr,
-                                                    QFileDialog::DontConfirmOverwrite);
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save session log as"), SaveDialogStart(*settings_, "session.log"),
+                                   tr("Session logs (*.log);;All files (*)"), nullptr, QFileDialog::DontConfirmOverwrite);
   if (path.isEmpty()) return;
   RememberFolder(*settings_, FolderKind::kSave, path);
   if (!MayWrite({path.toStdString()})) return;

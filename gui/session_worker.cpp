@@ -363,7 +363,8 @@ void SessionWorker::BeforeReplayStep(const app::ReplayStep& step, ReplayPacer& p
   std::unique_lock lock(mu_);
   replay_at_ = step.index;
   const auto report = [&](bool holding, bool seeking) {
-    const ReplayProgress progress{step.index, step.total, step.robot_time_s, step.robot_end_s, paused_, holding, seeking};
+    const ReplayProgress progress{step.index, step.total, step.robot_time_s, step.robot_end_s,
+                                  paused_, holding, seeking};
     lock.unlock();
     sink_.OnReplayProgress(progress);
     lock.lock();

@@ -45,7 +45,8 @@ std::vector<double> CommandTimes(const SessionLog& log) {
       any_reliable = false;
     }
     if (frame->header.ack_requested()) {
-      if (frame->header.retransmit() && any_reliable && last_reliable_seq == frame->header.seq) continue;
+      const bool repeated = any_reliable && last_reliable_seq == frame->header.seq;
+      if (frame->header.retransmit() && repeated) continue;
       any_reliable = true;
       last_reliable_seq = frame->header.seq;
     }
@@ -164,10 +165,12 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   if (options.prepare) options.prepare(in, world);
   if (options.before_step) {
     const std::vector<double> times = CommandTimes(*log);
-    const double end_s = log->frames.empty() ? 0.0 : static_cast<double>(log->frames.back().t_ns) * 1e-9;
+    const double end_s =
+        log->frames.empty() ? 0.0 : static_cast<double>(log->frames.back().t_ns) * 1e-9;
     const int total = robot->RemainingCommands();
     const RobotClockOfLog robot_clock(*log, times.empty() ? 0.0 : times.front());
-    in.before_step = [&options, &robot, times, end_s, total, robot_clock, inner = std::move(in.before_step)] {
+    in.before_step = [&options, &robot, times, end_s, total, robot_clock,
+                      inner = std::move(in.before_step)] {
       ReplayStep step;
       step.total = total;
       step.index = std::clamp(total - robot->RemainingCommands(), 0, total);
