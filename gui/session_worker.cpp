@@ -377,6 +377,7 @@ void SessionWorker::BeforeReplayStep(const app::ReplayStep& step, ReplayPacer& p
     }
     if (seek_to_) {
       if (step.index < *seek_to_) {
+        holding_.store(false);
         report(false, true);
         return;  // no pacing, no hold on the way
       }

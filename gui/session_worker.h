@@ -6,7 +6,9 @@
 // output folder and its session.log, and handshakes, as the headless server does
 // (server/app/session_runner.cpp); the link is then kept alive until Start runs a session
 // on it or Disconnect closes it. A session's end closes the link too (a new session starts
-// from a new connection, as the robot must start at its start pose).
+// from a new connection, as the robot must start at its start pose). A replay runs
+// app::ReplaySessionLog on the thread; its hook before each step seeks, holds while paused
+// and paces by the robot's clock of the log (replay_pacer.h), never the GUI thread.
 
 #include <atomic>
 #include <condition_variable>
@@ -103,7 +105,7 @@ class SessionWorker {
   void EmergencyStop();
 
   WorkerPhase phase() const;
-  // True while the session is held by a pause, between two robot requests.
+  // True while the session or the replay is held by a pause, between two robot requests.
   bool holding() const { return holding_.load(); }
 
  private:
