@@ -394,4 +394,27 @@ TEST(BadInputTest, MalformedSimValueNamesTheKey) {
             std::string::npos) << r.output;
 }
 
+// "A whole flat instead of a 1.6 m box" (issue 3): the flat of tools/experiments/flat
+// (5 m x 4 m, four rooms, 99 search nodes) with the default 100 maps. The session ends with
+// every node it could reach explored; the filter's path stays far nearer the truth than
+// odometry alone (seed 1: 0.30 m against 1.21 m) and the map covers most of the flat.
+TEST(FlatTest, AWholeFlatIsExploredAndMapped) {
+  const std::string flat = std::string(NXTMAP_SOURCE_DIR) + "/tools/experiments/flat";
+  const std::string out = FreshDir("flat").string();
+  const ProcessRun r = Shell(kServer + " --headless --robot sim:" + flat + "/flat.yaml --config " +
+                             flat + "/config.yaml --seed 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+  EXPECT_EQ(m["end"], "finished");
+  EXPECT_EQ(m["nodes_total"], 99);
+  EXPECT_GE(m["nodes_explored"].get<int>(), 60);
+  const auto& filter = m["scores"]["filter"];
+  const auto& odometry = m["scores"]["odometry_only"];
+  EXPECT_LT(filter["path_rms_m"].get<double>(), 0.45);
+  EXPECT_LT(filter["path_rms_m"].get<double>(), 0.5 * odometry["path_rms_m"].get<double>());
+  EXPECT_GT(filter["coverage"].get<double>(), 0.8);
+  EXPECT_GT(filter["free_accuracy"].get<double>(), 0.9);
+  fs::remove_all(out);
+}
+
 }  // namespace
