@@ -17,6 +17,7 @@
 #include "gui/main_window.h"
 #include "gui/map_files.h"
 #include "gui/map_view.h"
+#include "common/testing/temp_files.h"
 
 namespace nxtmap::gui {
 namespace {
@@ -25,16 +26,7 @@ constexpr int kConnectTimeoutMs = 20'000;
 constexpr int kSessionTimeoutMs = 90'000;
 
 std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("nxtmap_gui_test_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test_support::FreshTempDir("nxtmap_gui_test", name).string();
 }
 
 app::RunOptions SimOptions(const std::string& out_dir) {
@@ -87,14 +79,14 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   app::SessionRunner headless(SimOptions(headless_out));
   ASSERT_TRUE(headless.Run().ok());
   for (const char* f : {"map.pgm", "map.yaml", "odometry_map.pgm", "trajectory.csv"}) {
-    EXPECT_FALSE(ReadAll(out + "/" + f).empty()) << f;
-    EXPECT_TRUE(ReadAll(out + "/" + f) == ReadAll(headless_out + "/" + f)) << f;
+    EXPECT_FALSE(test_support::ReadFile(out + "/" + f).empty()) << f;
+    EXPECT_TRUE(test_support::ReadFile(out + "/" + f) == test_support::ReadFile(headless_out + "/" + f)) << f;
   }
   std::filesystem::remove_all(headless_out);
   // Saving the best map from the window writes exactly the headless map.pgm.
   const std::string stem = (std::filesystem::path(out) / "saved").string();
   ASSERT_TRUE(SaveRosMap(*window.map_view().snapshot(), last.best_index, stem).ok());
-  EXPECT_TRUE(ReadAll(stem + ".pgm") == ReadAll(out + "/map.pgm"));
+  EXPECT_TRUE(test_support::ReadFile(stem + ".pgm") == test_support::ReadFile(out + "/map.pgm"));
   EXPECT_EQ(ExistingFiles(RosMapFiles(stem)).size(), 2u);  // what "save as" asks about
 
   // Replaying the session's log rebuilds the same map into the view and a new folder.
@@ -102,8 +94,8 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   ASSERT_TRUE(window.ReplayLog(QString::fromStdString(out + "/session.log"), QString::fromStdString(replay_out)));
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kSessionTimeoutMs));
   EXPECT_EQ(window.last_summary()->end, app::RunEnd::kFinished) << window.last_summary()->message;
-  EXPECT_FALSE(ReadAll(out + "/map.pgm").empty());
-  EXPECT_TRUE(ReadAll(replay_out + "/map.pgm") == ReadAll(out + "/map.pgm"));
+  EXPECT_FALSE(test_support::ReadFile(out + "/map.pgm").empty());
+  EXPECT_TRUE(test_support::ReadFile(replay_out + "/map.pgm") == test_support::ReadFile(out + "/map.pgm"));
   EXPECT_EQ(window.map_view().snapshot()->session->counters.sweeps, summary.counters.sweeps);
   std::filesystem::remove_all(out);
   std::filesystem::remove_all(replay_out);

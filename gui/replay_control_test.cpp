@@ -24,6 +24,7 @@
 #include "gui/replay_pacer.h"
 #include "gui/session_worker.h"
 #include "server/app/replay.h"
+#include "common/testing/temp_files.h"
 
 namespace nxtmap::gui {
 namespace {
@@ -31,17 +32,7 @@ namespace {
 constexpr auto kTimeout = std::chrono::seconds(60);
 
 std::string TempDir(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("nxtmap_replay_control_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test_support::FreshTempDir("nxtmap_replay_control", name).string();
 }
 
 // One short simulated session, recorded once for every test here.
@@ -59,7 +50,7 @@ class ReplayControlTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(live_dir_); }
   static std::string log_path() { return live_dir_ + "/session.log"; }
-  static std::string live_map() { return ReadAll(live_dir_ + "/map.pgm"); }
+  static std::string live_map() { return test_support::ReadFile(live_dir_ + "/map.pgm"); }
 
   static std::string live_dir_;
 };
@@ -157,7 +148,7 @@ TEST_F(ReplayControlTest, PauseStopsTheReplayAndResumeLetsItFinishWithTheLiveMap
   ASSERT_TRUE(sink.WaitForSummary());
   EXPECT_EQ(sink.summary().end, app::RunEnd::kFinished) << sink.summary().message;
   EXPECT_GT(sink.last_step(), held_at);
-  EXPECT_TRUE(ReadAll(out + "/map.pgm") == live_map());
+  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == live_map());
   std::filesystem::remove_all(out);
 }
 
@@ -208,7 +199,7 @@ TEST_F(ReplayControlTest, SeekRunsForwardOrReplaysFromTheStartAndKeepsThePause) 
   ASSERT_TRUE(worker.Resume());
   ASSERT_TRUE(sink.WaitForSummary());
   EXPECT_EQ(sink.summary().end, app::RunEnd::kFinished) << sink.summary().message;
-  EXPECT_TRUE(ReadAll(out + "/map.pgm") == live_map());
+  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == live_map());
   std::filesystem::remove_all(out);
 }
 
@@ -220,7 +211,7 @@ TEST_F(ReplayControlTest, TheStepHookSeesEveryStepInLogOrderAndChangesNoOutput) 
   Result<app::RunSummary> summary = app::ReplaySessionLog(log_path(), out, options);
   ASSERT_TRUE(summary.ok());
   EXPECT_EQ(summary->end, app::RunEnd::kFinished);
-  EXPECT_TRUE(ReadAll(out + "/map.pgm") == live_map());
+  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == live_map());
   ASSERT_GT(steps.size(), 10u);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     EXPECT_EQ(steps[i].index, static_cast<int>(i));

@@ -1,4 +1,5 @@
 #include "server/app/ros_map.h"
+#include "common/testing/temp_files.h"
 
 #include <gtest/gtest.h>
 
@@ -10,17 +11,9 @@ namespace nxtmap::app {
 namespace {
 
 std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("nxtmap_app_" + name);
-  std::filesystem::remove_all(dir);
+  const auto dir = test_support::FreshTempDir("nxtmap_app", name);
   std::filesystem::create_directories(dir);
   return dir.string();
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(RosMapTest, ClassifiesWithNav2Thresholds) {
@@ -38,7 +31,7 @@ TEST(RosMapTest, WritesMapSaverPgmTopRowFirst) {
   map.Set(0, 0, CellClass::kOccupied);  // bottom-left
   map.Set(1, 0, CellClass::kFree);      // bottom-right
   ASSERT_TRUE(WriteRosMap(map, dir + "/map").ok());
-  const std::string pgm = Slurp(dir + "/map.pgm");
+  const std::string pgm = test_support::ReadFile(dir + "/map.pgm");
   const std::string header = "P5\n# CREATOR: nxtmap 0.050 m/pix\n2 2\n255\n";
   ASSERT_EQ(pgm.size(), header.size() + 4);
   EXPECT_EQ(pgm.substr(0, header.size()), header);
@@ -47,7 +40,7 @@ TEST(RosMapTest, WritesMapSaverPgmTopRowFirst) {
   EXPECT_EQ(static_cast<unsigned char>(pgm[header.size() + 1]), kPixelUnknown);
   EXPECT_EQ(static_cast<unsigned char>(pgm[header.size() + 2]), kPixelOccupied);
   EXPECT_EQ(static_cast<unsigned char>(pgm[header.size() + 3]), kPixelFree);
-  const std::string yaml = Slurp(dir + "/map.yaml");
+  const std::string yaml = test_support::ReadFile(dir + "/map.yaml");
   EXPECT_NE(yaml.find("image: map.pgm\n"), std::string::npos);
   EXPECT_NE(yaml.find("resolution: 0.050000\n"), std::string::npos);
   EXPECT_NE(yaml.find("origin: [-1.000000, 2.000000, 0.0]\n"), std::string::npos);

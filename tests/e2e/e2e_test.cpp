@@ -21,10 +21,12 @@
 
 #include "robot-client/sim/geometry.h"
 #include "robot-client/sim/world.h"
+#include "common/testing/temp_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+namespace test_support = nxtmap::test_support;
 
 const std::string kServer = NXTMAP_SERVER_PATH;
 const std::string kReplay = NXTMAP_REPLAY_PATH;
@@ -48,19 +50,8 @@ ProcessRun Shell(const std::string& command) {
   return r;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 fs::path FreshDir(const std::string& name) {
-  // One folder per process: ctest runs the tests of this file in parallel processes.
-  const fs::path dir =
-      fs::temp_directory_path() / ("nxtmap_e2e_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  return dir;
+  return test_support::FreshTempDir("nxtmap_e2e", name);
 }
 
 // One small session shared by the tests that read its outputs.
@@ -98,7 +89,7 @@ TEST_F(SmallSessionTest, MapIsRosMapServerFormatInTheWorldFrame) {
   EXPECT_DOUBLE_EQ(yaml["occupied_thresh"].as<double>(), 0.65);
   EXPECT_DOUBLE_EQ(yaml["free_thresh"].as<double>(), 0.196);
 
-  const std::string pgm = Slurp(out_ + "/map.pgm");
+  const std::string pgm = test_support::ReadFile(out_ + "/map.pgm");
   std::istringstream in(pgm);
   std::string magic, comment;
   int w = 0, h = 0, maxval = 0;
@@ -139,13 +130,13 @@ TEST_F(SmallSessionTest, TrajectoryHasOneRowPerSweepWithTruth) {
     EXPECT_NEAR(v[1], v[7], 0.25) << line;  // the estimate stays near the truth
     EXPECT_NEAR(v[2], v[8], 0.25) << line;
   }
-  const auto metrics = nlohmann::json::parse(Slurp(out_ + "/metrics.json"));
+  const auto metrics = nlohmann::json::parse(test_support::ReadFile(out_ + "/metrics.json"));
   EXPECT_EQ(rows, metrics["sweeps"].get<int>());
   EXPECT_GE(rows, 8);
 }
 
 TEST_F(SmallSessionTest, MetricsHaveEveryKeyAndEveryReachableNodeWasExplored) {
-  const auto m = nlohmann::json::parse(Slurp(out_ + "/metrics.json"));
+  const auto m = nlohmann::json::parse(test_support::ReadFile(out_ + "/metrics.json"));
   for (const char* key : {"end", "nodes_explored", "nodes_total", "blocked_moves", "sweeps",
                           "robot_time_s", "wall_time_s", "cpu_time_s", "scores", "nodes", "link"}) {
     EXPECT_TRUE(m.contains(key)) << key;
@@ -180,12 +171,12 @@ TEST_F(SmallSessionTest, ReplayReproducesTheMapByteForByte) {
   const std::string replay_out = FreshDir("small_replay").string();
   const ProcessRun r = Shell(kReplay + " " + out_ + "/session.log --out " + replay_out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string live = Slurp(out_ + "/map.pgm");
+  const std::string live = test_support::ReadFile(out_ + "/map.pgm");
   ASSERT_FALSE(live.empty());
-  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), live);
-  EXPECT_EQ(Slurp(replay_out + "/map.yaml"), Slurp(out_ + "/map.yaml"));
-  EXPECT_EQ(Slurp(replay_out + "/odometry_map.pgm"), Slurp(out_ + "/odometry_map.pgm"));
-  EXPECT_EQ(Slurp(replay_out + "/trajectory.csv"), Slurp(out_ + "/trajectory.csv"));
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/map.pgm"), live);
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/map.yaml"), test_support::ReadFile(out_ + "/map.yaml"));
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/odometry_map.pgm"), test_support::ReadFile(out_ + "/odometry_map.pgm"));
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/trajectory.csv"), test_support::ReadFile(out_ + "/trajectory.csv"));
 }
 
 TEST_F(SmallSessionTest, EvalScoresTheMapAndWritesJson) {
@@ -194,8 +185,8 @@ TEST_F(SmallSessionTest, EvalScoresTheMapAndWritesJson) {
                              "/map.yaml --trajectory " + out_ + "/trajectory.csv --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("occupied precision"), std::string::npos) << r.output;
-  const auto j = nlohmann::json::parse(Slurp(json));
-  const auto m = nlohmann::json::parse(Slurp(out_ + "/metrics.json"));
+  const auto j = nlohmann::json::parse(test_support::ReadFile(json));
+  const auto m = nlohmann::json::parse(test_support::ReadFile(out_ + "/metrics.json"));
   // The same definitions as metrics.json's.
   EXPECT_DOUBLE_EQ(j["occupied_precision"].get<double>(),
                    m["scores"]["filter"]["occupied_precision"].get<double>());
@@ -216,17 +207,17 @@ TEST(TurnedStartTest, MapComesOutInTheWorldsFrame) {
                              "/small_turned.yaml --config " + kData + "/small_config.yaml --seed 3 --out " +
                              out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+  const auto m = nlohmann::json::parse(test_support::ReadFile(out + "/metrics.json"));
   EXPECT_EQ(m["nodes_explored"], 8);
   EXPECT_GT(m["scores"]["filter"]["occupied_recall"].get<double>(), 0.75);
   EXPECT_GT(m["scores"]["filter"]["occupied_precision"].get<double>(), 0.55);
   EXPECT_LT(m["scores"]["filter"]["path_rms_m"].get<double>(), 0.08);
   // The effective config the log records says so (a replay starts the same way).
-  EXPECT_NE(Slurp(out + "/session.log").find("start_heading_deg: 30"), std::string::npos);
+  EXPECT_NE(test_support::ReadFile(out + "/session.log").find("start_heading_deg: 30"), std::string::npos);
   const std::string replay_out = FreshDir("turned_replay").string();
   const ProcessRun replay = Shell(kReplay + " " + out + "/session.log --out " + replay_out);
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), Slurp(out + "/map.pgm"));
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/map.pgm"), test_support::ReadFile(out + "/map.pgm"));
   fs::remove_all(out);
   fs::remove_all(replay_out);
 }
@@ -246,7 +237,7 @@ TEST(StoppedSessionTest, SigintStopsTheRobotSavesEverythingAndReplays) {
     _exit(127);
   }
   // Wait until the session log shows the robot answering (the handshake is done).
-  for (int i = 0; i < 100 && Slurp(out + "/session.log").find("\"connect\"") == std::string::npos;
+  for (int i = 0; i < 100 && test_support::ReadFile(out + "/session.log").find("\"connect\"") == std::string::npos;
        ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -254,17 +245,17 @@ TEST(StoppedSessionTest, SigintStopsTheRobotSavesEverythingAndReplays) {
   kill(pid, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status)) << Slurp(log);
-  EXPECT_EQ(WEXITSTATUS(status), 130) << Slurp(log);
-  const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+  ASSERT_TRUE(WIFEXITED(status)) << test_support::ReadFile(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << test_support::ReadFile(log);
+  const auto m = nlohmann::json::parse(test_support::ReadFile(out + "/metrics.json"));
   EXPECT_EQ(m["end"], "stopped");
   EXPECT_TRUE(fs::exists(out + "/map.pgm"));
-  const std::string session_log = Slurp(out + "/session.log");
+  const std::string session_log = test_support::ReadFile(out + "/session.log");
   EXPECT_NE(session_log.find("\"reason\":\"stopped\""), std::string::npos);
   const std::string replay_out = FreshDir("stopped_replay").string();
   const ProcessRun r = Shell(kReplay + " " + out + "/session.log --out " + replay_out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), Slurp(out + "/map.pgm"));
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/map.pgm"), test_support::ReadFile(out + "/map.pgm"));
 }
 
 TEST(BadInputTest, UnknownFlag) {
@@ -353,14 +344,14 @@ TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
   r = Shell(kServer + world + noisy + " --config " + kData + "/noisy_sim_config.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto odometry_rms = [](const std::string& out) {
-    const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+    const auto m = nlohmann::json::parse(test_support::ReadFile(out + "/metrics.json"));
     return m["scores"]["odometry_only"]["path_rms_m"].get<double>();
   };
   // Measured: 0.0076 m by default, 0.032 m noisy.
   EXPECT_GT(odometry_rms(noisy), 2.0 * odometry_rms(plain));
 
   std::string logged_yaml;
-  std::istringstream log(Slurp(noisy + "/session.log"));
+  std::istringstream log(test_support::ReadFile(noisy + "/session.log"));
   for (std::string line; std::getline(log, line);) {
     const auto record = nlohmann::json::parse(line);
     if (record["type"] == "config") logged_yaml = record["yaml"].get<std::string>();
@@ -372,15 +363,15 @@ TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
   const std::string replay_out = FreshDir("sim_noisy_replay").string();
   r = Shell(kReplay + " " + noisy + "/session.log --out " + replay_out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(Slurp(replay_out + "/map.pgm"), Slurp(noisy + "/map.pgm"));
+  EXPECT_EQ(test_support::ReadFile(replay_out + "/map.pgm"), test_support::ReadFile(noisy + "/map.pgm"));
 
   const std::string rerun = FreshDir("sim_noisy_rerun").string();
   const std::string logged_config = rerun + "_config.yaml";
   std::ofstream(logged_config) << logged_yaml;
   r = Shell(kServer + world + rerun + " --config " + logged_config);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(Slurp(rerun + "/trajectory.csv"), Slurp(noisy + "/trajectory.csv"));
-  EXPECT_EQ(Slurp(rerun + "/map.pgm"), Slurp(noisy + "/map.pgm"));
+  EXPECT_EQ(test_support::ReadFile(rerun + "/trajectory.csv"), test_support::ReadFile(noisy + "/trajectory.csv"));
+  EXPECT_EQ(test_support::ReadFile(rerun + "/map.pgm"), test_support::ReadFile(noisy + "/map.pgm"));
   for (const std::string& dir : {plain, noisy, replay_out, rerun, logged_config}) {
     fs::remove_all(dir);
   }
@@ -404,7 +395,7 @@ TEST(FlatTest, AWholeFlatIsExploredAndMapped) {
   const ProcessRun r = Shell(kServer + " --headless --robot sim:" + flat + "/flat.yaml --config " +
                              flat + "/config.yaml --seed 1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto m = nlohmann::json::parse(Slurp(out + "/metrics.json"));
+  const auto m = nlohmann::json::parse(test_support::ReadFile(out + "/metrics.json"));
   EXPECT_EQ(m["end"], "finished");
   EXPECT_EQ(m["nodes_total"], 99);
   EXPECT_GE(m["nodes_explored"].get<int>(), 60);
