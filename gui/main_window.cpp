@@ -27,6 +27,7 @@
 #include "gui/replay_bar.h"
 #include "gui/robot_chooser.h"
 #include "server/app/app_config.h"
+#include "server/app/session_log.h"
 #include "server/app/session_outputs.h"
 
 namespace nxtmap::gui {
@@ -355,8 +356,21 @@ bool MainWindow::ReplayLog(const QString& log_path, const QString& out_dir) {
   if (!worker_.Replay(log_path.toStdString(), out_dir.toStdString())) return false;
   last_out_dir_ = out_dir.toStdString();
   last_summary_.reset();
+  ShowReplayedConfig(log_path);
   OnPhase(worker_.phase());
   return true;
+}
+
+// While a log replays, the Config box shows the config that session ran with (its maps,
+// grid, seed...), not the one a new session would use; OnPhase puts that back after.
+void MainWindow::ShowReplayedConfig(const QString& log_path) {
+  const Result<app::SessionLog> log = app::ReadSessionLog(log_path.toStdString());
+  if (!log.ok() || log->config_yaml.empty()) return;  // the worker reports a bad log
+  if (!config_before_replay_) {
+    config_before_replay_ = {config_label_->text(), parameters_->toPlainText()};
+  }
+  config_label_->setText(tr("replaying %1: the config it ran with").arg(log_path));
+  parameters_->setPlainText(Q(log->config_yaml));
 }
 
 bool MainWindow::LoadConfig(const QString& path) {
@@ -411,6 +425,11 @@ void MainWindow::OnLink(const LinkReport& r) {
 
 void MainWindow::OnPhase(WorkerPhase phase) {
   phase_ = phase;
+  if (phase != WorkerPhase::kReplaying && config_before_replay_) {
+    config_label_->setText(config_before_replay_->first);
+    parameters_->setPlainText(config_before_replay_->second);
+    config_before_replay_.reset();
+  }
   replay_bar_->SetActive(phase == WorkerPhase::kReplaying);
   UpdateButtons();
 }

@@ -11,6 +11,7 @@
 #include <QMainWindow>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "gui/snapshot_bridge.h"
 #include "server/app/session_runner.h"
@@ -81,6 +82,7 @@ class MainWindow : public QMainWindow {
   void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot);
   void OnLink(const LinkReport& report);
   void OnPhase(WorkerPhase phase);
+  void ShowReplayedConfig(const QString& log_path);
   void OnLogLines(const std::vector<LogLine>& lines);
   void OnEnded(const app::RunSummary& summary);
   void AppendLog(const QString& text, bool error);
@@ -97,6 +99,8 @@ class MainWindow : public QMainWindow {
   SessionWorker worker_;
   WorkerPhase phase_ = WorkerPhase::kIdle;
   std::optional<app::RunSummary> last_summary_;
+  // The Config box's label and text while a replay shows its log's config.
+  std::optional<std::pair<QString, QString>> config_before_replay_;
   std::string config_path_;
   std::string last_out_dir_;
   app::RunOptions defaults_;

@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QLabel>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSlider>
 #include <QTest>
@@ -253,7 +254,12 @@ TEST_F(ReplayControlTest, TheWindowsReplayBarShowsAPausedReplayAndSteps) {
   window.show();
   ReplayBar& bar = window.replay_bar();
   EXPECT_FALSE(bar.slider()->isEnabled());
+  const auto* parameters = window.findChild<QPlainTextEdit*>("parameters");
+  ASSERT_NE(parameters, nullptr);
+  const QString own_config = parameters->toPlainText();
   ASSERT_TRUE(window.ReplayLog(QString::fromStdString(log_path()), QString::fromStdString(out)));
+  // The Config box shows the replayed session's config (4 maps), not the window's.
+  EXPECT_TRUE(parameters->toPlainText().contains("maps: 4\n")) << parameters->toPlainText().toStdString();
   ASSERT_TRUE(window.TogglePause());
   ASSERT_TRUE(QTest::qWaitFor([&] { return bar.position_label()->text().contains("paused"); }, 30'000))
       << bar.position_label()->text().toStdString();
@@ -271,6 +277,7 @@ TEST_F(ReplayControlTest, TheWindowsReplayBarShowsAPausedReplayAndSteps) {
   window.EmergencyStop();
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, 30'000));
   EXPECT_FALSE(bar.slider()->isEnabled());
+  EXPECT_EQ(parameters->toPlainText(), own_config);  // back to what a new session would use
   std::filesystem::remove_all(out);
 }
 
