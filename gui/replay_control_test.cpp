@@ -128,15 +128,29 @@ class RecordingSink final : public WorkerSink {
   std::optional<app::RunSummary> summary_;
 };
 
+// Starts the replay of `log` into `out` and pauses it: the step it is held before, or -1.
+int StartPausedReplay(SessionWorker& worker, RecordingSink& sink, const std::string& log,
+                      const std::string& out) {
+  if (!worker.Replay(log, out) || !worker.Pause()) return -1;
+  return sink.WaitForHold();
+}
+
+// Resumes a held replay and checks it runs to the end with the live session's map.
+void ExpectResumedToTheEnd(SessionWorker& worker, RecordingSink& sink, const std::string& out,
+                           const std::string& live_map) {
+  ASSERT_TRUE(worker.Resume());
+  ASSERT_TRUE(sink.WaitForSummary());
+  EXPECT_EQ(sink.summary().end, app::RunEnd::kFinished) << sink.summary().message;
+  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == live_map);
+}
+
 TEST_F(ReplayControlTest, PauseStopsTheReplayAndResumeLetsItFinishWithTheLiveMap) {
   const std::string out = TempDir("pause");
   RecordingSink sink;
   SessionWorker worker(sink);
-  ASSERT_TRUE(worker.Replay(log_path(), out));
-  ASSERT_TRUE(worker.Pause());
-  EXPECT_TRUE(worker.replay_paused());
-  const int held_at = sink.WaitForHold();
+  const int held_at = StartPausedReplay(worker, sink, log_path(), out);
   ASSERT_GE(held_at, 0) << sink.log();
+  EXPECT_TRUE(worker.replay_paused());
   EXPECT_TRUE(worker.holding());
   const int requests = sink.requests();
   // Held: nothing moves (the worker waits on its condition variable).
@@ -145,11 +159,8 @@ TEST_F(ReplayControlTest, PauseStopsTheReplayAndResumeLetsItFinishWithTheLiveMap
   EXPECT_EQ(sink.requests(), requests);
   EXPECT_EQ(worker.phase(), WorkerPhase::kReplaying);
 
-  ASSERT_TRUE(worker.Resume());
-  ASSERT_TRUE(sink.WaitForSummary());
-  EXPECT_EQ(sink.summary().end, app::RunEnd::kFinished) << sink.summary().message;
+  ExpectResumedToTheEnd(worker, sink, out, live_map());
   EXPECT_GT(sink.last_step(), held_at);
-  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == live_map());
   std::filesystem::remove_all(out);
 }
 
@@ -157,9 +168,7 @@ TEST_F(ReplayControlTest, StepRunsExactlyOneSessionStep) {
   const std::string out = TempDir("step");
   RecordingSink sink;
   SessionWorker worker(sink);
-  ASSERT_TRUE(worker.Replay(log_path(), out));
-  ASSERT_TRUE(worker.Pause());
-  const int held_at = sink.WaitForHold();
+  const int held_at = StartPausedReplay(worker, sink, log_path(), out);
   ASSERT_GE(held_at, 0);
   const int requests = sink.requests();
 
@@ -182,9 +191,7 @@ TEST_F(ReplayControlTest, SeekRunsForwardOrReplaysFromTheStartAndKeepsThePause) 
   const std::string out = TempDir("seek");
   RecordingSink sink;
   SessionWorker worker(sink);
-  ASSERT_TRUE(worker.Replay(log_path(), out));
-  ASSERT_TRUE(worker.Pause());
-  const int held_at = sink.WaitForHold();
+  const int held_at = StartPausedReplay(worker, sink, log_path(), out);
   ASSERT_GE(held_at, 0);
   const int offset = held_at - sink.requests();  // requests made before the first step
 
@@ -197,10 +204,7 @@ TEST_F(ReplayControlTest, SeekRunsForwardOrReplaysFromTheStartAndKeepsThePause) 
   EXPECT_NE(sink.log().find("seeking back to step " + std::to_string(held_at + 5)), std::string::npos);
 
   // Deterministic: resumed after the seek back, the replay still ends with the live map.
-  ASSERT_TRUE(worker.Resume());
-  ASSERT_TRUE(sink.WaitForSummary());
-  EXPECT_EQ(sink.summary().end, app::RunEnd::kFinished) << sink.summary().message;
-  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == live_map());
+  ExpectResumedToTheEnd(worker, sink, out, live_map());
   std::filesystem::remove_all(out);
 }
 
