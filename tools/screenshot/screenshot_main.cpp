@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
   cli.add_option("--particles", particles, "Maps of the set")->default_val(100);
   cli.add_option("--seed", seed, "Seed")->default_val(1);
   cli.add_option("--out", options.out_dir, "Session output folder (default out/session-...)");
+  cli.add_option("--config", options.config_path, "Session config (YAML; default: built-in defaults)")
+      ->check(CLI::ExistingFile);
   cli.add_option("--png", png, "The screenshot's path")->default_val("gui-screenshot.png");
   cli.add_option("--size", width, "Window width in pixels")->default_val(1280);
   cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(600.0);
