@@ -25,5 +25,6 @@ if(BUILD_TESTING)
             perception_model_test.cpp fast_math_test.cpp sonar_inserter_test.cpp map_weighting_test.cpp
             tile_pool_test.cpp
             resampling_test.cpp parallel_for_test.cpp particle_set_test.cpp
-    LIBS nxtmap_mapping)
+    LIBS nxtmap_mapping
+    LABELS asan)  # also run under ASan+UBSan by tools/test
 endif()
