@@ -59,8 +59,10 @@ function(nxtmap_add_test)
     PROPERTIES ${props})
 endfunction()
 
-# Layers, in dependency order (see DEVELOPERS.md): common <- protocol <- transport;
-# common <- server core; robot-client on protocol + common; gui on server.
+# Layers, in dependency order (docs/layering.md): common (and common/world) at the bottom;
+# protocol on common, its transports (Asio) on protocol; the mapping core (server/mapping,
+# explore, session) on common only; robot-client on protocol and common; server/app on
+# those; gui on server/app; each program's main on top (server/main: nxtmap-server).
 add_subdirectory(common)
 add_subdirectory(protocol)
 add_subdirectory(server)
@@ -68,5 +70,6 @@ add_subdirectory(robot-client)
 if(NXTMAP_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+add_subdirectory(server/main)
 add_subdirectory(tools)
 add_subdirectory(tests)

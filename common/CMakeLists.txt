@@ -8,7 +8,7 @@ add_library(nxtmap_common
   result.cpp
 )
 target_include_directories(nxtmap_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nxtmap_common PUBLIC yaml-cpp Eigen3::Eigen Threads::Threads)
+target_link_libraries(nxtmap_common PUBLIC yaml-cpp Threads::Threads)
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME common_test
@@ -16,3 +16,4 @@ if(BUILD_TESTING)
             memory_stream_test.cpp fake_clock_test.cpp
     LIBS nxtmap_common)
 endif()
+add_subdirectory(world)

@@ -1,5 +1,5 @@
 #pragma once
-// Angles: radians inside, normalised to (-pi, pi] (algorithms.md, "Units everywhere").
+// Angles: radians inside, normalised to (-pi, pi] (docs/algorithms.md, "Units everywhere").
 
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 #pragma once
-// Time is injected (style.md rule 11): code that waits or timestamps takes a Clock&.
+// Time is injected (docs/style.md rule 11): code that waits or timestamps takes a Clock&.
 // SteadyClock is the real one; FakeClock (fake_clock.h) is advanced by hand or by
 // SleepFor, so tests and the simulator never really sleep.
 

@@ -1,6 +1,6 @@
 #pragma once
 // YAML config helpers, used only at the edges where config files are loaded (the core
-// never reads files: style.md rule 8). A bad value throws ConfigError naming the key path
+// never reads files: docs/style.md rule 8). A bad value throws ConfigError naming the key path
 // and what was expected; nothing is silently replaced by a default.
 //
 //   ConfigReader r(root, "mapping");            // or ConfigReader::FromFile(path)

@@ -1,5 +1,5 @@
 #pragma once
-// The project's error policy (style.md rule 9), stated once:
+// The project's error policy (docs/style.md rule 9), stated once:
 // - A broken invariant (a bug) is a NXTMAP_CHECK (common/check.h) that aborts.
 // - An external failure (I/O, a bad frame, a timeout, a robot that does not answer, a bad
 //   file) is a value: Result<T> holding either T or an Error naming the problem.
@@ -40,6 +40,10 @@ struct Error {
 };
 
 inline Error MakeError(ErrorCode code, std::string message) { return {code, std::move(message)}; }
+// A refused value (validators of options structs return Status built from this).
+inline Error InvalidArgument(std::string message) {
+  return MakeError(ErrorCode::kInvalidArgument, std::move(message));
+}
 
 template <typename T>
 class [[nodiscard]] Result {

@@ -1,5 +1,5 @@
 #pragma once
-// The seeded random generator every model takes by reference (style.md rule 3): no
+// The seeded random generator every model takes by reference (docs/style.md rule 3): no
 // global generator anywhere, so a seed plus a session log reproduces a run exactly.
 // The distributions are written out here rather than taken from <random>, whose
 // std::normal_distribution is implementation-defined and caches state between calls.
@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include "common/angle.h"
 
 namespace nxtmap {
 
@@ -58,7 +60,7 @@ class Rng {
     double u1 = Uniform();
     while (u1 <= 0.0) u1 = Uniform();
     const double u2 = Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
   }
   // N(0, sigma^2); sigma is a standard deviation.
   double Gaussian(double sigma) { return sigma * Gaussian(); }

@@ -1,5 +1,5 @@
 #pragma once
-// One sonar reading as the mapping code sees it: SI units, no sentinels (style.md rule 7).
+// One sonar reading as the mapping code sees it: SI units, no sentinels (docs/style.md rule 7).
 
 #include <optional>
 

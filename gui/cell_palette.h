@@ -1,8 +1,9 @@
 #pragma once
-// Colours of occupancy cells in the map view. kRvizMap is RViz's "map" scheme (gui.md 4.1):
-// P(occ) rounded to a percentage i becomes grey 255 - 255 i / 100 (free white, occupied
-// black) and a cell never observed (log-odds exactly 0) is (0x70, 0x89, 0x86). kSeed is the
-// seed's server (seed 4.2, Figure 4.1): free and unknown white, likely occupied orange.
+// Colours of occupancy cells in the map view. kRvizMap is RViz's "map" scheme
+// (docs/gui.md 4.1): P(occ) rounded to a percentage i becomes grey 255 - 255 i / 100 (free
+// white, occupied black) and a cell never observed (log-odds exactly 0) is (0x70, 0x89,
+// 0x86). kSeed is the seed's server (seed 4.2, Figure 4.1): free and unknown white, likely
+// occupied orange.
 
 #include <QImage>
 #include <QRgb>

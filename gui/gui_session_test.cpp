@@ -1,6 +1,6 @@
 // A whole session against the simulated robot, driven from the GUI as a user would:
-// connect, start, wait for the end; and the emergency stop, the replay of the session's
-// log into the view, and the map files saved from the window.
+// connect, start, wait for the end; and the emergency stop, the pause, and the replay of
+// the session's log into the view.
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,6 @@
 #include <unistd.h>
 
 #include "gui/main_window.h"
-#include "gui/map_files.h"
 #include "gui/map_view.h"
 #include "common/testing/temp_files.h"
 
@@ -50,13 +49,13 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   MainWindow window(SimOptions(out));
   window.show();
   Click(window, "connect");
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs))
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs))
       << window.log_text().toStdString();
   EXPECT_EQ(window.findChild<QLabel*>("status_link")->text(), "link: connected");
   Click(window, "start");
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs))
       << window.log_text().toStdString();
-  EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, kConnectTimeoutMs));
 
   const app::RunSummary& summary = *window.last_summary();
   EXPECT_EQ(summary.end, app::RunEnd::kFinished) << summary.message;
@@ -74,25 +73,13 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   for (const char* f : {"map.pgm", "map.yaml", "map.png", "trajectory.csv", "session.log", "metrics.json"}) {
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / f)) << f;
   }
-  // The same session headless (the server's own runner) writes the same files.
-  const std::string headless_out = TempDir("headless");
-  app::SessionRunner headless(SimOptions(headless_out));
-  ASSERT_TRUE(headless.Run().ok());
-  for (const char* f : {"map.pgm", "map.yaml", "odometry_map.pgm", "trajectory.csv"}) {
-    EXPECT_FALSE(test_support::ReadFile(out + "/" + f).empty()) << f;
-    EXPECT_TRUE(test_support::ReadFile(out + "/" + f) == test_support::ReadFile(headless_out + "/" + f)) << f;
-  }
-  std::filesystem::remove_all(headless_out);
-  // Saving the best map from the window writes exactly the headless map.pgm.
-  const std::string stem = (std::filesystem::path(out) / "saved").string();
-  ASSERT_TRUE(SaveRosMap(*window.map_view().snapshot(), last.best_index, stem).ok());
-  EXPECT_TRUE(test_support::ReadFile(stem + ".pgm") == test_support::ReadFile(out + "/map.pgm"));
-  EXPECT_EQ(ExistingFiles(RosMapFiles(stem)).size(), 2u);  // what "save as" asks about
+  // That these are the headless run's own files, and that a map saved from the last view
+  // is its map.pgm, is in server/app/host/session_host_test.cpp.
 
   // Replaying the session's log rebuilds the same map into the view and a new folder.
   const std::string replay_out = TempDir("replay");
   ASSERT_TRUE(window.ReplayLog(QString::fromStdString(out + "/session.log"), QString::fromStdString(replay_out)));
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kSessionTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, kSessionTimeoutMs));
   EXPECT_EQ(window.last_summary()->end, app::RunEnd::kFinished) << window.last_summary()->message;
   EXPECT_FALSE(test_support::ReadFile(out + "/map.pgm").empty());
   EXPECT_TRUE(test_support::ReadFile(replay_out + "/map.pgm") == test_support::ReadFile(out + "/map.pgm"));
@@ -117,7 +104,7 @@ TEST(GuiSessionTest, EmergencyStopCutsARunningSessionShortAndSavesIt) {
   const std::string out = TempDir("estop");
   MainWindow window(RealtimeSimOptions(out));
   ASSERT_TRUE(window.ConnectRobot());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
   ASSERT_TRUE(window.StartSession());
   // The start pose is set; the first sweep, in real time, is under way.
   ASSERT_TRUE(QTest::qWaitFor([&] { return Requests(window) >= 1; }, kSessionTimeoutMs));
@@ -127,7 +114,7 @@ TEST(GuiSessionTest, EmergencyStopCutsARunningSessionShortAndSavesIt) {
   EXPECT_LT(window.last_summary()->counters.nodes_explored, window.last_summary()->counters.nodes_total);
   EXPECT_TRUE(std::filesystem::exists(out + "/map.pgm"));
   EXPECT_TRUE(std::filesystem::exists(out + "/metrics.json"));
-  EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, kConnectTimeoutMs));
   std::filesystem::remove_all(out);
 }
 
@@ -135,17 +122,17 @@ TEST(GuiSessionTest, PauseHoldsTheSessionAndResumeLetsItGoOn) {
   const std::string out = TempDir("pause");
   MainWindow window(SimOptions(out));
   ASSERT_TRUE(window.ConnectRobot());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
   ASSERT_TRUE(window.StartSession());
   ASSERT_TRUE(QTest::qWaitFor([&] { return Requests(window) >= 1; }, kSessionTimeoutMs));
   Click(window, "pause");
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.worker().holding(); }, kSessionTimeoutMs));
-  EXPECT_EQ(window.phase(), WorkerPhase::kPaused);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.host().holding(); }, kSessionTimeoutMs));
+  EXPECT_EQ(window.phase(), host::HostPhase::kPaused);
   QTest::qWait(100);  // the last snapshot before the hold reaches the view
   const int held_at = Requests(window);
   QTest::qWait(500);
   EXPECT_EQ(Requests(window), held_at);
-  EXPECT_TRUE(window.worker().holding());
+  EXPECT_TRUE(window.host().holding());
   EXPECT_EQ(window.findChild<QLabel*>("status_link")->text(), "link: connected");  // kept alive
   Click(window, "resume");
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs));
@@ -163,7 +150,7 @@ TEST(GuiSessionTest, AnUnreachableRobotIsReportedAndTheWindowIsReadyAgain) {
   ASSERT_TRUE(window.ConnectRobot());
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.log_text().contains("cannot reach the robot"); }, kConnectTimeoutMs))
       << window.log_text().toStdString();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, kConnectTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, kConnectTimeoutMs));
   EXPECT_TRUE(window.findChild<QPushButton*>("connect")->isEnabled());
   EXPECT_TRUE(window.findChild<QPushButton*>("emergency_stop")->isEnabled());
   std::filesystem::remove_all(out);

@@ -2,7 +2,7 @@
 
 #include <QFileInfo>
 
-#include "gui/replay_pacer.h"
+#include "server/app/host/replay_pacer.h"
 
 namespace nxtmap::gui {
 namespace {
@@ -50,8 +50,8 @@ void WriteWindowLayout(QSettings& s, const WindowLayout& layout) {
 
 double ReadReplaySpeed(const QSettings& s) {
   bool ok = false;
-  const double speed = s.value("replay/speed", kAsFastAsPossible).toDouble(&ok);
-  return ok && speed > 0.0 ? speed : kAsFastAsPossible;
+  const double speed = s.value("replay/speed", host::kAsFastAsPossible).toDouble(&ok);
+  return ok && speed > 0.0 ? speed : host::kAsFastAsPossible;
 }
 
 void WriteReplaySpeed(QSettings& s, double speed) { s.setValue("replay/speed", speed); }

@@ -1,8 +1,9 @@
 #pragma once
-// What the GUI remembers between runs (gui.md 4.6 item 13), in QSettings under the
+// What the GUI remembers between runs (docs/gui.md 4.6 item 13), in QSettings under the
 // organisation "nxtmap" and the application "nxtmap-server": the window's geometry and
 // dock and tool bar layout, the view toggles, the replay speed, and the folders last used
-// to open and save files. Tests point QSettings at a temporary folder (qt_test_main.cpp).
+// to open and save files. Tests point QSettings at a temporary folder
+// (testing/qt_test_main.cpp).
 
 #include <QByteArray>
 #include <QSettings>
@@ -33,7 +34,8 @@ struct WindowLayout {
 WindowLayout ReadWindowLayout(const QSettings& settings);
 void WriteWindowLayout(QSettings& settings, const WindowLayout& layout);
 
-// The replay speed (replay_pacer.h), kAsFastAsPossible when none is stored.
+// The replay speed (server/app/host/replay_pacer.h), host::kAsFastAsPossible when none is
+// stored.
 double ReadReplaySpeed(const QSettings& settings);
 void WriteReplaySpeed(QSettings& settings, double speed);
 

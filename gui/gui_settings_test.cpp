@@ -1,6 +1,6 @@
 // The window's settings round trip (gui_settings.h): what one window stores when it closes,
 // the next one shows. QSettings writes into the test program's temporary folder
-// (qt_test_main.cpp), never the user's own settings.
+// (testing/qt_test_main.cpp), never the user's own settings.
 
 #include "gui/gui_settings.h"
 
@@ -58,7 +58,7 @@ TEST(GuiSettingsTest, ANewWindowShowsWhatTheLastOneStored) {
   EXPECT_EQ(second.map_view().palette(), CellPalette::kSeed);
   EXPECT_TRUE(second.findChild<QAction*>("follow_robot")->isChecked());
   EXPECT_DOUBLE_EQ(second.replay_bar().speed(), 4.0);
-  EXPECT_DOUBLE_EQ(second.worker().replay_speed(), 4.0);
+  EXPECT_DOUBLE_EQ(second.host().replay_speed(), 4.0);
   EXPECT_FALSE(second.findChild<QDockWidget*>("log_dock")->isVisible());
   EXPECT_TRUE(second.findChild<QDockWidget*>("session_dock")->isVisible());
   EXPECT_EQ(LastFolder(second.settings(), FolderKind::kSessionLog), "/tmp/logs");
@@ -72,7 +72,7 @@ TEST(GuiSettingsTest, WithoutStoredSettingsTheDefaultsApply) {
   EXPECT_TRUE(window.map_view().show_particles());
   EXPECT_TRUE(window.map_view().show_paths());
   EXPECT_EQ(window.map_view().palette(), CellPalette::kRvizMap);
-  EXPECT_DOUBLE_EQ(window.worker().replay_speed(), kAsFastAsPossible);
+  EXPECT_DOUBLE_EQ(window.host().replay_speed(), host::kAsFastAsPossible);
 }
 
 TEST(GuiSettingsTest, ViewTogglesAndFoldersRoundTrip) {

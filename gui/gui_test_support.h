@@ -4,7 +4,8 @@
 
 #include <memory>
 
-#include "gui/view_snapshot.h"
+#include "server/app/host/testing/test_snapshot.h"
+#include "server/app/host/view_snapshot.h"
 
 namespace nxtmap::gui::testing {
 
@@ -15,12 +16,8 @@ inline constexpr CellIndex kUnknownCell{8, 1};
 // Occupied in map 1 only, free in the others.
 inline constexpr CellIndex kMapMarkerCell{8, 8};
 
-inline std::shared_ptr<const ViewSnapshot> MakeTestSnapshot(std::size_t best_index = 1) {
+inline std::shared_ptr<const host::ViewSnapshot> MakeTestSnapshot(std::size_t best_index = 1) {
   const GridGeometry geometry({0.0, 0.0}, kTestResolution, 10, 10);
-  ExploreOptions explore;
-  explore.area = {{0.5, 0.5}, 1.0, 1.0};
-  explore.border_m = 0.3;
-  explore.spacing_m = 0.4;
   std::vector<OccupancyGrid> grids;
   std::vector<MapSummary> maps;
   const double weights[] = {0.2, 0.5, 0.3};
@@ -32,23 +29,8 @@ inline std::shared_ptr<const ViewSnapshot> MakeTestSnapshot(std::size_t best_ind
     grids.push_back(grid);
     maps.push_back({Pose2{0.5, 0.5, 0.0}, weights[i]});
   }
-  auto session = std::make_shared<const SessionSnapshot>(SessionSnapshot{
-      .phase = SessionPhase::kSweep,
-      .best_index = best_index,
-      .maps = maps,
-      .best_grid = grids[best_index],
-      .nodes = SearchNodes(explore),
-      .current_node = 0,
-      .target_node = std::nullopt,
-      .route = {},
-      .estimated_path = {},
-      .odometry_path = {},
-      .last_readings = {},
-      .counters = {},
-      .error = std::nullopt,
-  });
-  auto v = std::make_shared<ViewSnapshot>();
-  v->session = session;
+  auto v = std::make_shared<host::ViewSnapshot>();
+  v->session = host::testing::MakeTestSessionSnapshot(maps, best_index, grids[best_index]);
   v->grids = grids;
   v->effective_sample_size = 2.5;
   return v;

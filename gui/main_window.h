@@ -1,12 +1,15 @@
 #pragma once
-// The main window (issue 6): the map view in the centre; docks for the session (robot,
-// options, config and its parameters, the session buttons and an emergency stop that is
-// always enabled), the map set, and the log pane; a status bar with the link's state,
-// round-trip time, frames lost and CRC errors, the session's progress and the cursor's
-// position. The session runs on a SessionWorker thread; its reports arrive through a
-// SnapshotBridge at most 30 times a second. A replay has its controls in a tool bar under
-// the map (replay_bar.h). The layout, the view toggles, the replay speed and the folders
-// last used are remembered between runs (gui_settings.h).
+// The main window: the map view in the centre; docks for the session (robot, options,
+// config and its parameters, the session buttons and an emergency stop that is always
+// enabled), the map set, and the log pane; a status bar with the link's state, round-trip
+// time, frames lost and CRC errors, the session's progress and the cursor's position. The
+// session runs on a host::SessionHost thread (server/app/host/session_host.h); its reports
+// arrive through a SnapshotBridge at most 30 times a second. A replay has its controls in a
+// tool bar under the map (replay_bar.h). The layout, the view toggles, the replay speed and
+// the folders last used are remembered between runs (gui_settings.h). Its parts, one file
+// each: the session dock (main_window_session_dock.cpp), the menus, tool bar and status bar
+// (main_window_menus.cpp), the file actions (main_window_files.cpp), and the session's
+// control and reports (main_window.cpp).
 
 #include <QMainWindow>
 #include <memory>
@@ -14,7 +17,8 @@
 #include <utility>
 
 #include "gui/snapshot_bridge.h"
-#include "server/app/session_runner.h"
+#include "server/app/host/session_host.h"
+#include "server/app/run/session_runner.h"
 
 class QLabel;
 class QLineEdit;
@@ -43,7 +47,7 @@ class MainWindow : public QMainWindow {
   // What the session dock says now.
   app::RunOptions CurrentOptions() const;
 
-  // The buttons' actions, for tests and tools too; false when the worker is in no phase
+  // The buttons' actions, for tests and tools too; false when the host is in no phase
   // for it.
   bool ConnectRobot();
   bool StartSession();
@@ -62,9 +66,9 @@ class MainWindow : public QMainWindow {
   ReplayBar& replay_bar() { return *replay_bar_; }
   QSettings& settings() { return *settings_; }
   MapSetPanel& map_set() { return *map_set_; }
-  SessionWorker& worker() { return worker_; }
+  host::SessionHost& host() { return host_; }
   SnapshotBridge& bridge() { return bridge_; }
-  WorkerPhase phase() const { return phase_; }
+  host::HostPhase phase() const { return phase_; }
   const std::optional<app::RunSummary>& last_summary() const { return last_summary_; }
   QString log_text() const;
 
@@ -72,32 +76,40 @@ class MainWindow : public QMainWindow {
   void closeEvent(class QCloseEvent* event) override;
 
  private:
+  // main_window_session_dock.cpp: the session dock and its buttons' wiring.
   QWidget* BuildSessionDock();
+  QWidget* BuildOptionsBox(QWidget* parent);
+  QWidget* BuildConfigBox(QWidget* parent);
+  QWidget* BuildControlBox(QWidget* parent);
+  // main_window_menus.cpp: the menus, the replay tool bar and the status bar.
   void BuildMenus();
-  void BuildStatusBar();
+  void BuildViewMenu();
   void BuildReplayBar();
-  // Applies the stored layout, view toggles and replay speed.
-  void RestoreSettings();
-  void OnReplayProgress(const ReplayProgress& progress);
-  void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot);
-  void OnLink(const LinkReport& report);
-  void OnPhase(WorkerPhase phase);
-  void ShowReplayedConfig(const QString& log_path);
-  void OnLogLines(const std::vector<LogLine>& lines);
-  void OnEnded(const app::RunSummary& summary);
-  void AppendLog(const QString& text, bool error);
-  void UpdateButtons();
-  // "Save as" that never overwrites silently: true when none of `paths` exists or the user
-  // agreed to replace them.
+  void BuildStatusBar();
+  // main_window_files.cpp: opening a log to replay and saving maps, pictures and the log.
+  // "Save as" never overwrites silently: MayWrite is true when none of `paths` exists or
+  // the user agreed to replace them.
   bool MayWrite(const std::vector<std::string>& paths);
   void SaveMapAs();
   void SaveMapPictureAs();
   void SaveSessionLogAs();
   void OpenSessionLog();
+  // main_window.cpp: the host's reports and what the window shows of them.
+  // Applies the stored layout, view toggles and replay speed.
+  void RestoreSettings();
+  void OnReplayProgress(const host::ReplayProgress& progress);
+  void OnSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot);
+  void OnLink(const host::LinkReport& report);
+  void OnPhase(host::HostPhase phase);
+  void ShowReplayedConfig(const QString& log_path);
+  void OnLogLines(const std::vector<LogLine>& lines);
+  void OnEnded(const app::RunSummary& summary);
+  void AppendLog(const QString& text, bool error);
+  void UpdateButtons();
 
-  SnapshotBridge bridge_;   // before worker_: the worker reports into it until it is joined
-  SessionWorker worker_;
-  WorkerPhase phase_ = WorkerPhase::kIdle;
+  SnapshotBridge bridge_;   // before host_: the host reports into it until its thread is joined
+  host::SessionHost host_;
+  host::HostPhase phase_ = host::HostPhase::kIdle;
   std::optional<app::RunSummary> last_summary_;
   // The Config box's label and text while a replay shows its log's config.
   std::optional<std::pair<QString, QString>> config_before_replay_;

@@ -1,6 +1,6 @@
 #pragma once
-// The map set (issue 6, item 2): previous / next / best map, and the index and weight of
-// the map the view shows, with the set's effective sample size N_eff.
+// The map set: previous / next / best map, and the index and weight of the map the view
+// shows, with the set's effective sample size N_eff.
 
 #include <QWidget>
 

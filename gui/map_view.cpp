@@ -43,7 +43,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
 }
 
-void MapView::SetSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) {
+void MapView::SetSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot) {
   snapshot_ = std::move(snapshot);
   image_grid_ = nullptr;
   if (snapshot_ && (follow_best_ || shown_ >= snapshot_->map_count())) shown_ = snapshot_->session->best_index;
@@ -170,7 +170,7 @@ void MapView::paintEvent(QPaintEvent*) {
 }
 
 void MapView::DrawOverlays(QPainter& p) const {
-  const ViewSnapshot& v = *snapshot_;
+  const host::ViewSnapshot& v = *snapshot_;
   const SessionSnapshot& s = *v.session;
   const double px = scale_px_per_m_;
 

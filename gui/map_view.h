@@ -1,13 +1,13 @@
 #pragma once
-// The map view (issue 6, item 1): the occupancy grid of the selected map, painted with
-// QPainter from a QImage of the grid (no OpenGL, so it paints offscreen too), with the
-// search nodes and their remaining connections, the estimated and odometry paths, every
-// map's pose as a small arrow, the robot (the shown map's pose) as a disc with a heading
-// sector, and the last sonar reading as its cone and endpoint. The wheel zooms around the
-// cursor, dragging pans, FitToWindow shows the whole grid; the cursor's world position is
-// announced in metres. World y points up on screen. Following the robot keeps the robot
-// (the shown map's pose) at the centre through later snapshots; a manual pan or a fit
-// turns it off. The maps' pose arrows and the two paths can be hidden.
+// The map view: the occupancy grid of the selected map, painted with QPainter from a
+// QImage of the grid (no OpenGL, so it paints offscreen too), with the search nodes and
+// their remaining connections, the estimated and odometry paths, every map's pose as a
+// small arrow, the robot (the shown map's pose) as a disc with a heading sector, and the
+// last sonar reading as its cone and endpoint. The wheel zooms around the cursor, dragging
+// pans, FitToWindow shows the whole grid; the cursor's world position is announced in
+// metres. World y points up on screen. Following the robot keeps the robot (the shown map's
+// pose) at the centre through later snapshots; a manual pan or a fit turns it off. The
+// maps' pose arrows and the two paths can be hidden.
 
 #include <QImage>
 #include <QPointF>
@@ -15,7 +15,7 @@
 #include <memory>
 
 #include "gui/cell_palette.h"
-#include "gui/view_snapshot.h"
+#include "server/app/host/view_snapshot.h"
 
 namespace nxtmap::gui {
 
@@ -26,8 +26,8 @@ class MapView : public QWidget {
   explicit MapView(QWidget* parent = nullptr);
 
   // Shows `snapshot` (null: nothing); the map shown stays the same index when it exists.
-  void SetSnapshot(std::shared_ptr<const ViewSnapshot> snapshot);
-  const std::shared_ptr<const ViewSnapshot>& snapshot() const { return snapshot_; }
+  void SetSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot);
+  const std::shared_ptr<const host::ViewSnapshot>& snapshot() const { return snapshot_; }
   // The map whose grid and pose are shown; clamped to the set. Showing the best map makes
   // the view follow the best map through later snapshots.
   void ShowMap(std::size_t index);
@@ -78,7 +78,7 @@ class MapView : public QWidget {
   // Centres the shown map's pose (when following it and there is one).
   void CentreRobot();
 
-  std::shared_ptr<const ViewSnapshot> snapshot_;
+  std::shared_ptr<const host::ViewSnapshot> snapshot_;
   std::size_t shown_ = 0;
   bool follow_best_ = true;  // the shown map is the best one, whichever index it has
   CellPalette palette_ = CellPalette::kRvizMap;

@@ -131,8 +131,8 @@ TEST(MapViewTest, CursorPositionIsAnnouncedInMetres) {
 }
 
 // The test snapshot with every map's pose moved to (x, y).
-std::shared_ptr<const ViewSnapshot> SnapshotWithRobotAt(double x, double y) {
-  auto v = std::make_shared<ViewSnapshot>(*testing::MakeTestSnapshot());
+std::shared_ptr<const host::ViewSnapshot> SnapshotWithRobotAt(double x, double y) {
+  auto v = std::make_shared<host::ViewSnapshot>(*testing::MakeTestSnapshot());
   auto session = std::make_shared<SessionSnapshot>(*v->session);
   for (MapSummary& m : session->maps) m.pose = Pose2{x, y, 0.5};
   v->session = session;
@@ -193,7 +193,7 @@ TEST(MapViewTest, KeyboardZoomStepsAboutTheCentreAndIsUndone) {
 
 TEST(MapViewTest, HiddenPosesAndPathsAreNotPainted) {
   ShownView v;
-  auto snapshot = std::make_shared<ViewSnapshot>(*testing::MakeTestSnapshot());
+  auto snapshot = std::make_shared<host::ViewSnapshot>(*testing::MakeTestSnapshot());
   auto session = std::make_shared<SessionSnapshot>(*snapshot->session);
   // A path across the free cell, far from the robot; it paints over the cell's white.
   const Vec2 free = session->best_grid.geometry().CellCentre(kFreeCell);

@@ -14,7 +14,7 @@ struct SpeedChoice {
   double speed;
 };
 constexpr SpeedChoice kSpeeds[] = {{"0.25x", 0.25}, {"0.5x", 0.5}, {"1x", 1.0},   {"2x", 2.0},
-                                   {"4x", 4.0},     {"16x", 16.0}, {"as fast as possible", kAsFastAsPossible}};
+                                   {"4x", 4.0},     {"16x", 16.0}, {"as fast as possible", host::kAsFastAsPossible}};
 
 QString Clock(double s) {
   const int total = static_cast<int>(std::floor(std::max(0.0, s)));
@@ -42,7 +42,7 @@ ReplayBar::ReplayBar(QAction* pause_resume, QWidget* parent) : QToolBar(tr("Repl
   for (const SpeedChoice& c : kSpeeds) speed_->addItem(tr(c.label), c.speed);
   speed_->setToolTip(tr("Pace of the replay, a multiple of the live session's on the robot's clock as the session "
                         "log records it ([ slower, ] faster)"));
-  SetSpeed(kAsFastAsPossible);
+  SetSpeed(host::kAsFastAsPossible);
   addWidget(speed_);
   connect(speed_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { emit SpeedChanged(speed()); });
   slower_ = new QAction(tr("Slower replay"), this);
@@ -82,7 +82,7 @@ void ReplayBar::SetActive(bool active) {
   if (!active) position_->setText(tr("no replay (File > Open session log)"));
 }
 
-void ReplayBar::SetProgress(const ReplayProgress& p) {
+void ReplayBar::SetProgress(const host::ReplayProgress& p) {
   if (!active_) return;
   slider_->setMaximum(std::max(0, p.steps));
   if (!slider_->isSliderDown()) slider_->setValue(p.step);

@@ -1,13 +1,15 @@
 #pragma once
-// The replay's controls (gui.md 4.6 item 10), a tool bar under the map: pause/resume, one
-// step, the speed, and a slider with the replay's position (steps and the log's time).
-// Dragging or clicking the slider asks to seek there; the worker runs forward to it, or
-// replays from the log's start when it is behind (SessionWorker::SeekReplay). Everything
-// is disabled while no replay runs, except the speed, which the next replay takes.
+// The replay's controls (docs/gui.md 4.6 item 10), a tool bar under the map: pause/resume,
+// one step, the speed, and a slider with the replay's position (steps and the log's time).
+// Dragging or clicking the slider asks to seek there; the host runs forward to it, or
+// replays from the log's start when it is behind (host::SessionHost::SeekReplay).
+// Everything is disabled while no replay runs, except the speed, which the next replay
+// takes.
 
 #include <QToolBar>
 
-#include "gui/session_worker.h"
+#include "server/app/host/host_sink.h"
+#include "server/app/host/replay_pacer.h"
 
 class QAction;
 class QComboBox;
@@ -25,9 +27,10 @@ class ReplayBar : public QToolBar {
 
   // A replay is running (true) or not.
   void SetActive(bool active);
-  void SetProgress(const ReplayProgress& progress);
+  void SetProgress(const host::ReplayProgress& progress);
 
-  // A multiple of the live pace, or kAsFastAsPossible; SetSpeed picks the nearest choice.
+  // A multiple of the live pace, or host::kAsFastAsPossible; SetSpeed picks the nearest
+  // choice.
   double speed() const;
   void SetSpeed(double speed);
   // One choice slower or faster.

@@ -1,3 +1,4 @@
+#include "common/world/arenas.h"
 #include "gui/robot_chooser.h"
 
 #include <QComboBox>
@@ -7,7 +8,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "robot-client/sim/world.h"
+#include "common/world/world.h"
 
 namespace nxtmap::gui {
 namespace {
@@ -23,7 +24,7 @@ RobotChooser::RobotChooser(QWidget* parent) : QWidget(parent) {
                    tr("Serial device"), tr("Bluetooth address")});
   arena_ = new QComboBox(this);
   arena_->setObjectName("robot_arena");
-  for (const std::string& name : sim::BuiltInArenaNames()) arena_->addItem(QString::fromStdString(name));
+  for (const std::string& name : world::BuiltInArenaNames()) arena_->addItem(QString::fromStdString(name));
   text_ = new QLineEdit(this);
   text_->setObjectName("robot_text");
   browse_ = new QPushButton(tr("Browse..."), this);

@@ -1,7 +1,7 @@
 #pragma once
-// Choosing the robot (issue 6, item 3): a simulated arena (built in) or world file, a
-// robot simulator or bridge over TCP, a serial device, or a Bluetooth address; the choice
-// becomes the endpoint URI the headless server's --robot takes (protocol/transport/README.md).
+// Choosing the robot: a simulated arena (built in) or world file, a robot simulator or
+// bridge over TCP, a serial device, or a Bluetooth address; the choice becomes the endpoint
+// URI the headless server's --robot takes (protocol/transport/README.md).
 
 #include <QWidget>
 #include <string>

@@ -1,9 +1,9 @@
 #pragma once
-// The GUI's entry point: nxtmap-server without --headless calls it (server/app/main.cpp).
+// The GUI's entry point: nxtmap-server without --headless calls it (server/main/main.cpp).
 // `options` (the command line's --robot, --config, --seed, --particles, --out) fill the
 // session dock; nothing starts until the user connects. Returns the Qt event loop's exit code.
 
-#include "server/app/session_runner.h"
+#include "server/app/run/session_runner.h"
 
 namespace nxtmap::gui {
 

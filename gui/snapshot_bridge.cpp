@@ -9,10 +9,10 @@ constexpr int kMinIntervalMs = 1000 / kMaxDeliveriesPerSecond;
 }
 
 SnapshotBridge::SnapshotBridge(QObject* parent) : QObject(parent) {
-  qRegisterMetaType<std::shared_ptr<const ViewSnapshot>>();
-  qRegisterMetaType<LinkReport>();
-  qRegisterMetaType<WorkerPhase>();
-  qRegisterMetaType<ReplayProgress>();
+  qRegisterMetaType<std::shared_ptr<const host::ViewSnapshot>>();
+  qRegisterMetaType<host::LinkReport>();
+  qRegisterMetaType<host::HostPhase>();
+  qRegisterMetaType<host::ReplayProgress>();
   timer_.setSingleShot(true);
   connect(&timer_, &QTimer::timeout, this, &SnapshotBridge::Deliver);
 }
@@ -35,13 +35,13 @@ void SnapshotBridge::Schedule() {
       Qt::QueuedConnection);
 }
 
-void SnapshotBridge::OnPhase(WorkerPhase phase) {
+void SnapshotBridge::OnPhase(host::HostPhase phase) {
   std::lock_guard lock(mu_);
   phase_ = phase;
   Schedule();
 }
 
-void SnapshotBridge::OnLink(const LinkReport& report) {
+void SnapshotBridge::OnLink(const host::LinkReport& report) {
   std::lock_guard lock(mu_);
   link_ = report;
   Schedule();
@@ -57,8 +57,8 @@ void SnapshotBridge::OnLog(const std::string& line, bool error) {
   Schedule();
 }
 
-void SnapshotBridge::OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) {
-  std::shared_ptr<const ViewSnapshot> replaced;  // released outside the lock
+void SnapshotBridge::OnSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot) {
+  std::shared_ptr<const host::ViewSnapshot> replaced;  // released outside the lock
   std::lock_guard lock(mu_);
   replaced = std::exchange(snapshot_, std::move(snapshot));
   Schedule();
@@ -70,17 +70,17 @@ void SnapshotBridge::OnSummary(const app::RunSummary& summary) {
   Schedule();
 }
 
-void SnapshotBridge::OnReplayProgress(const ReplayProgress& progress) {
+void SnapshotBridge::OnReplayProgress(const host::ReplayProgress& progress) {
   std::lock_guard lock(mu_);
   progress_ = progress;
   Schedule();
 }
 
 void SnapshotBridge::Deliver() {
-  std::shared_ptr<const ViewSnapshot> snapshot;
-  std::optional<LinkReport> link;
-  std::optional<WorkerPhase> phase;
-  std::optional<ReplayProgress> progress;
+  std::shared_ptr<const host::ViewSnapshot> snapshot;
+  std::optional<host::LinkReport> link;
+  std::optional<host::HostPhase> phase;
+  std::optional<host::ReplayProgress> progress;
   std::vector<LogLine> lines;
   std::vector<app::RunSummary> summaries;
   {

@@ -1,9 +1,10 @@
 #pragma once
-// The worker-to-GUI hop (gui.md 3.1 pattern A, 3.2 "Flooding"): the worker's reports are
-// stored under a mutex (the latest snapshot, link report and phase win; log lines queue,
-// bounded) and one queued call at a time hops to the GUI thread, which emits them as Qt
-// signals at most kMaxDeliveriesPerSecond times a second. The worker never waits for the
-// GUI, however slow painting is, and the GUI never waits for the worker.
+// The host-to-GUI hop (docs/gui.md 3.1 pattern A, 3.2 "Flooding"): a HostSink
+// (server/app/host/host_sink.h) whose reports are stored under a mutex (the latest snapshot,
+// link report and phase win; log lines queue, bounded) and one queued call at a time hops to
+// the GUI thread, which emits them as Qt signals at most kMaxDeliveriesPerSecond times a
+// second. The host's thread never waits for the GUI, however slow painting is, and the GUI
+// never waits for the host.
 
 #include <QObject>
 #include <QString>
@@ -13,7 +14,7 @@
 #include <mutex>
 #include <optional>
 
-#include "gui/session_worker.h"
+#include "server/app/host/host_sink.h"
 
 namespace nxtmap::gui {
 
@@ -25,43 +26,43 @@ struct LogLine {
   bool error = false;
 };
 
-class SnapshotBridge : public QObject, public WorkerSink {
+class SnapshotBridge : public QObject, public host::HostSink {
   Q_OBJECT
 
  public:
   explicit SnapshotBridge(QObject* parent = nullptr);
 
-  // WorkerSink, from the worker thread.
-  void OnPhase(WorkerPhase phase) override;
-  void OnLink(const LinkReport& report) override;
+  // HostSink, from the host's thread.
+  void OnPhase(host::HostPhase phase) override;
+  void OnLink(const host::LinkReport& report) override;
   void OnLog(const std::string& line, bool error) override;
-  void OnSnapshot(std::shared_ptr<const ViewSnapshot> snapshot) override;
+  void OnSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot) override;
   void OnSummary(const app::RunSummary& summary) override;
-  void OnReplayProgress(const ReplayProgress& progress) override;
+  void OnReplayProgress(const host::ReplayProgress& progress) override;
 
   // Deliveries so far (tests and the latency tool).
   int deliveries() const { return deliveries_; }
 
  signals:
-  void SnapshotReady(std::shared_ptr<const nxtmap::gui::ViewSnapshot> snapshot);
-  void LinkChanged(const nxtmap::gui::LinkReport& report);
-  void PhaseChanged(nxtmap::gui::WorkerPhase phase);
+  void SnapshotReady(std::shared_ptr<const nxtmap::host::ViewSnapshot> snapshot);
+  void LinkChanged(const nxtmap::host::LinkReport& report);
+  void PhaseChanged(nxtmap::host::HostPhase phase);
   void LogLines(const std::vector<nxtmap::gui::LogLine>& lines);
   void SessionEnded(const nxtmap::app::RunSummary& summary);
-  void ReplayProgressChanged(const nxtmap::gui::ReplayProgress& progress);
+  void ReplayProgressChanged(const nxtmap::host::ReplayProgress& progress);
 
  private:
-  // Worker side: makes sure one delivery is queued.
+  // Host side: makes sure one delivery is queued.
   void Schedule();
   // GUI side.
   void Deliver();
 
   std::mutex mu_;
   bool queued_ = false;
-  std::shared_ptr<const ViewSnapshot> snapshot_;
-  std::optional<LinkReport> link_;
-  std::optional<WorkerPhase> phase_;
-  std::optional<ReplayProgress> progress_;
+  std::shared_ptr<const host::ViewSnapshot> snapshot_;
+  std::optional<host::LinkReport> link_;
+  std::optional<host::HostPhase> phase_;
+  std::optional<host::ReplayProgress> progress_;
   std::deque<LogLine> lines_;
   std::size_t dropped_lines_ = 0;
   std::vector<app::RunSummary> summaries_;
@@ -73,7 +74,7 @@ class SnapshotBridge : public QObject, public WorkerSink {
 
 }  // namespace nxtmap::gui
 
-Q_DECLARE_METATYPE(std::shared_ptr<const nxtmap::gui::ViewSnapshot>)
-Q_DECLARE_METATYPE(nxtmap::gui::LinkReport)
-Q_DECLARE_METATYPE(nxtmap::gui::WorkerPhase)
-Q_DECLARE_METATYPE(nxtmap::gui::ReplayProgress)
+Q_DECLARE_METATYPE(std::shared_ptr<const nxtmap::host::ViewSnapshot>)
+Q_DECLARE_METATYPE(nxtmap::host::LinkReport)
+Q_DECLARE_METATYPE(nxtmap::host::HostPhase)
+Q_DECLARE_METATYPE(nxtmap::host::ReplayProgress)

@@ -14,14 +14,14 @@ namespace {
 
 TEST(SnapshotBridgeTest, AFloodOfSnapshotsIsCoalescedAndTheLatestWins) {
   SnapshotBridge bridge;
-  std::vector<std::shared_ptr<const ViewSnapshot>> received;
+  std::vector<std::shared_ptr<const host::ViewSnapshot>> received;
   std::vector<LogLine> lines;
   QObject::connect(&bridge, &SnapshotBridge::SnapshotReady,
-                   [&](std::shared_ptr<const ViewSnapshot> s) { received.push_back(std::move(s)); });
+                   [&](std::shared_ptr<const host::ViewSnapshot> s) { received.push_back(std::move(s)); });
   QObject::connect(&bridge, &SnapshotBridge::LogLines,
                    [&](const std::vector<LogLine>& l) { lines.insert(lines.end(), l.begin(), l.end()); });
   constexpr int kPosted = 2000;
-  std::vector<std::shared_ptr<const ViewSnapshot>> posted;
+  std::vector<std::shared_ptr<const host::ViewSnapshot>> posted;
   for (int i = 0; i < kPosted; ++i) posted.push_back(testing::MakeTestSnapshot());
 
   QElapsedTimer clock;
@@ -49,18 +49,18 @@ TEST(SnapshotBridgeTest, AFloodOfSnapshotsIsCoalescedAndTheLatestWins) {
 
 TEST(SnapshotBridgeTest, PhaseAndLinkReportsArriveOnTheGuiThread) {
   SnapshotBridge bridge;
-  std::optional<WorkerPhase> phase;
-  std::optional<LinkReport> link;
+  std::optional<host::HostPhase> phase;
+  std::optional<host::LinkReport> link;
   Qt::HANDLE thread = nullptr;
-  QObject::connect(&bridge, &SnapshotBridge::PhaseChanged, [&](WorkerPhase p) {
+  QObject::connect(&bridge, &SnapshotBridge::PhaseChanged, [&](host::HostPhase p) {
     phase = p;
     thread = QThread::currentThreadId();
   });
-  QObject::connect(&bridge, &SnapshotBridge::LinkChanged, [&](const LinkReport& r) { link = r; });
+  QObject::connect(&bridge, &SnapshotBridge::LinkChanged, [&](const host::LinkReport& r) { link = r; });
   std::thread worker([&] {
-    bridge.OnPhase(WorkerPhase::kConnecting);
-    bridge.OnPhase(WorkerPhase::kConnected);
-    LinkReport r;
+    bridge.OnPhase(host::HostPhase::kConnecting);
+    bridge.OnPhase(host::HostPhase::kConnected);
+    host::LinkReport r;
     r.open = true;
     r.state = protocol::LinkState::kStale;
     r.stats.crc_errors = 3;
@@ -68,7 +68,7 @@ TEST(SnapshotBridgeTest, PhaseAndLinkReportsArriveOnTheGuiThread) {
   });
   worker.join();
   ASSERT_TRUE(QTest::qWaitFor([&] { return phase.has_value() && link.has_value(); }, 5'000));
-  EXPECT_EQ(*phase, WorkerPhase::kConnected);  // the latest
+  EXPECT_EQ(*phase, host::HostPhase::kConnected);  // the latest
   EXPECT_EQ(link->state, protocol::LinkState::kStale);
   EXPECT_EQ(link->stats.crc_errors, 3u);
   EXPECT_EQ(thread, QThread::currentThreadId());

@@ -144,14 +144,14 @@ TEST(CodecTest, CheckEncodableRefusesWhatCannotBeSent) {
 
 TEST(CodecTest, SplitSweepCoversEveryReadingInOrder) {
   std::vector<SonarReading> readings;
-  for (int i = 0; i < kDefaultSweepCount; ++i) {
+  for (int i = 0; i < kSweepReadings; ++i) {
     readings.push_back(testing::WireReading(150 * i, i, WirePose(i, 0, 0)));
   }
   const std::vector<SweepReadings> parts = SplitSweep(readings);
   ASSERT_EQ(parts.size(), 8u);  // 23 = 7 x 3 + 2
   std::vector<SonarReading> joined;
   for (const SweepReadings& p : parts) {
-    EXPECT_EQ(p.total, kDefaultSweepCount);
+    EXPECT_EQ(p.total, kSweepReadings);
     EXPECT_EQ(p.first_index, static_cast<int>(joined.size()));
     EXPECT_TRUE(CheckEncodable(p).ok());
     EXPECT_LE(Encode(p).size(), kMaxPayloadSize);

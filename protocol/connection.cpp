@@ -8,6 +8,7 @@
 
 #include "protocol/codec.h"
 #include "protocol/duplicate_filter.h"
+#include "protocol/error_text.h"
 #include "protocol/frame.h"
 #include "protocol/frame_parser.h"
 #include "protocol/reliable_sender.h"
@@ -16,18 +17,12 @@
 namespace nxtmap::protocol {
 namespace {
 
+using detail::Millis;
+
 constexpr std::size_t kReadChunk = 256;
 
 RetransmitOptions ToRetransmitOptions(const ConnectionOptions& o) {
   return {o.initial_rto, o.min_rto, o.max_rto, o.max_tries};
-}
-
-std::string Version(int major, int minor) {
-  return std::to_string(major) + "." + std::to_string(minor);
-}
-
-std::string Millis(Duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
 }
 
 }  // namespace
@@ -248,162 +243,5 @@ const LinkStats& Connection::stats() const { return impl_->stats; }
 void Connection::SetFrameTap(FrameTap tap) { impl_->tap = std::move(tap); }
 
 TimePoint Connection::now() const { return impl_->clock.Now(); }
-
-// ---- Request helpers (README "Session flow") ----
-
-namespace {
-
-Duration Remaining(const Connection& c, TimePoint deadline) {
-  return std::max(Duration::zero(), deadline - c.now());
-}
-
-Error RefusedError(MessageType command, const ErrorMessage& e) {
-  return MakeError(ErrorCode::kDevice, std::string("robot refused ") + ToString(command) + " (" +
-                                           ToString(e.kind) + "): " + e.text);
-}
-
-}  // namespace
-
-Result<Message> NextReply(Connection& connection, TimePoint deadline, const std::string& awaited,
-                          const std::atomic<bool>* cancel) {
-  for (;;) {
-    if (cancel != nullptr && cancel->load()) {
-      return MakeError(ErrorCode::kCancelled, "stopped on request while waiting for " + awaited);
-    }
-    Duration wait = Remaining(connection, deadline);
-    if (cancel != nullptr) wait = std::min(wait, kCancelPollInterval);
-    Result<std::optional<Message>> got = connection.Receive(wait);
-    if (!got.ok()) return got.error();
-    if (!got->has_value()) {
-      if (connection.now() >= deadline) return MakeError(ErrorCode::kTimeout, "no " + awaited);
-      continue;  // one slice of a cancellable wait passed
-    }
-    if (std::holds_alternative<Heartbeat>(**got)) continue;
-    return std::move(**got);
-  }
-}
-
-Result<Message> Request(Connection& connection, const Message& command, MessageType reply,
-                        Duration timeout, const std::atomic<bool>* cancel) {
-  const TimePoint deadline = connection.now() + timeout;
-  const MessageType sent = TypeOf(command);
-  if (Status s = connection.SendReliable(command); !s.ok()) return s.error();
-  Result<Message> got = NextReply(connection, deadline,
-                                  std::string(ToString(reply)) + " reply to " + ToString(sent) +
-                                      " within " + Millis(timeout),
-                                  cancel);
-  if (!got.ok()) return got;
-  if (const auto* e = std::get_if<ErrorMessage>(&*got)) return RefusedError(sent, *e);
-  if (TypeOf(*got) != reply) {
-    return MakeError(ErrorCode::kProtocol, std::string("expected ") + ToString(reply) +
-                                               " in reply to " + ToString(sent) + ", got " +
-                                               ToString(TypeOf(*got)));
-  }
-  return got;
-}
-
-Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
-                                               const SweepRequest& request, Duration timeout,
-                                               const std::atomic<bool>* cancel) {
-  const TimePoint deadline = connection.now() + timeout;
-  if (Status s = connection.SendReliable(request); !s.ok()) return s.error();
-  std::vector<std::optional<SonarReading>> slots(static_cast<std::size_t>(request.count));
-  std::size_t filled = 0;
-  do {
-    Result<Message> got = NextReply(connection, deadline,
-                                    "complete SWEEP_READINGS (" + std::to_string(filled) + " of " +
-                                        std::to_string(request.count) + " in) within " +
-                                        Millis(timeout),
-                                    cancel);
-    if (!got.ok()) return got.error();
-    if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
-      return RefusedError(MessageType::kSweepRequest, *e);
-    }
-    const auto* part = std::get_if<SweepReadings>(&*got);
-    if (!part) {
-      return MakeError(ErrorCode::kProtocol, std::string("expected SWEEP_READINGS, got ") +
-                                                 ToString(TypeOf(*got)));
-    }
-    if (part->total != request.count) {
-      return MakeError(ErrorCode::kProtocol,
-                       "sweep of " + std::to_string(request.count) + " answered with a total of " +
-                           std::to_string(part->total));
-    }
-    for (std::size_t i = 0; i < part->readings.size(); ++i) {
-      std::optional<SonarReading>& slot = slots[static_cast<std::size_t>(part->first_index) + i];
-      if (slot) {
-        return MakeError(ErrorCode::kProtocol, "sweep reading " +
-                                                   std::to_string(part->first_index + static_cast<int>(i)) +
-                                                   " sent twice");
-      }
-      slot = part->readings[i];
-      ++filled;
-    }
-  } while (filled < slots.size());
-  std::vector<SonarReading> readings;
-  readings.reserve(slots.size());
-  for (const auto& slot : slots) readings.push_back(*slot);
-  return readings;
-}
-
-Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings) {
-  if (readings.size() > 255) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "a sweep of " + std::to_string(readings.size()) + " readings (at most 255)");
-  }
-  for (const SweepReadings& part : SplitSweep(readings)) {
-    if (Status s = connection.SendReliable(part); !s.ok()) return s;
-  }
-  return Status::Ok();
-}
-
-Result<HelloAck> Handshake(Connection& connection, const Hello& hello, Duration timeout) {
-  const TimePoint deadline = connection.now() + timeout;
-  const std::string ours = Version(hello.major, hello.minor);
-  if (Status s = connection.SendReliable(hello); !s.ok()) return s.error();
-  Result<Message> got = NextReply(connection, deadline, "HELLO_ACK within " + Millis(timeout));
-  if (!got.ok()) return got.error();
-  if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
-    if (e->kind == ErrorKind::kVersionMismatch) {
-      return MakeError(ErrorCode::kProtocol, "the robot refused protocol version " + ours +
-                                                 " (version mismatch): " + e->text);
-    }
-    return RefusedError(MessageType::kHello, *e);
-  }
-  const auto* ack = std::get_if<HelloAck>(&*got);
-  if (!ack) {
-    return MakeError(ErrorCode::kProtocol,
-                     std::string("expected HELLO_ACK, got ") + ToString(TypeOf(*got)));
-  }
-  if (ack->major != hello.major) {
-    return MakeError(ErrorCode::kProtocol, "robot '" + ack->name + "' speaks protocol version " +
-                                               Version(ack->major, ack->minor) +
-                                               ", this server speaks " + ours);
-  }
-  return *ack;
-}
-
-Result<Hello> AcceptHandshake(Connection& connection, const HelloAck& ack, Duration timeout) {
-  const TimePoint deadline = connection.now() + timeout;
-  const std::string ours = Version(ack.major, ack.minor);
-  for (;;) {
-    Result<Message> got = NextReply(connection, deadline, "HELLO within " + Millis(timeout));
-    if (!got.ok()) return got.error();
-    const auto* hello = std::get_if<Hello>(&*got);
-    if (!hello) continue;  // anything before the handshake is ignored
-    if (hello->major != ack.major) {
-      const std::string theirs = Version(hello->major, hello->minor);
-      ErrorMessage refusal{ErrorKind::kVersionMismatch,
-                           "robot speaks " + ours + ", server sent " + theirs};
-      Status sent = connection.SendReliable(refusal);
-      std::string message = "server '" + hello->name + "' speaks protocol version " + theirs +
-                            ", this robot speaks " + ours + ": refused";
-      if (!sent.ok()) message += " (the refusal was not acknowledged: " + sent.error().message + ")";
-      return MakeError(ErrorCode::kProtocol, message);
-    }
-    if (Status s = connection.SendReliable(ack); !s.ok()) return s.error();
-    return *hello;
-  }
-}
 
 }  // namespace nxtmap::protocol

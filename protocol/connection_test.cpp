@@ -1,11 +1,14 @@
+// The Connection itself (README "Reliability", "Heartbeats and liveness"): commands get
+// through exactly once over a lossy link, a dead peer ends in a timeout, duplicates are
+// acknowledged but not delivered, heartbeats and the link state, the frame tap, and
+// messages refused before sending. The request helpers are in request_test.cpp, the
+// handshake in handshake_test.cpp.
+
 #include "protocol/connection.h"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <atomic>
-#include <functional>
-#include <mutex>
 #include <thread>
 
 #include "common/fake_clock.h"
@@ -15,11 +18,14 @@
 #include "protocol/frame.h"
 #include "protocol/frame_parser.h"
 #include "protocol/test_messages.h"
+#include "protocol/testing/connection_fixtures.h"
 
 namespace nxtmap::protocol {
 namespace {
 
 using std::chrono::milliseconds;
+using testing::FastOptions;
+using testing::ServeRobot;
 using testing::WirePose;
 using Bytes = std::vector<std::uint8_t>;
 
@@ -84,100 +90,6 @@ std::vector<Frame> ParseAll(const std::vector<Bytes>& frames) {
   return out;
 }
 
-ConnectionOptions FastOptions() {
-  ConnectionOptions o;
-  o.initial_rto = milliseconds(20);
-  o.min_rto = milliseconds(10);
-  o.max_rto = milliseconds(60);
-  o.max_tries = 12;
-  o.heartbeat_interval = milliseconds(200);
-  return o;
-}
-
-// The robot's side in these tests: answers commands until Stop.
-void ServeRobot(Connection& robot, std::vector<MoveTo>* moves, Status* result) {
-  for (;;) {
-    Result<std::optional<Message>> got = robot.Receive(std::chrono::seconds(10));
-    if (!got.ok()) {
-      *result = got.error();
-      return;
-    }
-    if (!got->has_value()) {
-      *result = MakeError(ErrorCode::kTimeout, "robot: nothing received");
-      return;
-    }
-    const Message& m = **got;
-    Status s;
-    if (const auto* move = std::get_if<MoveTo>(&m)) {
-      moves->push_back(*move);
-      s = robot.SendReliable(MoveResult{MoveOutcome::kArrived, move->target});
-    } else if (std::holds_alternative<GetPose>(m)) {
-      s = robot.SendReliable(PoseReport{WirePose(1, 2, 3)});
-    } else if (const auto* sweep = std::get_if<SweepRequest>(&m)) {
-      std::vector<SonarReading> readings;
-      for (int i = 0; i < sweep->count; ++i) {
-        readings.push_back(testing::WireReading(150 * i, i % 3 == 0 ? std::nullopt : std::optional(i),
-                                                WirePose(i, -i, 0)));
-      }
-      s = SendSweep(robot, readings);
-    } else if (std::holds_alternative<Stop>(m)) {
-      s = robot.SendReliable(PoseReport{WirePose(0, 0, 0)});
-      // Stay a little so the last ack can arrive before the stream goes.
-      (void)robot.Receive(milliseconds(100));
-      *result = s;
-      return;
-    }
-    if (!s.ok()) {
-      *result = s;
-      return;
-    }
-  }
-}
-
-TEST(ConnectionTest, SessionExchangeOverMemoryStreams) {
-  auto [a, b] = MakeMemoryStreamPair("pipe");
-  SteadyClock clock;
-  Connection server(*a, clock, FastOptions());
-  Connection robot(*b, clock, FastOptions());
-  std::vector<MoveTo> moves;
-  Status robot_status;
-  std::thread robot_thread([&] {
-    HelloAck ack;
-    ack.name = "robot";
-    Result<Hello> hello = AcceptHandshake(robot, ack, std::chrono::seconds(5));
-    if (!hello.ok()) {
-      robot_status = hello.error();
-      return;
-    }
-    ServeRobot(robot, &moves, &robot_status);
-  });
-
-  Result<HelloAck> ack = Handshake(server, Hello{1, 0, "server"}, std::chrono::seconds(5));
-  ASSERT_TRUE(ack.ok()) << ack.error().ToString();
-  EXPECT_EQ(ack->name, "robot");
-  Result<Message> pose = Request(server, GetPose{}, MessageType::kPoseReport, std::chrono::seconds(5));
-  ASSERT_TRUE(pose.ok()) << pose.error().ToString();
-  EXPECT_EQ(std::get<PoseReport>(*pose).odom_pose, WirePose(1, 2, 3));
-  Result<std::vector<SonarReading>> sweep = RequestSweep(server, SweepRequest{}, std::chrono::seconds(5));
-  ASSERT_TRUE(sweep.ok()) << sweep.error().ToString();
-  ASSERT_EQ(sweep->size(), 23u);
-  EXPECT_FALSE((*sweep)[0].range_m.has_value());
-  EXPECT_EQ((*sweep)[22].bearing_rad, testing::Ddeg(150 * 22));
-  Result<Message> moved = Request(server, MoveTo{WirePose(500, 0, 0)}, MessageType::kMoveResult,
-                                  std::chrono::seconds(5));
-  ASSERT_TRUE(moved.ok()) << moved.error().ToString();
-  Result<Message> wrong = Request(server, GetPose{}, MessageType::kMoveResult, std::chrono::seconds(5));
-  ASSERT_FALSE(wrong.ok());
-  EXPECT_EQ(wrong.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(wrong.error().message.find("POSE_REPORT"), std::string::npos);
-  ASSERT_TRUE(Request(server, Stop{}, MessageType::kPoseReport, std::chrono::seconds(5)).ok());
-  robot_thread.join();
-  EXPECT_TRUE(robot_status.ok()) << robot_status.error().ToString();
-  EXPECT_EQ(server.state(), LinkState::kConnected);
-  EXPECT_EQ(server.stats().crc_errors, 0u);
-  EXPECT_GT(server.stats().smoothed_rtt_s, 0.0);
-}
-
 TEST(ConnectionTest, CommandsGetThroughExactlyOnceOverALossyLink) {
   auto [a, b] = MakeMemoryStreamPair("pipe");
   LossyStream lossy_a(*a, 1, 0.15, 0.05), lossy_b(*b, 2, 0.15, 0.05);
@@ -240,23 +152,6 @@ TEST(ConnectionTest, DeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRto) {
   EXPECT_EQ(moves, 5);
   EXPECT_EQ(c.stats().retransmits, 4u);
   EXPECT_EQ(c.state(), LinkState::kConnecting);
-}
-
-TEST(ConnectionTest, PeerThatAcksButNeverRepliesTimesOut) {
-  auto [a, b] = MakeMemoryStreamPair("pipe");
-  SteadyClock clock;
-  Connection server(*a, clock, FastOptions());
-  Connection robot(*b, clock, FastOptions());
-  std::atomic<bool> done{false};
-  std::thread robot_thread([&] {
-    while (!done) (void)robot.Receive(milliseconds(10));  // acks, answers nothing
-  });
-  Result<Message> r = Request(server, GetPose{}, MessageType::kPoseReport, milliseconds(300));
-  done = true;
-  robot_thread.join();
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ErrorCode::kTimeout);
-  EXPECT_NE(r.error().message.find("POSE_REPORT"), std::string::npos);
 }
 
 TEST(ConnectionTest, PeerThatGoesAwayIsDisconnected) {
@@ -364,81 +259,6 @@ TEST(ConnectionTest, FrameTapSeesBothDirections) {
   EXPECT_EQ(seen[1].second, in);
 }
 
-// A peer of protocol 2 (frames with version byte 2) meeting a robot of protocol 1.
-TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
-  auto [a, b] = MakeMemoryStreamPair("pipe");
-  SteadyClock clock;
-  Connection robot(*a, clock, FastOptions());
-  Result<Hello> robot_result = MakeError(ErrorCode::kInternal, "not run");
-  std::thread robot_thread([&] {
-    HelloAck ack;
-    robot_result = AcceptHandshake(robot, ack, std::chrono::seconds(5));
-  });
-  // The future server: sends a v2 Hello, acks whatever reliable frame comes back.
-  const Bytes hello = EncodeFrame({2, static_cast<std::uint8_t>(MessageType::kHello), 0, 0,
-                                   kFlagAckRequested},
-                                  Encode(Hello{2, 3, "future"}));
-  ASSERT_TRUE(b->WriteAll(hello, milliseconds(100)).ok());
-  FrameParser parser(2);
-  std::optional<ErrorMessage> refusal;
-  bool hello_acked = false;
-  const TimePoint deadline = clock.Now() + std::chrono::seconds(5);
-  Bytes buf(256);
-  std::uint8_t seq = 1;
-  while ((!refusal || !hello_acked) && clock.Now() < deadline) {
-    Result<std::size_t> n = b->ReadSome(buf, milliseconds(50));
-    ASSERT_TRUE(n.ok());
-    parser.Feed(std::span(buf).first(*n));
-    while (std::optional<Frame> f = parser.Next()) {
-      if (f->header.type == static_cast<std::uint8_t>(MessageType::kAck) && f->header.ack == 0) {
-        hello_acked = true;
-      }
-      if (f->header.type == static_cast<std::uint8_t>(MessageType::kError)) {
-        Result<Message> e = Decode(MessageType::kError, f->payload());
-        ASSERT_TRUE(e.ok());
-        refusal = std::get<ErrorMessage>(*e);
-        const Bytes ack = EncodeFrame({2, static_cast<std::uint8_t>(MessageType::kAck), seq++,
-                                       f->header.seq, kFlagHasAck}, {});
-        ASSERT_TRUE(b->WriteAll(ack, milliseconds(100)).ok());
-      }
-    }
-  }
-  robot_thread.join();
-  ASSERT_TRUE(refusal.has_value());
-  EXPECT_TRUE(hello_acked);
-  EXPECT_EQ(refusal->kind, ErrorKind::kVersionMismatch);
-  EXPECT_NE(refusal->text.find("1.0"), std::string::npos) << refusal->text;
-  EXPECT_NE(refusal->text.find("2.3"), std::string::npos) << refusal->text;
-  ASSERT_FALSE(robot_result.ok());
-  EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(robot_result.error().message.find("2.3"), std::string::npos);
-  EXPECT_NE(robot_result.error().message.find("1.0"), std::string::npos);
-  EXPECT_EQ(robot_result.error().message.find("not acknowledged"), std::string::npos)
-      << robot_result.error().message;
-}
-
-TEST(ConnectionTest, ServerNamesBothVersionsWhenRefused) {
-  auto [a, b] = MakeMemoryStreamPair("pipe");
-  SteadyClock clock;
-  Connection server(*a, clock, FastOptions());
-  Connection robot(*b, clock, FastOptions());
-  Result<Hello> robot_result = MakeError(ErrorCode::kInternal, "not run");
-  std::thread robot_thread([&] {
-    HelloAck ack;
-    ack.major = 3;  // a robot of protocol 3
-    ack.minor = 1;
-    robot_result = AcceptHandshake(robot, ack, std::chrono::seconds(5));
-  });
-  Result<HelloAck> r = Handshake(server, Hello{}, std::chrono::seconds(5));
-  robot_thread.join();
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(r.error().message.find("1.0"), std::string::npos) << r.error().message;
-  EXPECT_NE(r.error().message.find("3.1"), std::string::npos) << r.error().message;
-  ASSERT_FALSE(robot_result.ok());
-  EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
-}
-
 TEST(ConnectionTest, UnencodableMessagesAreRefusedBeforeSending) {
   SilentStream silent;
   FakeClock clock;
@@ -447,107 +267,6 @@ TEST(ConnectionTest, UnencodableMessagesAreRefusedBeforeSending) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kInvalidArgument);
   EXPECT_TRUE(silent.written.empty());
-}
-
-// The robot's frames, all read at once, then nothing, at once (so a FakeClock is advanced
-// by the Connection's waits). Raises `cancel`, when given, once the clock reaches
-// `cancel_at`, as a Ctrl-C would in the middle of a wait.
-class ScriptedPeer final : public ByteStream {
- public:
-  ScriptedPeer(const FakeClock& clock, Bytes script) : clock_(clock), script_(std::move(script)) {}
-  void CancelAt(std::atomic<bool>* cancel, TimePoint at) {
-    cancel_ = cancel;
-    cancel_at_ = at;
-  }
-  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration) override {
-    if (cancel_ != nullptr && clock_.Now() >= cancel_at_) cancel_->store(true);
-    const std::size_t n = std::min(out.size(), script_.size() - read_);
-    std::copy_n(script_.begin() + static_cast<std::ptrdiff_t>(read_), n, out.begin());
-    read_ += n;
-    return n;
-  }
-  Status WriteAll(std::span<const std::uint8_t>, Duration) override { return Status::Ok(); }
-  void Close() override {}
-  bool IsOpen() const override { return true; }
-  std::string Describe() const override { return "scripted"; }
-
- private:
-  const FakeClock& clock_;
-  Bytes script_;
-  std::size_t read_ = 0;
-  std::atomic<bool>* cancel_ = nullptr;
-  TimePoint cancel_at_;
-};
-
-// What a robot sends: the ack of the server's first command (seq 0), then `replies`.
-Bytes AckThenReplies(const std::vector<Message>& replies) {
-  Bytes script =
-      EncodeFrame({1, static_cast<std::uint8_t>(MessageType::kAck), 0, 0, kFlagHasAck}, {});
-  std::uint8_t seq = 1;
-  for (const Message& m : replies) {
-    const Bytes frame = EncodeFrame(
-        {1, static_cast<std::uint8_t>(TypeOf(m)), seq++, 0, kFlagAckRequested}, Encode(m));
-    script.insert(script.end(), frame.begin(), frame.end());
-  }
-  return script;
-}
-
-TEST(RequestTest, CancelledWaitEndsWithinOnePollInterval) {
-  FakeClock clock;
-  ScriptedPeer peer(clock, AckThenReplies({}));
-  std::atomic<bool> cancel{false};
-  const TimePoint start = clock.Now();
-  peer.CancelAt(&cancel, start + milliseconds(200));
-  Connection c(peer, clock);
-  Result<Message> r =
-      Request(c, MoveTo{WirePose(300, 0, 0)}, MessageType::kMoveResult, std::chrono::seconds(60),
-              &cancel);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ErrorCode::kCancelled);
-  EXPECT_EQ(r.error().message,
-            "stopped on request while waiting for MOVE_RESULT reply to MOVE_TO within 60000 ms");
-  EXPECT_GE(clock.Now() - start, milliseconds(200));
-  EXPECT_LE(clock.Now() - start, milliseconds(200) + kCancelPollInterval);
-}
-
-TEST(RequestTest, CancelledSweepSaysHowManyReadingsWereIn) {
-  FakeClock clock;
-  const std::vector<SonarReading> three(3, testing::WireReading(0, 40, WirePose(0, 0, 0)));
-  ScriptedPeer peer(clock, AckThenReplies({SweepReadings{0, 23, three}}));
-  std::atomic<bool> cancel{false};
-  peer.CancelAt(&cancel, clock.Now() + milliseconds(100));
-  Connection c(peer, clock);
-  Result<std::vector<SonarReading>> r =
-      RequestSweep(c, SweepRequest{}, std::chrono::seconds(120), &cancel);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ErrorCode::kCancelled);
-  EXPECT_NE(r.error().message.find("(3 of 23 in)"), std::string::npos) << r.error().message;
-}
-
-// A flag that is never raised changes nothing: the reply gets through, and a silent robot
-// times out at exactly the timeout, as without a flag.
-TEST(RequestTest, UnraisedFlagLeavesRepliesAndTimeoutsAsWithout) {
-  std::atomic<bool> never{false};
-  {
-    FakeClock clock;
-    ScriptedPeer peer(clock, AckThenReplies({PoseReport{WirePose(1, 2, 3)}}));
-    Connection c(peer, clock);
-    Result<Message> r = Request(c, GetPose{}, MessageType::kPoseReport, milliseconds(700), &never);
-    ASSERT_TRUE(r.ok()) << r.error().ToString();
-    EXPECT_EQ(std::get<PoseReport>(*r).odom_pose, WirePose(1, 2, 3));
-  }
-  for (const std::atomic<bool>* cancel : {static_cast<const std::atomic<bool>*>(nullptr),
-                                          static_cast<const std::atomic<bool>*>(&never)}) {
-    FakeClock clock;
-    ScriptedPeer peer(clock, AckThenReplies({}));
-    Connection c(peer, clock);
-    const TimePoint start = clock.Now();
-    Result<Message> r = Request(c, GetPose{}, MessageType::kPoseReport, milliseconds(700), cancel);
-    ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ErrorCode::kTimeout);
-    EXPECT_EQ(r.error().message, "no POSE_REPORT reply to GET_POSE within 700 ms");
-    EXPECT_EQ(clock.Now() - start, milliseconds(700));
-  }
 }
 
 }  // namespace

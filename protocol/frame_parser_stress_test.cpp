@@ -1,5 +1,5 @@
-// The parser under a flood of random and mutated frames (issue 2: at least 100,000, run
-// under ASan+UBSan). Properties: no crash; every frame the parser accepts re-encodes to
+// The parser under a flood of random and mutated frames (at least 100,000, also run
+// under ASan+UBSan by tools/test). Properties: no crash; every frame the parser accepts re-encodes to
 // exactly the bytes it was read from (so nothing is "repaired" into a frame); a frame that
 // differs from every frame really sent is accepted only by a CRC collision, at the 2^-16
 // rate; every payload that decodes re-encodes to the same bytes.

@@ -89,4 +89,18 @@ bool IsReliable(MessageType type) {
   return type != MessageType::kHeartbeat && type != MessageType::kAck;
 }
 
+bool IsCommand(MessageType type) {
+  switch (type) {
+    case MessageType::kMoveTo:
+    case MessageType::kGetPose:
+    case MessageType::kSetPose:
+    case MessageType::kSweepRequest:
+    case MessageType::kReadingRequest:
+    case MessageType::kStop:
+      return true;
+    default:
+      return false;
+  }
+}
+
 }  // namespace nxtmap::protocol

@@ -4,7 +4,7 @@
 // 255 = no echo) and back, in exactly one place. The byte layouts are specified in
 // protocol/README.md.
 //
-// Session flow (algorithms.md "Session flow"): the server sends Hello, the robot answers
+// Session flow (docs/algorithms.md "Session flow"): the server sends Hello, the robot answers
 // HelloAck; then every command (MoveTo, GetPose, SetPose, SweepRequest, ReadingRequest,
 // Stop) is sent reliably and answered by its reply (MoveResult, PoseReport, SweepReadings
 // frames, Reading), also sent reliably. Heartbeats are best-effort. Error replaces a reply
@@ -18,6 +18,7 @@
 
 #include "common/pose2.h"
 #include "common/sonar_reading.h"
+#include "common/sweep_spec.h"
 
 namespace nxtmap::protocol {
 
@@ -25,8 +26,6 @@ inline constexpr std::uint8_t kProtocolMajor = 1;
 inline constexpr std::uint8_t kProtocolMinor = 0;
 inline constexpr std::size_t kMaxNameLength = 16;        // bytes of a robot/server name
 inline constexpr std::size_t kMaxErrorTextLength = 40;   // bytes of an Error's text
-inline constexpr int kDefaultSweepCount = 23;            // seed 4.3: 23 readings...
-inline constexpr double kDefaultSweepStepRad = 15.0 * 3.14159265358979323846 / 180.0;  // ...15 deg apart
 
 enum class MessageType : std::uint8_t {
   kHello = 0x01,
@@ -64,7 +63,7 @@ struct Capabilities {
   double wheel_diameter_m = 0.056;   // NXT standard wheel
   double track_width_m = 0.12;
   double sonar_range_m = 0.5;        // reliable range (seed 3.2)
-  double sonar_half_angle_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  double sonar_half_angle_rad = DegToRad(20.0);
   double sonar_error_m = 0.05;
   int max_sweep_count = 48;          // largest SweepRequest.count the robot accepts
   bool can_move = true;              // false for a bench rig: moves and sweeps refused
@@ -138,8 +137,8 @@ struct SetPose {
 };
 
 struct SweepRequest {
-  int count = kDefaultSweepCount;
-  double step_rad = kDefaultSweepStepRad;
+  int count = kSweepReadings;      // common/sweep_spec.h
+  double step_rad = kSweepStepRad;
   friend bool operator==(const SweepRequest&, const SweepRequest&) = default;
 };
 
@@ -174,5 +173,9 @@ MessageType TypeOf(const Message& message);
 // Commands and replies are sent reliably (acknowledged, retransmitted); heartbeats and
 // bare acks are not.
 bool IsReliable(MessageType type);
+
+// A command: what the server asks of the robot (MOVE_TO, GET_POSE, SET_POSE, SWEEP_REQUEST,
+// READING_REQUEST, STOP), each answered by its reply (protocol/README.md, "Messages").
+bool IsCommand(MessageType type);
 
 }  // namespace nxtmap::protocol

@@ -5,7 +5,7 @@
 // operation per call: the operation is started asynchronously, the context runs until it
 // completes or the deadline passes, and on the deadline the operation is cancelled and its
 // handler drained, so no handler outlives the call and the API stays blocking, bounded and
-// single-threaded (protocol.md section 2.4, per-operation variant).
+// single-threaded (docs/protocol.md section 2.4, per-operation variant).
 
 // <utility> before Asio: Boost 1.74's awaitable.hpp uses std::exchange without including it,
 // which g++ 12 in C++20 mode rejects.

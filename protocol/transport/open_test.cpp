@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "protocol/transport/stream_test_support.h"
+#include "protocol/transport/testing/stream_test_support.h"
 
 namespace nxtmap::transport {
 namespace {

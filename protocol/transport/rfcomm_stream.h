@@ -1,6 +1,6 @@
 #pragma once
 // A Bluetooth RFCOMM socket as a ByteStream (BlueZ, through asio's generic stream protocol;
-// protocol.md section 2.2). Pairing and the PIN are set up outside, with bluetoothctl.
+// docs/protocol.md section 2.2). Pairing and the PIN are set up outside, with bluetoothctl.
 
 #include <memory>
 

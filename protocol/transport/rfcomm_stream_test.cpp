@@ -6,7 +6,7 @@
 
 #include <cerrno>
 
-#include "protocol/transport/stream_test_support.h"
+#include "protocol/transport/testing/stream_test_support.h"
 
 namespace nxtmap::transport {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // A serial device as a ByteStream: a USB or on-board UART, a Bluetooth /dev/rfcommN bound
-// with BlueZ, or a pseudo-terminal. Raw 8N1, no flow control (protocol.md section 2.1).
+// with BlueZ, or a pseudo-terminal. Raw 8N1, no flow control (docs/protocol.md section 2.1).
 
 #include <memory>
 #include <string>

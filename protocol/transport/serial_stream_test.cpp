@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include "protocol/transport/descriptor_stream.h"
-#include "protocol/transport/stream_test_support.h"
+#include "protocol/transport/testing/stream_test_support.h"
 
 namespace nxtmap::transport {
 namespace {

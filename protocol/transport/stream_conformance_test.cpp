@@ -12,7 +12,7 @@
 #include "protocol/transport/descriptor_stream.h"
 #include "protocol/transport/serial_stream.h"
 #include "protocol/transport/socket_pair.h"
-#include "protocol/transport/stream_test_support.h"
+#include "protocol/transport/testing/stream_test_support.h"
 #include "protocol/transport/tcp_listener.h"
 #include "protocol/transport/tcp_stream.h"
 
@@ -42,7 +42,7 @@ Ends TcpEnds() {
   return {std::move(*client), std::move(*server)};
 }
 
-// The serial side is "near"; the pty master (the "line") is "far" (protocol.md 2.5).
+// The serial side is "near"; the pty master (the "line") is "far" (docs/protocol.md 2.5).
 Ends PtyEnds() {
   int master = -1, slave = -1;
   char name[256] = {};

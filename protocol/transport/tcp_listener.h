@@ -1,7 +1,7 @@
 #pragma once
 // A listening TCP socket that hands out one ByteStream per accepted client: the robot side
 // of a TCP link (the simulated robot, a bridge). Bind to port 0 and read LocalPort() back to
-// stay clear of fixed ports (protocol.md section 2.3).
+// stay clear of fixed ports (docs/protocol.md section 2.3).
 
 #include <cstdint>
 #include <memory>

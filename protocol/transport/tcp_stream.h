@@ -1,6 +1,6 @@
 #pragma once
 // A TCP client connection as a ByteStream (TCP_NODELAY set: small frames are not held back
-// by Nagle's algorithm, protocol.md section 2.3).
+// by Nagle's algorithm, docs/protocol.md section 2.3).
 
 #include <cstdint>
 #include <memory>

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "protocol/transport/stream_test_support.h"
+#include "protocol/transport/testing/stream_test_support.h"
 #include "protocol/transport/tcp_listener.h"
 
 namespace nxtmap::transport {

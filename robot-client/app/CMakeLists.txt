@@ -1,6 +1,5 @@
-# robot-client/app: the command loop (nxtmap_robot), the robot drivers wiring, the
-# conformance suite (nxtmap_conformance) and the programs nxtmap-robot and
-# nxtmap-conformance.
+# robot-client/app: the command loop (nxtmap_robot), the robot drivers wiring and the
+# program nxtmap-robot.
 add_library(nxtmap_robot
   command_loop.cpp
   link_sources.cpp
@@ -20,22 +19,9 @@ target_link_libraries(nxtmap_sim_driver PUBLIC nxtmap_robot nxtmap_sim)
 add_library(nxtmap_robot_drivers robot_config.cpp robot_drivers.cpp)
 target_link_libraries(nxtmap_robot_drivers PUBLIC nxtmap_sim_driver nxtmap_robot nxtmap_nxt)
 
-# The conformance suite as a library, so tests can run it in process.
-add_library(nxtmap_conformance
-  conformance.cpp
-  conformance_bench_checks.cpp
-  conformance_motion_checks.cpp
-  conformance_probe.cpp
-  raw_link.cpp
-)
-target_link_libraries(nxtmap_conformance PUBLIC nxtmap_protocol nxtmap_common)
-
-add_executable(nxtmap-conformance conformance_main.cpp)
-target_link_libraries(nxtmap-conformance PRIVATE nxtmap_conformance nxtmap_transport CLI11::CLI11)
-
 add_executable(nxtmap-robot robot_main.cpp)
 target_link_libraries(nxtmap-robot PRIVATE nxtmap_robot_drivers CLI11::CLI11)
-install(TARGETS nxtmap-robot nxtmap-conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS nxtmap-robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME robot_app_test

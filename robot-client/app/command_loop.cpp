@@ -139,7 +139,7 @@ Status CommandLoop::CheckWatchdog() {
                                               " ms; waiting for a new connection");
   }
   if (watchdog_tripped_ || silent < options_.watchdog) return Status::Ok();
-  // protocol.md "Liveness": the robot-side safety watchdog.
+  // docs/protocol.md "Liveness": the robot-side safety watchdog.
   watchdog_tripped_ = true;
   if (Status s = AbortMotion(/*defer=*/true); !s) return s;
   return drive_.Stop();

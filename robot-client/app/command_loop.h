@@ -1,9 +1,9 @@
 #pragma once
-// The robot client's command loop over one connection (algorithms.md, "Session flow",
+// The robot client's command loop over one connection (docs/algorithms.md, "Session flow",
 // the robot client paragraph; protocol/README.md): accept the server's Hello, then execute
 // commands and answer them. Moves and sweeps are carried out step by step so the link is
 // processed while the robot moves: a Stop ends the motion, GetPose is answered, other
-// commands are refused as busy. A safety watchdog (protocol.md, "Liveness") stops the
+// commands are refused as busy. A safety watchdog (docs/protocol.md, "Liveness") stops the
 // motors when no valid frame has come from the server for `watchdog`. The Connection
 // acknowledges retransmitted commands without delivering them again; the loop executes
 // each delivered command exactly once. The Drive outlives the loop, so a new connection

@@ -1,5 +1,5 @@
 #pragma once
-// A MoveTo carried out as rotate-translate-rotate (algorithms.md, "Session flow", the robot
+// A MoveTo carried out as rotate-translate-rotate (docs/algorithms.md, "Session flow", the robot
 // client paragraph): turn to face the target, drive straight to it while polling the sonar,
 // stopping short of an obstacle closer than the stop distance ("blocked"), then turn to the
 // target heading. Each phase is planned from the odometry pose the previous one reached,

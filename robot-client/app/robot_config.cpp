@@ -7,7 +7,7 @@ namespace nxtmap::robot {
 
 sim::SimOptions ReadRobotConfig(const YAML::Node& root, const std::string& source_name) {
   const ConfigReader reader(root, "", source_name);
-  // The server's sections (server/session/options_yaml.h, server/app/app_config.h) by
+  // The server's sections (server/session/options_yaml.h, server/app/run/app_config.h) by
   // name: robot-client does not depend on the server.
   reader.RejectUnknownKeys({sim::kSimSection, "mapping", "explore", "session", "app"});
   return sim::ReadSimOptions(reader.Section(sim::kSimSection));

@@ -3,12 +3,13 @@
 #include <utility>
 
 #include "common/clock.h"
+#include "common/world/arenas.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
 #include "robot-client/nxt/nxt_brick.h"
 #include "robot-client/nxt/nxt_drive.h"
 #include "robot-client/nxt/nxt_ultrasonic.h"
-#include "robot-client/sim/world.h"
+#include "common/world/world.h"
 
 namespace nxtmap::robot {
 namespace {
@@ -35,7 +36,7 @@ class NxtDriver final : public RobotDriver {
   }
 
   RobotHardware hardware() override {
-    // The brick switches itself off after its sleep time unless kept alive (nxt.md).
+    // The brick switches itself off after its sleep time unless kept alive (docs/nxt.md).
     return {*drive_, *sonar_, clock_, [this] { return brick_.KeepAliveNoReply(); }};
   }
 
@@ -82,8 +83,8 @@ Result<std::unique_ptr<RobotDriver>> MakeNxtDriver(const DriverOptions& options)
   drive.right_port = *right;
   drive.wheel_diameter_m = options.wheel_diameter_m;
   drive.track_width_m = options.track_width_m;
-  if (std::string why = nxt::ValidateNxtDriveConfig(drive); !why.empty()) {
-    return MakeError(ErrorCode::kInvalidArgument, "nxt drive: " + why);
+  if (Status valid = nxt::ValidateNxtDriveConfig(drive); !valid.ok()) {
+    return InvalidArgument("nxt drive: " + valid.error().message);
   }
   nxt::NxtUltrasonicConfig sonar;
   sonar.port = static_cast<std::uint8_t>(options.sonar_port - 1);
@@ -112,7 +113,7 @@ Result<std::unique_ptr<RobotDriver>> MakeDriver(const DriverOptions& options) {
 
 std::string BuiltInArenaList() {
   std::string list;
-  for (const std::string& name : sim::BuiltInArenaNames()) {
+  for (const std::string& name : world::BuiltInArenaNames()) {
     list += (list.empty() ? "" : ", ") + name;
   }
   return list;

@@ -1,3 +1,4 @@
+#include "common/world/arenas.h"
 #include "robot-client/app/sim_driver.h"
 
 #include <cstdint>
@@ -13,7 +14,7 @@ constexpr std::uint64_t kSonarSeedOffset = 0x9E3779B97F4A7C15ull;
 
 }  // namespace
 
-SimDriver::SimDriver(sim::World world, const DriverOptions& options)
+SimDriver::SimDriver(world::World world, const DriverOptions& options)
     : world_(std::move(world)),
       truth_log_path_(options.truth_log),
       motion_rng_(options.seed),
@@ -42,7 +43,7 @@ Status SimDriver::Finish() {
 }
 
 Result<std::unique_ptr<RobotDriver>> MakeSimDriver(const DriverOptions& options) {
-  Result<sim::World> world = sim::LoadWorld(options.world);
+  Result<world::World> world = world::LoadWorld(options.world);
   if (!world) return MakeError(world.error().code, "--world: " + world.error().message);
   return std::unique_ptr<RobotDriver>(
       std::make_unique<SimDriver>(std::move(world).value(), options));

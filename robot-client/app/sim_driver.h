@@ -3,7 +3,7 @@
 // (robot-client/sim/), their generators and the robot's clock (as fast as possible, real
 // time, or scaled). Beyond the RobotDriver interface it answers what only a simulator
 // knows, the true pose and the robot's clock, for the in-process host
-// (server/app/sim_host.h). Not thread-safe: a caller reading the truth while the command
+// (server/app/robot/sim_host.h). Not thread-safe: a caller reading the truth while the command
 // loop runs serialises the two (SimHost wraps the hardware in a lock).
 
 #include <memory>
@@ -18,7 +18,7 @@
 #include "robot-client/sim/sim_drive.h"
 #include "robot-client/sim/sim_robot.h"
 #include "robot-client/sim/sim_sonar.h"
-#include "robot-client/sim/world.h"
+#include "common/world/world.h"
 
 namespace nxtmap::robot {
 
@@ -26,7 +26,7 @@ class SimDriver final : public RobotDriver {
  public:
   // Uses options.seed, realtime, speed, truth_log and sim (the simulator's options);
   // options.world is not read (the world is given).
-  SimDriver(sim::World world, const DriverOptions& options);
+  SimDriver(world::World world, const DriverOptions& options);
   SimDriver(const SimDriver&) = delete;
   SimDriver& operator=(const SimDriver&) = delete;
 
@@ -34,14 +34,14 @@ class SimDriver final : public RobotDriver {
   void Describe(protocol::Capabilities& capabilities) const override;
   Status Finish() override;
 
-  const sim::World& world() const { return world_; }
+  const world::World& world() const { return world_; }
   const Pose2& true_pose() const { return body_.true_pose(); }
   // The odometry the drive reports (the commanded motion, as the wheels count it).
   const Pose2& odometry_pose() const { return drive_.odometry_pose(); }
   double robot_time_s() const { return drive_.robot_time_s(); }
 
  private:
-  sim::World world_;
+  world::World world_;
   std::string truth_log_path_;
   Rng motion_rng_;
   Rng sonar_rng_;

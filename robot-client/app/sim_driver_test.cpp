@@ -10,8 +10,8 @@ namespace nxtmap::robot {
 namespace {
 
 // An open 4 m x 4 m room: the move sequence below never reaches a wall.
-sim::World OpenRoom() {
-  sim::World w;
+world::World OpenRoom() {
+  world::World w;
   w.name = "open";
   w.width_m = 4.0;
   w.height_m = 4.0;

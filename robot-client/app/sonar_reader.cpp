@@ -6,8 +6,8 @@
 namespace nxtmap::robot {
 
 Status Validate(const SonarReaderOptions& options) {
-  if (std::string why = ValidateSonarFilterOptions(options.filter); !why.empty()) {
-    return MakeError(ErrorCode::kInvalidArgument, "sonar filter: " + why);
+  if (Status valid = ValidateSonarFilterOptions(options.filter); !valid.ok()) {
+    return InvalidArgument("sonar filter: " + valid.error().message);
   }
   if (!std::isfinite(options.bearing_rad)) {
     return MakeError(ErrorCode::kInvalidArgument, "sonar bearing: must be finite");

@@ -1,5 +1,5 @@
 #pragma once
-// A sweep (algorithms.md, "Mapping loop": 23 readings 15 degrees apart, the robot turning
+// A sweep (docs/algorithms.md, "Mapping loop": 23 readings 15 degrees apart, the robot turning
 // in place between readings): reading i is taken facing the start heading + i * step, by
 // the odometry, so turn errors do not accumulate; no turn follows the last reading.
 // Steppable like MoveExecutor, so the link stays alive and a Stop can end it.

@@ -17,13 +17,13 @@ double Mean(const std::vector<double>& values) {
 
 }  // namespace
 
-std::string ValidateSonarFilterOptions(const SonarFilterOptions& options) {
-  if (options.pings < 1) return "pings must be >= 1";
-  if (!(options.outlier_threshold_m > 0.0)) return "outlier_threshold_m must be > 0";
+Status ValidateSonarFilterOptions(const SonarFilterOptions& options) {
+  if (options.pings < 1) return InvalidArgument("pings must be >= 1");
+  if (!(options.outlier_threshold_m > 0.0)) return InvalidArgument("outlier_threshold_m must be > 0");
   if (!(options.min_echo_fraction > 0.0 && options.min_echo_fraction <= 1.0)) {
-    return "min_echo_fraction must be in (0, 1]";
+    return InvalidArgument("min_echo_fraction must be in (0, 1]");
   }
-  return {};
+  return Status::Ok();
 }
 
 // seed 4.1: the mean of the pings, the out-of-character pings discarded, the mean again.
@@ -48,7 +48,7 @@ std::optional<double> FilterPings(std::span<const std::optional<double>> pings,
 
 FilteredRangeSensor::FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions options)
     : inner_(inner), options_(options) {
-  NXTMAP_CHECK(ValidateSonarFilterOptions(options_).empty(), "invalid SonarFilterOptions");
+  NXTMAP_CHECK(ValidateSonarFilterOptions(options_).ok(), "invalid SonarFilterOptions");
 }
 
 Result<std::optional<double>> FilteredRangeSensor::Ping() {

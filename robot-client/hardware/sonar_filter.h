@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "common/result.h"
 #include "robot-client/hardware/range_sensor.h"
 
 namespace nxtmap::robot {
@@ -38,7 +39,8 @@ class FilteredRangeSensor final : public RangeSensor {
   SonarFilterOptions options_;
 };
 
-// "" when `options` are valid, else what is wrong ("pings must be >= 1").
-std::string ValidateSonarFilterOptions(const SonarFilterOptions& options);
+// Ok when `options` are valid, else kInvalidArgument saying what is wrong ("pings must be
+// >= 1").
+Status ValidateSonarFilterOptions(const SonarFilterOptions& options);
 
 }  // namespace nxtmap::robot

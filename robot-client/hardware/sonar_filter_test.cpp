@@ -62,11 +62,13 @@ TEST(FilterPingsTest, WhenEveryPingIsOutOfCharacterTheNearestWins) {
 }
 
 TEST(FilterPingsTest, OptionsAreValidated) {
-  EXPECT_EQ(ValidateSonarFilterOptions({}), "");
-  EXPECT_NE(ValidateSonarFilterOptions({0, 0.08, 0.5}), "");
-  EXPECT_NE(ValidateSonarFilterOptions({5, 0.0, 0.5}), "");
-  EXPECT_NE(ValidateSonarFilterOptions({5, 0.08, 0.0}), "");
-  EXPECT_NE(ValidateSonarFilterOptions({5, 0.08, 1.5}), "");
+  EXPECT_TRUE(ValidateSonarFilterOptions({}).ok());
+  EXPECT_EQ(ValidateSonarFilterOptions({0, 0.08, 0.5}).error().message, "pings must be >= 1");
+  EXPECT_EQ(ValidateSonarFilterOptions({5, 0.0, 0.5}).error().message,
+            "outlier_threshold_m must be > 0");
+  EXPECT_EQ(ValidateSonarFilterOptions({5, 0.08, 0.0}).error().message,
+            "min_echo_fraction must be in (0, 1]");
+  EXPECT_EQ(ValidateSonarFilterOptions({5, 0.08, 1.5}).error().code, ErrorCode::kInvalidArgument);
 }
 
 // A range sensor that answers from a script and counts its pings.

@@ -1,5 +1,5 @@
 #pragma once
-// Bluetooth framing of NXT telegrams (nxt.md §1.1): `LEN_LO LEN_HI telegram`, the 2-byte
+// Bluetooth framing of NXT telegrams (docs/nxt.md §1.1): `LEN_LO LEN_HI telegram`, the 2-byte
 // little-endian length counting the telegram only. Pure: no I/O. The parser takes bytes in
 // any pieces (a frame can arrive one byte at a time) and hands out whole telegrams.
 

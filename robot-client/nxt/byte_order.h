@@ -1,5 +1,5 @@
 #pragma once
-// Little-endian field access for direct-command telegrams (nxt.md §1: "All multi-byte
+// Little-endian field access for direct-command telegrams (docs/nxt.md §1: "All multi-byte
 // fields are little-endian"). A writer appends to a vector; a reader walks a span whose
 // length the caller has already checked.
 

@@ -1,6 +1,6 @@
 #pragma once
 // LEGO NXT direct commands: telegram types, opcodes, constants and status codes, as in
-// /work/shared/design/nxt.md §1.2-1.5 (firmware c_cmd.c / c_cmd.iom, LEGO BDK appendices).
+// docs/nxt.md §1.2-1.5 (firmware c_cmd.c / c_cmd.iom, LEGO BDK appendices).
 // A telegram is `type opcode parameters...`; a reply is `0x02 opcode status payload...`.
 // Request and reply layouts live in requests.h and replies.h; the Bluetooth length prefix
 // in bluetooth_frame.h.
@@ -13,7 +13,7 @@
 
 namespace nxtmap::nxt {
 
-// Byte 0 of a telegram (nxt.md §1.2). Bit 7 set: no reply wanted.
+// Byte 0 of a telegram (docs/nxt.md §1.2). Bit 7 set: no reply wanted.
 inline constexpr std::uint8_t kDirectCommand = 0x00;
 inline constexpr std::uint8_t kSystemCommand = 0x01;
 inline constexpr std::uint8_t kReplyTelegram = 0x02;
@@ -21,7 +21,7 @@ inline constexpr std::uint8_t kDirectCommandNoReply = 0x80;
 inline constexpr std::uint8_t kSystemCommandNoReply = 0x81;
 inline constexpr std::uint8_t kNoReplyBit = 0x80;
 
-// Direct opcodes (nxt.md §1.4; only those a mapping robot and the virtual brick use).
+// Direct opcodes (docs/nxt.md §1.4; only those a mapping robot and the virtual brick use).
 inline constexpr std::uint8_t kPlayTone = 0x03;
 inline constexpr std::uint8_t kSetOutputState = 0x04;
 inline constexpr std::uint8_t kSetInputMode = 0x05;
@@ -39,7 +39,7 @@ inline constexpr std::uint8_t kGetCurrentProgramName = 0x11;
 inline constexpr std::uint8_t kGetFirmwareVersion = 0x88;
 inline constexpr std::uint8_t kGetDeviceInfo = 0x9B;
 
-// Status bytes (nxt.md §1.3).
+// Status bytes (docs/nxt.md §1.3).
 inline constexpr std::uint8_t kStatusSuccess = 0x00;
 inline constexpr std::uint8_t kStatusPending = 0x20;
 inline constexpr std::uint8_t kStatusMailboxEmpty = 0x40;
@@ -59,7 +59,7 @@ inline constexpr std::uint8_t kStatusBadInputOutput = 0xF0;
 inline constexpr std::uint8_t kStatusInsufficientMemory = 0xFB;
 inline constexpr std::uint8_t kStatusBadArguments = 0xFF;
 
-// Output ports (motors) and input ports (sensors 1-4 are 0-3), nxt.md §1.5.
+// Output ports (motors) and input ports (sensors 1-4 are 0-3), docs/nxt.md §1.5.
 inline constexpr std::uint8_t kOutputPortA = 0;
 inline constexpr std::uint8_t kOutputPortB = 1;
 inline constexpr std::uint8_t kOutputPortC = 2;
@@ -97,7 +97,7 @@ inline bool WantsReply(std::uint8_t type) { return (type & kNoReplyBit) == 0; }
 std::string OpcodeName(std::uint8_t opcode);
 
 // The firmware's meaning of a status byte, e.g. "pending communication transaction in
-// progress" for 0x20; "unknown status" for codes not in nxt.md §1.3.
+// progress" for 0x20; "unknown status" for codes not in docs/nxt.md §1.3.
 const char* StatusMeaning(std::uint8_t status);
 
 // The error a non-zero status becomes: ErrorCode::kDevice with a message naming the

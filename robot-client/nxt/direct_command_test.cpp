@@ -1,4 +1,4 @@
-// Byte-exact vectors from /work/shared/design/nxt.md §1.6 (Bluetooth frames as a real
+// Byte-exact vectors from docs/nxt.md §1.6 (Bluetooth frames as a real
 // client sends them), round trips of every request and reply, and the status errors.
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #pragma once
 // A blocking direct-command client for one NXT over a ByteStream with Bluetooth framing
-// (nxt.md §1.1). Each call sends one telegram and, when a reply is due, reads until the
+// (docs/nxt.md §1.1). Each call sends one telegram and, when a reply is due, reads until the
 // whole reply frame is in (it may arrive in pieces), within `reply_timeout`. A non-zero
 // status becomes StatusError (kDevice, naming the command and the status); a brick that
 // does not answer in time is kTimeout. Not thread-safe: one caller at a time.
@@ -20,7 +20,7 @@
 namespace nxtmap::nxt {
 
 struct NxtBrickOptions {
-  // How long to wait for a whole reply frame. nxt.md §1.8 budgets about 60 ms or more per
+  // How long to wait for a whole reply frame. docs/nxt.md §1.8 budgets about 60 ms or more per
   // request/reply pair on Bluetooth; a second leaves room for a slow link.
   Duration reply_timeout = std::chrono::milliseconds(1000);
   Duration write_timeout = std::chrono::milliseconds(1000);
@@ -38,7 +38,7 @@ class NxtBrick {
   Result<std::vector<std::uint8_t>> Transact(std::span<const std::uint8_t> telegram);
 
   // Motors. SETOUTPUTSTATE and RESETMOTORPOSITION go without a reply unless asked, since
-  // a reply costs ~30 ms of Bluetooth direction switching (nxt.md §1.8).
+  // a reply costs ~30 ms of Bluetooth direction switching (docs/nxt.md §1.8).
   Status SetOutputState(const SetOutputStateRequest& request,
                         ReplyMode reply = ReplyMode::kNotWanted);
   Result<OutputState> GetOutputState(std::uint8_t port);
@@ -48,7 +48,7 @@ class NxtBrick {
   // Sensors.
   Status SetInputMode(const SetInputModeRequest& request, ReplyMode reply = ReplyMode::kWanted);
   Result<InputValues> GetInputValues(std::uint8_t port);
-  // Starts an I2C transaction; the status only says whether it started (nxt.md §1.4).
+  // Starts an I2C transaction; the status only says whether it started (docs/nxt.md §1.4).
   // false: not started, the channel is busy or its data not valid yet (status 0xE0, e.g.
   // right after SETINPUTMODE, or "too fast for the I2C bus"): try again later.
   Result<bool> LsWrite(const LsWriteRequest& request);

@@ -11,11 +11,12 @@
 #include "common/fake_clock.h"
 #include "common/memory_stream.h"
 #include "common/rng.h"
+#include "common/world/arenas.h"
 #include "robot-client/nxt/bluetooth_frame.h"
 #include "robot-client/nxt/nxt_brick.h"
-#include "robot-client/nxt/virtual_brick.h"
-#include "robot-client/nxt/virtual_brick_server.h"
-#include "robot-client/sim/world.h"
+#include "robot-client/virtual_nxt/virtual_brick.h"
+#include "robot-client/virtual_nxt/virtual_brick_server.h"
+#include "common/world/world.h"
 
 namespace nxtmap::nxt {
 namespace {
@@ -111,7 +112,7 @@ class WriteRecorder final : public ByteStream {
 };
 
 TEST(VirtualBrickServerTest, EachReplyFrameIsWrittenInOneWrite) {
-  auto world = sim::BuiltInArena("default");
+  auto world = world::BuiltInArena("default");
   ASSERT_TRUE(world.ok());
   Rng body_rng(1), sonar_rng(2);
   sim::SimRobot robot(*world, {}, body_rng);

@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "robot-client/nxt/virtual_nxt_fixture.h"
+#include "robot-client/virtual_nxt/virtual_nxt_fixture.h"
 
 namespace nxtmap::nxt {
 namespace {
@@ -126,7 +126,7 @@ TEST_F(NxtBrickTest, ResetMotorPositionResetsBlockAndRotationCounts) {
     s = *r;
     if (s.run_state == kRunStateIdle) break;
   }
-  // nxt.md §1.6's example: after the limit, power 0, IDLE, all three counts at 360.
+  // docs/nxt.md §1.6's example: after the limit, power 0, IDLE, all three counts at 360.
   EXPECT_EQ(s.power, 0);
   EXPECT_EQ(s.mode, 0x07);
   EXPECT_EQ(s.run_state, kRunStateIdle);

@@ -17,16 +17,16 @@ double CountDelta(std::int32_t from, std::int32_t to) {
 
 }  // namespace
 
-std::string ValidateNxtDriveConfig(const NxtDriveConfig& c) {
-  if (c.left_port >= kOutputPortCount) return "left_port must be 0 (A), 1 (B) or 2 (C)";
-  if (c.right_port >= kOutputPortCount) return "right_port must be 0 (A), 1 (B) or 2 (C)";
-  if (c.left_port == c.right_port) return "left_port and right_port must differ";
-  if (!(c.wheel_diameter_m > 0.0)) return "wheel_diameter_m must be > 0";
-  if (!(c.track_width_m > 0.0)) return "track_width_m must be > 0";
-  if (c.travel_power < 1 || c.travel_power > 100) return "travel_power must be in [1, 100]";
-  if (c.rotate_power < 1 || c.rotate_power > 100) return "rotate_power must be in [1, 100]";
-  if (c.stall_timeout <= Duration::zero()) return "stall_timeout must be > 0";
-  return {};
+Status ValidateNxtDriveConfig(const NxtDriveConfig& c) {
+  if (c.left_port >= kOutputPortCount) return InvalidArgument("left_port must be 0 (A), 1 (B) or 2 (C)");
+  if (c.right_port >= kOutputPortCount) return InvalidArgument("right_port must be 0 (A), 1 (B) or 2 (C)");
+  if (c.left_port == c.right_port) return InvalidArgument("left_port and right_port must differ");
+  if (!(c.wheel_diameter_m > 0.0)) return InvalidArgument("wheel_diameter_m must be > 0");
+  if (!(c.track_width_m > 0.0)) return InvalidArgument("track_width_m must be > 0");
+  if (c.travel_power < 1 || c.travel_power > 100) return InvalidArgument("travel_power must be in [1, 100]");
+  if (c.rotate_power < 1 || c.rotate_power > 100) return InvalidArgument("rotate_power must be in [1, 100]");
+  if (c.stall_timeout <= Duration::zero()) return InvalidArgument("stall_timeout must be > 0");
+  return Status::Ok();
 }
 
 double WheelDegreesForDistance(double distance_m, double wheel_diameter_m) {
@@ -35,8 +35,8 @@ double WheelDegreesForDistance(double distance_m, double wheel_diameter_m) {
 
 Result<std::unique_ptr<NxtDrive>> NxtDrive::Create(NxtBrick& brick, Clock& clock,
                                                    NxtDriveConfig config) {
-  if (auto problem = ValidateNxtDriveConfig(config); !problem.empty()) {
-    return MakeError(ErrorCode::kInvalidArgument, "NXT drive config: " + problem);
+  if (Status valid = ValidateNxtDriveConfig(config); !valid.ok()) {
+    return InvalidArgument("NXT drive config: " + valid.error().message);
   }
   std::unique_ptr<NxtDrive> drive(new NxtDrive(brick, clock, config));
   auto left = brick.GetOutputState(config.left_port);

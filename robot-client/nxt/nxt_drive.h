@@ -1,9 +1,9 @@
 #pragma once
 // The NXT as a differential Drive (robot-client/hardware/drive.h): two motors on
-// configurable output ports, driven with SETOUTPUTSTATE (no-reply telegrams, nxt.md §1.8)
+// configurable output ports, driven with SETOUTPUTSTATE (no-reply telegrams, docs/nxt.md §1.8)
 // with a tacho limit per motion, read with GETOUTPUTSTATE, and dead reckoning from the
 // motors' TachoCount (degrees) for a differential drive. Speed regulation (not sync):
-// setting up synchronised regulation resets TachoCount (nxt.md §1.4), which would lose
+// setting up synchronised regulation resets TachoCount (docs/nxt.md §1.4), which would lose
 // the odometry.
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 
 #include "common/clock.h"
 #include "common/pose2.h"
+#include "common/result.h"
 #include "robot-client/hardware/drive.h"
 #include "robot-client/nxt/direct_command.h"
 #include "robot-client/nxt/nxt_brick.h"
@@ -32,8 +33,9 @@ struct NxtDriveConfig {
   Duration stall_timeout = std::chrono::milliseconds(1000);
 };
 
-// "" when `config` is usable, else what is wrong ("left_port and right_port must differ").
-std::string ValidateNxtDriveConfig(const NxtDriveConfig& config);
+// Ok when `config` is usable, else kInvalidArgument saying what is wrong ("left_port and
+// right_port must differ").
+Status ValidateNxtDriveConfig(const NxtDriveConfig& config);
 
 // Degrees a wheel of `wheel_diameter_m` turns to roll `distance_m`.
 double WheelDegreesForDistance(double distance_m, double wheel_diameter_m);

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "robot-client/nxt/virtual_nxt_fixture.h"
+#include "robot-client/virtual_nxt/virtual_nxt_fixture.h"
 
 namespace nxtmap::nxt {
 namespace {
@@ -197,7 +197,7 @@ TEST_F(NxtDriveTest, BadConfigIsRefused) {
   EXPECT_EQ(drive.error().message, "NXT drive config: left_port and right_port must differ");
   config = {};
   config.wheel_diameter_m = 0.0;
-  EXPECT_EQ(ValidateNxtDriveConfig(config), "wheel_diameter_m must be > 0");
+  EXPECT_EQ(ValidateNxtDriveConfig(config).error().message, "wheel_diameter_m must be > 0");
 }
 
 }  // namespace

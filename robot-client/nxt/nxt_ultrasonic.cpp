@@ -5,19 +5,19 @@
 
 namespace nxtmap::nxt {
 
-std::string ValidateNxtUltrasonicConfig(const NxtUltrasonicConfig& c) {
-  if (c.port >= kInputPortCount) return "port must be 0-3 (sensor ports 1-4)";
-  if (c.max_polls < 1) return "max_polls must be >= 1";
-  if (c.poll_delay < Duration::zero()) return "poll_delay must be >= 0";
-  if (c.settle_after_mode < Duration::zero()) return "settle_after_mode must be >= 0";
-  if (c.ping_delay < Duration::zero()) return "ping_delay must be >= 0";
-  return {};
+Status ValidateNxtUltrasonicConfig(const NxtUltrasonicConfig& c) {
+  if (c.port >= kInputPortCount) return InvalidArgument("port must be 0-3 (sensor ports 1-4)");
+  if (c.max_polls < 1) return InvalidArgument("max_polls must be >= 1");
+  if (c.poll_delay < Duration::zero()) return InvalidArgument("poll_delay must be >= 0");
+  if (c.settle_after_mode < Duration::zero()) return InvalidArgument("settle_after_mode must be >= 0");
+  if (c.ping_delay < Duration::zero()) return InvalidArgument("ping_delay must be >= 0");
+  return Status::Ok();
 }
 
 Result<std::unique_ptr<NxtUltrasonic>> NxtUltrasonic::Create(NxtBrick& brick, Clock& clock,
                                                              NxtUltrasonicConfig config) {
-  if (auto problem = ValidateNxtUltrasonicConfig(config); !problem.empty()) {
-    return MakeError(ErrorCode::kInvalidArgument, "NXT ultrasonic config: " + problem);
+  if (Status valid = ValidateNxtUltrasonicConfig(config); !valid.ok()) {
+    return InvalidArgument("NXT ultrasonic config: " + valid.error().message);
   }
   std::unique_ptr<NxtUltrasonic> sensor(new NxtUltrasonic(brick, clock, config));
   auto mode = brick.SetInputMode({config.port, kSensorLowSpeed9V, kSensorModeRaw},

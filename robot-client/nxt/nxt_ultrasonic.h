@@ -1,6 +1,6 @@
 #pragma once
 // The NXT ultrasonic sensor as a RangeSensor (robot-client/hardware/range_sensor.h), over
-// the low-speed (I2C) direct commands (nxt.md §1.7): the port set to LOWSPEED_9V / RAW,
+// the low-speed (I2C) direct commands (docs/nxt.md §1.7): the port set to LOWSPEED_9V / RAW,
 // then per ping LSWRITE [0x02 0x42] rx=1 (retried while the channel answers 0xE0, busy or
 // not ready), LSGETSTATUS until a byte is ready (retrying "pending", status 0x20), and LSREAD (always, which empties the brick's buffer). The
 // byte is the distance in cm; 255 (no echo) becomes nullopt. In single-shot mode each
@@ -12,12 +12,13 @@
 #include <string>
 
 #include "common/clock.h"
+#include "common/result.h"
 #include "robot-client/hardware/range_sensor.h"
 #include "robot-client/nxt/nxt_brick.h"
 
 namespace nxtmap::nxt {
 
-// The sensor's I2C address and registers (nxt.md §1.7, LEGO Appendix 7).
+// The sensor's I2C address and registers (docs/nxt.md §1.7, LEGO Appendix 7).
 inline constexpr std::uint8_t kUltrasonicAddress = 0x02;
 inline constexpr std::uint8_t kUltrasonicCommandRegister = 0x41;
 inline constexpr std::uint8_t kUltrasonicMeasurementRegister = 0x42;  // 0x42-0x49
@@ -30,7 +31,7 @@ struct NxtUltrasonicConfig {
   std::uint8_t port = 3;  // 0-3 for sensor ports 1-4
   bool single_shot = false;  // false: the default continuous mode
   // nxt-python sleeps 0.1 s after SETINPUTMODE (the port's data stays invalid for 20
-  // input cycles after a type change, nxt.md §1.4).
+  // input cycles after a type change, docs/nxt.md §1.4).
   Duration settle_after_mode = std::chrono::milliseconds(100);
   // Between I2C commands (leJOS: 5 ms minimum; nxt-python polls every 10 ms).
   Duration poll_delay = std::chrono::milliseconds(10);
@@ -41,8 +42,8 @@ struct NxtUltrasonicConfig {
   Duration ping_delay = std::chrono::milliseconds(50);
 };
 
-// "" when `config` is usable, else what is wrong.
-std::string ValidateNxtUltrasonicConfig(const NxtUltrasonicConfig& config);
+// Ok when `config` is usable, else kInvalidArgument saying what is wrong.
+Status ValidateNxtUltrasonicConfig(const NxtUltrasonicConfig& config);
 
 class NxtUltrasonic final : public robot::RangeSensor {
  public:

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot-client/nxt/virtual_nxt_fixture.h"
+#include "robot-client/virtual_nxt/virtual_nxt_fixture.h"
 
 namespace nxtmap::nxt {
 namespace {
@@ -30,7 +30,7 @@ TEST_F(NxtUltrasonicTest, WallAtAKnownDistanceIsMeasured) {
     ASSERT_TRUE(range->has_value());
     EXPECT_NEAR(**range, 0.35, 0.055);  // the sonar's +/-5 cm, whole centimetres
   }
-  // The port was set up as nxt.md §1.7 says: LOWSPEED_9V, RAW.
+  // The port was set up as docs/nxt.md §1.7 says: LOWSPEED_9V, RAW.
   auto values = brick().GetInputValues(3);
   ASSERT_TRUE(values.ok());
   EXPECT_EQ(values->type, kSensorLowSpeed9V);

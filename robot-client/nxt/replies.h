@@ -1,5 +1,5 @@
 #pragma once
-// Direct-command reply telegrams (nxt.md §1.4): `0x02 opcode status payload`. Encoders for
+// Direct-command reply telegrams (docs/nxt.md §1.4): `0x02 opcode status payload`. Encoders for
 // the virtual brick, which pads every reply to its documented length as the firmware does;
 // decoders for the driver, which check the type and opcode, turn a non-zero status into
 // StatusError (before looking at the length, since an unknown-opcode reply has no payload)

@@ -1,5 +1,5 @@
 #pragma once
-// Direct-command request telegrams (nxt.md §1.4): encoders for the driver and decoders for
+// Direct-command request telegrams (docs/nxt.md §1.4): encoders for the driver and decoders for
 // the virtual brick. Encoders return the telegram without the Bluetooth length
 // (bluetooth_frame.h adds it). Decoders take the parameters after the type and opcode
 // bytes and return nullopt when their length is not the documented one.

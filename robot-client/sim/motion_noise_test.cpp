@@ -1,4 +1,4 @@
-// Motion noise over 1,000 moves (issue 4, "What it must show"): the true motion of a 0.3 m
+// Motion noise over 1,000 moves: the true motion of a 0.3 m
 // travel and of a 90 degree turn, driven through SimDrive, has the calibrated mean and
 // spread, while the odometry reports exactly the commanded motion.
 #include <gtest/gtest.h>
@@ -28,8 +28,8 @@ Stats Of(const std::vector<double>& v) {
   return s;
 }
 
-World OpenWorld() {
-  World w;
+world::World OpenWorld() {
+  world::World w;
   w.name = "open";
   w.width_m = 10.0;
   w.height_m = 10.0;
@@ -51,7 +51,7 @@ Pose2 RunOnce(SimRobot& robot, FakeClock& clock, StartFn start) {
 }
 
 TEST(MotionNoiseTest, TravelOf30cmOver1000Moves) {
-  const World world = OpenWorld();
+  const world::World world = OpenWorld();
   Rng rng(20261213);
   SimRobot robot(world, {}, rng);
   FakeClock clock;
@@ -77,7 +77,7 @@ TEST(MotionNoiseTest, TravelOf30cmOver1000Moves) {
 }
 
 TEST(MotionNoiseTest, TurnOf90DegreesOver1000Moves) {
-  const World world = OpenWorld();
+  const world::World world = OpenWorld();
   Rng rng(4);
   SimRobot robot(world, {}, rng);
   FakeClock clock;
@@ -100,7 +100,7 @@ TEST(MotionNoiseTest, TurnOf90DegreesOver1000Moves) {
 }
 
 TEST(MotionNoiseTest, OdometryReportsTheCommandedMotion) {
-  const World world = OpenWorld();
+  const world::World world = OpenWorld();
   Rng rng(7);
   SimRobot robot(world, {}, rng);
   FakeClock clock;

@@ -9,8 +9,8 @@
 namespace nxtmap::sim {
 namespace {
 
-World Open() {
-  World w;
+world::World Open() {
+  world::World w;
   w.name = "open";
   w.width_m = 4.0;
   w.height_m = 4.0;
@@ -26,7 +26,7 @@ SimRobotOptions Exact() {
 
 class SimDriveTest : public ::testing::Test {
  protected:
-  World world_ = Open();
+  world::World world_ = Open();
   Rng rng_{5};
   SimRobot robot_{world_, Exact(), rng_};
   FakeClock clock_;
@@ -125,7 +125,7 @@ TEST_F(SimDriveTest, TruthLogRecordsTimeTruthAndOdometry) {
 }
 
 TEST(SimDriveSpeedTest, SpeedsAreConfigurable) {
-  World world = Open();
+  world::World world = Open();
   Rng rng(1);
   SimRobot robot(world, Exact(), rng);
   FakeClock clock;

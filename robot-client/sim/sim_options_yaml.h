@@ -1,7 +1,7 @@
 #pragma once
 // The simulated robot's options (sim_options.h) in a config file's `sim` section, read at
-// the edge (style.md rule 8) by both programs that run the simulator: nxtmap-server
-// (--robot sim:WORLD, server/app/app_config.h) and nxtmap-robot --driver sim --config.
+// the edge (docs/style.md rule 8) by both programs that run the simulator: nxtmap-server
+// (--robot sim:WORLD, server/app/run/app_config.h) and nxtmap-robot --driver sim --config.
 // Keys carry their unit; angles are degrees in the file and radians inside. An absent key
 // keeps its default; a bad value or an unknown key throws ConfigError naming the key path
 // and line ("config.yaml: sim.sonar.rays: must be > 0, got '0' (line 9)").

@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "common/check.h"
-#include "robot-client/sim/geometry.h"
+#include "common/world/geometry.h"
 
 namespace nxtmap::sim {
 
-Status CheckStartClear(const World& world, double radius_m) {
-  if (DiscCollides(Surfaces(world), world.start.Position(), radius_m)) {
+Status CheckStartClear(const world::World& world, double radius_m) {
+  if (world::DiscCollides(world::Surfaces(world), world.start.Position(), radius_m)) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "world '" + world.name + "': a robot of radius " + std::to_string(radius_m) +
                          " m at the start (" + std::to_string(world.start.x) + ", " +
@@ -17,8 +17,8 @@ Status CheckStartClear(const World& world, double radius_m) {
   return Status::Ok();
 }
 
-SimRobot::SimRobot(const World& world, SimRobotOptions options, Rng& rng)
-    : world_(world), options_(options), rng_(rng), surfaces_(Surfaces(world)) {
+SimRobot::SimRobot(const world::World& world, SimRobotOptions options, Rng& rng)
+    : world_(world), options_(options), rng_(rng), surfaces_(world::Surfaces(world)) {
   NXTMAP_CHECK(options_.radius_m > 0.0, "SimRobot radius must be > 0");
   SetTruePose(world.start);
 }
@@ -43,7 +43,7 @@ double SimRobot::Move(BodyMotion commanded) {
   double fraction = 1.0;
   double moved = length;
   if (length > 0.0) {
-    moved = FreeTravel(surfaces_, pose_.Position(), dir, length, options_.radius_m);
+    moved = world::FreeTravel(surfaces_, pose_.Position(), dir, length, options_.radius_m);
     if (moved < length) fraction = moved / length;
   }
   in_contact_ = fraction < 1.0;

@@ -12,7 +12,7 @@
 #include "common/result.h"
 #include "common/rng.h"
 #include "robot-client/sim/motion_noise.h"
-#include "robot-client/sim/world.h"
+#include "common/world/world.h"
 
 namespace nxtmap::sim {
 
@@ -26,12 +26,12 @@ struct SimRobotOptions {
 // Ok when a disc of `radius_m` at the world's start pose overlaps no surface; else
 // kInvalidArgument naming the world. Check a loaded world with it before making a SimRobot
 // (a body placed overlapping a surface is not refused, but it can only move out of it).
-Status CheckStartClear(const World& world, double radius_m);
+Status CheckStartClear(const world::World& world, double radius_m);
 
 class SimRobot {
  public:
   // The body starts at world.start. `world` and `rng` must outlive the robot.
-  SimRobot(const World& world, SimRobotOptions options, Rng& rng);
+  SimRobot(const world::World& world, SimRobotOptions options, Rng& rng);
 
   // Starts a new motion: draws its error factors (one motion = one rotate or one travel,
   // or what the virtual brick's motors do between two motor commands).
@@ -50,14 +50,14 @@ class SimRobot {
   // True when the last Move stopped at a contact.
   bool in_contact() const { return in_contact_; }
   double radius_m() const { return options_.radius_m; }
-  const World& world() const { return world_; }
-  const std::vector<Obstacle>& surfaces() const { return surfaces_; }
+  const world::World& world() const { return world_; }
+  const std::vector<world::Obstacle>& surfaces() const { return surfaces_; }
 
  private:
-  const World& world_;
+  const world::World& world_;
   SimRobotOptions options_;
   Rng& rng_;
-  std::vector<Obstacle> surfaces_;
+  std::vector<world::Obstacle> surfaces_;
   Pose2 pose_;
   MotionError error_;
   bool in_contact_ = false;

@@ -1,4 +1,4 @@
-// The obstacle stop (issue 4, "What it must show"): a travel toward a wall or an obstacle
+// The obstacle stop: a travel toward a wall or an obstacle
 // stops at contact, the body never penetrates, and the odometry keeps what the wheels did.
 #include "robot-client/sim/sim_robot.h"
 
@@ -7,14 +7,15 @@
 #include <cmath>
 
 #include "common/fake_clock.h"
-#include "robot-client/sim/geometry.h"
+#include "common/world/arenas.h"
+#include "common/world/geometry.h"
 #include "robot-client/sim/sim_drive.h"
 
 namespace nxtmap::sim {
 namespace {
 
-World Walled(double w, double h, Pose2 start) {
-  World world;
+world::World Walled(double w, double h, Pose2 start) {
+  world::World world;
   world.name = "walled";
   world.width_m = w;
   world.height_m = h;
@@ -30,7 +31,7 @@ void RunChecked(SimDrive& drive, FakeClock& clock) {
     clock.Advance(FromSeconds(0.05));
     const auto moving = drive.Update();
     ASSERT_TRUE(moving.ok());
-    ASSERT_FALSE(DiscCollides(robot.surfaces(), robot.true_pose().Position(), robot.radius_m()))
+    ASSERT_FALSE(world::DiscCollides(robot.surfaces(), robot.true_pose().Position(), robot.radius_m()))
         << "penetrated at tick " << tick;
     if (!*moving) return;
   }
@@ -38,7 +39,7 @@ void RunChecked(SimDrive& drive, FakeClock& clock) {
 }
 
 TEST(ObstacleStopTest, TravelTowardAWallStopsAtContact) {
-  const World world = Walled(1.6, 1.6, MakePose(0.8, 0.8, 0.0));
+  const world::World world = Walled(1.6, 1.6, MakePose(0.8, 0.8, 0.0));
   Rng rng(11);
   SimRobot robot(world, {}, rng);
   FakeClock clock;
@@ -49,7 +50,7 @@ TEST(ObstacleStopTest, TravelTowardAWallStopsAtContact) {
   EXPECT_TRUE(robot.in_contact());
   EXPECT_FALSE(drive.moving());
   // Touching the right wall: its distance is the radius.
-  EXPECT_NEAR(DistanceToNearestSurface(world, robot.true_pose().Position()), 0.08, 1e-6);
+  EXPECT_NEAR(world::DistanceToNearestSurface(world, robot.true_pose().Position()), 0.08, 1e-6);
   EXPECT_NEAR(robot.true_pose().x, 1.6 - 0.08, 0.002);  // heading drift: slightly off axis
   // The odometry counts the wheels until the stop: about 0.72 m (true distance / scale),
   // never the commanded metre.
@@ -63,7 +64,7 @@ TEST(ObstacleStopTest, TravelTowardAWallStopsAtContact) {
 }
 
 TEST(ObstacleStopTest, AfterContactTheRobotCanTurnAndBackAway) {
-  const World world = Walled(1.6, 1.6, MakePose(0.8, 0.8, 0.0));
+  const world::World world = Walled(1.6, 1.6, MakePose(0.8, 0.8, 0.0));
   Rng rng(12);
   SimRobot robot(world, {}, rng);
   FakeClock clock;
@@ -82,8 +83,8 @@ TEST(ObstacleStopTest, AfterContactTheRobotCanTurnAndBackAway) {
 }
 
 TEST(ObstacleStopTest, TravelTowardABoxAndACan) {
-  World world = Walled(1.6, 1.6, MakePose(0.4, 0.8, 0.0));
-  world.obstacles = {{Box{{1.0, 0.6}, 0.2, 0.4}, Material::kNormal}};
+  world::World world = Walled(1.6, 1.6, MakePose(0.4, 0.8, 0.0));
+  world.obstacles = {{world::Box{{1.0, 0.6}, 0.2, 0.4}, world::Material::kNormal}};
   Rng rng(13);
   SimRobot robot(world, {}, rng);
   FakeClock clock;
@@ -93,8 +94,8 @@ TEST(ObstacleStopTest, TravelTowardABoxAndACan) {
   EXPECT_TRUE(drive.last_motion_blocked());
   EXPECT_NEAR(robot.true_pose().x, 1.0 - 0.08, 0.002);
 
-  World cans = Walled(1.6, 1.6, MakePose(0.4, 0.8, 0.0));
-  cans.obstacles = {{Circle{{0.9, 0.8}, 0.033}, Material::kNormal}};
+  world::World cans = Walled(1.6, 1.6, MakePose(0.4, 0.8, 0.0));
+  cans.obstacles = {{world::Circle{{0.9, 0.8}, 0.033}, world::Material::kNormal}};
   SimRobot robot2(cans, {}, rng);
   SimDrive drive2(robot2, clock);
   ASSERT_TRUE(drive2.StartTravel(0.8).ok());
@@ -105,7 +106,7 @@ TEST(ObstacleStopTest, TravelTowardABoxAndACan) {
 
 // Random travels in the cluttered arena from random clear poses: never a penetration.
 TEST(ObstacleStopTest, NeverPenetratesInAClutteredArena) {
-  const auto world = BuiltInArena("cluttered");
+  const auto world = world::BuiltInArena("cluttered");
   ASSERT_TRUE(world.ok());
   Rng rng(99);
   SimRobot robot(*world, {}, rng);
@@ -116,7 +117,7 @@ TEST(ObstacleStopTest, NeverPenetratesInAClutteredArena) {
     Pose2 pose;
     do {
       pose = MakePose(rng.Uniform(0.1, 1.5), rng.Uniform(0.1, 1.5), rng.Uniform(-kPi, kPi));
-    } while (DiscCollides(robot.surfaces(), pose.Position(), robot.radius_m()));
+    } while (world::DiscCollides(robot.surfaces(), pose.Position(), robot.radius_m()));
     robot.SetTruePose(pose);
     ASSERT_TRUE(drive.StartTravel(rng.Uniform(-0.6, 0.6)).ok());
     RunChecked(drive, clock);
@@ -126,7 +127,7 @@ TEST(ObstacleStopTest, NeverPenetratesInAClutteredArena) {
 }
 
 TEST(SimRobotTest, MoveReturnsTheFractionDoneBeforeContact) {
-  World world = Walled(1.0, 1.0, MakePose(0.5, 0.5, 0.0));
+  world::World world = Walled(1.0, 1.0, MakePose(0.5, 0.5, 0.0));
   SimRobotOptions options;
   options.noise = {0.0, 0.0, 0.0, 0.0, 0.0};
   Rng rng(1);
@@ -143,9 +144,9 @@ TEST(SimRobotTest, MoveReturnsTheFractionDoneBeforeContact) {
 }
 
 TEST(SimRobotTest, CheckStartClear) {
-  World world = Walled(1.6, 1.6, MakePose(0.8, 0.8, 0.0));
+  world::World world = Walled(1.6, 1.6, MakePose(0.8, 0.8, 0.0));
   EXPECT_TRUE(CheckStartClear(world, 0.08).ok());
-  world.obstacles = {{Circle{{0.9, 0.8}, 0.05}, Material::kNormal}};
+  world.obstacles = {{world::Circle{{0.9, 0.8}, 0.05}, world::Material::kNormal}};
   const Status s = CheckStartClear(world, 0.08);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kInvalidArgument);
@@ -156,7 +157,7 @@ TEST(SimRobotTest, CheckStartClear) {
 }
 
 TEST(SimRobotTest, ABodyPlacedOverlappingAWallCanOnlyMoveOutOfIt) {
-  World world = Walled(1.6, 1.6, MakePose(0.05, 0.8, 0.0));  // 3 cm into the left wall
+  world::World world = Walled(1.6, 1.6, MakePose(0.05, 0.8, 0.0));  // 3 cm into the left wall
   SimRobotOptions options;
   options.noise = {0.0, 0.0, 0.0, 0.0, 0.0};
   Rng rng(1);
@@ -165,6 +166,17 @@ TEST(SimRobotTest, ABodyPlacedOverlappingAWallCanOnlyMoveOutOfIt) {
   EXPECT_DOUBLE_EQ(robot.Move({-0.1, 0.0}), 0.0);  // deeper: refused
   EXPECT_DOUBLE_EQ(robot.Move({0.1, 0.0}), 1.0);   // out: free
   EXPECT_NEAR(robot.true_pose().x, 0.15, 1e-12);
+}
+
+// Every built-in arena leaves the simulated robot's body (its default radius) clear of
+// every surface at the start pose, so a simulated session can start on any of them.
+TEST(SimRobotArenaTest, EveryBuiltInArenaStartsTheRobotClear) {
+  for (const auto& name : world::BuiltInArenaNames()) {
+    SCOPED_TRACE(name);
+    const auto w = world::BuiltInArena(name);
+    ASSERT_TRUE(w.ok()) << w.error().ToString();
+    EXPECT_TRUE(CheckStartClear(*w, SimRobotOptions{}.radius_m).ok());
+  }
 }
 
 }  // namespace

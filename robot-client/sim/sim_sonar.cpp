@@ -1,4 +1,4 @@
-// The simulated NXT ultrasonic sensor; parameters from seed 3.2 (algorithms.md,
+// The simulated NXT ultrasonic sensor; parameters from seed 3.2 (docs/algorithms.md,
 // "Perception model": R = 0.5 m, beta = 20 degrees, e = +/-0.05 m).
 #include "robot-client/sim/sim_sonar.h"
 
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/check.h"
-#include "robot-client/sim/geometry.h"
+#include "common/world/geometry.h"
 
 namespace nxtmap::sim {
 namespace {
@@ -18,30 +18,30 @@ namespace {
 // (geometry.h FeatureHeadings), so the nearest surface point in the cone is found exactly.
 // Smooth surfaces met at steep incidence reflect the sound away (seed 3.2) and are left
 // out here; soft ones are decided per ping by the caller.
-std::vector<RayHit> ConeHits(const std::vector<Obstacle>& surfaces, const Pose2& sensor,
+std::vector<world::RayHit> ConeHits(const std::vector<world::Obstacle>& surfaces, const Pose2& sensor,
                              const SimSonarOptions& o) {
   std::vector<double> offsets;
   const int n = std::max(o.rays, 1);
   for (int i = 0; i < n; ++i) {
     offsets.push_back(n == 1 ? 0.0 : -o.half_angle_rad + 2.0 * o.half_angle_rad * i / (n - 1));
   }
-  for (double heading : FeatureHeadings(surfaces, sensor.Position())) {
+  for (double heading : world::FeatureHeadings(surfaces, sensor.Position())) {
     const double offset = AngleDiff(heading, sensor.theta);
     if (std::abs(offset) <= o.half_angle_rad) offsets.push_back(offset);
   }
-  std::vector<RayHit> hits;
+  std::vector<world::RayHit> hits;
   for (double offset : offsets) {
     const double heading = sensor.theta + offset;
-    const auto hit = CastRay(surfaces, sensor.Position(), heading, o.max_range_m);
+    const auto hit = world::CastRay(surfaces, sensor.Position(), heading, o.max_range_m);
     if (!hit) continue;
-    if (hit->material == Material::kSmooth &&
-        IncidenceAngle(heading, *hit) > o.smooth_max_incidence_rad) {
+    if (hit->material == world::Material::kSmooth &&
+        world::IncidenceAngle(heading, *hit) > o.smooth_max_incidence_rad) {
       continue;
     }
     hits.push_back(*hit);
   }
   std::sort(hits.begin(), hits.end(),
-            [](const RayHit& a, const RayHit& b) { return a.range_m < b.range_m; });
+            [](const world::RayHit& a, const world::RayHit& b) { return a.range_m < b.range_m; });
   return hits;
 }
 
@@ -52,7 +52,7 @@ double Quantise(double range_m, double resolution_m) {
 
 }  // namespace
 
-std::optional<double> SimulatePing(const std::vector<Obstacle>& surfaces,
+std::optional<double> SimulatePing(const std::vector<world::Obstacle>& surfaces,
                                    const Pose2& sensor_pose, const SimSonarOptions& options,
                                    Rng& rng) {
   // A rare spurious reading (cross-talk, a stray echo), anywhere in range.
@@ -60,8 +60,8 @@ std::optional<double> SimulatePing(const std::vector<Obstacle>& surfaces,
     return Quantise(rng.Uniform(0.0, options.max_range_m), options.resolution_m);
   }
   std::map<std::size_t, bool> soft_answers;  // one draw per soft surface per ping
-  for (const RayHit& hit : ConeHits(surfaces, sensor_pose, options)) {
-    if (hit.material == Material::kSoft) {
+  for (const world::RayHit& hit : ConeHits(surfaces, sensor_pose, options)) {
+    if (hit.material == world::Material::kSoft) {
       auto it = soft_answers.find(hit.surface);
       if (it == soft_answers.end()) {
         it = soft_answers.emplace(hit.surface, rng.Bernoulli(options.soft_echo_probability)).first;
@@ -75,9 +75,9 @@ std::optional<double> SimulatePing(const std::vector<Obstacle>& surfaces,
   return std::nullopt;
 }
 
-std::optional<double> SimulatePing(const World& world, const Pose2& sensor_pose,
+std::optional<double> SimulatePing(const world::World& world, const Pose2& sensor_pose,
                                    const SimSonarOptions& options, Rng& rng) {
-  return SimulatePing(Surfaces(world), sensor_pose, options, rng);
+  return SimulatePing(world::Surfaces(world), sensor_pose, options, rng);
 }
 
 SimSonar::SimSonar(const SimRobot& robot, SimSonarOptions options, Rng& rng, Pose2 mount,

@@ -14,7 +14,7 @@
 #include "common/rng.h"
 #include "robot-client/hardware/range_sensor.h"
 #include "robot-client/sim/sim_robot.h"
-#include "robot-client/sim/world.h"
+#include "common/world/world.h"
 
 namespace nxtmap::sim {
 
@@ -36,10 +36,10 @@ struct SimSonarOptions {
 
 // One ping from a sensor at `sensor_pose` (position and acoustic axis) in `world`.
 // Always makes the same number of draws for a given outcome path; deterministic per seed.
-std::optional<double> SimulatePing(const World& world, const Pose2& sensor_pose,
+std::optional<double> SimulatePing(const world::World& world, const Pose2& sensor_pose,
                                    const SimSonarOptions& options, Rng& rng);
 // The same, against precomputed Surfaces(world) (what SimSonar uses).
-std::optional<double> SimulatePing(const std::vector<Obstacle>& surfaces,
+std::optional<double> SimulatePing(const std::vector<world::Obstacle>& surfaces,
                                    const Pose2& sensor_pose, const SimSonarOptions& options,
                                    Rng& rng);
 

@@ -1,4 +1,4 @@
-// The sonar model against hand-computed geometry (issue 4, "What it must show").
+// The sonar model against hand-computed geometry.
 #include "robot-client/sim/sim_sonar.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/fake_clock.h"
+#include "common/world/arenas.h"
 
 namespace nxtmap::sim {
 namespace {
@@ -14,8 +15,8 @@ namespace {
 // A sensor at (1, 1) looking along +x, in an open world.
 const Pose2 kSensor = MakePose(1.0, 1.0, 0.0);
 
-World With(std::vector<Obstacle> obstacles) {
-  World w;
+world::World With(std::vector<world::Obstacle> obstacles) {
+  world::World w;
   w.name = "sonar";
   w.width_m = 3.0;
   w.height_m = 3.0;
@@ -36,27 +37,27 @@ SimSonarOptions Exact() {
 
 // A long straight wall whose nearest point to the sensor is `distance` away in the
 // direction `normal_deg` (world frame, degrees): its normal makes that angle with the axis.
-Obstacle WallAt(double distance, double normal_deg, Material m = Material::kNormal) {
+world::Obstacle WallAt(double distance, double normal_deg, world::Material m = world::Material::kNormal) {
   const double a = DegToRad(normal_deg);
   const Vec2 foot{1.0 + distance * std::cos(a), 1.0 + distance * std::sin(a)};
   const Vec2 along{-std::sin(a), std::cos(a)};
-  return {Segment{foot - 2.0 * along, foot + 2.0 * along}, m};
+  return {world::Segment{foot - 2.0 * along, foot + 2.0 * along}, m};
 }
 
-std::optional<double> PingOnce(const World& w, const SimSonarOptions& o, std::uint64_t seed = 1) {
+std::optional<double> PingOnce(const world::World& w, const SimSonarOptions& o, std::uint64_t seed = 1) {
   Rng rng(seed);
   return SimulatePing(w, kSensor, o, rng);
 }
 
 TEST(SimSonarTest, WallStraightAheadAt30cm) {
-  const World w = With({WallAt(0.3, 0.0)});
+  const world::World w = With({WallAt(0.3, 0.0)});
   const auto r = PingOnce(w, Exact());
   ASSERT_TRUE(r.has_value());
   EXPECT_NEAR(*r, 0.3, 1e-9);
 }
 
 TEST(SimSonarTest, WallAheadWithNoiseStaysWithinTheErrorMargin) {
-  const World w = With({WallAt(0.3, 0.0)});
+  const world::World w = With({WallAt(0.3, 0.0)});
   SimSonarOptions o;  // defaults: sigma 2 cm clipped to 5 cm, 1 cm steps, spurious 1 %
   o.spurious_probability = 0.0;
   Rng rng(3);
@@ -79,7 +80,7 @@ TEST(SimSonarTest, WallAheadWithNoiseStaysWithinTheErrorMargin) {
 // A side wall parallel to the axis, 0.1 m to the left: the rays meet it nearest at the
 // edge of the cone, at 0.1 / sin(20 degrees) = 0.2924 m.
 TEST(SimSonarTest, WallAtTheEdgeOfTheCone) {
-  const World w = With({{Segment{{1.0, 1.1}, {2.5, 1.1}}, Material::kNormal}});
+  const world::World w = With({{world::Segment{{1.0, 1.1}, {2.5, 1.1}}, world::Material::kNormal}});
   const auto r = PingOnce(w, Exact());
   ASSERT_TRUE(r.has_value());
   EXPECT_NEAR(*r, 0.1 / std::sin(DegToRad(20.0)), 1e-9);
@@ -95,8 +96,8 @@ TEST(SimSonarTest, ObstacleJustOutsideTheConeIsNotSeen) {
   // 19.3 degrees, inside; at 30 degrees, 24.3 degrees: outside.
   auto can_at = [](double deg) {
     const double a = DegToRad(deg);
-    return Obstacle{Circle{{1.0 + 0.3 * std::cos(a), 1.0 + 0.3 * std::sin(a)}, 0.03},
-                    Material::kNormal};
+    return world::Obstacle{world::Circle{{1.0 + 0.3 * std::cos(a), 1.0 + 0.3 * std::sin(a)}, 0.03},
+                    world::Material::kNormal};
   };
   const auto seen = PingOnce(With({can_at(25.0)}), Exact());
   ASSERT_TRUE(seen.has_value());
@@ -121,11 +122,11 @@ TEST(SimSonarTest, SmoothWallAt60DegreesGivesNoEchoWhileANormalOneAnswers) {
   const auto normal = PingOnce(With({WallAt(0.15, 60.0)}), Exact());
   ASSERT_TRUE(normal.has_value());
   EXPECT_NEAR(*normal, 0.15 / std::cos(DegToRad(40.0)), 1e-9);
-  EXPECT_FALSE(PingOnce(With({WallAt(0.15, 60.0, Material::kSmooth)}), Exact()).has_value());
+  EXPECT_FALSE(PingOnce(With({WallAt(0.15, 60.0, world::Material::kSmooth)}), Exact()).has_value());
   // Near normal incidence a smooth wall answers: normal at 10 degrees, the ray at 10
   // degrees meets it head on.
   const auto smooth_ahead = PingOnce(With({WallAt(0.3 * std::cos(DegToRad(10.0)), 10.0,
-                                                  Material::kSmooth)}),
+                                                  world::Material::kSmooth)}),
                                      Exact());
   ASSERT_TRUE(smooth_ahead.has_value());
   EXPECT_NEAR(*smooth_ahead, 0.3 * std::cos(DegToRad(10.0)), 1e-9);
@@ -134,7 +135,7 @@ TEST(SimSonarTest, SmoothWallAt60DegreesGivesNoEchoWhileANormalOneAnswers) {
 TEST(SimSonarTest, SmoothSurfaceLetsTheNextSurfaceAnswer) {
   // A steep smooth board in front, a normal wall 0.45 m ahead behind it and to its side:
   // the rays that miss the board find the wall.
-  const Obstacle board{Segment{{1.2, 0.98}, {1.3, 1.15}}, Material::kSmooth};
+  const world::Obstacle board{world::Segment{{1.2, 0.98}, {1.3, 1.15}}, world::Material::kSmooth};
   const auto r = PingOnce(With({board, WallAt(0.45, 0.0)}), Exact());
   ASSERT_TRUE(r.has_value());
   EXPECT_GE(*r, 0.45 - 1e-9);
@@ -142,7 +143,7 @@ TEST(SimSonarTest, SmoothSurfaceLetsTheNextSurfaceAnswer) {
 }
 
 TEST(SimSonarTest, NearestSurfaceInTheConeWins) {
-  const World w = With({WallAt(0.45, 0.0), {Circle{{1.3, 1.08}, 0.02}, Material::kNormal}});
+  const world::World w = With({WallAt(0.45, 0.0), {world::Circle{{1.3, 1.08}, 0.02}, world::Material::kNormal}});
   const auto r = PingOnce(w, Exact());
   ASSERT_TRUE(r.has_value());
   EXPECT_NEAR(*r, std::hypot(0.3, 0.08) - 0.02, 0.002);  // the can, not the wall
@@ -154,22 +155,22 @@ TEST(SimSonarTest, NearestPointIsExactBetweenTheEvenRays) {
   SimSonarOptions o = Exact();
   o.rays = 3;
   const double a = DegToRad(10.0);
-  const World w = With({{Circle{{1.0 + 0.3 * std::cos(a), 1.0 + 0.3 * std::sin(a)}, 0.03},
-                         Material::kNormal}});
+  const world::World w = With({{world::Circle{{1.0 + 0.3 * std::cos(a), 1.0 + 0.3 * std::sin(a)}, 0.03},
+                         world::Material::kNormal}});
   const auto r = PingOnce(w, o);
   ASSERT_TRUE(r.has_value());
   EXPECT_NEAR(*r, 0.27, 1e-9);
   // A short board's corner at 0.35 m, 12 degrees: its vertex is the nearest point.
   const double b = DegToRad(12.0);
   const Vec2 corner{1.0 + 0.35 * std::cos(b), 1.0 + 0.35 * std::sin(b)};
-  const World board = With({{Segment{corner, corner + Vec2{0.1, 0.2}}, Material::kNormal}});
+  const world::World board = With({{world::Segment{corner, corner + Vec2{0.1, 0.2}}, world::Material::kNormal}});
   const auto rb = PingOnce(board, o);
   ASSERT_TRUE(rb.has_value());
   EXPECT_NEAR(*rb, 0.35, 1e-9);
 }
 
 TEST(SimSonarTest, SoftSurfacesOftenGiveNoEcho) {
-  const World w = With({WallAt(0.3, 0.0, Material::kSoft)});
+  const world::World w = With({WallAt(0.3, 0.0, world::Material::kSoft)});
   SimSonarOptions o = Exact();
   Rng rng(8);
   int echoes = 0;
@@ -180,7 +181,7 @@ TEST(SimSonarTest, SoftSurfacesOftenGiveNoEcho) {
 }
 
 TEST(SimSonarTest, RareSpuriousReadings) {
-  const World w = With({WallAt(0.3, 0.0)});
+  const world::World w = With({WallAt(0.3, 0.0)});
   SimSonarOptions o = Exact();
   o.spurious_probability = 0.02;
   Rng rng(9);
@@ -197,7 +198,7 @@ TEST(SimSonarTest, RareSpuriousReadings) {
 }
 
 TEST(SimSonarTest, SameSeedSameReadings) {
-  const auto w = BuiltInArena("cluttered");
+  const auto w = world::BuiltInArena("cluttered");
   ASSERT_TRUE(w.ok());
   Rng a(42), b(42);
   for (int i = 0; i < 200; ++i) {
@@ -207,7 +208,7 @@ TEST(SimSonarTest, SameSeedSameReadings) {
 }
 
 TEST(SimSonarTest, RangeSensorOnTheSimulatedBody) {
-  const World w = With({WallAt(0.3, 0.0)});
+  const world::World w = With({WallAt(0.3, 0.0)});
   Rng rng(2);
   SimRobot robot(w, {}, rng);
   FakeClock clock;

@@ -1,4 +1,4 @@
-# server/explore: search nodes and breadth-first routes (algorithms.md "Search nodes and
+# server/explore: search nodes and breadth-first routes (docs/algorithms.md "Search nodes and
 # routes"; seed 3.3, Algorithm 6). On common only.
 add_library(nxtmap_explore
   explore_options.cpp

@@ -11,25 +11,25 @@ AreaRect ExplorationRegion(const ExploreOptions& options) {
   return region;
 }
 
-const char* ValidateExploreOptions(const ExploreOptions& options) {
+Status ValidateExploreOptions(const ExploreOptions& options) {
   if (!std::isfinite(options.area.centre.x) || !std::isfinite(options.area.centre.y)) {
-    return "area centre must be finite";
+    return InvalidArgument("area centre must be finite");
   }
   if (!(options.area.width_m > 0.0) || !(options.area.height_m > 0.0) ||
       !std::isfinite(options.area.width_m) || !std::isfinite(options.area.height_m)) {
-    return "area width and height must be > 0";
+    return InvalidArgument("area width and height must be > 0");
   }
   if (!(options.border_m >= 0.0) || !std::isfinite(options.border_m)) {
-    return "border_m must be >= 0";
+    return InvalidArgument("border_m must be >= 0");
   }
   if (!(options.spacing_m > 0.0) || !std::isfinite(options.spacing_m)) {
-    return "spacing_m must be > 0";
+    return InvalidArgument("spacing_m must be > 0");
   }
   const AreaRect region = ExplorationRegion(options);
   if (region.width_m < 0.0 || region.height_m < 0.0) {
-    return "leaves no exploration region (2 * border_m exceeds the area's width or height)";
+    return InvalidArgument("leaves no exploration region (2 * border_m exceeds the area's width or height)");
   }
-  return "";
+  return Status::Ok();
 }
 
 }  // namespace nxtmap

@@ -1,8 +1,9 @@
 #pragma once
-// Options of the exploration (algorithms.md "Search nodes and routes"; seed 3.3). The
+// Options of the exploration (docs/algorithms.md "Search nodes and routes"; seed 3.3). The
 // defaults are the seed's evaluation (seed 5): a 1.6 m x 1.6 m mapped area whose central
 // 0.6 m x 0.6 m is explored, so sonar readings (0.5 m reliable range) stay inside the map.
 
+#include "common/result.h"
 #include "common/vec2.h"
 
 namespace nxtmap {
@@ -35,8 +36,9 @@ struct ExploreOptions {
 // when the border is too wide (ValidateExploreOptions refuses that).
 AreaRect ExplorationRegion(const ExploreOptions& options);
 
-// Empty when `options` can place nodes; otherwise what is wrong ("spacing_m must be > 0").
+// Ok when `options` can place nodes; otherwise kInvalidArgument saying what is wrong
+// ("spacing_m must be > 0").
 // The config loader reports it with the key path; SearchNodes checks it.
-const char* ValidateExploreOptions(const ExploreOptions& options);
+Status ValidateExploreOptions(const ExploreOptions& options);
 
 }  // namespace nxtmap

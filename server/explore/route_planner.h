@@ -1,5 +1,5 @@
 #pragma once
-// Route planning over the search nodes (algorithms.md "Search nodes and routes"; seed
+// Route planning over the search nodes (docs/algorithms.md "Search nodes and routes"; seed
 // Algorithm 6, GET_NEXT_ROUTE): breadth-first search from the current node over connected
 // nodes to the nearest node not yet explored.
 

@@ -19,8 +19,8 @@ int HalfCount(double half_extent_m, double spacing_m) {
 }  // namespace
 
 SearchNodes::SearchNodes(const ExploreOptions& options) : spacing_m_(options.spacing_m) {
-  const std::string why = ValidateExploreOptions(options);
-  NXTMAP_CHECK(why.empty(), why.c_str());
+  const Status valid = ValidateExploreOptions(options);
+  NXTMAP_CHECK(valid.ok(), valid.ok() ? "" : valid.error().message.c_str());
   const AreaRect region = ExplorationRegion(options);
   half_cols_ = HalfCount(0.5 * region.width_m, spacing_m_);
   half_rows_ = HalfCount(0.5 * region.height_m, spacing_m_);

@@ -1,5 +1,5 @@
 #pragma once
-// The search nodes of the exploration (algorithms.md "Search nodes and routes"; seed 3.3,
+// The search nodes of the exploration (docs/algorithms.md "Search nodes and routes"; seed 3.3,
 // "Search Node Initialisation", Figure 3.7): a uniform grid of positions inside the mapped
 // area shrunk by the border, placed outward from the centre node (where the robot always
 // starts) at `spacing_m`; each node starts connected to its horizontal and vertical

@@ -95,16 +95,16 @@ TEST(SearchNodesTest, ExploredFlags) {
 }
 
 TEST(ExploreOptionsTest, ValidationNamesTheProblem) {
-  EXPECT_STREQ(ValidateExploreOptions(ExploreOptions{}), "");
+  EXPECT_TRUE(ValidateExploreOptions(ExploreOptions{}).ok());
   ExploreOptions o;
   o.spacing_m = 0.0;
-  EXPECT_STREQ(ValidateExploreOptions(o), "spacing_m must be > 0");
+  EXPECT_EQ(ValidateExploreOptions(o).error().message, "spacing_m must be > 0");
   o = {};
   o.border_m = 0.9;
-  EXPECT_NE(std::string(ValidateExploreOptions(o)).find("border_m"), std::string::npos);
+  EXPECT_NE(ValidateExploreOptions(o).error().message.find("border_m"), std::string::npos);
   o = {};
   o.area.width_m = -1.0;
-  EXPECT_NE(std::string(ValidateExploreOptions(o)).find("width"), std::string::npos);
+  EXPECT_NE(ValidateExploreOptions(o).error().message.find("width"), std::string::npos);
 }
 
 }  // namespace

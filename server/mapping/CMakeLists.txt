@@ -1,4 +1,4 @@
-# The mapping core (algorithms.md; seed Algorithms 1-5): grid geometry, the copy-on-write
+# The mapping core (docs/algorithms.md; seed Algorithms 1-5): grid geometry, the copy-on-write
 # occupancy grid, the motion and perception models, weighting, resampling and the particle
 # set. common only: no Qt, no Asio, no I/O; its only threads are ParallelFor's.
 add_library(nxtmap_mapping

@@ -18,8 +18,8 @@ inline Lanes::D MulAdd(Lanes::D a, double c, Lanes::D z) {
 // atan(t) = pi/4 + atan((t - 1)/(t + 1))), then the octant's symmetries as selects.
 inline Lanes::D Atan2Lanes(Lanes::D y, Lanes::D x) {
   using L = Lanes;
-  constexpr double kPiOver2 = 1.57079632679489661923;
-  constexpr double kPiOver4 = 0.78539816339744830962;
+  constexpr double kPiOver2 = kPi / 2.0;
+  constexpr double kPiOver4 = kPi / 4.0;
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - kPiOver2
   const L::D ax = L::Abs(x), ay = L::Abs(y);
   const L::M y_larger = L::Lt(ax, ay);

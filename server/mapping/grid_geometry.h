@@ -1,7 +1,7 @@
 #pragma once
-// The one type that owns grid geometry (style.md rule 5; Cartographer's MapLimits):
+// The one type that owns grid geometry (docs/style.md rule 5; Cartographer's MapLimits):
 // world-to-cell, cell centre, containment and flat index. A cell's coordinates are those
-// of its centre (algorithms.md "Map and pose").
+// of its centre (docs/algorithms.md "Map and pose").
 
 #include <cmath>
 #include <cstddef>

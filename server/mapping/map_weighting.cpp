@@ -10,7 +10,7 @@ double DistanceLikelihood(double distance_m, const WeightingOptions& options) {
   return std::exp(-distance_m * distance_m / (2.0 * options.sigma_m * options.sigma_m));
 }
 
-// Seed Algorithm 3 (algorithms.md "Map weighting"), searched outward from the endpoint.
+// Seed Algorithm 3 (docs/algorithms.md "Map weighting"), searched outward from the endpoint.
 // Ring k holds the cells at Chebyshev distance k from the endpoint's cell; since the
 // endpoint lies inside that cell, every centre in ring k >= 1 is at least (k - 1/2) cells
 // away, so once g((k - 1/2) * resolution) <= best no later cell can win (g * P_occ <= g, and

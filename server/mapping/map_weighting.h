@@ -1,5 +1,5 @@
 #pragma once
-// Map weighting (algorithms.md "Map weighting"; seed Algorithm 3, WEIGHT_READING): how well
+// Map weighting (docs/algorithms.md "Map weighting"; seed Algorithm 3, WEIGHT_READING): how well
 // a reading agrees with a map, max over grid cells c of g(|c - endpoint|) * P_occ(c),
 // g(d) = exp(-d^2 / (2 sigma^2)), so a reading ending on a certain obstacle weighs 1.
 
@@ -13,7 +13,7 @@
 namespace nxtmap {
 
 struct WeightingOptions {
-  // sigma of g(d); the seed leaves it open, algorithms.md suggests the sonar's error margin.
+  // sigma of g(d); the seed leaves it open, docs/algorithms.md suggests the sonar's error margin.
   double sigma_m = 0.05;
 };
 

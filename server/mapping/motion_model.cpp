@@ -6,7 +6,7 @@
 
 namespace nxtmap {
 
-// algorithms.md "Motion model" (seed Algorithm 2), line for line; gaussian(s) = s * N(0, 1).
+// docs/algorithms.md "Motion model" (seed Algorithm 2), line for line; gaussian(s) = s * N(0, 1).
 Pose2 SampleMotion(const Pose2& pose, const Pose2& odom_last, const Pose2& odom_current,
                    const MotionNoise& noise, Rng& rng) {
   const double dx = odom_current.x - odom_last.x;

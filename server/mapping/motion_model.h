@@ -1,5 +1,5 @@
 #pragma once
-// The odometry motion model (algorithms.md "Motion model"; seed Algorithm 2; Thrun et al.
+// The odometry motion model (docs/algorithms.md "Motion model"; seed Algorithm 2; Thrun et al.
 // 2005, sample_motion_model_odometry): the odometry change is decomposed into
 // rotate-translate-rotate, each part is perturbed by zero-mean Gaussian noise whose
 // standard deviation grows with the size of the motion, and the noisy motion is applied to
@@ -11,7 +11,7 @@
 namespace nxtmap {
 
 // Below this translation (metres) a motion is a pure rotation: rot1 = 0, since the atan2
-// of a zero vector is meaningless (algorithms.md "Motion model").
+// of a zero vector is meaningless (docs/algorithms.md "Motion model").
 inline constexpr double kPureRotationEpsilon_m = 1e-6;
 
 // The four noise parameters of seed Algorithm 2. Each is a standard deviation per unit of

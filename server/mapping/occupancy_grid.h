@@ -1,5 +1,5 @@
 #pragma once
-// An occupancy grid of log-odds cells (algorithms.md "Map and pose"; seed 3.1): every cell
+// An occupancy grid of log-odds cells (docs/algorithms.md "Map and pose"; seed 3.1): every cell
 // starts at L = 0 (P(occ) = 0.5), P(occ) = 1 - 1 / (1 + exp(L)), and L stays within
 // +/- kLogOddsBound so a cell can still change its mind.
 //
@@ -19,7 +19,7 @@
 
 namespace nxtmap {
 
-// Named bound on |L| (algorithms.md: "for example |L| <= 20"); P(occ) stays within
+// Named bound on |L| (docs/algorithms.md: "for example |L| <= 20"); P(occ) stays within
 // about 2e-9 of 0 and 1.
 inline constexpr double kLogOddsBound = 20.0;
 

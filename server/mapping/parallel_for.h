@@ -1,5 +1,5 @@
 #pragma once
-// The mapping core's only threads (style.md "Threading stays at the edges"): a blocking
+// The mapping core's only threads (docs/style.md "Threading stays at the edges"): a blocking
 // parallel loop over [0, count) in contiguous chunks, one per thread. Each index must touch
 // only its own data, so the result does not depend on the number of threads.
 

@@ -41,7 +41,7 @@ Pose2 ParticleSet::ReadingSensorPose(std::size_t index, const SonarReading& read
   return SensorPose(robot, reading.bearing_rad);
 }
 
-// algorithms.md "Mapping loop": the sweep weight is the mean of the reading weights, each
+// docs/algorithms.md "Mapping loop": the sweep weight is the mean of the reading weights, each
 // against the grid before the sweep (this runs before ApplySweep).
 void ParticleSet::WeightSweep(std::span<const SonarReading> readings) {
   ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {

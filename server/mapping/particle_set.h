@@ -1,5 +1,5 @@
 #pragma once
-// The set of maps (algorithms.md "Mapping loop" and "Session flow"; seed Algorithm 1 and
+// The set of maps (docs/algorithms.md "Mapping loop" and "Session flow"; seed Algorithm 1 and
 // 4.3): N occupancy grids, each with its own robot pose and weight. Each step is applied to
 // every map: motion (seed Algorithm 2), sweep weighting (Algorithm 3), sweep insertion
 // (Algorithm 4), resampling (Algorithm 5).
@@ -18,6 +18,7 @@
 #include "common/pose2.h"
 #include "common/rng.h"
 #include "common/sonar_reading.h"
+#include "common/sweep_spec.h"
 #include "server/mapping/grid_geometry.h"
 #include "server/mapping/map_weighting.h"
 #include "server/mapping/motion_model.h"
@@ -28,10 +29,6 @@
 
 namespace nxtmap {
 
-// Seed 4.3: "A reading set consists of twenty-three sonar range readings, angled fifteen
-// degrees between each".
-inline constexpr int kSweepReadings = 23;
-inline constexpr double kSweepStepRad = DegToRad(15.0);
 // Seed 3.1: a set of 50 to 100 maps.
 inline constexpr int kDefaultMapCount = 100;
 
@@ -72,7 +69,7 @@ class ParticleSet {
   void ApplyMotion(const Pose2& odom_current, Rng& rng);
 
   // Sets every map's weight to the mean of WeightReading over the readings that have an
-  // echo (algorithms.md "Mapping loop"), each against the grid as it is now, i.e. before
+  // echo (docs/algorithms.md "Mapping loop"), each against the grid as it is now, i.e. before
   // the sweep is applied. No-echo readings are not weighted; a sweep with no echo at all
   // gives every map weight 0 (no evidence: nothing passes the seed threshold, so nothing is
   // resampled, as in a newly seen area).
@@ -83,7 +80,7 @@ class ParticleSet {
   ResampleResult Resample(Rng& rng);
 
   // The first sweep at the start node: applied to every map, no weighting, no resampling
-  // (algorithms.md "Session flow").
+  // (docs/algorithms.md "Session flow").
   void ApplyFirstSweep(std::span<const SonarReading> readings) { ApplySweep(readings); }
   // A sweep at a later node: WeightSweep, ApplySweep, Resample.
   ResampleResult ProcessSweep(std::span<const SonarReading> readings, Rng& rng);

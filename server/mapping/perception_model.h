@@ -1,7 +1,7 @@
 #pragma once
-// The sonar cone model (algorithms.md "Perception model"; seed Algorithm 4 and eq. 3.3 as
+// The sonar cone model (docs/algorithms.md "Perception model"; seed Algorithm 4 and eq. 3.3 as
 // reconstructed), as pure functions of a cell's distance and angle off the acoustic axis.
-// Grid mutation lives in sonar_inserter.h (style.md rule 4). Inline: the inserter calls
+// Grid mutation lives in sonar_inserter.h (docs/style.md rule 4). Inline: the inserter calls
 // them for every cell of every cone.
 
 #include <algorithm>
@@ -24,7 +24,7 @@ struct SonarOptions {
 };
 
 // A reading says nothing about obstacles when there is no echo or the echo is at or beyond
-// the reliable range (algorithms.md: "v >= R, or the sensor's 255 'nothing'").
+// the reliable range (docs/algorithms.md: "v >= R, or the sensor's 255 'nothing'").
 inline bool IsNoEcho(const std::optional<double>& range_m, const SonarOptions& options) {
   return !range_m.has_value() || *range_m >= options.range_m;
 }
@@ -68,7 +68,7 @@ enum class ConeRegion { kOutside, kFree, kSurface };
 // How far a reading's cone reaches (seed Algorithm 4, lines 2-3): a point of the cone is
 // outside beyond surface_m (surf = v + e), free space nearer than free_m (free = v - e),
 // surface in between. A no-echo reading is free out to R with no surface
-// (algorithms.md "Perception model"): surface_m = R, free_m = infinity.
+// (docs/algorithms.md "Perception model"): surface_m = R, free_m = infinity.
 struct ConeExtent {
   double surface_m;
   double free_m;

@@ -18,7 +18,7 @@ double EffectiveSampleSize(std::span<const double> weights) {
   return sum * sum / sum_sq;
 }
 
-// Seed Algorithm 5 (algorithms.md "Resampling").
+// Seed Algorithm 5 (docs/algorithms.md "Resampling").
 ResampleResult ThresholdResample(std::span<const double> weights, double threshold) {
   const std::size_t n = weights.size();
   ResampleResult result;

@@ -1,5 +1,5 @@
 #pragma once
-// Resampling of the map set (algorithms.md "Resampling"). The default is the seed's
+// Resampling of the map set (docs/algorithms.md "Resampling"). The default is the seed's
 // threshold method (seed Algorithm 5); the option is systematic (low-variance) resampling
 // on normalised weights when the effective sample size falls below a fraction of N
 // (seed 003; GMapping). Both work on weights and return which map each slot copies, so the

@@ -155,7 +155,7 @@ Span ConeSpanOnRow(const GroupReading& r, double dy) {
   return span;
 }
 
-// Seed Algorithm 4 (algorithms.md "Perception model") for readings that share the sensor
+// Seed Algorithm 4 (docs/algorithms.md "Perception model") for readings that share the sensor
 // position `apex`, row by row over the disc they can reach: the row's distances and
 // bearings are computed once (as in the seed's loop: sqrt(dx^2 + dy^2), atan2(dy, dx),
 // FastAtan2 being a few ulp from std::atan2) and serve each reading in turn, over the

@@ -1,4 +1,4 @@
-# server/session: the seed's session flow (algorithms.md "Session flow"; seed Figure 4.2)
+# server/session: the seed's session flow (docs/algorithms.md "Session flow"; seed Figure 4.2)
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
@@ -9,7 +9,8 @@ target_link_libraries(nxtmap_session PUBLIC nxtmap_mapping nxtmap_explore nxtmap
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME session_test
-    SOURCES session_test.cpp scripted_robot.cpp
+    SOURCES session_flow_test.cpp session_sweep_test.cpp session_failure_test.cpp
+            session_determinism_test.cpp scripted_robot.cpp
     LIBS nxtmap_session)
   nxtmap_add_test(NAME options_yaml_test
     SOURCES options_yaml_test.cpp

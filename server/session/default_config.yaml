@@ -1,7 +1,7 @@
 # nxtmap session configuration: every key with its default (the seed's evaluation, seed 5).
 # Units are in the key names; angles are in degrees here and radians inside the program.
 # An absent key keeps its default; an unknown key or a bad value is refused with a message
-# naming the key. Loaded by server/session/options_yaml.h; algorithms.md names the models.
+# naming the key. Loaded by server/session/options_yaml.h; docs/algorithms.md names the models.
 
 mapping:
   maps: 100                # map set size (seed 3.1: 50 to 100 maps)

@@ -89,8 +89,9 @@ ExploreOptions ReadExploreOptions(const ConfigReader& r) {
   o.area.height_m = area.Get<double>("height_m", o.area.height_m, PositiveFinite());
   o.border_m = r.Get<double>("border_m", o.border_m, NonNegativeFinite());
   o.spacing_m = r.Get<double>("spacing_m", o.spacing_m, PositiveFinite());
-  const std::string why = ValidateExploreOptions(o);
-  if (!why.empty()) r.Fail("border_m", why);
+  if (const Status valid = ValidateExploreOptions(o); !valid.ok()) {
+    r.Fail("border_m", valid.error().message);
+  }
   return o;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Loading the session's options from YAML at the edge (style.md rule 8), and writing the
+// Loading the session's options from YAML at the edge (docs/style.md rule 8), and writing the
 // effective options back as YAML text for session logs. Keys are snake_case with the unit
 // in the name (`cell_m`, `half_angle_deg`); angles are degrees in files and radians inside.
 // A bad value or an unknown key throws ConfigError naming the key path ("config:

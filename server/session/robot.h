@@ -1,5 +1,5 @@
 #pragma once
-// The robot as the session flow sees it (algorithms.md "Session flow"): four blocking
+// The robot as the session flow sees it (docs/algorithms.md "Session flow"): four blocking
 // requests. Two real implementations: over the nxtmap protocol (server/app/) and a
 // replay of a recorded session; tests add scripted fakes. All poses are in the robot's
 // odometry frame, which the session re-synchronises with SetPose after every sweep.
@@ -9,6 +9,7 @@
 #include "common/pose2.h"
 #include "common/result.h"
 #include "common/sonar_reading.h"
+#include "common/sweep_spec.h"
 
 namespace nxtmap {
 
@@ -17,11 +18,6 @@ enum class MoveOutcome { kArrived, kBlocked };
 struct RobotMoveResult {
   MoveOutcome outcome = MoveOutcome::kArrived;
   Pose2 odom_pose;  // where the robot stopped, by its odometry
-};
-
-struct SweepSpec {
-  int count = 23;                                  // seed 4.3
-  double step_rad = 15.0 * 3.14159265358979323846 / 180.0;
 };
 
 class Robot {

@@ -113,7 +113,7 @@ void Session::DoFirstSweep() {
 }
 
 // "sweep; weight, apply, resample": weights against the grids as they were before this
-// sweep (algorithms.md "Mapping loop"), then the readings are applied, then resampling.
+// sweep (docs/algorithms.md "Mapping loop"), then the readings are applied, then resampling.
 void Session::DoSweep() {
   Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
   if (!readings.ok()) return Fail(readings.error());

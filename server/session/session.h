@@ -1,8 +1,8 @@
 #pragma once
-// The seed's mapping and exploration flow (algorithms.md "Session flow"; seed Figure 4.2 and
+// The seed's mapping and exploration flow (docs/algorithms.md "Session flow"; seed Figure 4.2 and
 // 4.3) as a steppable state machine over an abstract Robot: each Step() makes exactly one
 // robot request and does the processing that follows it, so a test drives a whole
-// exploration against a scripted robot with no threads and no sleeping (style.md rule 11).
+// exploration against a scripted robot with no threads and no sleeping (docs/style.md rule 11).
 //
 // The requests, in order:
 //   SetPose(start)                        the robot's odometry frame becomes the maps' frame

@@ -1,5 +1,5 @@
 #pragma once
-// Events of the session flow (algorithms.md "Session flow"), delivered synchronously on the
+// Events of the session flow (docs/algorithms.md "Session flow"), delivered synchronously on the
 // session's thread, in the order they happen, during Step(). The observer interface has
 // empty defaults so an observer overrides only what it needs; the GUI and the session
 // logger are its two implementations.

@@ -1,5 +1,5 @@
 #pragma once
-// Options of a mapping session (algorithms.md "Session flow"; seed Figure 4.2): the map set,
+// Options of a mapping session (docs/algorithms.md "Session flow"; seed Figure 4.2): the map set,
 // the exploration and the sweep. Loaded from YAML by options_yaml.h; defaults are the
 // seed's evaluation (seed 5).
 

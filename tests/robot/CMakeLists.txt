@@ -1,4 +1,4 @@
-# tests/robot: the robot client end to end (issue 4): the command loop over TCP on
+# tests/robot: the robot client end to end: the command loop over TCP on
 # loopback with the simulated robot, the conformance suite against nxtmap-robot (simulated
 # and NXT driver on the virtual brick) and against broken clients, and the programs.
 if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt)

@@ -1,8 +1,8 @@
-// The conformance suite (issue 4, item 8): it passes in full against nxtmap-robot with the
+// The conformance suite (protocol/conformance): it passes in full against nxtmap-robot with the
 // simulated robot and with the NXT driver on the virtual brick, and fails, naming the
 // requirement, against deliberately broken clients written here.
 
-#include "robot-client/app/conformance.h"
+#include "protocol/conformance/conformance.h"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +15,10 @@
 #include "protocol/transport/socket_pair.h"
 #include "protocol/transport/tcp_listener.h"
 #include "protocol/transport/tcp_stream.h"
-#include "robot-client/app/raw_link.h"
+#include "protocol/conformance/raw_link.h"
 #include "tests/robot/child_process.h"
 
-namespace nxtmap::robot {
+namespace nxtmap::conformance {
 namespace {
 
 using namespace std::chrono_literals;
@@ -228,4 +228,4 @@ TEST(ConformanceProgramTest, AnUnreachableRobotIsAClearError) {
 }
 
 }  // namespace
-}  // namespace nxtmap::robot
+}  // namespace nxtmap::conformance

@@ -1,4 +1,4 @@
-// The command loop end to end over TCP on loopback (issue 4, "What it must show"): the
+// The command loop end to end over TCP on loopback: the
 // robot host (robot_host.h) listening on a free port with the simulated robot in the
 // default arena, as fast as possible, and the test playing the server through the
 // protocol library.
@@ -15,9 +15,9 @@
 #include "protocol/connection.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/tcp_stream.h"
-#include "robot-client/app/conformance_probe.h"
+#include "protocol/conformance/conformance_probe.h"
 #include "robot-client/app/link_sources.h"
-#include "robot-client/app/raw_link.h"
+#include "protocol/conformance/raw_link.h"
 #include "robot-client/app/robot_drivers.h"
 #include "robot-client/app/robot_host.h"
 
@@ -163,8 +163,8 @@ TEST_F(RobotOverTcpTest, SetPoseOverwritesTheOdometry) {
 TEST_F(RobotOverTcpTest, ARetransmittedMoveIsAcknowledgedTwiceAndExecutedOnce) {
   std::unique_ptr<ByteStream> stream = Connect();
   ASSERT_TRUE(stream);
-  RawLink link(*stream, server_clock_);
-  Probe probe(link, kTimeout);
+  conformance::RawLink link(*stream, server_clock_);
+  conformance::Probe probe(link, kTimeout);
   ASSERT_TRUE(probe.Ask(protocol::Hello{1, 0, "test"}, MessageType::kHelloAck, kTimeout).ok());
   // A move of 10 cm, sent, then sent again with the same seq as a retransmission would be.
   const protocol::MoveTo move{MakePose(0.9, 0.8, 0.0)};

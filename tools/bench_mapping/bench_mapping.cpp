@@ -1,4 +1,4 @@
-// Benchmarks of one sweep of the map set (issue 3): 23 readings weighted and applied to
+// Benchmarks of one sweep of the map set: 23 readings weighted and applied to
 // every map, then resampling. Run by hand from a Release build:
 //   bench_mapping --benchmark_counters_tabular=true
 // Targets: the fast sweep >= 50x the literal seed loops (100 maps, 1.6 m arena, 2 cm), and

@@ -8,10 +8,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "robot-client/sim/world.h"
-#include "server/app/map_scores.h"
-#include "server/app/ros_map.h"
-#include "server/app/trajectory_csv.h"
+#include "common/world/arenas.h"
+#include "common/world/world.h"
+#include "server/app/eval/map_scores.h"
+#include "server/app/formats/ros_map.h"
+#include "server/app/formats/trajectory_csv.h"
 
 namespace {
 
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
     std::cerr << "nxtmap-eval: --tolerance and --range must be > 0\n";
     return 2;
   }
-  nxtmap::Result<nxtmap::sim::World> world = nxtmap::sim::LoadWorld(world_spec);
+  nxtmap::Result<nxtmap::world::World> world = nxtmap::world::LoadWorld(world_spec);
   if (!world.ok()) {
     std::cerr << "nxtmap-eval: --world: " << world.error().message << "\n";
     return 2;

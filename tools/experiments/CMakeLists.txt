@@ -1,3 +1,3 @@
 # nxtmap-experiments: simulated sessions over arenas x seeds, tabulated (see tools/experiments/run).
 add_executable(nxtmap-experiments experiments_main.cpp)
-target_link_libraries(nxtmap-experiments PRIVATE nxtmap_app CLI11::CLI11)
+target_link_libraries(nxtmap-experiments PRIVATE nxtmap_run CLI11::CLI11)

@@ -1,4 +1,4 @@
-// nxtmap-experiments: runs headless simulated sessions (server/app/session_runner.h) on
+// nxtmap-experiments: runs headless simulated sessions (server/app/run/session_runner.h) on
 // the built-in arenas over several seeds and tabulates, per arena and overall, the mean and
 // standard deviation of the path errors (filter versus odometry alone), the map scores
 // (filter map versus odometry-only map) and the time per sweep. Every run's outputs are
@@ -15,8 +15,9 @@
 #include <sstream>
 #include <vector>
 
-#include "robot-client/sim/world.h"
-#include "server/app/session_runner.h"
+#include "common/world/arenas.h"
+#include "common/world/world.h"
+#include "server/app/run/session_runner.h"
 
 namespace {
 
@@ -69,7 +70,7 @@ const std::string kDifference = "filter - odometry path RMS m";
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> arenas = nxtmap::sim::BuiltInArenaNames();
+  std::vector<std::string> arenas = nxtmap::world::BuiltInArenaNames();
   int seeds = 5;
   int particles = 0;
   std::string config, out = "out/experiments";

@@ -1,5 +1,5 @@
 // nxtmap-gui-latency: how long the GUI thread is ever blocked while a session runs in the
-// window (issue 6: "the GUI stays responsive"; target under 50 ms with 1,000 maps). A
+// window (the GUI must stay responsive: under 50 ms with 1,000 maps). A
 // QTimer ticks every --tick-ms on the GUI thread; the longest gap between two ticks, less
 // the tick interval, is the longest time the event loop could not run. The window is
 // shown and repainted as in use (snapshots at up to 30 a second), so painting the map,
@@ -75,11 +75,11 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   nxtmap::gui::MainWindow window(options);
   window.show();
-  using nxtmap::gui::WorkerPhase;
+  using nxtmap::host::HostPhase;
   if (!window.ConnectRobot() ||
-      !QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected || window.phase() == WorkerPhase::kIdle; },
+      !QTest::qWaitFor([&] { return window.phase() == HostPhase::kConnected || window.phase() == HostPhase::kIdle; },
                        20'000) ||
-      window.phase() != WorkerPhase::kConnected) {
+      window.phase() != HostPhase::kConnected) {
     std::cerr << "nxtmap-gui-latency: could not connect:\n" << window.log_text().toStdString() << "\n";
     return 3;
   }
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   const double gui_cpu_before = ThreadCpuSeconds();
   window.StartSession();
   const bool ended = RunEventLoopUntil(
-      [&] { return window.last_summary().has_value() && window.phase() == WorkerPhase::kIdle; },
+      [&] { return window.last_summary().has_value() && window.phase() == HostPhase::kIdle; },
       static_cast<int>(timeout_s * 1000.0));
   probe.stop();
   const double gui_cpu_s = ThreadCpuSeconds() - gui_cpu_before;

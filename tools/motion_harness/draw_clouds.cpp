@@ -8,6 +8,8 @@
 #include <QString>
 #include <cmath>
 
+#include "common/angle.h"
+
 namespace nxtmap::tools {
 namespace {
 
@@ -106,7 +108,7 @@ QImage DrawClouds(const std::vector<Cloud>& clouds, const std::string& title, in
     const QString text =
         QString::fromStdString(clouds[c].movement.name) +
         QString::asprintf(":  sd x %.1f mm, y %.1f mm, heading %.2f deg", s.sd_x_m * 1000.0,
-                          s.sd_y_m * 1000.0, s.sd_theta_rad * 180.0 / 3.14159265358979323846);
+                          s.sd_y_m * 1000.0, RadToDeg(s.sd_theta_rad));
     painter.drawText(QPointF(legend_x + 12, y), text);
     y += 1.6 * small.pixelSize();
   }

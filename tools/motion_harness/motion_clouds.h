@@ -1,5 +1,5 @@
 #pragma once
-// The motion-model harness's numbers (algorithms.md "Motion model"; seed 3.2, Figure 3.4):
+// The motion-model harness's numbers (docs/algorithms.md "Motion model"; seed 3.2, Figure 3.4):
 // samples of seed Algorithm 2 for the seed's two test movements, and their spread.
 
 #include <string>

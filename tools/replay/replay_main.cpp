@@ -1,6 +1,6 @@
 // nxtmap-replay: rebuilds a recorded session's maps from its session.log alone, with no
 // robot: the effective config and seed come from the log, the robot's replies from its
-// frames (server/app/replay.h). map.pgm comes out byte for byte as in the live run.
+// frames (server/app/run/replay.h). map.pgm comes out byte for byte as in the live run.
 // Exit codes: 0 the replay reproduced the live session to its end; 2 bad command line or
 // unreadable log; 5 the replay ended unlike the live session (it diverged: another build).
 
@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "server/app/progress_printer.h"
-#include "server/app/replay.h"
+#include "server/app/run/progress_printer.h"
+#include "server/app/run/replay.h"
 
 int main(int argc, char** argv) {
   std::string log_path, out_dir = "out/replay";

@@ -16,7 +16,7 @@
 #include "gui/main_window.h"
 #include "gui/map_view.h"
 #include "gui/replay_bar.h"
-#include "server/app/session_outputs.h"
+#include "server/app/run/session_outputs.h"
 
 namespace {
 
@@ -25,7 +25,7 @@ namespace {
 // else it is paused at once and seeks there.
 int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, int pause_at, double speed,
                      const std::string& png, int timeout_ms) {
-  using nxtmap::gui::WorkerPhase;
+  using nxtmap::host::HostPhase;
   nxtmap::gui::ReplayBar& bar = window.replay_bar();
   bar.SetSpeed(speed);
   const std::string out = nxtmap::app::DefaultOutDir() + "-replay";
@@ -40,8 +40,8 @@ int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, in
     }
   }
   window.TogglePause();
-  window.worker().SeekReplay(pause_at);
-  if (!QTest::qWaitFor([&] { return window.worker().holding() && bar.slider()->value() == pause_at; }, timeout_ms)) {
+  window.host().SeekReplay(pause_at);
+  if (!QTest::qWaitFor([&] { return window.host().holding() && bar.slider()->value() == pause_at; }, timeout_ms)) {
     std::cerr << "nxtmap-gui-screenshot: the replay did not pause at step " << pause_at << ":\n"
               << window.log_text().toStdString() << "\n";
     return 4;
@@ -51,7 +51,7 @@ int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, in
   std::cout << "replay paused at: " << bar.position_label()->text().toStdString() << "\nscreenshot: " << png
             << "\n";
   window.EmergencyStop();
-  const bool ended = QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kIdle; }, timeout_ms);
+  const bool ended = QTest::qWaitFor([&] { return window.phase() == HostPhase::kIdle; }, timeout_ms);
   return saved && ended ? 0 : 5;
 }
 
@@ -95,16 +95,16 @@ int main(int argc, char** argv) {
   window.show();
   const int timeout_ms = static_cast<int>(timeout_s * 1000.0);
   if (!replay_log.empty()) return ReplayScreenshot(window, replay_log, pause_at, speed, png, timeout_ms);
-  using nxtmap::gui::WorkerPhase;
+  using nxtmap::host::HostPhase;
   if (!window.ConnectRobot() ||
-      !QTest::qWaitFor([&] { return window.phase() == WorkerPhase::kConnected || window.phase() == WorkerPhase::kIdle; },
+      !QTest::qWaitFor([&] { return window.phase() == HostPhase::kConnected || window.phase() == HostPhase::kIdle; },
                        timeout_ms) ||
-      window.phase() != WorkerPhase::kConnected) {
+      window.phase() != HostPhase::kConnected) {
     std::cerr << "nxtmap-gui-screenshot: could not connect:\n" << window.log_text().toStdString() << "\n";
     return 3;
   }
   window.StartSession();
-  if (!QTest::qWaitFor([&] { return window.last_summary().has_value() && window.phase() == WorkerPhase::kIdle; },
+  if (!QTest::qWaitFor([&] { return window.last_summary().has_value() && window.phase() == HostPhase::kIdle; },
                        timeout_ms)) {
     std::cerr << "nxtmap-gui-screenshot: the session did not end within " << timeout_s << " s\n";
     window.EmergencyStop();

@@ -1,5 +1,5 @@
 #pragma once
-// Literal reference implementations of seed Algorithms 3 and 4 (algorithms.md "Map
+// Literal reference implementations of seed Algorithms 3 and 4 (docs/algorithms.md "Map
 // weighting" and "Perception model"): whole-grid loops, written out as the seed wrote them
 // and independent of the library's fast versions. For tests and benchmarks only; not part
 // of nxtmap_mapping.

@@ -1,0 +1,122 @@
+// The request helpers declared in protocol/connection.h (README "Session flow"): a command
+// and the reply it waits for (NextReply, Request), and a sweep gathered from, or split
+// into, SWEEP_READINGS frames (RequestSweep, SendSweep).
+
+#include "protocol/connection.h"
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "protocol/codec.h"
+#include "protocol/error_text.h"
+
+namespace nxtmap::protocol {
+namespace {
+
+using detail::Millis;
+using detail::RefusedError;
+
+Duration Remaining(const Connection& c, TimePoint deadline) {
+  return std::max(Duration::zero(), deadline - c.now());
+}
+
+}  // namespace
+
+Result<Message> NextReply(Connection& connection, TimePoint deadline, const std::string& awaited,
+                          const std::atomic<bool>* cancel) {
+  for (;;) {
+    if (cancel != nullptr && cancel->load()) {
+      return MakeError(ErrorCode::kCancelled, "stopped on request while waiting for " + awaited);
+    }
+    Duration wait = Remaining(connection, deadline);
+    if (cancel != nullptr) wait = std::min(wait, kCancelPollInterval);
+    Result<std::optional<Message>> got = connection.Receive(wait);
+    if (!got.ok()) return got.error();
+    if (!got->has_value()) {
+      if (connection.now() >= deadline) return MakeError(ErrorCode::kTimeout, "no " + awaited);
+      continue;  // one slice of a cancellable wait passed
+    }
+    if (std::holds_alternative<Heartbeat>(**got)) continue;
+    return std::move(**got);
+  }
+}
+
+Result<Message> Request(Connection& connection, const Message& command, MessageType reply,
+                        Duration timeout, const std::atomic<bool>* cancel) {
+  const TimePoint deadline = connection.now() + timeout;
+  const MessageType sent = TypeOf(command);
+  if (Status s = connection.SendReliable(command); !s.ok()) return s.error();
+  Result<Message> got = NextReply(connection, deadline,
+                                  std::string(ToString(reply)) + " reply to " + ToString(sent) +
+                                      " within " + Millis(timeout),
+                                  cancel);
+  if (!got.ok()) return got;
+  if (const auto* e = std::get_if<ErrorMessage>(&*got)) return RefusedError(sent, *e);
+  if (TypeOf(*got) != reply) {
+    return MakeError(ErrorCode::kProtocol, std::string("expected ") + ToString(reply) +
+                                               " in reply to " + ToString(sent) + ", got " +
+                                               ToString(TypeOf(*got)));
+  }
+  return got;
+}
+
+Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
+                                               const SweepRequest& request, Duration timeout,
+                                               const std::atomic<bool>* cancel) {
+  const TimePoint deadline = connection.now() + timeout;
+  if (Status s = connection.SendReliable(request); !s.ok()) return s.error();
+  std::vector<std::optional<SonarReading>> slots(static_cast<std::size_t>(request.count));
+  std::size_t filled = 0;
+  do {
+    Result<Message> got = NextReply(connection, deadline,
+                                    "complete SWEEP_READINGS (" + std::to_string(filled) + " of " +
+                                        std::to_string(request.count) + " in) within " +
+                                        Millis(timeout),
+                                    cancel);
+    if (!got.ok()) return got.error();
+    if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
+      return RefusedError(MessageType::kSweepRequest, *e);
+    }
+    const auto* part = std::get_if<SweepReadings>(&*got);
+    if (!part) {
+      return MakeError(ErrorCode::kProtocol, std::string("expected SWEEP_READINGS, got ") +
+                                                 ToString(TypeOf(*got)));
+    }
+    if (part->total != request.count) {
+      return MakeError(ErrorCode::kProtocol,
+                       "sweep of " + std::to_string(request.count) + " answered with a total of " +
+                           std::to_string(part->total));
+    }
+    for (std::size_t i = 0; i < part->readings.size(); ++i) {
+      std::optional<SonarReading>& slot = slots[static_cast<std::size_t>(part->first_index) + i];
+      if (slot) {
+        return MakeError(ErrorCode::kProtocol, "sweep reading " +
+                                                   std::to_string(part->first_index + static_cast<int>(i)) +
+                                                   " sent twice");
+      }
+      slot = part->readings[i];
+      ++filled;
+    }
+  } while (filled < slots.size());
+  std::vector<SonarReading> readings;
+  readings.reserve(slots.size());
+  for (const auto& slot : slots) readings.push_back(*slot);
+  return readings;
+}
+
+Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings) {
+  if (readings.size() > 255) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "a sweep of " + std::to_string(readings.size()) + " readings (at most 255)");
+  }
+  for (const SweepReadings& part : SplitSweep(readings)) {
+    if (Status s = connection.SendReliable(part); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+}  // namespace nxtmap::protocol

@@ -1,0 +1,11 @@
+# robot-client/hardware: what the robot's command loop drives, as interfaces (a drive, a
+# range sensor) with two real implementations each (the NXT's, the simulator's), and the
+# filter over a burst of sonar pings that both share.
+add_library(nxtmap_robot_hardware sonar_filter.cpp)
+target_link_libraries(nxtmap_robot_hardware PUBLIC nxtmap_common)
+
+if(BUILD_TESTING)
+  nxtmap_add_test(NAME sonar_filter_test
+    SOURCES sonar_filter_test.cpp
+    LIBS nxtmap_robot_hardware)
+endif()

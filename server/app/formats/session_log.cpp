@@ -1,0 +1,211 @@
+#include "server/app/formats/session_log.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace nxtmap::app {
+
+using nlohmann::json;
+
+std::string ToHex(std::span<const std::uint8_t> bytes) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(bytes.size() * 2);
+  for (std::uint8_t b : bytes) {
+    out += kDigits[b >> 4];
+    out += kDigits[b & 0x0f];
+  }
+  return out;
+}
+
+Result<std::vector<std::uint8_t>> FromHex(const std::string& hex) {
+  const auto nibble = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  if (hex.size() % 2 != 0) return MakeError(ErrorCode::kInvalidArgument, "odd-length hex string");
+  std::vector<std::uint8_t> out(hex.size() / 2);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const int hi = nibble(hex[2 * i]), lo = nibble(hex[2 * i + 1]);
+    if (hi < 0 || lo < 0) return MakeError(ErrorCode::kInvalidArgument, "bad hex digit");
+    out[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  return out;
+}
+
+Result<std::unique_ptr<SessionLogWriter>> SessionLogWriter::Open(const std::string& path,
+                                                                 Clock& clock) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) {
+    return MakeError(ErrorCode::kIo, "cannot write " + path + ": " + std::strerror(errno));
+  }
+  return std::unique_ptr<SessionLogWriter>(new SessionLogWriter(file, path, clock));
+}
+
+SessionLogWriter::SessionLogWriter(std::FILE* file, std::string path, Clock& clock)
+    : file_(file), path_(std::move(path)), clock_(clock), start_(clock.Now()) {}
+
+SessionLogWriter::~SessionLogWriter() { std::fclose(file_); }
+
+std::int64_t SessionLogWriter::SinceStartNs(TimePoint at) const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(at - start_).count();
+}
+
+void SessionLogWriter::WriteLine(const std::string& json_line) {
+  const bool ok = std::fputs(json_line.c_str(), file_) >= 0 && std::fputc('\n', file_) != EOF &&
+                  std::fflush(file_) == 0;
+  if (!ok && status_.ok()) {
+    status_ = MakeError(ErrorCode::kIo, "cannot write " + path_ + ": " + std::strerror(errno));
+  }
+}
+
+void SessionLogWriter::WriteHeader(const SessionLogHeader& header) {
+  WriteLine(json{{"type", "header"},
+                 {"format", kSessionLogFormat},
+                 {"version", kSessionLogVersion},
+                 {"program", header.program},
+                 {"robot", header.robot},
+                 {"started_utc", header.started_utc}}
+                .dump());
+}
+
+void SessionLogWriter::WriteConfig(std::uint64_t seed, const std::string& effective_yaml) {
+  WriteLine(json{{"type", "config"}, {"seed", seed}, {"yaml", effective_yaml}}.dump());
+}
+
+void SessionLogWriter::WriteConnect(const std::string& endpoint) {
+  ++connection_;
+  WriteLine(json{{"type", "connect"},
+                 {"t_ns", SinceStartNs(clock_.Now())},
+                 {"connection", connection_},
+                 {"endpoint", endpoint}}
+                .dump());
+}
+
+void SessionLogWriter::WriteFrame(protocol::FrameDirection direction, TimePoint at,
+                                  std::span<const std::uint8_t> bytes) {
+  WriteLine(json{{"type", "frame"},
+                 {"t_ns", SinceStartNs(at)},
+                 {"dir", direction == protocol::FrameDirection::kIncoming ? "in" : "out"},
+                 {"hex", ToHex(bytes)}}
+                .dump());
+}
+
+void SessionLogWriter::WriteSweep(const SweepNote& note) {
+  json j{{"type", "sweep"},
+         {"t_ns", note.t_ns},
+         {"index", note.index},
+         {"robot_time_s", note.robot_time_s},
+         {"truth", nullptr}};
+  if (note.truth) j["truth"] = {note.truth->x, note.truth->y, note.truth->theta};
+  WriteLine(j.dump());
+}
+
+void SessionLogWriter::WriteEnd(const std::string& reason, const std::string& message) {
+  WriteLine(json{
+      {"type", "end"},
+      {"t_ns", SinceStartNs(clock_.Now())},
+      {"reason", reason},
+      {"message",
+       message}}.dump());
+}
+
+protocol::Connection::FrameTap SessionLogWriter::Tap() {
+  return [this](protocol::FrameDirection direction, TimePoint at,
+                std::span<const std::uint8_t> bytes) { WriteFrame(direction, at, bytes); };
+}
+
+Result<SessionLog> ReadSessionLog(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return MakeError(ErrorCode::kNotFound, path + ": cannot open the session log");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const bool ends_with_newline = [&] {
+    std::ifstream raw(path, std::ios::binary | std::ios::ate);
+    if (raw.tellg() <= 0) return true;
+    raw.seekg(-1, std::ios::end);
+    return raw.get() == '\n';
+  }();
+
+  SessionLog log;
+  int connection = 0;
+  bool seen_header = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string where = path + ": line " + std::to_string(i + 1) + ": ";
+    const bool last = i + 1 == lines.size();
+    json j;
+    try {
+      j = json::parse(lines[i]);
+    } catch (const json::exception& e) {
+      if (last && !ends_with_newline) {
+        log.truncated = true;
+        break;
+      }
+      return MakeError(ErrorCode::kInvalidArgument, where + "not JSON (" + e.what() + ")");
+    }
+    try {
+      const std::string type = j.at("type").get<std::string>();
+      if (!seen_header && type != "header") {
+        return MakeError(ErrorCode::kInvalidArgument, where + "expected the header record first");
+      }
+      if (type == "header") {
+        if (j.at("format").get<std::string>() != kSessionLogFormat) {
+          return MakeError(ErrorCode::kInvalidArgument, where + "not an nxtmap session log");
+        }
+        if (j.at("version").get<int>() != kSessionLogVersion) {
+          return MakeError(ErrorCode::kInvalidArgument,
+                           where + "unsupported version " + j.at("version").dump());
+        }
+        seen_header = true;
+        log.header = {j.at("program").get<std::string>(), j.at("robot").get<std::string>(),
+                      j.at("started_utc").get<std::string>()};
+      } else if (type == "config") {
+        log.seed = j.at("seed").get<std::uint64_t>();
+        log.config_yaml = j.at("yaml").get<std::string>();
+      } else if (type == "connect") {
+        connection = j.at("connection").get<int>();
+      } else if (type == "frame") {
+        LoggedFrame f;
+        f.t_ns = j.at("t_ns").get<std::int64_t>();
+        const std::string dir = j.at("dir").get<std::string>();
+        if (dir != "in" && dir != "out") {
+          return MakeError(ErrorCode::kInvalidArgument, where + "dir must be in or out");
+        }
+        f.direction =
+            dir == "in" ? protocol::FrameDirection::kIncoming : protocol::FrameDirection::kOutgoing;
+        f.connection = connection;
+        Result<std::vector<std::uint8_t>> bytes = FromHex(j.at("hex").get<std::string>());
+        if (!bytes.ok())
+          return MakeError(ErrorCode::kInvalidArgument, where + bytes.error().message);
+        f.bytes = std::move(bytes).value();
+        log.frames.push_back(std::move(f));
+      } else if (type == "sweep") {
+        SweepNote n;
+        n.t_ns = j.at("t_ns").get<std::int64_t>();
+        n.index = j.at("index").get<int>();
+        n.robot_time_s = j.at("robot_time_s").get<double>();
+        const json& truth = j.at("truth");
+        if (!truth.is_null()) {
+          n.truth = Pose2{truth.at(0).get<double>(), truth.at(1).get<double>(),
+                          truth.at(2).get<double>()};
+        }
+        log.sweeps.push_back(n);
+      } else if (type == "end") {
+        log.end = SessionEnd{j.at("t_ns").get<std::int64_t>(), j.at("reason").get<std::string>(),
+                             j.at("message").get<std::string>()};
+      } else {
+        return MakeError(ErrorCode::kInvalidArgument, where + "unknown record type '" + type + "'");
+      }
+    } catch (const json::exception& e) {
+      return MakeError(ErrorCode::kInvalidArgument, where + "bad record (" + e.what() + ")");
+    }
+  }
+  if (!seen_header) return MakeError(ErrorCode::kInvalidArgument, path + ": no header record");
+  return log;
+}
+
+}  // namespace nxtmap::app

@@ -1,0 +1,36 @@
+#pragma once
+// A ByteStream decorator for a live link: it delegates to the real stream and, from its
+// reads, calls `report` at most every kLinkReportInterval, so the link's state reaches the
+// front end during the connection's waits and long robot commands too.
+
+#include <chrono>
+#include <functional>
+#include <memory>
+
+#include "common/byte_stream.h"
+
+namespace nxtmap::host {
+
+inline constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
+
+class ReportingStream final : public ByteStream {
+ public:
+  // `report` must outlive the stream; while it is empty nothing is reported.
+  ReportingStream(std::unique_ptr<ByteStream> inner, const std::function<void()>& report)
+      : inner_(std::move(inner)), report_(report) {}
+
+  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override;
+  Status WriteAll(std::span<const std::uint8_t> bytes, Duration timeout) override {
+    return inner_->WriteAll(bytes, timeout);
+  }
+  void Close() override { inner_->Close(); }
+  bool IsOpen() const override { return inner_->IsOpen(); }
+  std::string Describe() const override { return inner_->Describe(); }
+
+ private:
+  std::unique_ptr<ByteStream> inner_;
+  const std::function<void()>& report_;
+  std::chrono::steady_clock::time_point last_report_{};
+};
+
+}  // namespace nxtmap::host

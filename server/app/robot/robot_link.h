@@ -1,0 +1,84 @@
+#pragma once
+// The robot at the end of a link that may drop (a Bluetooth link out of range, a robot
+// restarted): a Robot that owns the byte stream, the Connection and the ProtocolRobot, logs
+// every frame (session_log.h), and, when a command fails because the link is gone
+// (kDisconnected, kTimeout, kIo), opens the endpoint again and handshakes for up to
+// `reconnect_for`, then sends the command again on the new link (every command is
+// idempotent: absolute targets and poses, and a sweep starts afresh). Only when no new
+// link comes within `reconnect_for` is the link lost for good and the error returned.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "common/byte_stream.h"
+#include "common/clock.h"
+#include "protocol/connection.h"
+#include "server/app/robot/protocol_robot.h"
+#include "server/app/formats/session_log.h"
+
+namespace nxtmap::app {
+
+struct RobotLinkOptions {
+  Duration connect_timeout = std::chrono::seconds(5);  // one open plus handshake
+  Duration reconnect_for = std::chrono::seconds(30);   // 0: a lost link is lost for good
+  ProtocolRobotOptions robot;
+};
+
+class RobotLink final : public Robot {
+ public:
+  using Opener = std::function<Result<std::unique_ptr<ByteStream>>(Duration timeout)>;
+  using Info = std::function<void(const std::string&)>;
+
+  // Opens the first link and handshakes; an error names what failed. `log`, `clock` and
+  // `stop` must outlive the link.
+  static Result<std::unique_ptr<RobotLink>> Connect(Opener open, RobotLinkOptions options,
+                                                    SessionLogWriter& log, Clock& clock,
+                                                    const std::atomic<bool>* stop, Info info);
+
+  Result<RobotMoveResult> MoveTo(const Pose2& target) override;
+  Result<Pose2> GetPose() override;
+  Status SetPose(const Pose2& pose) override;
+  Result<std::vector<SonarReading>> Sweep(const SweepSpec& spec) override;
+  // Stops the motors (no reconnect).
+  Result<Pose2> Stop();
+
+  const protocol::HelloAck& hello() const { return hello_; }
+  // The current (or last) connection's statistics.
+  const protocol::LinkStats& stats() const {
+    return connection_ ? connection_->stats() : last_stats_;
+  }
+  int reconnects() const { return reconnects_; }
+  // For a watcher between commands (the GUI, while idle or paused): keeps the link alive
+  // (protocol::Connection::Poll: heartbeats, acknowledgements) and reports its state and
+  // endpoint. No reconnect here: a dropped link is reopened by the next command.
+  Status Poll();
+  protocol::LinkState state() const {
+    return connection_ ? connection_->state() : protocol::LinkState::kLost;
+  }
+  std::string endpoint() const { return stream_ ? stream_->Describe() : std::string(); }
+
+ private:
+  RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& log, Clock& clock,
+            const std::atomic<bool>* stop, Info info);
+  Status Open();
+  // Runs `call`; on a lost link reconnects and runs it again (see above).
+  template <typename R, typename F>
+  R WithReconnect(F call);
+
+  Opener open_;
+  RobotLinkOptions options_;
+  SessionLogWriter& log_;
+  Clock& clock_;
+  const std::atomic<bool>* stop_;
+  Info info_;
+  std::unique_ptr<ByteStream> stream_;
+  std::unique_ptr<protocol::Connection> connection_;
+  std::unique_ptr<ProtocolRobot> robot_;
+  protocol::HelloAck hello_;
+  protocol::LinkStats last_stats_;
+  int reconnects_ = 0;
+};
+
+}  // namespace nxtmap::app

@@ -1,0 +1,95 @@
+#include "server/app/robot/robot_link.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/memory_stream.h"
+#include "server/app/robot/testing/fake_robot_end.h"
+#include "server/app/formats/session_log.h"
+
+namespace nxtmap::app {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::AnswerEverything;
+using testing::FakeRobotEnd;
+using testing::Link;
+
+// Robot ends over fresh in-memory links, one a connection: on the first `dropping` links
+// the robot closes the link when a MOVE_TO arrives (mid-command); the others answer all.
+struct DroppingRobots {
+  explicit DroppingRobots(std::size_t dropping) : dropping_links(dropping) {}
+  RobotLink::Opener Opener() {
+    return [this](Duration) -> Result<std::unique_ptr<ByteStream>> {
+      links.push_back(std::make_unique<Link>());
+      ByteStream* robot_stream = links.back()->robot.get();
+      const bool drops = links.size() <= dropping_links;
+      ends.push_back(std::make_unique<FakeRobotEnd>(
+          *robot_stream, [drops, robot_stream](protocol::Connection& c, const protocol::Message& m) {
+            if (drops && std::holds_alternative<protocol::MoveTo>(m)) {
+              robot_stream->Close();
+              return false;
+            }
+            return AnswerEverything(c, m);
+          }));
+      return std::move(links.back()->server);
+    };
+  }
+  std::size_t dropping_links;
+  std::vector<std::unique_ptr<Link>> links;
+  std::vector<std::unique_ptr<FakeRobotEnd>> ends;  // after links: the ends stop first
+};
+
+// The first link drops when the first MOVE_TO arrives; RobotLink opens a second one,
+// handshakes and sends the MOVE_TO again, which the second robot end answers.
+TEST(RobotLinkTest, ReconnectsAfterADropAndSendsTheCommandAgain) {
+  SteadyClock clock;
+  auto log = SessionLogWriter::Open(::testing::TempDir() + "/robot_link_test.log", clock);
+  ASSERT_TRUE(log.ok());
+  DroppingRobots robots(1);
+  std::vector<std::string> info;
+  RobotLinkOptions options;
+  options.connect_timeout = 2s;
+  options.reconnect_for = 5s;
+  options.robot.move_timeout = 2s;
+  Result<std::unique_ptr<RobotLink>> link =
+      RobotLink::Connect(robots.Opener(), options, **log, clock, nullptr,
+                         [&](const std::string& s) { info.push_back(s); });
+  ASSERT_TRUE(link.ok()) << link.error().ToString();
+  Result<RobotMoveResult> moved = (*link)->MoveTo({0.3, 0.0, 0.0});
+  ASSERT_TRUE(moved.ok()) << moved.error().ToString();
+  EXPECT_EQ(moved->outcome, MoveOutcome::kArrived);
+  EXPECT_EQ((*link)->reconnects(), 1);
+  EXPECT_EQ(robots.links.size(), 2u);
+  ASSERT_FALSE(info.empty());
+}
+
+TEST(RobotLinkTest, NoReconnectTimeMeansTheLinkIsLostForGood) {
+  SteadyClock clock;
+  auto log = SessionLogWriter::Open(::testing::TempDir() + "/robot_link_test2.log", clock);
+  ASSERT_TRUE(log.ok());
+  DroppingRobots robots(std::numeric_limits<std::size_t>::max());
+  RobotLinkOptions options;
+  options.connect_timeout = 2s;
+  options.reconnect_for = Duration::zero();
+  options.robot.move_timeout = 2s;
+  Result<std::unique_ptr<RobotLink>> link =
+      RobotLink::Connect(robots.Opener(), options, **log, clock, nullptr, {});
+  ASSERT_TRUE(link.ok()) << link.error().ToString();
+  Result<RobotMoveResult> moved = (*link)->MoveTo({0.3, 0.0, 0.0});
+  ASSERT_FALSE(moved.ok());
+  EXPECT_TRUE(moved.error().code == ErrorCode::kDisconnected ||
+              moved.error().code == ErrorCode::kTimeout)
+      << moved.error().ToString();
+  EXPECT_EQ(robots.links.size(), 1u);
+}
+
+}  // namespace
+}  // namespace nxtmap::app

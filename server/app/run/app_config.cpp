@@ -1,0 +1,60 @@
+#include "server/app/run/app_config.h"
+
+#include <cstdio>
+
+#include "robot-client/sim/sim_options_yaml.h"
+#include "server/session/options_yaml.h"
+
+namespace nxtmap::app {
+namespace {
+
+Duration ReadSeconds(const ConfigReader& r, const char* key, Duration fallback) {
+  return FromSeconds(r.Get<double>(key, ToSeconds(fallback), Positive<double>()));
+}
+
+std::string Seconds(Duration d) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", ToSeconds(d));
+  return buf;
+}
+
+}  // namespace
+
+AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) {
+  const ConfigReader reader(root, "", source_name);
+  reader.RejectUnknownKeys(
+      {kMappingSection, kExploreSection, kSessionSection, kAppSection, sim::kSimSection});
+  AppConfig c;
+  c.session = ReadSessionOptions(reader);
+  const ConfigReader app = reader.Section(kAppSection);
+  app.RejectUnknownKeys({"connect_timeout_s", "move_timeout_s", "sweep_timeout_s",
+                         "reply_timeout_s", "reconnect_for_s"});
+  c.connect_timeout = ReadSeconds(app, "connect_timeout_s", c.connect_timeout);
+  c.robot.move_timeout = ReadSeconds(app, "move_timeout_s", c.robot.move_timeout);
+  c.robot.sweep_timeout = ReadSeconds(app, "sweep_timeout_s", c.robot.sweep_timeout);
+  c.robot.reply_timeout = ReadSeconds(app, "reply_timeout_s", c.robot.reply_timeout);
+  c.reconnect_for = FromSeconds(
+      app.Get<double>("reconnect_for_s", ToSeconds(c.reconnect_for), NonNegative<double>()));
+  c.sim = sim::ReadSimOptions(reader.Section(sim::kSimSection));
+  return c;
+}
+
+AppConfig LoadAppConfigFile(const std::string& path) {
+  return ReadAppConfig(LoadYamlFile(path), path);
+}
+
+AppConfig ParseAppConfigText(const std::string& text, const std::string& source_name) {
+  return ReadAppConfig(ParseYamlText(text, source_name), source_name);
+}
+
+std::string AppConfigToYaml(const AppConfig& c) {
+  return SessionOptionsToYaml(c.session) +
+         "app:\n  connect_timeout_s: " + Seconds(c.connect_timeout) +
+         "\n  move_timeout_s: " + Seconds(c.robot.move_timeout) +
+         "\n  sweep_timeout_s: " + Seconds(c.robot.sweep_timeout) +
+         "\n  reply_timeout_s: " + Seconds(c.robot.reply_timeout) +
+         "\n  reconnect_for_s: " + Seconds(c.reconnect_for) + "\n" +
+         sim::SimOptionsToYaml(c.sim);
+}
+
+}  // namespace nxtmap::app

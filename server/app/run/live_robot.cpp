@@ -1,0 +1,237 @@
+#include "server/app/run/live_robot.h"
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+
+#include "common/angle.h"
+#include "common/world/arenas.h"
+#include "protocol/transport/endpoint_uri.h"
+#include "protocol/transport/open.h"
+
+namespace nxtmap::app {
+namespace {
+
+std::string UtcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+nlohmann::json LinkJson(const protocol::LinkStats& s) {
+  return {{"frames_sent", s.frames_sent},       {"frames_received", s.frames_received},
+          {"retransmits", s.retransmits},       {"crc_errors", s.crc_errors},
+          {"framing_errors", s.framing_errors}, {"seq_gaps", s.seq_gaps},
+          {"duplicates", s.duplicates},         {"smoothed_rtt_s", s.smoothed_rtt_s}};
+}
+
+}  // namespace
+
+LiveRobot::~LiveRobot() = default;
+
+// The steps of Open, in order; each names what failed in its error.
+Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, std::string program,
+                                                   const std::atomic<bool>* stop,
+                                                   LiveRobotHooks hooks) {
+  std::unique_ptr<LiveRobot> live(new LiveRobot());
+  live->robot_uri_ = options.robot;
+  live->program_ = std::move(program);
+  if (Status s = live->LoadConfig(options); !s.ok()) return s.error();
+  Result<transport::EndpointUri> uri = live->ResolveRobot(options);
+  if (!uri.ok()) return uri.error();
+  Result<std::string> effective_yaml = live->FixConfig();
+  if (!effective_yaml.ok()) return effective_yaml.error();
+  if (Status s = live->OpenOutputs(options, *effective_yaml); !s.ok()) return s.error();
+  if (Status s = live->ConnectLink(options, *uri, stop, hooks); !s.ok()) return s.error();
+  return live;
+}
+
+// 1. The config: the file, then the command line on top.
+Status LiveRobot::LoadConfig(const RunOptions& options) {
+  try {
+    if (!options.config_path.empty()) config_ = LoadAppConfigFile(options.config_path);
+  } catch (const ConfigError& e) {
+    return MakeError(ErrorCode::kInvalidArgument, e.what());
+  }
+  if (options.seed) config_.session.seed = *options.seed;
+  if (options.particles) {
+    if (*options.particles <= 0) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "--particles: must be > 0, got " + std::to_string(*options.particles));
+    }
+    config_.session.mapping.map_count = *options.particles;
+  }
+  if (options.connect_timeout_override) config_.connect_timeout = *options.connect_timeout_override;
+  return Status::Ok();
+}
+
+// 2. The robot endpoint; in simulation the world, whose start pose is the centre node and
+// the start heading, so that the map's frame is the world's frame.
+Result<transport::EndpointUri> LiveRobot::ResolveRobot(const RunOptions& options) {
+  Result<transport::EndpointUri> uri = transport::ParseEndpointUri(options.robot);
+  if (!uri.ok()) return MakeError(ErrorCode::kInvalidArgument, "--robot: " + uri.error().message);
+  if (uri->kind == transport::EndpointKind::kSim) {
+    Result<world::World> w = world::LoadWorld(uri->world);
+    if (!w.ok())
+      return MakeError(w.error().code, "--robot " + options.robot + ": " + w.error().message);
+    world_ = std::make_shared<const world::World>(std::move(w).value());
+    config_.session.explore.area.centre = world_->start.Position();
+    config_.session.start_heading_rad = NormaliseAngle(world_->start.theta);
+  } else if (uri->kind == transport::EndpointKind::kTcpListen) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--robot: " + options.robot +
+                         " is a listening endpoint; the server connects to the robot");
+  }
+  return uri;
+}
+
+// The config written out and read back, so the session runs on exactly the options its
+// log records (a replay reads the same text); returns that text.
+Result<std::string> LiveRobot::FixConfig() {
+  std::string effective_yaml = AppConfigToYaml(config_);
+  try {
+    config_ = ParseAppConfigText(effective_yaml, "effective config");
+  } catch (const ConfigError& e) {
+    return MakeError(ErrorCode::kInvalidArgument, e.what());
+  }
+  return effective_yaml;
+}
+
+// 3. The output folder and the session log, before anything talks to the robot.
+Status LiveRobot::OpenOutputs(const RunOptions& options, const std::string& effective_yaml) {
+  const std::string out_dir = options.out_dir.empty() ? DefaultOutDir() : options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir)) {
+    return MakeError(ErrorCode::kInvalidArgument, "--out " + out_dir +
+                                                      ": cannot create the folder" +
+                                                      (ec ? ": " + ec.message() : std::string()));
+  }
+  paths_ = OutputPaths::In(out_dir);
+  Result<std::unique_ptr<SessionLogWriter>> log_opened =
+      SessionLogWriter::Open(paths_.session_log, clock_);
+  if (!log_opened.ok()) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--out " + out_dir + ": " + log_opened.error().message);
+  }
+  log_ = std::move(log_opened).value();
+  log_->WriteHeader({program_, options.robot, UtcNow()});
+  log_->WriteConfig(config_.session.seed, effective_yaml);
+  return Status::Ok();
+}
+
+// How the link opens a stream: the simulated robot's stream once (started here), or the
+// endpoint, opened again after a drop (robot_link.h).
+Result<RobotLink::Opener> LiveRobot::MakeOpener(const RunOptions& options,
+                                                const transport::EndpointUri& uri,
+                                                const LiveRobotHooks& hooks) {
+  const auto wrap = [wrap_stream = hooks.wrap_stream](std::unique_ptr<ByteStream> s) {
+    return wrap_stream ? wrap_stream(std::move(s)) : std::move(s);
+  };
+  if (!world_) {
+    return RobotLink::Opener([uri, wrap](Duration timeout) -> Result<std::unique_ptr<ByteStream>> {
+      Result<std::unique_ptr<ByteStream>> stream = transport::Open(uri, timeout);
+      if (!stream.ok()) return stream.error();
+      return wrap(std::move(stream).value());
+    });
+  }
+  Result<std::unique_ptr<SimHost>> host =
+      SimHost::Start(*world_, {config_.session.seed, options.realtime_sim, config_.sim});
+  if (!host.ok()) return host.error();
+  sim_host_ = std::move(host).value();
+  return RobotLink::Opener(
+      [host = sim_host_.get(), wrap](Duration) -> Result<std::unique_ptr<ByteStream>> {
+        std::unique_ptr<ByteStream> stream = host->TakeServerStream();
+        if (!stream) return MakeError(ErrorCode::kDisconnected, "the simulated robot's link is gone");
+        return wrap(std::move(stream));
+      });
+}
+
+// 4. The link and its handshake; a robot that cannot move allows no session.
+Status LiveRobot::ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,
+                              const std::atomic<bool>* stop, const LiveRobotHooks& hooks) {
+  const auto info = [&](const std::string& line) {
+    if (hooks.info) hooks.info(line);
+  };
+  info("connecting to " + options.robot);
+  Result<RobotLink::Opener> opener = MakeOpener(options, uri, hooks);
+  if (!opener.ok()) return opener.error();
+  RobotLinkOptions link_options{config_.connect_timeout, config_.reconnect_for, config_.robot};
+  if (world_) link_options.reconnect_for = Duration::zero();  // nothing to reconnect to in process
+  Result<std::unique_ptr<RobotLink>> linked =
+      RobotLink::Connect(*opener, link_options, *log_, clock_, stop, hooks.info);
+  if (!linked.ok()) {
+    log_->WriteEnd("failed", linked.error().ToString());
+    return MakeError(linked.error().code, "cannot reach the robot at " + options.robot + ": " +
+                                              linked.error().ToString());
+  }
+  robot_ = std::move(linked).value();
+  const protocol::HelloAck& ack = robot_->hello();
+  info("connected to " + ack.name + " at " + options.robot + "; writing to " + paths_.dir);
+  if (!ack.capabilities.can_move) {
+    log_->WriteEnd("failed", "the robot cannot move");
+    return MakeError(ErrorCode::kUnsupported,
+                     "the robot at " + options.robot +
+                         " says it cannot move (a bench rig): no session possible");
+  }
+  return Status::Ok();
+}
+
+double LiveRobot::RobotTimeS() const {
+  if (sim_host_) return sim_host_->Truth().robot_time_s;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
+}
+
+SweepNote LiveRobot::NoteForSweep(int index) const {
+  SweepNote note;
+  note.index = index;
+  note.t_ns = log_->SinceStartNs(clock_.Now());
+  if (sim_host_) {
+    const SimTruth truth = sim_host_->Truth();
+    note.robot_time_s = truth.robot_time_s;
+    note.truth = truth.true_pose;
+  } else {
+    note.robot_time_s = RobotTimeS();
+  }
+  return note;
+}
+
+nlohmann::json LiveRobot::MetricsBase() const {
+  return {{"program", program_},
+          {"robot", robot_uri_},
+          {"robot_name", robot_->hello().name},
+          {"world", world_ ? nlohmann::json(world_->name) : nlohmann::json(nullptr)}};
+}
+
+CoreInputs LiveRobot::SessionInputs(const std::atomic<bool>* stop) {
+  StartSessionClock();
+  CoreInputs in;
+  in.config = config_;
+  in.robot = robot_.get();
+  in.world = world_.get();
+  in.paths = paths_;
+  in.log = log_.get();
+  in.note_for_sweep = [this](int index) { return NoteForSweep(index); };
+  in.robot_time_s = [this] { return RobotTimeS(); };
+  in.stop = stop;
+  in.metrics_base = MetricsBase();
+  return in;
+}
+
+void LiveRobot::Finish(RunSummary& summary, const RobotLink::Info& info) {
+  if (summary.end != RunEnd::kLinkLost) {
+    if (Result<Pose2> stopped = robot_->Stop(); !stopped.ok()) {
+      if (info) info("warning: could not stop the robot: " + stopped.error().ToString());
+    }
+  }
+  summary.metrics["link"] = LinkJson(robot_->stats());
+  summary.metrics["link"]["reconnects"] = robot_->reconnects();
+  if (Status s = WriteJson(paths_.metrics_json, summary.metrics); !s.ok()) {
+    if (info) info("warning: " + s.error().ToString());
+  }
+}
+
+}  // namespace nxtmap::app

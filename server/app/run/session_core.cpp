@@ -1,0 +1,208 @@
+#include "server/app/run/session_core.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <ctime>
+
+#include "common/rng.h"
+
+namespace nxtmap::app {
+namespace {
+
+RunEnd EndFor(const Error& e) {
+  switch (e.code) {
+    case ErrorCode::kCancelled:
+      return RunEnd::kStopped;
+    case ErrorCode::kTimeout:
+    case ErrorCode::kDisconnected:
+    case ErrorCode::kIo:
+      return RunEnd::kLinkLost;
+    default:
+      return RunEnd::kFailed;
+  }
+}
+
+// Forwards snapshots to the run's observer (the GUI).
+class SnapshotForwarder final : public SessionObserver {
+ public:
+  explicit SnapshotForwarder(RunObserver* observer) : observer_(observer) {}
+  void OnSnapshot(const std::shared_ptr<const SessionSnapshot>& s) override {
+    if (observer_ != nullptr) observer_->OnSnapshot(s);
+  }
+
+ private:
+  RunObserver* observer_;
+};
+
+nlohmann::json NodesJson(const SearchNodes& nodes) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const SearchNode& n : nodes.nodes()) {
+    list.push_back({{"x", n.position.x}, {"y", n.position.y}, {"explored", n.explored}});
+  }
+  return list;
+}
+
+}  // namespace
+
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+namespace {
+
+// Runs the session step by step until it ends by itself or a stop is requested (before a
+// step, or during the before_step hook); true when a stop request ended it.
+bool StepToEnd(const CoreInputs& in, Session& session) {
+  const auto progress = [&] {
+    if (in.observer == nullptr) return;
+    const std::shared_ptr<const SessionSnapshot> s = session.snapshot();
+    in.observer->OnProgress({s->phase, s->counters, in.robot_time_s ? in.robot_time_s() : 0.0});
+  };
+  const auto stop_requested = [&] { return in.stop != nullptr && in.stop->load(); };
+  progress();
+  for (;;) {
+    if (stop_requested()) return true;
+    if (in.before_step) {
+      in.before_step();
+      if (stop_requested()) return true;
+    }
+    if (!session.Step()) return false;
+    progress();
+  }
+}
+
+// How the session ended, in the summary's words.
+void Conclude(const Session& session, bool stopped_by_request, RunSummary& summary) {
+  if (session.IsFinished()) {
+    summary.end = RunEnd::kFinished;
+    summary.message = "exploration finished: every reachable node explored";
+  } else if (stopped_by_request) {
+    summary.end = RunEnd::kStopped;
+    summary.message = "stopped on request";
+  } else if (session.error()) {
+    summary.end = EndFor(*session.error());
+    summary.message = session.error()->ToString();
+    if (summary.end == RunEnd::kStopped) summary.message = "stopped on request";
+  } else {
+    summary.end = RunEnd::kFailed;
+    summary.message = "the session ended in phase " + std::string(ToString(session.phase()));
+  }
+}
+
+// metrics.json (server/app/README.md, "Outputs"): `base` (what was known beforehand) with
+// the run's counts, times, nodes, scores and filter diagnostics.
+nlohmann::json MetricsJson(const CoreInputs& in, const RunSummary& summary,
+                           const SessionSnapshot& last, const SessionOutputs& outputs) {
+  nlohmann::json m = in.metrics_base.is_object() ? in.metrics_base : nlohmann::json::object();
+  const SessionOptions& options = in.config.session;
+  const int sweeps = summary.counters.sweeps;
+  m["end"] = ToString(summary.end);
+  m["message"] = summary.message;
+  m["maps"] = options.mapping.map_count;
+  m["seed"] = options.seed;
+  m["nodes_explored"] = summary.counters.nodes_explored;
+  m["nodes_total"] = summary.counters.nodes_total;
+  m["blocked_moves"] = summary.counters.blocked_moves;
+  m["sweeps"] = sweeps;
+  m["requests"] = summary.counters.requests;
+  m["robot_time_s"] = summary.robot_time_s;
+  m["wall_time_s"] = summary.wall_time_s;
+  m["cpu_time_s"] = summary.cpu_time_s;
+  m["session_cpu_time_s"] = summary.session_cpu_time_s;
+  m["wall_time_per_sweep_s"] = sweeps > 0 ? summary.wall_time_s / sweeps : 0.0;
+  m["cpu_time_per_sweep_s"] = sweeps > 0 ? summary.cpu_time_s / sweeps : 0.0;
+  m["nodes"] = NodesJson(last.nodes);
+  m["scores"] = outputs.Scores();
+  m["filter"] = outputs.FilterDiagnostics();
+  m["outputs"] = {{"map_yaml", in.paths.map_yaml},
+                  {"map_pgm", in.paths.map_pgm},
+                  {"map_png", in.paths.map_png},
+                  {"odometry_map_yaml", in.paths.odometry_map_yaml},
+                  {"trajectory_csv", in.paths.trajectory_csv},
+                  {"session_log", in.paths.session_log}};
+  return m;
+}
+
+// The end record of a live run's log, then the summary as it stands.
+RunSummary Ended(const CoreInputs& in, RunSummary summary) {
+  if (in.log != nullptr) in.log->WriteEnd(ToString(summary.end), summary.message);
+  return summary;
+}
+
+}  // namespace
+
+// The steps: open the outputs (behind the odometry recorder, which notes every sweep), make
+// the Session and attach its observers, step it to its end, conclude, finish the outputs,
+// time the run and write metrics.json.
+RunSummary RunSessionCore(const CoreInputs& in) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = ProcessCpuSeconds(), thread_start = ThreadCpuSeconds();
+  RunSummary summary;
+  summary.out_dir = in.paths.dir;
+  summary.map_yaml = in.paths.map_yaml;
+  summary.map_png = in.paths.map_png;
+
+  const SessionOptions& options = in.config.session;
+  const GridGeometry geometry =
+      GridGeometry::Centred(options.explore.area.centre, options.mapping.grid);
+  std::unique_ptr<SessionOutputs> outputs;
+  OdometryRecorder recorder(
+      *in.robot, geometry, options.mapping.sonar, [&](int index, const std::vector<SonarReading>&) {
+        SweepNote note = in.note_for_sweep ? in.note_for_sweep(index) : SweepNote{};
+        note.index = index;
+        if (in.log != nullptr) in.log->WriteSweep(note);
+        if (outputs) outputs->NoteSweep(note);
+      });
+  Result<std::unique_ptr<SessionOutputs>> opened =
+      SessionOutputs::Open(in.paths, in.world, recorder);
+  if (!opened.ok()) {
+    summary.end = RunEnd::kFailed;
+    summary.message = opened.error().ToString();
+    return Ended(in, std::move(summary));
+  }
+  outputs = std::move(opened).value();
+
+  Rng rng(options.seed);
+  Session session(options, recorder, rng);
+  SnapshotForwarder forwarder(in.observer);
+  session.AddObserver(outputs.get());
+  session.AddObserver(&forwarder);
+  std::unique_ptr<SessionObserver> watcher = in.make_observer ? in.make_observer(session) : nullptr;
+  if (watcher) session.AddObserver(watcher.get());
+  // The initial state, so that a session stopped before its first step saves its empty maps.
+  outputs->OnSnapshot(session.snapshot());
+  if (watcher) watcher->OnSnapshot(session.snapshot());
+
+  Conclude(session, StepToEnd(in, session), summary);
+  if (Status s = outputs->Finish(); !s.ok()) {
+    summary.end = RunEnd::kFailed;
+    summary.message = "writing the outputs failed: " + s.error().ToString();
+  }
+  const std::shared_ptr<const SessionSnapshot> last = session.snapshot();
+  summary.counters = last->counters;
+  summary.robot_time_s = in.robot_time_s ? in.robot_time_s() : outputs->last_robot_time_s();
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.cpu_time_s = ProcessCpuSeconds() - cpu_start;
+  summary.session_cpu_time_s = ThreadCpuSeconds() - thread_start;
+
+  nlohmann::json m = MetricsJson(in, summary, *last, *outputs);
+  if (Status s = WriteJson(in.paths.metrics_json, m); !s.ok() && summary.end != RunEnd::kFailed) {
+    summary.end = RunEnd::kFailed;
+    summary.message = "writing metrics.json failed: " + s.error().ToString();
+  }
+  summary.metrics = std::move(m);
+  return Ended(in, std::move(summary));
+}
+
+}  // namespace nxtmap::app

@@ -1,0 +1,101 @@
+#pragma once
+// A whole mapping session from options to saved outputs (docs/algorithms.md "Session flow"):
+// the headless program runs one on its main thread; the GUI runs one on a worker thread
+// and watches it through a RunObserver. Steps: load the config (--config, then --seed and
+// --particles on top), open the robot (sim:WORLD in process, or a transport endpoint),
+// handshake, run the Session until it finishes, the link is lost, the robot fails or a stop
+// is requested, then stop the robot and write everything (session_outputs.h).
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "common/clock.h"
+#include "common/result.h"
+#include "server/app/robot/protocol_robot.h"
+#include "server/session/session.h"
+
+namespace nxtmap::app {
+
+struct RunOptions {
+  std::string robot;                  // endpoint URI: tcp://, serial://, rfcomm://, sim:WORLD
+  std::string config_path;            // YAML session config; empty: the defaults
+  std::optional<std::uint64_t> seed;  // overrides the config's seed
+  std::optional<int> particles;       // overrides mapping.particles
+  std::string out_dir;                // created if missing
+  bool realtime_sim = false;          // sim: motions take real time
+  // Overrides the config's app.connect_timeout_s (opening the link and the handshake).
+  std::optional<Duration> connect_timeout_override;
+};
+
+// How a session ended, and the program's exit code for it (server/app/README.md).
+enum class RunEnd {
+  kFinished,  // every reachable node explored                     exit 0
+  kStopped,   // a stop request (Ctrl-C, SIGTERM, the GUI)          exit 128 + signal, or 0
+  kLinkLost,  // the robot stopped answering / went away            exit 4
+  kFailed,    // the robot refused a command, or an output failed   exit 5
+};
+const char* ToString(RunEnd end);
+
+struct RunSummary {
+  RunEnd end = RunEnd::kFinished;
+  std::string message;  // why it ended, for people
+  SessionCounters counters;
+  double robot_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double cpu_time_s = 0.0;          // the whole process (session, link, simulator)
+  double session_cpu_time_s = 0.0;  // the session's thread alone
+  std::string out_dir;
+  std::string map_yaml;
+  std::string map_png;
+  nlohmann::json metrics;  // what metrics.json holds
+};
+
+struct RunProgress {
+  SessionPhase phase = SessionPhase::kSetStartPose;
+  SessionCounters counters;
+  double robot_time_s = 0.0;
+};
+
+// Called on the runner's thread.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void OnInfo(const std::string& /*line*/) {}  // "connected to ...", warnings
+  virtual void OnProgress(const RunProgress& /*progress*/) {}
+  virtual void OnSnapshot(const std::shared_ptr<const SessionSnapshot>& /*snapshot*/) {}
+};
+
+class SessionRunner {
+ public:
+  explicit SessionRunner(RunOptions options);
+
+  // Non-owning, may be null; set before Run().
+  void SetObserver(RunObserver* observer) { observer_ = observer; }
+
+  // From any thread, or a signal handler (a lock-free store): the session stops after the
+  // robot's current command (whose wait is cut short), the robot is stopped and everything
+  // is saved.
+  void RequestStop() { stop_.store(true); }
+  bool stop_requested() const { return stop_.load(); }
+
+  // Runs the whole session. An error means nothing could be started (a bad config value,
+  // a missing world, an unreachable robot): its message says what and names the key or
+  // the endpoint. Otherwise the summary says how the session ended.
+  Result<RunSummary> Run();
+
+ private:
+  RunOptions options_;
+  RunObserver* observer_ = nullptr;
+  std::atomic<bool> stop_{false};
+};
+
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+// "out/session-20261213-090000" (local time).
+std::string DefaultOutDir();
+
+}  // namespace nxtmap::app

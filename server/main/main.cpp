@@ -1,0 +1,151 @@
+// nxtmap-server: the mapping server. With --headless it runs one whole mapping session
+// against a robot endpoint and saves the maps (server/app/README.md); without it, the GUI.
+// Exit codes: 0 finished; 2 bad command line or config (nothing run); 3 robot unreachable
+// or no handshake; 4 link lost for good; 5 the session failed (a robot error, an
+// output that could not be written); 128 + N stopped by signal N (SIGINT 130, SIGTERM
+// 143), everything saved. This is the program's composition root: the only file outside
+// gui/ and tools/ that includes gui/ (docs/layering.md), and only when built with Qt.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "common/world/arenas.h"
+#include "common/world/world.h"
+#include "server/app/run/progress_printer.h"
+#include "server/app/run/session_runner.h"
+#ifdef NXTMAP_WITH_GUI
+#include "gui/run_gui.h"
+#endif
+
+namespace {
+
+// A signal handler reaches the program only through globals: the running session (to ask
+// it to stop) and the signal's number (for the exit code).
+nxtmap::app::SessionRunner* g_runner = nullptr;
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void OnSignal(int signal) {
+  g_signal = signal;
+  if (g_runner != nullptr) g_runner->RequestStop();  // a lock-free atomic store
+}
+
+constexpr int kExitUsage = 2;
+constexpr int kExitUnreachable = 3;
+constexpr int kExitLinkLost = 4;
+constexpr int kExitFailed = 5;
+
+std::string ArenaList() {
+  std::string list;
+  for (const std::string& name : nxtmap::world::BuiltInArenaNames())
+    list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using nxtmap::app::RunEnd;
+  nxtmap::app::RunOptions options;
+  bool headless = false;
+  std::uint64_t seed = 0;
+  int particles = 0;
+  double connect_timeout_s = 0.0;
+
+  CLI::App app{
+      "nxtmap-server: maps a room with a LEGO NXT robot's sonar (a particle set of occupancy "
+      "grids, breadth-first exploration). With --headless it runs one mapping session to the "
+      "end and writes map.pgm/map.yaml (ROS map_server format), map.png, trajectory.csv, "
+      "session.log and metrics.json to --out.\n\n"
+      "Exit codes: 0 exploration finished; 2 bad command line, config or world; 3 robot "
+      "unreachable or no handshake; 4 link lost for good (no new link within app.reconnect_for_s); "
+      "5 session failed; "
+      "128+N stopped by signal N (Ctrl-C: 130), everything saved."};
+  app.add_flag("--headless", headless, "Run one session without a window (the GUI is the default)");
+  app.add_option("--robot", options.robot,
+                 "Robot endpoint: tcp://HOST:PORT, serial:///dev/ttyX?baud=N, "
+                 "rfcomm://AA:BB:CC:DD:EE:FF/CH, or sim:WORLD (the simulated robot in process; "
+                 "WORLD a world file or a built-in arena: " +
+                     ArenaList() + ")")
+      ->default_val("sim:default");
+  app.add_option("--config", options.config_path,
+                 "Session config (YAML; every key and default: server/session/default_config.yaml, "
+                 "plus the app section in server/app/README.md); default: built-in defaults");
+  app.add_option("--seed", seed,
+                 "Seed of the session's generator and of the simulator (default: the config's, 1)");
+  app.add_option("--particles", particles,
+                 "Number of maps of the particle set (default: the config's, 100)");
+  app.add_option("--out", options.out_dir, "Output folder, created if missing")
+      ->default_str("out/session-YYYYmmdd-HHMMSS");
+  app.add_flag(
+      "--realtime", options.realtime_sim,
+      "sim: let the simulated robot's motions take real time (default: as fast as possible)");
+  app.add_option(
+      "--connect-timeout", connect_timeout_s,
+      "Seconds to open the link and handshake (default: the config's app.connect_timeout_s, 5)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-server: " << e.what() << "\n(see nxtmap-server --help)\n";
+    return kExitUsage;
+  }
+  if (app.count("--seed") > 0) options.seed = seed;
+  if (app.count("--particles") > 0) options.particles = particles;
+  if (app.count("--connect-timeout") > 0) {
+    if (!(connect_timeout_s > 0.0)) {
+      std::cerr << "nxtmap-server: --connect-timeout: must be > 0\n";
+      return kExitUsage;
+    }
+    options.connect_timeout_override = nxtmap::FromSeconds(connect_timeout_s);
+  }
+  if (!headless) {
+#ifdef NXTMAP_WITH_GUI
+    return nxtmap::gui::RunGui(argc, argv, options);  // server/main/CMakeLists.txt links nxtmap_gui
+#else
+    std::cerr << "nxtmap-server: this build has no GUI (NXTMAP_BUILD_GUI=OFF); run a session with "
+                 "--headless (see nxtmap-server --help)\n";
+    return kExitUsage;
+#endif
+  }
+
+  nxtmap::app::SessionRunner runner(options);
+  nxtmap::app::ProgressPrinter printer(stderr, isatty(fileno(stderr)) != 0);
+  runner.SetObserver(&printer);
+  g_runner = &runner;
+  struct sigaction action {};
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+
+  nxtmap::Result<nxtmap::app::RunSummary> result = runner.Run();
+  g_runner = nullptr;
+  if (!result.ok()) {
+    const nxtmap::ErrorCode code = result.error().code;
+    std::cerr << "nxtmap-server: " << result.error().message << "\n";
+    return code == nxtmap::ErrorCode::kInvalidArgument || code == nxtmap::ErrorCode::kNotFound
+               ? kExitUsage
+               : kExitUnreachable;
+  }
+  nxtmap::app::ProgressPrinter summary_printer(stdout, false);
+  summary_printer.PrintSummary(*result);
+  switch (result->end) {
+    case RunEnd::kFinished:
+      return 0;
+    case RunEnd::kStopped:
+      return g_signal != 0 ? 128 + g_signal : 0;
+    case RunEnd::kLinkLost:
+      return kExitLinkLost;
+    case RunEnd::kFailed:
+      return kExitFailed;
+  }
+  return kExitFailed;
+}
