@@ -50,13 +50,39 @@ CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardwar
       move_(hardware.drive, hardware.sensor, options_.move),
       sweep_(hardware.drive, reader_),
       last_heard_(link_clock.Now()),
-      last_keep_alive_(link_clock.Now()) {
+      last_keep_alive_(link_clock.Now()),
+      set_busy_hook_(hardware.set_busy_hook) {
   NXTMAP_CHECK(Validate(options_).ok(), "CommandLoop needs validated RobotOptions");
+  if (set_busy_hook_) set_busy_hook_([this] { ServeLinkWhileBusy(); });
 }
 
 CommandLoop::~CommandLoop() {
   // Whatever ends the loop, the robot does not drive on by itself.
   (void)AbortMotion(/*defer=*/true);
+  if (set_busy_hook_) set_busy_hook_(nullptr);
+}
+
+void CommandLoop::NoteHeard() {
+  if (connection_.stats().frames_received == frames_seen_) return;
+  frames_seen_ = connection_.stats().frames_received;
+  last_heard_ = clock_.Now();
+  watchdog_tripped_ = false;
+  defer_replies_ = false;
+}
+
+void CommandLoop::ServeLinkWhileBusy() {
+  if (serving_link_ || !handshaken_ || busy_link_error_) return;
+  serving_link_ = true;
+  Result<std::optional<Message>> message = connection_.Receive(Duration::zero());
+  if (!message) {
+    busy_link_error_ = message.error();
+  } else {
+    NoteHeard();
+    if (message->has_value() && protocol::TypeOf(**message) != MessageType::kHeartbeat) {
+      inbox_.push_back(std::move(**message));
+    }
+  }
+  serving_link_ = false;
 }
 
 int CommandLoop::executed(MessageType type) const {
@@ -79,17 +105,25 @@ Status CommandLoop::Run() {
 Status CommandLoop::Step() {
   Status status = handshaken_ ? Status::Ok() : TryHandshake();
   if (status && handshaken_) {
-    const Duration wait = busy() ? Duration::zero() : Duration(options_.idle_wait);
+    // A command that came while the hardware was busy goes first; then the link, without
+    // waiting while a motion runs.
+    const Duration wait = busy() || !inbox_.empty() ? Duration::zero() : Duration(options_.idle_wait);
     Result<std::optional<Message>> message = connection_.Receive(wait);
+    if (busy_link_error_) {
+      message = *busy_link_error_;
+      busy_link_error_.reset();
+    }
+    if (message && !inbox_.empty()) {
+      if (message->has_value() && protocol::TypeOf(**message) != MessageType::kHeartbeat) {
+        inbox_.push_back(std::move(**message));
+      }
+      message = std::optional<Message>(std::move(inbox_.front()));
+      inbox_.pop_front();
+    }
     if (!message) {
       status = message.error();
     } else {
-      if (connection_.stats().frames_received != frames_seen_) {
-        frames_seen_ = connection_.stats().frames_received;
-        last_heard_ = clock_.Now();
-        watchdog_tripped_ = false;
-        defer_replies_ = false;
-      }
+      NoteHeard();
       if (!defer_replies_ && !deferred_replies_.empty()) {
         std::vector<Message> replies = std::move(deferred_replies_);
         deferred_replies_.clear();

@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +39,10 @@ struct RobotHardware {
   Clock& clock;
   // Called every RobotOptions::keep_alive_interval when set (the NXT's sleep timer).
   std::function<Status()> keep_alive;
+  // Hardware whose steps block on a slow link of its own (the NXT over Bluetooth: a
+  // filtered reading is seconds of telegrams) takes a hook here and runs it while it waits
+  // (serving_stream.h); the loop serves the server's link from it. Empty: steps are short.
+  std::function<void(std::function<void()>)> set_busy_hook;
 };
 
 struct RobotOptions {
@@ -105,6 +110,13 @@ class CommandLoop {
   Status Reply(const protocol::Message& message);
   Status CheckWatchdog();
   protocol::HelloAck MakeHelloAck() const;
+  // The busy hook: while the hardware blocks, the server's link is read without waiting
+  // (ACKs sent, heartbeats answered and sent, retransmissions), its sign of life noted for
+  // the watchdog, and any command that arrives queued for the next Step. It never touches
+  // the hardware (the hardware is mid-exchange) and never re-enters itself.
+  void ServeLinkWhileBusy();
+  // Notes a valid frame from the server, if one came since the last look.
+  void NoteHeard();
 
   protocol::Connection& connection_;
   Drive& drive_;
@@ -124,6 +136,12 @@ class CommandLoop {
   std::vector<protocol::Message> deferred_replies_;
   bool defer_replies_ = false;
   std::array<int, 256> executed_{};
+  std::function<void(std::function<void()>)> set_busy_hook_;
+  bool serving_link_ = false;
+  // Commands delivered while the hardware was busy, handled one a Step in arrival order.
+  std::deque<protocol::Message> inbox_;
+  // A link failure met while the hardware was busy, returned by the next Step.
+  std::optional<Error> busy_link_error_;
 };
 
 }  // namespace nxtmap::robot

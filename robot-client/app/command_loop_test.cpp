@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <functional>
 #include <future>
 #include <thread>
 
@@ -32,7 +33,9 @@ class CommandLoopTest : public ::testing::Test {
     options_ = options;
     robot_thread_ = std::thread([this] {
       protocol::Connection connection(*robot_end_, link_clock_);
-      CommandLoop loop(connection, {*drive_, *sonar_, robot_clock_, {}}, link_clock_, options_);
+      RangeSensor& sensor = sensor_override_ != nullptr ? *sensor_override_ : *sonar_;
+      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_}, link_clock_,
+                       options_);
       while (!stop_.load()) {
         if (!loop.Step()) break;
       }
@@ -80,6 +83,9 @@ class CommandLoopTest : public ::testing::Test {
   RobotOptions options_;
   std::unique_ptr<FakeDrive> drive_;
   std::unique_ptr<FakeRoomSonar> sonar_;
+  // Set before StartRobot: a sensor in place of sonar_, and the hardware's busy hook.
+  RangeSensor* sensor_override_ = nullptr;
+  std::function<void(std::function<void()>)> set_busy_hook_;
   std::atomic<bool> stop_{false};
   std::thread robot_thread_;
   int executed_moves_ = -1;
@@ -216,7 +222,7 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
     options.motion_poll = 20ms;
     options.give_up_after = 0ms;
     protocol::Connection connection(*robot_end, clock);
-    CommandLoop loop(connection, {drive, sonar, clock, {}}, clock, options);
+    CommandLoop loop(connection, {drive, sonar, clock, {}, {}}, clock, options);
     bool reported = false;
     while (!stop.load()) {
       if (!loop.Step()) break;
@@ -265,6 +271,49 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
   stop.store(true);
   server_end->Close();
   robot.join();
+}
+
+// A sensor as slow as the NXT's over Bluetooth: each ping blocks `ping_s` of real time, in
+// 10 ms slices with the hardware's busy hook run between them (as ServingStream runs it
+// while the brick client waits for a reply).
+class SlowSensor final : public RangeSensor {
+ public:
+  // `inner` is the fixture's sonar, made by StartRobot.
+  SlowSensor(const std::unique_ptr<FakeRoomSonar>& inner, std::chrono::milliseconds ping)
+      : inner_(inner), ping_(ping) {}
+  Result<std::optional<double>> Ping() override {
+    for (auto waited = 0ms; waited < ping_; waited += 10ms) {
+      std::this_thread::sleep_for(10ms);
+      if (hook_) hook_();
+    }
+    return inner_->Ping();
+  }
+  std::function<void()> hook_;
+
+ private:
+  const std::unique_ptr<FakeRoomSonar>& inner_;
+  std::chrono::milliseconds ping_;
+};
+
+// One filtered reading (5 pings of 350 ms) takes longer than the 1.5 s watchdog. The loop
+// serves the link from the busy hook meanwhile, so the server's heartbeats keep the
+// watchdog quiet and the whole sweep is answered; without it the watchdog would cut the
+// sweep short after its first reading.
+TEST_F(CommandLoopTest, TheLinkIsServedWhileTheHardwareBlocks) {
+  SlowSensor slow(sonar_, 350ms);
+  sensor_override_ = &slow;
+  set_busy_hook_ = [&slow](std::function<void()> hook) { slow.hook_ = std::move(hook); };
+  RobotOptions options;
+  ASSERT_GT(options.sonar.filter.pings * 350ms, options.watchdog);
+  StartRobot(options);
+  Handshake();
+  Result<std::vector<SonarReading>> sweep =
+      protocol::RequestSweep(server_, protocol::SweepRequest{2, DegToRad(15)}, 30s);
+  ASSERT_TRUE(sweep.ok()) << sweep.error().ToString();
+  EXPECT_EQ(sweep->size(), 2u);
+  EXPECT_EQ(server_.state(), protocol::LinkState::kConnected);
+  // The loop is alive and answers at once afterwards.
+  Ask(protocol::GetPose{}, MessageType::kPoseReport);
 }
 
 }  // namespace

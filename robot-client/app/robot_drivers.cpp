@@ -6,6 +6,7 @@
 #include "common/world/arenas.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
+#include "robot-client/app/serving_stream.h"
 #include "robot-client/nxt/nxt_brick.h"
 #include "robot-client/nxt/nxt_drive.h"
 #include "robot-client/nxt/nxt_ultrasonic.h"
@@ -15,11 +16,12 @@ namespace nxtmap::robot {
 namespace {
 
 // A LEGO NXT over direct commands: the brick's byte stream, the brick client, the drive
-// and the ultrasonic sensor, all on the real clock.
+// and the ultrasonic sensor, all on the real clock. The stream serves the server's link
+// while the brick is busy (serving_stream.h).
 class NxtDriver final : public RobotDriver {
  public:
   NxtDriver(std::unique_ptr<ByteStream> stream, double wheel_diameter_m, double track_width_m)
-      : stream_(std::move(stream)),
+      : stream_(std::make_unique<ServingStream>(std::move(stream))),
         brick_(*stream_),
         wheel_diameter_m_(wheel_diameter_m),
         track_width_m_(track_width_m) {}
@@ -37,7 +39,8 @@ class NxtDriver final : public RobotDriver {
 
   RobotHardware hardware() override {
     // The brick switches itself off after its sleep time unless kept alive (docs/nxt.md).
-    return {*drive_, *sonar_, clock_, [this] { return brick_.KeepAliveNoReply(); }};
+    return {*drive_, *sonar_, clock_, [this] { return brick_.KeepAliveNoReply(); },
+            [this](std::function<void()> hook) { stream_->SetHook(std::move(hook)); }};
   }
 
   void Describe(protocol::Capabilities& capabilities) const override {
@@ -48,7 +51,7 @@ class NxtDriver final : public RobotDriver {
   Status Finish() override { return drive_->Stop(); }
 
  private:
-  std::unique_ptr<ByteStream> stream_;
+  std::unique_ptr<ServingStream> stream_;
   nxt::NxtBrick brick_;
   SteadyClock clock_;
   double wheel_diameter_m_, track_width_m_;

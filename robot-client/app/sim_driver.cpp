@@ -28,7 +28,7 @@ SimDriver::SimDriver(world::World world, const DriverOptions& options)
       drive_(body_, *clock_, options.sim.drive),
       sonar_(body_, sonar_options_, sonar_rng_, Pose2{}, clock_, options.sim.ping_duration_s) {}
 
-RobotHardware SimDriver::hardware() { return {drive_, sonar_, *clock_, {}}; }
+RobotHardware SimDriver::hardware() { return {drive_, sonar_, *clock_, {}, {}}; }
 
 void SimDriver::Describe(protocol::Capabilities& capabilities) const {
   capabilities.sonar_range_m = sonar_options_.max_range_m;

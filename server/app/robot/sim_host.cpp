@@ -120,7 +120,7 @@ struct SimHost::Parts {
     driver.Describe(robot_options.capabilities);
     // A real-time clock sleeps outside the lock, so the session thread is not held up.
     Clock& clock = realtime ? hardware.clock : static_cast<Clock&>(locked_clock);
-    robot::CommandLoop loop(connection, {locked_drive, locked_sensor, clock, {}}, link_clock,
+    robot::CommandLoop loop(connection, {locked_drive, locked_sensor, clock, {}, {}}, link_clock,
                             robot_options);
     Status result;
     while (!stop.load()) {
