@@ -26,3 +26,18 @@ if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt)
   target_compile_definitions(robot_program_test PRIVATE ${robot_bins})
   add_dependencies(robot_program_test nxtmap-robot)
 endif()
+
+if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt AND TARGET nxtmap-server)
+  # A real-time session at Bluetooth speed (about a minute): labelled slow.
+  nxtmap_add_test(NAME nxt_session_test
+    SOURCES nxt_session_test.cpp
+    LIBS nxtmap_common nlohmann_json::nlohmann_json
+    LABELS slow
+    TIMEOUT 300)
+  target_compile_definitions(nxt_session_test PRIVATE
+    NXTMAP_ROBOT_BIN="$<TARGET_FILE:nxtmap-robot>"
+    NXTMAP_VIRTUAL_NXT_BIN="$<TARGET_FILE:nxtmap-virtual-nxt>"
+    NXTMAP_SERVER_BIN="$<TARGET_FILE:nxtmap-server>"
+    NXTMAP_ROBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(nxt_session_test nxtmap-robot nxtmap-virtual-nxt nxtmap-server)
+endif()
