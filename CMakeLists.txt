@@ -35,9 +35,10 @@ if(NXTMAP_BUILD_GUI)
 endif()
 
 # Adds a GoogleTest executable discovered by ctest. Usage:
-#   nxtmap_add_test(NAME name SOURCES a_test.cpp ... LIBS lib ...)
+#   nxtmap_add_test(NAME name SOURCES a_test.cpp ... LIBS lib ... [SERIAL])
+# SERIAL: the tests run alone (real-time tests whose timing another test's load would skew).
 function(nxtmap_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
@@ -52,6 +53,9 @@ function(nxtmap_add_test)
   set(props TIMEOUT ${T_TIMEOUT} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   if(T_LABELS)
     list(APPEND props LABELS "${T_LABELS}")
+  endif()
+  if(T_SERIAL)
+    list(APPEND props RUN_SERIAL TRUE)
   endif()
   gtest_discover_tests(${T_NAME}
     DISCOVERY_MODE PRE_TEST

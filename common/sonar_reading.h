@@ -14,6 +14,10 @@ struct SonarReading {
   std::optional<double> range_m;
   // The robot's odometry pose when the ping was taken (a sweep turns between readings).
   Pose2 odom_pose;
+  // The sensor gave no reading at all (every ping of it failed: an I2C error, a timeout).
+  // range_m is then nullopt, and unlike a missing echo the reading says nothing about the
+  // space in front of the sensor: the maps leave it out.
+  bool failed = false;
 
   friend bool operator==(const SonarReading&, const SonarReading&) = default;
 };

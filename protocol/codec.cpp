@@ -40,10 +40,13 @@ std::int16_t PoseTheta(double theta_rad) {
   return ddeg == -kHalfTurnDecidegrees ? kHalfTurnDecidegrees : ddeg;
 }
 
-std::uint8_t ToRangeCm(const std::optional<double>& range_m) {
-  if (!range_m) return kNoEchoCm;
-  return std::min(Saturate<std::uint8_t>(*range_m * units::kCentimetresPerMetre),
-                  static_cast<std::uint8_t>(kNoEchoCm - 1));
+// 0 is a failed reading (since 1.1), so a real echo is sent as at least 1 cm.
+std::uint8_t ToRangeCm(const SonarReading& r) {
+  if (r.failed) return kFailedReadingCm;
+  if (!r.range_m) return kNoEchoCm;
+  return std::clamp(Saturate<std::uint8_t>(*r.range_m * units::kCentimetresPerMetre),
+                    static_cast<std::uint8_t>(kFailedReadingCm + 1),
+                    static_cast<std::uint8_t>(kNoEchoCm - 1));
 }
 
 class Writer {
@@ -73,7 +76,7 @@ class Writer {
   // bearing 0.1 degree (int16), range cm (uint8, 255 = no echo), odometry pose.
   void Reading(const SonarReading& r) {
     I16(ToDecidegrees(r.bearing_rad));
-    U8(ToRangeCm(r.range_m));
+    U8(ToRangeCm(r));
     Pose(r.odom_pose);
   }
   std::vector<std::uint8_t> Take() { return std::move(bytes_); }
@@ -122,7 +125,11 @@ class Reader {
     SonarReading r;
     r.bearing_rad = FromDecidegrees(I16());
     const std::uint8_t cm = U8();
-    if (cm != kNoEchoCm) r.range_m = cm / units::kCentimetresPerMetre;
+    if (cm == kFailedReadingCm) {
+      r.failed = true;
+    } else if (cm != kNoEchoCm) {
+      r.range_m = cm / units::kCentimetresPerMetre;
+    }
     r.odom_pose = Pose();
     return r;
   }
@@ -211,6 +218,8 @@ std::vector<std::uint8_t> Encode(const Message& message) {
           for (const SonarReading& r : m.readings) w.Reading(r);
         } else if constexpr (std::is_same_v<T, Reading>) {
           w.Reading(m.reading);
+        } else if constexpr (std::is_same_v<T, BatteryReport>) {
+          w.U16(Saturate<std::uint16_t>(m.millivolts));
         } else {
           // Ack, GetPose, ReadingRequest, Stop: empty payloads.
           static_assert(std::is_empty_v<T>, "a message without fields");
@@ -318,6 +327,9 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       break;
     case MessageType::kStop:
       message = Stop{};
+      break;
+    case MessageType::kBatteryReport:
+      message = BatteryReport{r.U16()};
       break;
     default:
       return MakeError(ErrorCode::kProtocol, "unknown message type " +

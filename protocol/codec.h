@@ -16,6 +16,8 @@ namespace nxtmap::protocol {
 // Readings per SweepReadings frame: 3 + 3 x 13 = 42 payload bytes <= 48.
 inline constexpr std::size_t kMaxReadingsPerFrame = 3;
 inline constexpr std::uint8_t kNoEchoCm = 255;
+// A reading whose every ping failed (since protocol 1.1; a 1.0 peer is sent kNoEchoCm).
+inline constexpr std::uint8_t kFailedReadingCm = 0;
 
 // Whether Encode can represent `message`: counts and indices fit their bytes and a
 // SweepReadings holds at most kMaxReadingsPerFrame consistent readings. (Out-of-range

@@ -37,7 +37,7 @@ TEST(CodecTest, OffGridValuesRoundTripWithinWireResolution) {
     const Pose2 pose = MakePose(rng.Uniform(-50, 50), rng.Uniform(-50, 50), rng.Uniform(-4, 4));
     SonarReading reading;
     reading.bearing_rad = rng.Uniform(-3, 6);
-    reading.range_m = rng.Uniform(0, 2.5);
+    reading.range_m = rng.Uniform(0.005, 2.5);  // under 0.5 cm is sent as 1 cm (0 is "failed")
     reading.odom_pose = pose;
     const Message m = Reading{reading};
     Result<Message> back = Decode(MessageType::kReading, Encode(m));
@@ -65,12 +65,34 @@ TEST(CodecTest, NoEchoIs255OnTheWireAndNulloptInside) {
   EXPECT_FALSE(std::get<Reading>(*back).reading.range_m.has_value());
 }
 
+// Since 1.1: a failed reading is 0 on the wire, so a real echo, however near, is at least
+// 1 cm; both come back as they were sent.
+TEST(CodecTest, AFailedReadingIs0OnTheWireAndARealEchoAtLeast1Cm) {
+  SonarReading failed;
+  failed.failed = true;
+  std::vector<std::uint8_t> payload = Encode(Reading{failed});
+  EXPECT_EQ(payload[2], kFailedReadingCm);
+  Result<Message> back = Decode(MessageType::kReading, payload);
+  ASSERT_TRUE(back.ok());
+  EXPECT_TRUE(std::get<Reading>(*back).reading.failed);
+  EXPECT_FALSE(std::get<Reading>(*back).reading.range_m.has_value());
+
+  SonarReading near;
+  near.range_m = 0.002;
+  payload = Encode(Reading{near});
+  EXPECT_EQ(payload[2], 1);
+  back = Decode(MessageType::kReading, payload);
+  ASSERT_TRUE(back.ok());
+  EXPECT_FALSE(std::get<Reading>(*back).reading.failed);
+  EXPECT_DOUBLE_EQ(*std::get<Reading>(*back).reading.range_m, 0.01);
+}
+
 TEST(CodecTest, FarRangesSaturateBelowNoEcho) {
   SonarReading r;
   r.range_m = 7.0;
   EXPECT_EQ(Encode(Reading{r})[2], 254);
-  r.range_m = -1.0;
-  EXPECT_EQ(Encode(Reading{r})[2], 0);
+  r.range_m = -1.0;  // a real echo is at least 1 cm: 0 means a failed reading
+  EXPECT_EQ(Encode(Reading{r})[2], 1);
 }
 
 TEST(CodecTest, MinusHalfTurnIsSentAsPlusHalfTurn) {
@@ -166,7 +188,9 @@ TEST(MessagesTest, TypesNamesAndReliability) {
     const MessageType t = TypeOf(m);
     EXPECT_EQ(ToMessageType(static_cast<std::uint8_t>(t)), t);
     EXPECT_STRNE(ToString(t), "UNKNOWN");
-    const bool best_effort = t == MessageType::kHeartbeat || t == MessageType::kAck;
+    const bool best_effort = t == MessageType::kHeartbeat || t == MessageType::kAck ||
+                             t == MessageType::kBatteryReport;
+    EXPECT_EQ(IsStatusReport(t), t == MessageType::kBatteryReport) << ToString(t);
     EXPECT_EQ(IsReliable(t), !best_effort) << ToString(t);
   }
   EXPECT_FALSE(ToMessageType(0x00));

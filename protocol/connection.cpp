@@ -102,7 +102,12 @@ struct Connection::Impl {
     } else if (order == SeqOrder::kRepeat && h.retransmit()) {
       return Status::Ok();  // a best-effort frame sent twice: nothing new in it
     }
-    if (message && *type != MessageType::kAck) inbox.push_back(std::move(*message));
+    if (!message || *type == MessageType::kAck) return Status::Ok();
+    if (status_handler && IsStatusReport(*type)) {
+      status_handler(*message);
+    } else {
+      inbox.push_back(std::move(*message));
+    }
     return Status::Ok();
   }
 
@@ -209,6 +214,7 @@ struct Connection::Impl {
   std::deque<Message> inbox;
   LinkStats stats;
   FrameTap tap;
+  std::function<void(const Message&)> status_handler;
   std::array<std::uint8_t, kReadChunk> read_buffer{};
 };
 
@@ -241,6 +247,10 @@ LinkState Connection::state() const { return impl_->monitor.State(impl_->clock.N
 const LinkStats& Connection::stats() const { return impl_->stats; }
 
 void Connection::SetFrameTap(FrameTap tap) { impl_->tap = std::move(tap); }
+
+void Connection::SetStatusHandler(std::function<void(const Message&)> handler) {
+  impl_->status_handler = std::move(handler);
+}
 
 TimePoint Connection::now() const { return impl_->clock.Now(); }
 

@@ -82,6 +82,11 @@ class Connection {
   // Processes whatever input is ready without waiting; sends a heartbeat if due.
   Status Poll();
 
+  // Where status reports (IsStatusReport: BATTERY_REPORT) go as they arrive, instead of to
+  // Receive: they answer no command, so a caller waiting for a reply never sees them.
+  // Without a handler they are delivered to Receive like any message.
+  void SetStatusHandler(std::function<void(const Message&)> handler);
+
   LinkState state() const;
   const LinkStats& stats() const;
 

@@ -63,12 +63,12 @@ TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
   ASSERT_TRUE(refusal.has_value());
   EXPECT_TRUE(hello_acked);
   EXPECT_EQ(refusal->kind, ErrorKind::kVersionMismatch);
-  EXPECT_NE(refusal->text.find("1.0"), std::string::npos) << refusal->text;
+  EXPECT_NE(refusal->text.find("1.1"), std::string::npos) << refusal->text;
   EXPECT_NE(refusal->text.find("2.3"), std::string::npos) << refusal->text;
   ASSERT_FALSE(robot_result.ok());
   EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
   EXPECT_NE(robot_result.error().message.find("2.3"), std::string::npos);
-  EXPECT_NE(robot_result.error().message.find("1.0"), std::string::npos);
+  EXPECT_NE(robot_result.error().message.find("1.1"), std::string::npos);
   EXPECT_EQ(robot_result.error().message.find("not acknowledged"), std::string::npos)
       << robot_result.error().message;
 }
@@ -89,7 +89,7 @@ TEST(ConnectionTest, ServerNamesBothVersionsWhenRefused) {
   robot_thread.join();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(r.error().message.find("1.0"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("1.1"), std::string::npos) << r.error().message;
   EXPECT_NE(r.error().message.find("3.1"), std::string::npos) << r.error().message;
   ASSERT_FALSE(robot_result.ok());
   EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);

@@ -21,6 +21,7 @@ const char* ToString(MessageType type) {
     case MessageType::kReadingRequest: return "READING_REQUEST";
     case MessageType::kReading: return "READING";
     case MessageType::kStop: return "STOP";
+    case MessageType::kBatteryReport: return "BATTERY_REPORT";
   }
   return "UNKNOWN";
 }
@@ -54,6 +55,7 @@ std::optional<MessageType> ToMessageType(std::uint8_t id) {
     case MessageType::kReadingRequest:
     case MessageType::kReading:
     case MessageType::kStop:
+    case MessageType::kBatteryReport:
       return static_cast<MessageType>(id);
   }
   return std::nullopt;
@@ -77,6 +79,7 @@ MessageType TypeOf(const Message& message) {
         else if constexpr (std::is_same_v<T, SweepReadings>) return MessageType::kSweepReadings;
         else if constexpr (std::is_same_v<T, ReadingRequest>) return MessageType::kReadingRequest;
         else if constexpr (std::is_same_v<T, Reading>) return MessageType::kReading;
+        else if constexpr (std::is_same_v<T, BatteryReport>) return MessageType::kBatteryReport;
         else {
           static_assert(std::is_same_v<T, Stop>, "every Message alternative has a type");
           return MessageType::kStop;
@@ -86,8 +89,11 @@ MessageType TypeOf(const Message& message) {
 }
 
 bool IsReliable(MessageType type) {
-  return type != MessageType::kHeartbeat && type != MessageType::kAck;
+  return type != MessageType::kHeartbeat && type != MessageType::kAck &&
+         type != MessageType::kBatteryReport;
 }
+
+bool IsStatusReport(MessageType type) { return type == MessageType::kBatteryReport; }
 
 bool IsCommand(MessageType type) {
   switch (type) {

@@ -23,7 +23,7 @@
 namespace nxtmap::protocol {
 
 inline constexpr std::uint8_t kProtocolMajor = 1;
-inline constexpr std::uint8_t kProtocolMinor = 0;
+inline constexpr std::uint8_t kProtocolMinor = 1;  // 1.1: BATTERY_REPORT, failed readings
 inline constexpr std::size_t kMaxNameLength = 16;        // bytes of a robot/server name
 inline constexpr std::size_t kMaxErrorTextLength = 40;   // bytes of an Error's text
 
@@ -43,6 +43,7 @@ enum class MessageType : std::uint8_t {
   kReadingRequest = 0x17,
   kReading = 0x18,
   kStop = 0x19,
+  kBatteryReport = 0x1A,
 };
 
 // The names used in the spec and in errors: "HELLO", "MOVE_TO", ...
@@ -164,15 +165,26 @@ struct Stop {
   friend bool operator==(const Stop&, const Stop&) = default;
 };
 
+// Robot -> server, unsolicited and best-effort (since 1.1): the brick's battery, sent after
+// the handshake and then every 30 s. Not a reply: receivers set it aside (Connection's
+// status handler) and never take it for the answer to a command.
+struct BatteryReport {
+  int millivolts = 0;
+  friend bool operator==(const BatteryReport&, const BatteryReport&) = default;
+};
+
 using Message = std::variant<Hello, HelloAck, Heartbeat, Ack, ErrorMessage, MoveTo, MoveResult,
                              GetPose, PoseReport, SetPose, SweepRequest, SweepReadings,
-                             ReadingRequest, Reading, Stop>;
+                             ReadingRequest, Reading, Stop, BatteryReport>;
 
 MessageType TypeOf(const Message& message);
 
 // Commands and replies are sent reliably (acknowledged, retransmitted); heartbeats and
 // bare acks are not.
 bool IsReliable(MessageType type);
+
+// A status report: news from the robot that answers no command (BATTERY_REPORT).
+bool IsStatusReport(MessageType type);
 
 // A command: what the server asks of the robot (MOVE_TO, GET_POSE, SET_POSE, SWEEP_REQUEST,
 // READING_REQUEST, STOP), each answered by its reply (protocol/README.md, "Messages").

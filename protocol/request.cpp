@@ -40,7 +40,7 @@ Result<Message> NextReply(Connection& connection, TimePoint deadline, const std:
       if (connection.now() >= deadline) return MakeError(ErrorCode::kTimeout, "no " + awaited);
       continue;  // one slice of a cancellable wait passed
     }
-    if (std::holds_alternative<Heartbeat>(**got)) continue;
+    if (std::holds_alternative<Heartbeat>(**got) || IsStatusReport(TypeOf(**got))) continue;
     return std::move(**got);
   }
 }

@@ -121,9 +121,9 @@ TEST(SpecVectorsTest, ReadmeStatesThePinnedConstants) {
   EXPECT_EQ(kCrc16Check, 0x29B1);
   EXPECT_NE(readme.find("**58 bytes**"), std::string::npos);
   EXPECT_EQ(kMaxEncodedFrameSize, 58u);
-  EXPECT_NE(readme.find("version 1.0"), std::string::npos);
+  EXPECT_NE(readme.find("version 1.1"), std::string::npos);
   EXPECT_EQ(kProtocolMajor, 1);
-  EXPECT_EQ(kProtocolMinor, 0);
+  EXPECT_EQ(kProtocolMinor, 1);
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ inline SonarReading WireReading(int bearing_ddeg, std::optional<int> range_cm, P
 // README's test vectors.
 inline std::vector<Message> SampleMessages() {
   HelloAck hello_ack;
+  hello_ack.minor = 0;  // the README's vector is a 1.0 robot's
   hello_ack.name = "nxt-1";
   hello_ack.capabilities.wheel_diameter_m = Mm(56);
   hello_ack.capabilities.track_width_m = Mm(120);
@@ -61,6 +62,7 @@ inline std::vector<Message> SampleMessages() {
       ReadingRequest{},
       Reading{WireReading(0, 42, WirePose(10, 20, 30))},
       Stop{},
+      BatteryReport{7940},
   };
 }
 

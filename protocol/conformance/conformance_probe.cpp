@@ -46,6 +46,11 @@ void Probe::Note(const RawFrame& frame) {
   }
   if (frame.repeat || !frame.message) return;
   if (std::holds_alternative<protocol::Heartbeat>(*frame.message)) return;
+  // A status report (BATTERY_REPORT, since 1.1) answers no command: set aside.
+  if (protocol::IsStatusReport(protocol::TypeOf(*frame.message))) {
+    status_reports_.push_back(*frame.message);
+    return;
+  }
   inbox_.push_back(*frame.message);
 }
 

@@ -54,6 +54,8 @@ class Probe {
   void ResetAcks(std::uint8_t seq) { acks_[seq] = 0; }
   // Every valid ACK frame seen had an empty payload, no ACK_REQUESTED, and HAS_ACK.
   const std::string& ack_format_violation() const { return ack_violation_; }
+  // The status reports (BATTERY_REPORT) the robot sent so far, in order.
+  const std::vector<protocol::Message>& status_reports() const { return status_reports_; }
 
  private:
   // Reads one frame into the inbox / ack counts; false on timeout.
@@ -63,6 +65,7 @@ class Probe {
   RawLink& link_;
   Duration reply_timeout_;
   std::deque<protocol::Message> inbox_;
+  std::vector<protocol::Message> status_reports_;
   std::array<int, 256> acks_{};
   std::string ack_violation_;
 };

@@ -29,6 +29,9 @@ if(BUILD_TESTING)
     SOURCES command_loop_test.cpp move_executor_test.cpp sweep_executor_test.cpp
             serving_stream_test.cpp
     LIBS nxtmap_robot)
+  nxtmap_add_test(NAME move_latency_test
+    SOURCES move_executor_latency_test.cpp
+    LIBS nxtmap_robot nxtmap_nxt nxtmap_virtual_nxt)
   nxtmap_add_test(NAME robot_driver_test
     SOURCES sim_driver_test.cpp robot_config_test.cpp
     LIBS nxtmap_robot_drivers)

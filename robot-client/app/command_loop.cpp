@@ -34,6 +34,7 @@ Status Validate(const RobotOptions& o) {
   if (o.idle_wait.count() < 0) return bad("idle wait: must not be negative");
   if (o.motion_poll.count() < 0) return bad("motion poll: must not be negative");
   if (o.keep_alive_interval.count() <= 0) return bad("keep-alive interval: must be positive");
+  if (o.battery_interval.count() <= 0) return bad("battery interval: must be positive");
   if (o.capabilities.max_sweep_count < 1) return bad("max sweep count: must be at least 1");
   return Validate(o.sonar);
 }
@@ -51,7 +52,8 @@ CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardwar
       sweep_(hardware.drive, reader_),
       last_heard_(link_clock.Now()),
       last_keep_alive_(link_clock.Now()),
-      set_busy_hook_(hardware.set_busy_hook) {
+      set_busy_hook_(hardware.set_busy_hook),
+      battery_mv_(hardware.battery_mv) {
   NXTMAP_CHECK(Validate(options_).ok(), "CommandLoop needs validated RobotOptions");
   if (set_busy_hook_) set_busy_hook_([this] { ServeLinkWhileBusy(); });
 }
@@ -131,6 +133,7 @@ Status CommandLoop::Step() {
           if (status) status = Reply(reply);
         }
       }
+      if (status) status = MaybeReportBattery();
       if (status && message->has_value()) status = Handle(**message);
       if (status) status = AdvanceMotion();
       if (status) status = CheckWatchdog();
@@ -154,8 +157,10 @@ Status CommandLoop::TryHandshake() {
       protocol::AcceptHandshake(connection_, MakeHelloAck(), options_.idle_wait);
   if (hello) {
     handshaken_ = true;
+    server_minor_ = hello->minor;
     frames_seen_ = connection_.stats().frames_received;
     last_heard_ = clock_.Now();
+    next_battery_report_ = clock_.Now();
     return Status::Ok();
   }
   // No Hello yet, or one of the wrong version (already refused with an Error): keep
@@ -213,7 +218,7 @@ Status CommandLoop::Handle(const Message& message) {
           if (busy()) return ReplyError(ErrorKind::kBusy, "READING_REQUEST while moving");
           Result<SonarReading> reading = reader_.Take();
           if (!reading) return ReplyError(ErrorKind::kHardware, reading.error().message);
-          return Reply(protocol::Reading{*reading});
+          return Reply(protocol::Reading{ForServer(*reading)});
         } else if constexpr (std::is_same_v<T, protocol::Stop>) {
           return HandleStop();
         } else {
@@ -233,6 +238,7 @@ Status CommandLoop::HandleHello(const protocol::Hello& hello) {
                                                        std::to_string(protocol::kProtocolMajor) +
                                                        ", server " + std::to_string(hello.major));
   }
+  server_minor_ = hello.minor;
   return Reply(MakeHelloAck());
 }
 
@@ -315,8 +321,26 @@ Status CommandLoop::ReplyMove() {
   return Reply(*move_.result());
 }
 
+SonarReading CommandLoop::ForServer(SonarReading reading) const {
+  if (server_minor_ < 1) reading.failed = false;  // range_m is nullopt: "no echo"
+  return reading;
+}
+
+Status CommandLoop::MaybeReportBattery() {
+  if (!battery_mv_ || server_minor_ < 1 || clock_.Now() < next_battery_report_) {
+    return Status::Ok();
+  }
+  next_battery_report_ = clock_.Now() + options_.battery_interval;
+  Result<int> mv = battery_mv_();
+  // A battery that cannot be read now is read again next time; the link carries on.
+  if (!mv) return Status::Ok();
+  return Reply(protocol::BatteryReport{*mv});
+}
+
 Status CommandLoop::ReplySweep() {
-  for (const protocol::SweepReadings& frame : protocol::SplitSweep(sweep_.readings())) {
+  std::vector<SonarReading> readings;
+  for (const SonarReading& r : sweep_.readings()) readings.push_back(ForServer(r));
+  for (const protocol::SweepReadings& frame : protocol::SplitSweep(readings)) {
     if (Status s = Reply(frame); !s) return s;
   }
   return Status::Ok();

@@ -43,6 +43,8 @@ struct RobotHardware {
   // filtered reading is seconds of telegrams) takes a hook here and runs it while it waits
   // (serving_stream.h); the loop serves the server's link from it. Empty: steps are short.
   std::function<void(std::function<void()>)> set_busy_hook;
+  // The battery's voltage in millivolts (the NXT: GETBATTERYLEVEL); empty: not known.
+  std::function<Result<int>()> battery_mv;
 };
 
 struct RobotOptions {
@@ -63,6 +65,9 @@ struct RobotOptions {
   // new connection (a server gone without closing its end: Bluetooth out of range). Well
   // past the protocol's 5 s "lost", so a server busy mapping is not dropped. Zero: never.
   std::chrono::milliseconds give_up_after{30000};
+  // How often the battery is reported to the server (BATTERY_REPORT), besides once right
+  // after the handshake.
+  std::chrono::milliseconds battery_interval{30000};
 };
 
 // Refuses out-of-range options with a message naming the option.
@@ -117,6 +122,10 @@ class CommandLoop {
   void ServeLinkWhileBusy();
   // Notes a valid frame from the server, if one came since the last look.
   void NoteHeard();
+  // Sends BATTERY_REPORT when one is due and the server speaks 1.1 or later.
+  Status MaybeReportBattery();
+  // A reading as this server understands it: a failed one is "no echo" to a 1.0 server.
+  SonarReading ForServer(SonarReading reading) const;
 
   protocol::Connection& connection_;
   Drive& drive_;
@@ -137,6 +146,9 @@ class CommandLoop {
   bool defer_replies_ = false;
   std::array<int, 256> executed_{};
   std::function<void(std::function<void()>)> set_busy_hook_;
+  std::function<Result<int>()> battery_mv_;
+  std::uint8_t server_minor_ = 0;
+  TimePoint next_battery_report_;
   bool serving_link_ = false;
   // Commands delivered while the hardware was busy, handled one a Step in arrival order.
   std::deque<protocol::Message> inbox_;

@@ -34,8 +34,8 @@ class CommandLoopTest : public ::testing::Test {
     robot_thread_ = std::thread([this] {
       protocol::Connection connection(*robot_end_, link_clock_);
       RangeSensor& sensor = sensor_override_ != nullptr ? *sensor_override_ : *sonar_;
-      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_}, link_clock_,
-                       options_);
+      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_, battery_mv_},
+                       link_clock_, options_);
       while (!stop_.load()) {
         if (!loop.Step()) break;
       }
@@ -86,6 +86,7 @@ class CommandLoopTest : public ::testing::Test {
   // Set before StartRobot: a sensor in place of sonar_, and the hardware's busy hook.
   RangeSensor* sensor_override_ = nullptr;
   std::function<void(std::function<void()>)> set_busy_hook_;
+  std::function<Result<int>()> battery_mv_;
   std::atomic<bool> stop_{false};
   std::thread robot_thread_;
   int executed_moves_ = -1;
@@ -222,7 +223,7 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
     options.motion_poll = 20ms;
     options.give_up_after = 0ms;
     protocol::Connection connection(*robot_end, clock);
-    CommandLoop loop(connection, {drive, sonar, clock, {}, {}}, clock, options);
+    CommandLoop loop(connection, {drive, sonar, clock, {}, {}, {}}, clock, options);
     bool reported = false;
     while (!stop.load()) {
       if (!loop.Step()) break;

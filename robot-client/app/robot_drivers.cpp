@@ -40,7 +40,12 @@ class NxtDriver final : public RobotDriver {
   RobotHardware hardware() override {
     // The brick switches itself off after its sleep time unless kept alive (docs/nxt.md).
     return {*drive_, *sonar_, clock_, [this] { return brick_.KeepAliveNoReply(); },
-            [this](std::function<void()> hook) { stream_->SetHook(std::move(hook)); }};
+            [this](std::function<void()> hook) { stream_->SetHook(std::move(hook)); },
+            [this]() -> Result<int> {
+              Result<std::uint16_t> mv = brick_.BatteryMillivolts();
+              if (!mv) return mv.error();
+              return static_cast<int>(*mv);
+            }};
   }
 
   void Describe(protocol::Capabilities& capabilities) const override {

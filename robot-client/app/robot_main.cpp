@@ -120,6 +120,9 @@ int main(int argc, char** argv) {
   host.robot.move.stop_distance_m = stop_distance_m;
   host.robot.watchdog = std::chrono::milliseconds(watchdog_ms);
   host.robot.capabilities.can_move = !bench;
+  // The simulator answers at once: with no link latency to make up for, predicting the
+  // stop from noisy range deltas would only add false stops (move_executor.h).
+  host.robot.move.predict_stop = driver.driver != "sim";
 
   Result<std::unique_ptr<robot::RobotDriver>> made = robot::MakeDriver(driver);
   if (!made) return Fail(made.error().ToString());

@@ -28,7 +28,10 @@ SimDriver::SimDriver(world::World world, const DriverOptions& options)
       drive_(body_, *clock_, options.sim.drive),
       sonar_(body_, sonar_options_, sonar_rng_, Pose2{}, clock_, options.sim.ping_duration_s) {}
 
-RobotHardware SimDriver::hardware() { return {drive_, sonar_, *clock_, {}, {}}; }
+RobotHardware SimDriver::hardware() {
+  // The simulated robot's six AA cells stay as fresh as the virtual brick's default.
+  return {drive_, sonar_, *clock_, {}, {}, [] { return Result<int>(kSimBatteryMillivolts); }};
+}
 
 void SimDriver::Describe(protocol::Capabilities& capabilities) const {
   capabilities.sonar_range_m = sonar_options_.max_range_m;

@@ -22,6 +22,10 @@
 
 namespace nxtmap::robot {
 
+// The battery the simulated robot reports (BATTERY_REPORT): six fresh AA cells, as the
+// virtual brick's default.
+inline constexpr int kSimBatteryMillivolts = 8100;
+
 class SimDriver final : public RobotDriver {
  public:
   // Uses options.seed, realtime, speed, truth_log and sim (the simulator's options);

@@ -23,7 +23,12 @@ Result<SonarReading> SonarReader::Take() {
   Result<Pose2> pose = drive_.OdometryPose();
   if (!pose) return pose.error();
   Result<std::optional<double>> range = filtered_.Ping();
-  if (!range) return range.error();
+  if (!range) {
+    // A brick that is gone ends the command; a sensor that failed every ping of this
+    // reading (I2C errors, timeouts) gives a failed reading, and the sweep goes on.
+    if (range.error().code == ErrorCode::kDisconnected) return range.error();
+    return SonarReading{options_.bearing_rad, std::nullopt, *pose, /*failed=*/true};
+  }
   return SonarReading{options_.bearing_rad, *range, *pose};
 }
 

@@ -25,7 +25,9 @@ class SonarReader {
   // Aborts on invalid options (validate them where they are loaded).
   SonarReader(RangeSensor& sensor, Drive& drive, SonarReaderOptions options);
 
-  // Pings options.filter.pings times, filters, and stamps the odometry pose.
+  // Pings options.filter.pings times, filters, and stamps the odometry pose. A reading
+  // whose every ping failed is returned with `failed` set; only a sensor that is gone
+  // (kDisconnected) is an error.
   Result<SonarReading> Take();
 
  private:

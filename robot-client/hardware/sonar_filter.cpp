@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "common/check.h"
@@ -54,10 +55,21 @@ FilteredRangeSensor::FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions 
 Result<std::optional<double>> FilteredRangeSensor::Ping() {
   std::vector<std::optional<double>> pings;
   pings.reserve(static_cast<std::size_t>(options_.pings));
+  last_failed_pings_ = 0;
+  Error last;
   for (int i = 0; i < options_.pings; ++i) {
     auto ping = inner_.Ping();
-    if (!ping.ok()) return ping.error();
-    pings.push_back(*ping);
+    if (ping.ok()) {
+      pings.push_back(*ping);
+      continue;
+    }
+    ++last_failed_pings_;
+    last = ping.error();
+    if (last.code == ErrorCode::kDisconnected) return last;
+  }
+  if (pings.empty()) {
+    return MakeError(last.code, "all " + std::to_string(options_.pings) +
+                                    " pings of the reading failed, the last: " + last.message);
   }
   return FilterPings(pings, options_);
 }

@@ -26,17 +26,25 @@ struct SonarFilterOptions {
 std::optional<double> FilterPings(std::span<const std::optional<double>> pings,
                                   const SonarFilterOptions& options);
 
-// A RangeSensor that pings `inner` options.pings times and filters. An error from `inner`
-// is returned at once.
+// A RangeSensor that pings `inner` options.pings times and filters. A ping that fails (an
+// error from `inner`, e.g. an I2C fault the NXT driver could not retry away) is left out
+// and the pings that answered are filtered as above, min_echo_fraction counting those
+// only. The reading fails only when every ping failed (the last ping's error, its code
+// kept), or at once when `inner` reports kDisconnected (the link is gone, the rest would
+// fail too).
 class FilteredRangeSensor final : public RangeSensor {
  public:
   // Aborts (NXTMAP_CHECK) on invalid options; validate them where they are loaded.
   FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions options);
   Result<std::optional<double>> Ping() override;
 
+  // How many pings of the last Ping() failed (0 before the first).
+  int last_failed_pings() const { return last_failed_pings_; }
+
  private:
   RangeSensor& inner_;
   SonarFilterOptions options_;
+  int last_failed_pings_ = 0;
 };
 
 // Ok when `options` are valid, else kInvalidArgument saying what is wrong ("pings must be

@@ -114,16 +114,71 @@ TEST(FilteredRangeSensorTest, NoEchoThroughTheDecorator) {
   EXPECT_FALSE(r->has_value());
 }
 
-TEST(FilteredRangeSensorTest, AnInnerErrorIsReturnedAtOnce) {
-  ScriptedSensor inner({std::optional<double>(0.3), MakeError(ErrorCode::kTimeout, "no reply"),
-                        std::optional<double>(0.3)});
+using Script = std::deque<Result<std::optional<double>>>;
+
+Result<std::optional<double>> Echo(double range_m) { return std::optional<double>(range_m); }
+Result<std::optional<double>> Fault(ErrorCode code = ErrorCode::kDevice) {
+  return MakeError(code, "ultrasonic sensor on port 4: 3 tries failed, the last: NXT LSREAD "
+                         "failed: communication bus error (status 0xDD)");
+}
+
+TEST(FilteredRangeSensorTest, FailedPingsAreLeftOutAndTheRestFiltered) {
+  // 0.40 is out of character among the answered pings, as without the failures.
+  ScriptedSensor inner({Echo(0.20), Fault(), Echo(0.22), Echo(0.24), Fault(ErrorCode::kTimeout),
+                        Echo(0.40)});
+  SonarFilterOptions options;
+  options.pings = 6;
+  FilteredRangeSensor filtered(inner, options);
+  const auto r = filtered.Ping();
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  ASSERT_TRUE(r->has_value());
+  EXPECT_NEAR(**r, 0.22, 1e-12);
+  EXPECT_EQ(inner.pings, 6);
+  EXPECT_EQ(filtered.last_failed_pings(), 2);
+}
+
+TEST(FilteredRangeSensorTest, EchoFractionCountsTheAnsweredPingsOnly) {
+  // 2 of 3 answers are echoes (>= 0.5), though only 2 of the 5 pings.
+  ScriptedSensor inner({Fault(), Echo(0.3), std::optional<double>(), Fault(), Echo(0.32)});
+  FilteredRangeSensor filtered(inner, SonarFilterOptions{});
+  const auto r = filtered.Ping();
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r->has_value());
+  EXPECT_NEAR(**r, 0.31, 1e-12);
+  EXPECT_EQ(filtered.last_failed_pings(), 2);
+}
+
+TEST(FilteredRangeSensorTest, OnlyAReadingWhosePingsAllFailIsAnError) {
+  ScriptedSensor inner({Fault(), Fault(), Fault(ErrorCode::kTimeout), Echo(0.3), Fault(),
+                        Fault()});
   SonarFilterOptions options;
   options.pings = 3;
   FilteredRangeSensor filtered(inner, options);
   const auto r = filtered.Ping();
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ErrorCode::kTimeout);
+  EXPECT_EQ(r.error().code, ErrorCode::kTimeout);  // the last ping's
+  EXPECT_EQ(r.error().message, "all 3 pings of the reading failed, the last: ultrasonic sensor "
+                               "on port 4: 3 tries failed, the last: NXT LSREAD failed: "
+                               "communication bus error (status 0xDD)");
+  EXPECT_EQ(filtered.last_failed_pings(), 3);
+  // The next reading starts afresh: one ping of three answered.
+  const auto next = filtered.Ping();
+  ASSERT_TRUE(next.ok());
+  ASSERT_TRUE(next->has_value());
+  EXPECT_NEAR(**next, 0.3, 1e-12);
+  EXPECT_EQ(filtered.last_failed_pings(), 2);
+}
+
+TEST(FilteredRangeSensorTest, ALinkThatWentAwayEndsTheReadingAtOnce) {
+  ScriptedSensor inner({Echo(0.3), Fault(ErrorCode::kDisconnected), Echo(0.3)});
+  SonarFilterOptions options;
+  options.pings = 3;
+  FilteredRangeSensor filtered(inner, options);
+  const auto r = filtered.Ping();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kDisconnected);
   EXPECT_EQ(inner.pings, 2);
+  EXPECT_EQ(filtered.last_failed_pings(), 1);
 }
 
 }  // namespace

@@ -124,6 +124,10 @@ Result<bool> NxtBrick::LsWrite(const LsWriteRequest& request) {
   return true;
 }
 
+Status NxtBrick::LsWriteNoReply(const LsWriteRequest& request) {
+  return Send(EncodeLsWrite(request, ReplyMode::kNotWanted));
+}
+
 Result<std::optional<std::uint8_t>> NxtBrick::LsGetStatus(std::uint8_t port) {
   auto r = Transact(EncodeLsGetStatus(port));
   if (!r) return r.error();

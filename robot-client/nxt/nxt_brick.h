@@ -52,6 +52,10 @@ class NxtBrick {
   // false: not started, the channel is busy or its data not valid yet (status 0xE0, e.g.
   // right after SETINPUTMODE, or "too fast for the I2C bus"): try again later.
   Result<bool> LsWrite(const LsWriteRequest& request);
+  // LSWRITE as a no-reply telegram (0x80), as leJOS sends it (docs/nxt.md §1.8): it skips
+  // the ~30 ms turnaround but says nothing of whether the transaction started; the LSREAD
+  // (or LSGETSTATUS) that follows tells (0xE0, or fewer bytes than asked for).
+  Status LsWriteNoReply(const LsWriteRequest& request);
   // Bytes ready to read, or nullopt while the transaction is pending (status 0x20).
   Result<std::optional<std::uint8_t>> LsGetStatus(std::uint8_t port);
   // The bytes read (consuming the brick's buffer), or nullopt while pending.

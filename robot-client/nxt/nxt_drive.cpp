@@ -1,13 +1,17 @@
 #include "robot-client/nxt/nxt_drive.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <optional>
 
 namespace nxtmap::nxt {
 namespace {
 
 constexpr double kDegreesPerTurn = 360.0;
 constexpr std::uint8_t kDriveMode = kModeMotorOn | kModeBrake | kModeRegulated;
+constexpr double kMinMotionDeg = 0.5;  // a wheel motion under half a degree is none
+// Readings on a clock that stands still are still ordered.
+constexpr Duration kFrozenClockStep = std::chrono::microseconds(1);
 
 // Counts turned from `from` to `to`, across an int32 wrap.
 double CountDelta(std::int32_t from, std::int32_t to) {
@@ -25,6 +29,7 @@ Status ValidateNxtDriveConfig(const NxtDriveConfig& c) {
   if (!(c.track_width_m > 0.0)) return InvalidArgument("track_width_m must be > 0");
   if (c.travel_power < 1 || c.travel_power > 100) return InvalidArgument("travel_power must be in [1, 100]");
   if (c.rotate_power < 1 || c.rotate_power > 100) return InvalidArgument("rotate_power must be in [1, 100]");
+  if (c.approach_power < 1 || c.approach_power > 100) return InvalidArgument("approach_power must be in [1, 100]");
   if (c.stall_timeout <= Duration::zero()) return InvalidArgument("stall_timeout must be > 0");
   return Status::Ok();
 }
@@ -39,29 +44,41 @@ Result<std::unique_ptr<NxtDrive>> NxtDrive::Create(NxtBrick& brick, Clock& clock
     return InvalidArgument("NXT drive config: " + valid.error().message);
   }
   std::unique_ptr<NxtDrive> drive(new NxtDrive(brick, clock, config));
-  auto left = brick.GetOutputState(config.left_port);
-  if (!left) return left.error();
-  auto right = brick.GetOutputState(config.right_port);
-  if (!right) return right.error();
-  drive->left_ = *left;
-  drive->right_ = *right;
+  for (Wheel& w : drive->wheels_) {
+    auto state = brick.GetOutputState(w.port);
+    if (!state) return state.error();
+    w.state = *state;
+  }
   return drive;
 }
 
 NxtDrive::NxtDrive(NxtBrick& brick, Clock& clock, NxtDriveConfig config)
-    : brick_(brick), clock_(clock), config_(config) {}
+    : brick_(brick), clock_(clock), config_(config), last_stamp_(clock.Now()) {
+  wheels_[0].port = config_.left_port;
+  wheels_[1].port = config_.right_port;
+}
 
 Status NxtDrive::Poll() {
-  auto left = brick_.GetOutputState(config_.left_port);
-  if (!left) return left.error();
-  auto right = brick_.GetOutputState(config_.right_port);
-  if (!right) return right.error();
+  std::array<OutputState, 2> read;
+  std::array<TimePoint, 2> stamps;
+  Duration round_trips = Duration::zero();
+  for (std::size_t i = 0; i < wheels_.size(); ++i) {
+    const TimePoint asked = clock_.Now();
+    auto state = brick_.GetOutputState(wheels_[i].port);
+    if (!state) return state.error();
+    round_trips += clock_.Now() - asked;
+    read[i] = *state;
+    stamps[i] = last_stamp_ = std::max(clock_.Now(), last_stamp_ + kFrozenClockStep);
+  }
+  timing_.round_trip = round_trips / 2;
+  // The interval the loop polls at, without this drive's own waits.
+  if (moving_) timing_.poll_interval = stamps[0] - wheels_[0].stamp - waited_;
+  waited_ = Duration::zero();
   const double sign = config_.reversed ? -1.0 : 1.0;
   const double metres_per_degree = kPi * config_.wheel_diameter_m / kDegreesPerTurn;
-  const double dl = sign * CountDelta(left_.tacho_count, left->tacho_count) * metres_per_degree;
-  const double dr = sign * CountDelta(right_.tacho_count, right->tacho_count) * metres_per_degree;
-  left_ = *left;
-  right_ = *right;
+  const double dl = sign * CountDelta(wheels_[0].state.tacho_count, read[0].tacho_count) * metres_per_degree;
+  const double dr = sign * CountDelta(wheels_[1].state.tacho_count, read[1].tacho_count) * metres_per_degree;
+  for (std::size_t i = 0; i < wheels_.size(); ++i) wheels_[i].Read(read[i], stamps[i]);
   // Differential-drive dead reckoning, the chord taken at the mid-step heading.
   const double ds = 0.5 * (dl + dr);
   const double dtheta = (dr - dl) / config_.track_width_m;
@@ -71,34 +88,80 @@ Status NxtDrive::Poll() {
   return Status::Ok();
 }
 
+void NxtDrive::WaitUntil(TimePoint t) {
+  const Duration wait = t - clock_.Now();
+  if (wait <= Duration::zero()) return;
+  clock_.SleepFor(wait);
+  waited_ += wait;
+}
+
+Status NxtDrive::Command(Wheel& w, int power, bool timed) {
+  // Running forever (limit 0), never to a limit: its goal is cumulative (docs/nxt.md §1.4).
+  // Power 0 is nxt-python's brake: the firmware holds the wheel where it is.
+  const SetOutputStateRequest r{w.port, static_cast<std::int8_t>(w.direction * power), kDriveMode,
+                                kRegulationMotorSpeed, 0, kRunStateRunning, 0};
+  const TimePoint sent = std::max(clock_.Now(), last_stamp_);
+  if (auto s = brick_.SetOutputState(r, ReplyMode::kNotWanted); !s) return s;
+  send_cost_ = clock_.Now() - sent;
+  if (power == 0) {
+    w.phase = Phase::kBraked;
+    w.readings_since_brake = 0;
+    w.brake = {timed, static_cast<double>(w.state.tacho_count), SpeedDegPerS(timing_, w.power),
+               w.stamp, sent};
+  }
+  w.power = power;
+  w.span_open = false;
+  w.pending = {};
+  return Status::Ok();
+}
+
 Status NxtDrive::StartMotion(double left_degrees, double right_degrees, int power) {
   if (moving_) {
     if (auto braked = Brake(); !braked) return braked;
   }
   if (auto polled = Poll(); !polled) return polled;
   last_stalled_ = false;
-  const auto left_limit = static_cast<std::uint32_t>(std::lround(std::abs(left_degrees)));
-  const auto right_limit = static_cast<std::uint32_t>(std::lround(std::abs(right_degrees)));
-  // A tacho limit of 0 would run forever: a motion under half a degree is no motion.
-  if (left_limit == 0 && right_limit == 0) return Status::Ok();
-  const int sign = config_.reversed ? -1 : 1;
-  auto command = [&](std::uint8_t port, double degrees, std::uint32_t limit) {
-    SetOutputStateRequest r;
-    r.port = port;
-    r.power = static_cast<std::int8_t>(limit == 0 ? 0 : (degrees < 0 ? -power : power) * sign);
-    r.mode = kDriveMode;
-    r.regulation_mode = kRegulationMotorSpeed;
-    r.run_state = limit == 0 ? kRunStateIdle : kRunStateRunning;
-    r.tacho_limit = limit;
-    return brick_.SetOutputState(r, ReplyMode::kNotWanted);
-  };
-  if (auto s = command(config_.left_port, left_degrees, left_limit); !s) return s;
-  if (auto s = command(config_.right_port, right_degrees, right_limit); !s) return s;
-  left_start_ = left_.tacho_count;
-  right_start_ = right_.tacho_count;
-  left_limit_ = left_limit;
-  right_limit_ = right_limit;
-  moving_ = true;
+  const double sign = config_.reversed ? -1.0 : 1.0;
+  const int approach = ApproachPower(timing_, config_.approach_power);
+  // Cruising needs room for the last stretch and for what the wheel runs before the first
+  // poll can slow it. Paced, a move shorter than the first poll can brake is timed from its
+  // start: start and brake take the same time to land, so the wheel runs for the time between.
+  const double first_decision_s = ToSeconds(PollInterval(timing_) + 2 * timing_.round_trip);
+  const double cruise_deg =
+      ApproachDegrees(timing_, approach) + SpeedDegPerS(timing_, power) * first_decision_s;
+  const double blind_deg =
+      ClockPacesBrick(timing_) ? SpeedDegPerS(timing_, approach) * first_decision_s : 0.0;
+  const std::array<double, 2> degrees{sign * left_degrees, sign * right_degrees};
+  std::array<int, 2> start_power{};  // 0: no start (pending)
+  for (std::size_t i = 0; i < wheels_.size(); ++i) {
+    Wheel& w = wheels_[i];
+    w.target_count = w.state.tacho_count + degrees[i];
+    w.phase = std::abs(degrees[i]) < kMinMotionDeg ? Phase::kIdle : Phase::kRunning;
+    if (w.phase == Phase::kIdle) continue;
+    w.direction = degrees[i] > 0.0 ? 1 : -1;
+    start_power[i] = std::abs(degrees[i]) > cruise_deg ? power : std::min(power, approach);
+    moving_ = true;
+  }
+  // Starts go out at once and short moves' brakes at their times, a start waiting while
+  // sending it would make a brake late (a slow link is busy with each telegram).
+  std::array<std::optional<TimePoint>, 2> brake_at;
+  while (start_power[0] || start_power[1] || brake_at[0] || brake_at[1]) {
+    const std::size_t b = brake_at[0] && (!brake_at[1] || *brake_at[0] <= *brake_at[1]) ? 0 : 1;
+    const bool starts_left = start_power[0] || start_power[1];
+    if (brake_at[b] && (!starts_left || *brake_at[b] < clock_.Now() + send_cost_)) {
+      WaitUntil(*brake_at[b]);
+      if (auto s = Command(wheels_[b], 0, false); !s) return s;
+      brake_at[b].reset();
+      continue;
+    }
+    const std::size_t i = start_power[0] ? 0 : 1;
+    const TimePoint sent = clock_.Now();
+    if (auto s = Command(wheels_[i], start_power[i], false); !s) return s;
+    const double distance_deg = std::abs(degrees[i]);
+    const double run_s = distance_deg / SpeedDegPerS(timing_, start_power[i]) - timing_.brake_extra_s;
+    if (distance_deg <= blind_deg) brake_at[i] = sent + FromSeconds(run_s);
+    start_power[i] = 0;
+  }
   last_progress_ = clock_.Now();
   return Status::Ok();
 }
@@ -116,50 +179,107 @@ Status NxtDrive::StartTravel(double distance_m) {
   return StartMotion(degrees, degrees, config_.travel_power);
 }
 
+void NxtDrive::Observe(Wheel& w) {
+  if (w.phase == Phase::kBraked) {
+    // At rest when two readings after the brake agree.
+    if (++w.readings_since_brake < 2 || w.state.tacho_count != w.previous_count) return;
+    if (w.brake.timed) {
+      // How much longer the wheel ran than the round trip and the wait explain.
+      const double ran_deg = w.direction * (w.state.tacho_count - w.brake.count);
+      const double ran_s = ran_deg / w.brake.speed_deg_per_s;
+      LearnLanding(timing_, ran_s - ToSeconds(w.brake.sent - w.brake.read + timing_.round_trip));
+    }
+    w.phase = Phase::kIdle;
+  }
+  if (w.phase != Phase::kRunning) return;
+  // Every reading after a power change saw the new power (telegrams are handled in order):
+  // the speed is summed over the steps between the readings after the first (the counts'
+  // rounding cancels), but not while the wheel goes at under half its speed (held by a
+  // wall), nor in the step before that.
+  const Step step{w.direction * CountDelta(w.previous_count, w.state.tacho_count),
+                  w.power * ToSeconds(w.stamp - w.previous_stamp)};
+  if (!w.span_open || step.deg < 0.5 * timing_.speed_per_power * step.power_s) {
+    w.span_open = true;
+    w.pending = {};
+    return;
+  }
+  LearnSpeed(timing_, w.pending.deg, w.pending.power_s);
+  w.pending = step;
+}
+
+NxtDrive::Action NxtDrive::Plan(const Wheel& w) const {
+  const double to_go_deg = w.direction * (w.target_count - w.state.tacho_count);
+  if (to_go_deg <= 0.0) return {w.stamp, 0};  // there already: brake now
+  const int approach = ApproachPower(timing_, config_.approach_power);
+  const bool last_stretch = w.power <= approach;
+  // A command lands a round trip after it is sent, less the time since the reading's reply
+  // (whichever end of the round trip the brick spends its time at), plus what the landings
+  // taught: send it so that the wheel is then at the last stretch, or on its target.
+  const double at_deg = last_stretch ? 0.0 : ApproachDegrees(timing_, approach);
+  const double lead_s = ToSeconds(timing_.round_trip) + CommandExtraS(timing_);
+  const double wait_s = (to_go_deg - at_deg) / SpeedDegPerS(timing_, w.power) - lead_s;
+  return {w.stamp + FromSeconds(wait_s), last_stretch ? 0 : approach};
+}
+
+Status NxtDrive::Act() {
+  // Paced: an action is due if the next poll would come too late, and then waited for.
+  // Unpaced: a brake falls on the poll nearest its time, a slow-down a poll early.
+  const bool paced = ClockPacesBrick(timing_);
+  const Duration interval = PollInterval(timing_);
+  std::array<bool, 2> acted{};
+  while (true) {
+    int next = -1;
+    Action action;
+    for (int i = 0; i < 2; ++i) {
+      if (acted[i] || wheels_[i].phase != Phase::kRunning) continue;
+      const Action a = Plan(wheels_[i]);
+      const TimePoint horizon = paced ? clock_.Now() + interval + timing_.round_trip
+                                      : wheels_[i].stamp + (a.power == 0 ? interval / 2 : interval);
+      if (a.send >= horizon || (next >= 0 && a.send >= action.send)) continue;
+      next = i;
+      action = a;
+    }
+    if (next < 0) return Status::Ok();
+    if (paced) WaitUntil(action.send);
+    if (auto s = Command(wheels_[next], action.power, /*timed=*/true); !s) return s;
+    acted[next] = true;
+  }
+}
+
 Result<bool> NxtDrive::Update() {
   if (!moving_) return false;
-  const std::int32_t left_before = left_.tacho_count;
-  const std::int32_t right_before = right_.tacho_count;
+  const std::int32_t left_before = wheels_[0].state.tacho_count;
+  const std::int32_t right_before = wheels_[1].state.tacho_count;
   if (auto polled = Poll(); !polled) return polled.error();
-  auto done = [](const OutputState& s, std::int32_t start, std::uint32_t limit) {
-    return limit == 0 || s.run_state == kRunStateIdle ||
-           std::abs(CountDelta(start, s.tacho_count)) >= static_cast<double>(limit);
-  };
-  if (done(left_, left_start_, left_limit_) && done(right_, right_start_, right_limit_)) {
+  for (Wheel& w : wheels_) Observe(w);
+  if (wheels_[0].phase == Phase::kIdle && wheels_[1].phase == Phase::kIdle) {
     moving_ = false;
     return false;
   }
   const TimePoint now = clock_.Now();
-  if (left_.tacho_count != left_before || right_.tacho_count != right_before) {
+  if (wheels_[0].state.tacho_count != left_before || wheels_[1].state.tacho_count != right_before) {
     last_progress_ = now;
   } else if (now - last_progress_ >= config_.stall_timeout) {
     if (auto braked = Brake(); !braked) return braked.error();
     last_stalled_ = true;
     return false;
   }
+  if (auto acted = Act(); !acted) return acted.error();
   return true;
 }
 
 Status NxtDrive::Brake() {
-  // nxt-python's brake: power 0, motor on with brake and speed regulation, running, no
-  // limit: the firmware holds the wheel where it is.
-  for (std::uint8_t port : {config_.left_port, config_.right_port}) {
-    SetOutputStateRequest r;
-    r.port = port;
-    r.power = 0;
-    r.mode = kDriveMode;
-    r.regulation_mode = kRegulationMotorSpeed;
-    r.run_state = kRunStateRunning;
-    r.tacho_limit = 0;
-    if (auto s = brick_.SetOutputState(r, ReplyMode::kNotWanted); !s) return s;
+  for (Wheel& w : wheels_) {
+    if (auto s = Command(w, 0, /*timed=*/false); !s) return s;
+    w.phase = Phase::kIdle;
   }
   moving_ = false;
   return Status::Ok();
 }
 
 Status NxtDrive::Stop() {
-  if (auto braked = Brake(); !braked) return braked;
-  return Poll();
+  Status braked = Brake();
+  return braked ? Poll() : braked;
 }
 
 Result<Pose2> NxtDrive::OdometryPose() {

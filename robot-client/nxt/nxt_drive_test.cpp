@@ -1,5 +1,9 @@
 // NxtDrive against the virtual brick over a pseudo-terminal: the tacho counts and the
 // odometry of a 0.3 m travel and a 90 degree turn, a blocked travel, stop, and errors.
+// This fixture's driver clock is not the brick's (virtual_nxt_fixture.h), so the drive
+// cannot time a brake between polls: it brakes at the nearest poll, its last stretch
+// slowed to about 2 degrees a poll, and lands within kLandingToleranceDeg. The landings
+// on a clock shared with the brick, at several latencies, are nxt_drive_landing_test.cpp's.
 
 #include "robot-client/nxt/nxt_drive.h"
 
@@ -13,6 +17,12 @@ namespace nxtmap::nxt {
 namespace {
 
 constexpr int kMaxUpdates = 2000;
+constexpr double kLandingToleranceDeg = 2.0;
+constexpr double kMetresPerDegree = kPi * 0.056 / 360.0;
+// GETOUTPUTSTATE of the right wheel comes a round trip (40 ms here) after the left one's:
+// at 360 deg/s the dead reckoning sees the wheels 14 degrees apart, a heading of 3.4
+// degrees, while cruising, and the path it integrates strays sideways by up to this.
+constexpr double kReadingLagDriftM = 0.015;
 
 class NxtDriveTest : public testing::VirtualNxtTest {
  protected:
@@ -40,16 +50,20 @@ TEST_F(NxtDriveTest, TravelOfThirtyCentimetresGivesExpectedCountsAndOdometry) {
   ASSERT_TRUE(drive->StartTravel(0.3).ok());
   RunToEnd(*drive);
   // 0.3 m on a 56 mm wheel: 0.3 / (pi * 0.056) * 360 = 613.9 degrees.
-  const int expected = 614;
-  EXPECT_EQ(drive->left_tacho_count(), expected);
-  EXPECT_EQ(drive->right_tacho_count(), expected);
-  EXPECT_EQ(virtual_brick().MotorState(kOutputPortB).tacho_count, expected);
-  EXPECT_EQ(virtual_brick().MotorState(kOutputPortB).run_state, kRunStateIdle);
+  const double expected = 613.9;
+  EXPECT_NEAR(drive->left_tacho_count(), expected, kLandingToleranceDeg);
+  EXPECT_NEAR(drive->right_tacho_count(), expected, kLandingToleranceDeg);
+  EXPECT_EQ(virtual_brick().MotorState(kOutputPortB).tacho_count, drive->left_tacho_count());
+  // Braked by the drive, not stopped by a limit: power 0, running, no limit.
+  EXPECT_EQ(virtual_brick().MotorState(kOutputPortB).run_state, kRunStateRunning);
+  EXPECT_EQ(virtual_brick().MotorState(kOutputPortB).power, 0);
+  EXPECT_EQ(virtual_brick().MotorState(kOutputPortB).tacho_limit, 0u);
   auto odom = drive->OdometryPose();
   ASSERT_TRUE(odom.ok());
-  EXPECT_NEAR(odom->x, 0.3, 0.001);
-  EXPECT_NEAR(odom->y, 0.0, 1e-6);
-  EXPECT_NEAR(odom->theta, 0.0, 1e-6);
+  EXPECT_NEAR(odom->x, 0.3, kLandingToleranceDeg * kMetresPerDegree);
+  // Wheels apart by at most twice the tolerance: 4 x 0.49 mm / 0.12 m = 0.016 rad.
+  EXPECT_NEAR(odom->theta, 0.0, 2 * kLandingToleranceDeg * kMetresPerDegree / 0.12);
+  EXPECT_NEAR(odom->y, 0.0, kReadingLagDriftM);
   // The body moved by the noisy version: within a few percent (3 sigma: 4.5 %).
   const Pose2 truth = virtual_brick().TruePose();
   EXPECT_NEAR(truth.x, 0.8, 0.3 * 0.05);
@@ -63,23 +77,26 @@ TEST_F(NxtDriveTest, NinetyDegreeTurnGivesExpectedCountsAndOdometry) {
   ASSERT_TRUE(drive->StartRotate(DegToRad(90.0)).ok());
   RunToEnd(*drive);
   // Each wheel rolls pi/2 * 0.06 m = 94.2 mm: 192.9 degrees, the left one backwards.
-  EXPECT_EQ(drive->left_tacho_count(), -193);
-  EXPECT_EQ(drive->right_tacho_count(), 193);
+  EXPECT_NEAR(drive->left_tacho_count(), -192.9, kLandingToleranceDeg);
+  EXPECT_NEAR(drive->right_tacho_count(), 192.9, kLandingToleranceDeg);
   auto odom = drive->OdometryPose();
   ASSERT_TRUE(odom.ok());
-  EXPECT_NEAR(RadToDeg(odom->theta), 90.0, 0.5);
-  EXPECT_NEAR(odom->x, 0.0, 1e-6);
-  EXPECT_NEAR(odom->y, 0.0, 1e-6);
+  // 2 degrees on each wheel: 2 x 2 x 0.49 mm / 0.12 m = 0.93 degrees of heading.
+  EXPECT_NEAR(RadToDeg(odom->theta), 90.0, 1.0);
+  EXPECT_NEAR(odom->x, 0.0, 0.2 * kReadingLagDriftM);
+  EXPECT_NEAR(odom->y, 0.0, 0.2 * kReadingLagDriftM);
   // The NXT's turns are good to about 5 degrees (seed 2.4).
   EXPECT_NEAR(RadToDeg(virtual_brick().TruePose().theta), 90.0, 5.0);
-  // Clockwise back: the counts return to zero and so does the heading.
+  // Clockwise back: each wheel lands on its new target, counted from where it stood.
   ASSERT_TRUE(drive->StartRotate(DegToRad(-90.0)).ok());
+  const double left_target = drive->left_target_count();
+  const double right_target = drive->right_target_count();
   RunToEnd(*drive);
-  EXPECT_EQ(drive->left_tacho_count(), 0);
-  EXPECT_EQ(drive->right_tacho_count(), 0);
+  EXPECT_NEAR(drive->left_tacho_count(), left_target, kLandingToleranceDeg);
+  EXPECT_NEAR(drive->right_tacho_count(), right_target, kLandingToleranceDeg);
   odom = drive->OdometryPose();
   ASSERT_TRUE(odom.ok());
-  EXPECT_NEAR(odom->theta, 0.0, 1e-9);
+  EXPECT_NEAR(RadToDeg(odom->theta), 0.0, 2.0);
 }
 
 TEST_F(NxtDriveTest, MotorsAreDrivenWithNoReplyTelegrams) {
@@ -92,7 +109,8 @@ TEST_F(NxtDriveTest, MotorsAreDrivenWithNoReplyTelegrams) {
   EXPECT_EQ(left.mode, kModeMotorOn | kModeBrake | kModeRegulated);
   EXPECT_EQ(left.regulation_mode, kRegulationMotorSpeed);
   EXPECT_EQ(left.power, 50);
-  EXPECT_EQ(left.tacho_limit, 205u);  // 0.1 m: 204.6 degrees
+  EXPECT_EQ(left.tacho_limit, 0u);  // run forever: the drive brakes it (docs/nxt.md §1.4)
+  EXPECT_EQ(left.run_state, kRunStateRunning);
   EXPECT_EQ(virtual_brick().RequestCount(kSetOutputState), 2);
   RunToEnd(*drive);
 }
@@ -128,6 +146,7 @@ TEST_F(NxtDriveTest, StopBrakesBothMotorsAndKeepsTheOdometry) {
   ASSERT_TRUE(moving.ok());
   EXPECT_FALSE(*moving);
   const std::int32_t counts = drive->left_tacho_count();
+  const std::int32_t right_counts = drive->right_tacho_count();
   EXPECT_GT(counts, 0);
   EXPECT_LT(counts, 1023);
   // Nothing turns after the stop.
@@ -135,7 +154,45 @@ TEST_F(NxtDriveTest, StopBrakesBothMotorsAndKeepsTheOdometry) {
   ASSERT_TRUE(later.ok());
   ASSERT_TRUE(drive->OdometryPose().ok());
   EXPECT_EQ(drive->left_tacho_count(), counts);
-  EXPECT_NEAR(later->x, counts * kPi * 0.056 / 360.0, 1e-9);
+  EXPECT_EQ(drive->right_tacho_count(), right_counts);
+  EXPECT_NEAR(later->x, 0.5 * (counts + right_counts) * kMetresPerDegree, 1e-3);
+  for (std::uint8_t port : {kOutputPortB, kOutputPortC}) {
+    EXPECT_EQ(virtual_brick().MotorState(port).power, 0);
+    EXPECT_EQ(virtual_brick().MotorState(port).tacho_limit, 0u);
+  }
+}
+
+TEST_F(NxtDriveTest, MovesCutShortLeaveNothingBehind) {
+  StartBrick(testing::EmptyArena("0.8, 0.8, 0.0"));
+  auto drive = MakeDrive();
+  ASSERT_NE(drive, nullptr);
+  // A travel stopped half-way, then a turn that a travel pre-empts: on the firmware's
+  // cumulative goal the next limited moves would run wrong (tacho_limit_moves_test.cpp).
+  // The driver's clock runs at a steady pace throughout, as the drive's timing assumes.
+  const auto step = [&](int updates) {
+    for (int i = 0; i < updates; ++i) {
+      ASSERT_TRUE(drive->Update().ok());
+      driver_clock_.Advance(std::chrono::milliseconds(50));
+    }
+  };
+  ASSERT_TRUE(drive->StartTravel(0.3).ok());
+  step(8);
+  ASSERT_TRUE(drive->Stop().ok());
+  ASSERT_TRUE(drive->StartRotate(DegToRad(90.0)).ok());
+  step(5);
+  ASSERT_TRUE(drive->moving());
+  for (const double travel_m : {0.2, -0.1}) {
+    ASSERT_TRUE(drive->StartTravel(travel_m).ok());
+    RunToEnd(*drive);
+    ASSERT_TRUE(drive->OdometryPose().ok());
+    EXPECT_NEAR(drive->left_tacho_count(), drive->left_target_count(), kLandingToleranceDeg);
+    EXPECT_NEAR(drive->right_tacho_count(), drive->right_target_count(), kLandingToleranceDeg);
+  }
+  ASSERT_TRUE(drive->StartRotate(DegToRad(-45.0)).ok());
+  RunToEnd(*drive);
+  ASSERT_TRUE(drive->OdometryPose().ok());
+  EXPECT_NEAR(drive->left_tacho_count(), drive->left_target_count(), kLandingToleranceDeg);
+  EXPECT_NEAR(drive->right_tacho_count(), drive->right_target_count(), kLandingToleranceDeg);
 }
 
 TEST_F(NxtDriveTest, SetOdometryPoseContinuesFromTheNewPose) {
@@ -147,8 +204,8 @@ TEST_F(NxtDriveTest, SetOdometryPoseContinuesFromTheNewPose) {
   RunToEnd(*drive);
   auto odom = drive->OdometryPose();
   ASSERT_TRUE(odom.ok());
-  EXPECT_NEAR(odom->x, 1.0, 1e-3);
-  EXPECT_NEAR(odom->y, 2.2, 1e-3);
+  EXPECT_NEAR(odom->x, 1.0, kReadingLagDriftM);  // sideways of the new heading
+  EXPECT_NEAR(odom->y, 2.2, kLandingToleranceDeg * kMetresPerDegree);
 }
 
 TEST_F(NxtDriveTest, ReversedMotorsAndOtherPorts) {
@@ -198,6 +255,9 @@ TEST_F(NxtDriveTest, BadConfigIsRefused) {
   config = {};
   config.wheel_diameter_m = 0.0;
   EXPECT_EQ(ValidateNxtDriveConfig(config).error().message, "wheel_diameter_m must be > 0");
+  config = {};
+  config.approach_power = 0;
+  EXPECT_EQ(ValidateNxtDriveConfig(config).error().message, "approach_power must be in [1, 100]");
 }
 
 }  // namespace

@@ -4,11 +4,41 @@
 #include "robot-client/nxt/direct_command.h"
 
 namespace nxtmap::nxt {
+namespace {
+
+constexpr std::uint8_t kMeasurementBytes = 1;
+
+// An I2C failure (an error status, kDevice), a garbled reply or a link timeout may pass;
+// a link that went away or failed does not come back for a retry.
+bool Retryable(const Error& e) {
+  return e.code == ErrorCode::kDevice || e.code == ErrorCode::kTimeout ||
+         e.code == ErrorCode::kProtocol;
+}
+
+Error StillPending(std::uint8_t opcode, int polls) {
+  return MakeError(ErrorCode::kDevice, "NXT " + OpcodeName(opcode) + " still pending (status " +
+                                           HexByte(kStatusPending) + ") after " +
+                                           std::to_string(polls) + " polls");
+}
+
+// The channel is idle but holds fewer bytes than asked for: a no-reply LSWRITE that was
+// refused (0xE0 unseen) or lost.
+Error ShortRead(std::uint8_t opcode, std::size_t got, std::uint8_t wanted) {
+  return MakeError(ErrorCode::kDevice, "NXT " + OpcodeName(opcode) + " has " +
+                                           std::to_string(got) + " of " +
+                                           std::to_string(wanted) +
+                                           " bytes (the LSWRITE did not start)");
+}
+
+}  // namespace
 
 Status ValidateNxtUltrasonicConfig(const NxtUltrasonicConfig& c) {
   if (c.port >= kInputPortCount) return InvalidArgument("port must be 0-3 (sensor ports 1-4)");
   if (c.max_polls < 1) return InvalidArgument("max_polls must be >= 1");
+  if (c.max_tries < 1) return InvalidArgument("max_tries must be >= 1");
   if (c.poll_delay < Duration::zero()) return InvalidArgument("poll_delay must be >= 0");
+  if (c.read_delay < Duration::zero()) return InvalidArgument("read_delay must be >= 0");
+  if (c.retry_delay < Duration::zero()) return InvalidArgument("retry_delay must be >= 0");
   if (c.settle_after_mode < Duration::zero()) return InvalidArgument("settle_after_mode must be >= 0");
   if (c.ping_delay < Duration::zero()) return InvalidArgument("ping_delay must be >= 0");
   return Status::Ok();
@@ -41,46 +71,77 @@ std::string NxtUltrasonic::Where() const {
 
 Result<std::vector<std::uint8_t>> NxtUltrasonic::Query(std::vector<std::uint8_t> tx,
                                                        std::uint8_t rx_length) {
-  // A channel that is busy or not ready yet (0xE0) is tried again after poll_delay.
   const LsWriteRequest request{config_.port, std::move(tx), rx_length};
-  for (int tries = 1;; ++tries) {
+  Error last;
+  for (int attempt = 1; attempt <= config_.max_tries; ++attempt) {
+    if (attempt > 1) {
+      ++retries_;
+      clock_.SleepFor(config_.retry_delay);
+    }
+    // The first LSWRITE of a read goes without a reply: the read shows whether it
+    // started, as long as no byte of an earlier transaction can be left in the buffer. A
+    // retry, a query after a failed one, or a write with nothing to read back asks for
+    // the LSWRITE's status.
+    auto data = Try(request, attempt > 1 || rx_length == 0 || !buffer_empty_);
+    buffer_empty_ = data.ok();
+    if (data) return data;
+    last = data.error();
+    if (!Retryable(last)) return MakeError(last.code, Where() + ": " + last.message);
+    // A failed try ends with an LSREAD too, so no byte it left is read as the next one's.
+    if (Status drained = Drain(); !drained) {
+      return MakeError(drained.error().code, Where() + ": " + drained.error().message);
+    }
+  }
+  ++failed_queries_;
+  return MakeError(last.code, Where() + ": " + std::to_string(config_.max_tries) +
+                                  " tries failed, the last: " + last.message);
+}
+
+Result<std::vector<std::uint8_t>> NxtUltrasonic::Try(const LsWriteRequest& request,
+                                                     bool confirm) {
+  if (confirm) {
     auto started = brick_.LsWrite(request);
-    if (!started) return MakeError(started.error().code, Where() + ": " + started.error().message);
-    if (*started) break;
-    if (tries >= config_.max_polls) {
-      return MakeError(ErrorCode::kDevice, Where() + ": " +
-                                               StatusError(kLsWrite, kStatusChannelBusy).message +
-                                               " after " + std::to_string(tries) + " tries");
-    }
-    clock_.SleepFor(config_.poll_delay);
+    if (!started) return started.error();
+    if (!*started) return StatusError(kLsWrite, kStatusChannelBusy);
+  } else if (Status sent = brick_.LsWriteNoReply(request); !sent) {
+    return sent.error();
   }
-  // nxt-python _i2c_query: LSGETSTATUS until bytesReady >= rx_length, 0x20 meaning
-  // "retry"; then LSREAD (always, to clear the buffer), which may itself still be pending.
-  // A write with nothing to read back waits only for the transaction to finish.
+  clock_.SleepFor(config_.read_delay);
   int polls = 0;
-  for (;;) {
-    if (polls++ >= config_.max_polls) {
-      return MakeError(ErrorCode::kTimeout, Where() + ": no data after " +
-                                                std::to_string(config_.max_polls) +
-                                                " LSGETSTATUS polls");
+  // nxt-python _i2c_query: LSGETSTATUS until bytesReady >= rx_length, 0x20 meaning retry.
+  while (config_.poll_status) {
+    auto ready = brick_.LsGetStatus(config_.port);
+    if (!ready) return ready.error();
+    if (ready->has_value()) {
+      if (**ready < request.rx_length) return ShortRead(kLsGetStatus, **ready, request.rx_length);
+      break;
     }
+    if (++polls >= config_.max_polls) return StillPending(kLsGetStatus, polls);
     clock_.SleepFor(config_.poll_delay);
-    auto status = brick_.LsGetStatus(config_.port);
-    if (!status) return MakeError(status.error().code, Where() + ": " + status.error().message);
-    if (!status->has_value()) continue;  // pending
-    if (rx_length == 0) return std::vector<std::uint8_t>{};
-    if (**status >= rx_length) break;
   }
+  // LSREAD answers 0x20 while the transfer runs (docs/nxt.md §1.4) and empties the buffer.
   for (;;) {
     auto data = brick_.LsRead(config_.port);
-    if (!data) return MakeError(data.error().code, Where() + ": " + data.error().message);
-    if (data->has_value()) return std::move(**data);
-    if (polls++ >= config_.max_polls) {
-      return MakeError(ErrorCode::kTimeout, Where() + ": LSREAD still pending after " +
-                                                std::to_string(config_.max_polls) + " polls");
+    if (!data) return data.error();
+    if (data->has_value()) {
+      if ((*data)->size() < request.rx_length) {
+        return ShortRead(kLsRead, (*data)->size(), request.rx_length);
+      }
+      return std::move(**data);
     }
+    if (++polls >= config_.max_polls) return StillPending(kLsRead, polls);
     clock_.SleepFor(config_.poll_delay);
   }
+}
+
+// Empties what a failed try left in the brick's buffer (nxt-python ends every query with
+// an LSREAD). Its status is that of the failure already seen; only the link's errors count.
+Status NxtUltrasonic::Drain() {
+  auto data = brick_.LsRead(config_.port);
+  if (data) return Status::Ok();
+  const ErrorCode code = data.error().code;
+  if (code == ErrorCode::kDevice || code == ErrorCode::kProtocol) return Status::Ok();
+  return data.error();
 }
 
 Result<std::uint8_t> NxtUltrasonic::ReadCentimetres() {
@@ -90,12 +151,9 @@ Result<std::uint8_t> NxtUltrasonic::ReadCentimetres() {
     if (!shot) return shot.error();
     clock_.SleepFor(config_.ping_delay);
   }
-  auto data = Query({kUltrasonicAddress, kUltrasonicMeasurementRegister}, 1);
+  auto data = Query({kUltrasonicAddress, kUltrasonicMeasurementRegister}, kMeasurementBytes);
   if (!data) return data.error();
-  if (data->empty()) {
-    return MakeError(ErrorCode::kProtocol, Where() + ": LSREAD returned no measurement byte");
-  }
-  // nxt-python returns the last `size` bytes of what was read.
+  // nxt-python returns the last `size` bytes of what was read (Try: at least 1).
   return data->back();
 }
 

@@ -22,6 +22,7 @@ install(TARGETS nxtmap-virtual-nxt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(BUILD_TESTING)
   nxtmap_add_test(NAME virtual_nxt_test
     SOURCES virtual_motor_test.cpp virtual_ultrasonic_test.cpp virtual_nxt_program_test.cpp
+            virtual_brick_test.cpp filtered_sonar_faults_test.cpp
     LIBS nxtmap_virtual_nxt nxtmap_nxt_pty nxtmap_transport)
   target_compile_definitions(virtual_nxt_test PRIVATE
     NXTMAP_VIRTUAL_NXT_PATH="$<TARGET_FILE:nxtmap-virtual-nxt>")

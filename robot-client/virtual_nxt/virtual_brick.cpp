@@ -37,6 +37,8 @@ std::vector<std::uint8_t> StatusOnlyReply(std::uint8_t opcode, std::uint8_t stat
   }
 }
 
+bool IsProbability(double p) { return p >= 0.0 && p <= 1.0; }  // NaN is not
+
 }  // namespace
 
 Status ValidateVirtualBrickOptions(const VirtualBrickOptions& o) {
@@ -49,6 +51,9 @@ Status ValidateVirtualBrickOptions(const VirtualBrickOptions& o) {
   if (!(o.motor.max_speed_deg_per_s > 0.0)) return InvalidArgument("motor.max_speed_deg_per_s must be > 0");
   if (o.sonar_port >= kInputPortCount) return InvalidArgument("sonar_port must be 0-3 (sensor ports 1-4)");
   if (o.telegram_duration < Duration::zero()) return InvalidArgument("telegram_duration must be >= 0");
+  if (o.reply_penalty < Duration::zero()) return InvalidArgument("reply_penalty must be >= 0");
+  if (!IsProbability(o.i2c_error_rate)) return InvalidArgument("i2c_error_rate must be in [0, 1]");
+  if (!IsProbability(o.i2c_pending_rate)) return InvalidArgument("i2c_pending_rate must be in [0, 1]");
   if (o.name.size() >= kBrickNameBytes) return InvalidArgument("name must be at most 14 characters");
   return Status::Ok();
 }
@@ -90,6 +95,8 @@ std::optional<std::vector<std::uint8_t>> VirtualBrick::Handle(
     reply = Dispatch(opcode, telegram.subspan(2), kind == kSystemCommand);
   }
   if (!WantsReply(type)) return std::nullopt;
+  // docs/nxt.md §1.8: the Bluecore takes about 30 ms to switch from receiving to sending.
+  clock_.SleepFor(options_.reply_penalty);
   return reply;
 }
 
@@ -153,20 +160,21 @@ std::vector<std::uint8_t> VirtualBrick::Dispatch(std::uint8_t opcode,
       auto r = DecodeLsWrite(params);
       if (!r) return insane();
       if (r->port >= kInputPortCount) return illegal();
-      return EncodeStatusReply(opcode, inputs_[r->port].LsWrite(*r, now));
+      const std::uint8_t status = inputs_[r->port].LsWrite(*r, now, DrawI2cFault(opcode));
+      return EncodeStatusReply(opcode, status);
     }
     case kLsGetStatus: {
       auto port = DecodePortRequest(params);
       if (!port) return insane();
       if (*port >= kInputPortCount) return illegal();
-      const auto answer = inputs_[*port].LsGetStatus(now);
+      const auto answer = inputs_[*port].LsGetStatus(now, DrawI2cFault(opcode));
       return EncodeLsGetStatusReply(answer.status, answer.bytes_ready);
     }
     case kLsRead: {
       auto port = DecodePortRequest(params);
       if (!port) return insane();
       if (*port >= kInputPortCount) return illegal();
-      const auto answer = inputs_[*port].LsRead(now);
+      const auto answer = inputs_[*port].LsRead(now, DrawI2cFault(opcode));
       return EncodeLsReadReply(answer.status, answer.data);
     }
     case kGetBatteryLevel:
@@ -241,6 +249,14 @@ std::uint8_t VirtualBrick::MeasureCm() {
   if (!range_m) return kUltrasonicNoEcho;
   const long cm = std::lround(*range_m * units::kCentimetresPerMetre);
   return static_cast<std::uint8_t>(std::clamp<long>(cm, 0, kMaxEchoCm));
+}
+
+// Nothing is drawn at a rate of 0, so the sonar's draws are those of a brick without faults.
+I2cFault VirtualBrick::DrawI2cFault(std::uint8_t opcode) {
+  const auto draw = [this](double p) { return p > 0.0 && rng_.Bernoulli(p); };
+  if (draw(options_.i2c_error_rate)) return I2cFault::kError;
+  if (opcode != kLsWrite && draw(options_.i2c_pending_rate)) return I2cFault::kPending;
+  return I2cFault::kNone;
 }
 
 void VirtualBrick::InjectStatus(std::uint8_t opcode, std::uint8_t status, int count) {

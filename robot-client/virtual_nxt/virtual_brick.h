@@ -8,9 +8,12 @@
 //
 // Time comes from `clock`: each telegram first costs `telegram_duration` on it (a
 // FakeClock: a fast simulation in which the link's latency is the only time that passes;
-// a SteadyClock: real time, optionally with an emulated latency), then the world is
-// advanced to clock.Now(). Thread-safe: the serving thread calls Handle() while a test
-// injects faults or reads the true pose.
+// a SteadyClock: real time, the latency a real delay), then the world is advanced to
+// clock.Now() and the telegram handled; one that wants a reply then costs `reply_penalty`
+// more before the reply goes out (the Bluecore's switch to transmitting, docs/nxt.md
+// §1.8). Low-speed (I2C) commands fail at random at `i2c_error_rate` and answer pending
+// at `i2c_pending_rate`, drawn from `rng`. Thread-safe: the serving thread calls Handle()
+// while a test injects faults or reads the true pose.
 //
 // Answered: SETOUTPUTSTATE, GETOUTPUTSTATE, RESETMOTORPOSITION, SETINPUTMODE,
 // GETINPUTVALUES, LSWRITE, LSGETSTATUS, LSREAD, GETBATTERYLEVEL, KEEPALIVE, PLAYTONE,
@@ -55,8 +58,18 @@ struct VirtualBrickOptions {
   Pose2 sonar_mount;
   sim::SimSonarOptions sonar;
   VirtualUltrasonicOptions ultrasonic;
-  // Brick time each telegram takes before it is handled (see the header comment).
-  Duration telegram_duration = Duration::zero();
+  // Brick time each telegram takes before it is handled (see the header comment): a
+  // Bluetooth link's latency, docs/nxt.md §1.8 budgeting about 60 ms per request/reply.
+  Duration telegram_duration = std::chrono::milliseconds(60);
+  // Brick time a telegram that wants a reply (type 0x00 or 0x01) costs on top: the
+  // Bluecore's ~30 ms from receiving to transmitting (docs/nxt.md §1.8). 0x80/0x81 do not.
+  Duration reply_penalty = std::chrono::milliseconds(30);
+  // Injected I2C faults, each in [0, 1] (0: none; nothing is drawn then). With probability
+  // i2c_error_rate an LSWRITE answers 0xE0 (not started) and an LSGETSTATUS or LSREAD 0xDD
+  // (the transaction failed); with probability i2c_pending_rate an LSGETSTATUS or LSREAD
+  // answers 0x20 once more (virtual_input_port.h I2cFault; statuses docs/nxt.md §1.3-1.4).
+  double i2c_error_rate = 0.0;
+  double i2c_pending_rate = 0.0;
   // The brick's own answers.
   std::uint16_t battery_millivolts = 8100;
   std::uint32_t sleep_timeout_ms = 600000;  // 10 minutes
@@ -83,7 +96,8 @@ class VirtualBrick {
 
   // Fault injection for tests. The next `count` requests with `opcode` are answered with
   // `status` (the reply padded to its full length) and not carried out; with
-  // kStatusPending on LSGETSTATUS or LSREAD that is "pending N times".
+  // kStatusPending on LSGETSTATUS or LSREAD that is "pending N times". Counted before any
+  // random I2C fault is drawn.
   void InjectStatus(std::uint8_t opcode, std::uint8_t status, int count = 1);
   // A silent brick takes every telegram and answers none (a brick that stopped answering).
   void SetSilent(bool silent);
@@ -104,6 +118,7 @@ class VirtualBrick {
   void AdvanceTo(TimePoint now);
   void StepWorld(double dt_s);
   std::uint8_t MeasureCm();
+  I2cFault DrawI2cFault(std::uint8_t opcode);
 
   mutable std::mutex mutex_;
   sim::SimRobot& robot_;

@@ -1,5 +1,7 @@
 #include "robot-client/virtual_nxt/virtual_input_port.h"
 
+#include <algorithm>
+
 #include "robot-client/nxt/direct_command.h"
 
 namespace nxtmap::nxt {
@@ -49,7 +51,21 @@ std::uint8_t VirtualInputPort::ChannelStatus(TimePoint now) const {
   return kStatusSuccess;
 }
 
-std::uint8_t VirtualInputPort::LsWrite(const LsWriteRequest& request, TimePoint now) {
+std::uint8_t VirtualInputPort::FaultedStatus(TimePoint now, I2cFault fault) {
+  const std::uint8_t status = ChannelStatus(now);
+  if (status != kStatusSuccess && status != kStatusPending) return status;
+  if (fault == I2cFault::kError) {
+    nacked_ = true;
+    done_at_ = std::min(done_at_, now);
+    received_.clear();
+    return kStatusBusError;
+  }
+  if (fault == I2cFault::kPending) return kStatusPending;
+  return status;
+}
+
+std::uint8_t VirtualInputPort::LsWrite(const LsWriteRequest& request, TimePoint now,
+                                       I2cFault fault) {
   if (request.tx.size() > kMaxLowSpeedBytes || request.rx_length > kMaxLowSpeedBytes) {
     return kStatusIllegalSize;
   }
@@ -57,6 +73,7 @@ std::uint8_t VirtualInputPort::LsWrite(const LsWriteRequest& request, TimePoint 
   // LSWRITE on a busy channel answers 0xE0 (the firmware comments that 0x20 would be
   // "more consistent").
   if (now < done_at_) return kStatusChannelBusy;
+  if (fault == I2cFault::kError) return kStatusChannelBusy;
   received_.clear();
   const bool reads = request.rx_length > 0;
   done_at_ = now + kI2cByteTime * static_cast<int>(request.tx.size() + request.rx_length) +
@@ -68,15 +85,15 @@ std::uint8_t VirtualInputPort::LsWrite(const LsWriteRequest& request, TimePoint 
   return kStatusSuccess;
 }
 
-LsStatusAnswer VirtualInputPort::LsGetStatus(TimePoint now) const {
-  const std::uint8_t status = ChannelStatus(now);
+LsStatusAnswer VirtualInputPort::LsGetStatus(TimePoint now, I2cFault fault) {
+  const std::uint8_t status = FaultedStatus(now, fault);
   const auto ready =
       status == kStatusSuccess ? static_cast<std::uint8_t>(received_.size()) : std::uint8_t{0};
   return {status, ready};
 }
 
-LsReadAnswer VirtualInputPort::LsRead(TimePoint now) {
-  const std::uint8_t status = ChannelStatus(now);
+LsReadAnswer VirtualInputPort::LsRead(TimePoint now, I2cFault fault) {
+  const std::uint8_t status = FaultedStatus(now, fault);
   if (status != kStatusSuccess) return {status, {}};
   LsReadAnswer answer{status, std::move(received_)};
   received_.clear();

@@ -3,14 +3,22 @@
 // commands (docs/nxt.md §1.1) on a pseudo-terminal, as a /dev/rfcommN would carry them, and
 // prints the device path; or on a TCP port (the same frames), printing the port. Its
 // motors move a simulated robot in a world and its ultrasonic sensor measures that world.
+// Latency is brick time per telegram in both clock modes. --clock real defaults to a
+// Bluetooth link's (docs/nxt.md §1.8): 60 ms a telegram and 30 ms more for one that wants a
+// reply. --clock fast keeps 10 ms and no extra for a reply: there brick time passes only
+// with the telegrams, so their cost sets the brick's pace against the client's real time,
+// and at 10 + 30 ms an eagerly polling client (nxtmap-robot) sees the brick run faster than
+// real time (the conformance suite's watchdog check then has no motion left to stop).
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdint>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "common/clock.h"
 #include "common/fake_clock.h"
@@ -31,6 +39,11 @@ std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int /*signal*/) { g_stop.store(true); }
 
 constexpr auto kAcceptPoll = std::chrono::milliseconds(200);
+// --telegram-ms and --reply-penalty-ms by --clock (see the header comment).
+constexpr int kFastTelegramMs = 10;
+constexpr int kFastReplyPenaltyMs = 0;
+constexpr int kRealTelegramMs = 60;
+constexpr int kRealReplyPenaltyMs = 30;
 
 int Fail(const std::string& what) {
   std::cerr << "nxtmap-virtual-nxt: " << what << "\n";
@@ -39,6 +52,20 @@ int Fail(const std::string& what) {
 
 std::uint8_t MotorPort(const std::string& letter) {
   return static_cast<std::uint8_t>(letter[0] - 'A');
+}
+
+// A ValidateVirtualBrickOptions message in terms of the flags that set the option.
+std::string FlagMessage(const std::string& why) {
+  if (why == "left_port and right_port must differ") {
+    return "--left-motor and --right-motor must differ";
+  }
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"i2c_error_rate", "--i2c-error-rate"}, {"i2c_pending_rate", "--i2c-pending-rate"},
+      {"name", "--name"}};
+  for (const auto& [option, flag] : kFlags) {
+    if (why.rfind(std::string(option) + " ", 0) == 0) return flag + why.substr(std::strlen(option));
+  }
+  return why;
 }
 
 std::string ArenaList() {
@@ -76,7 +103,8 @@ int main(int argc, char** argv) {
   int tcp_port = -1;
   std::string host = "127.0.0.1";
   std::string clock_kind = "fast";
-  int telegram_ms = 10;
+  int telegram_ms = kFastTelegramMs;
+  int reply_penalty_ms = kFastReplyPenaltyMs;
   std::string left_motor = "B";
   std::string right_motor = "C";
   int sonar_port = 4;
@@ -94,15 +122,22 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 65535));
   app.add_option("--host", host, "with --tcp: the address to listen on")->capture_default_str();
   app.add_option("--clock", clock_kind,
-                 "fast: brick time passes only by --telegram-ms per telegram (as fast as the "
-                 "client); real: brick time is real time")
+                 "fast: brick time passes only by the telegrams' latency (--telegram-ms, "
+                 "--reply-penalty-ms), as fast as the client; real: brick time is real time")
       ->check(CLI::IsMember({"fast", "real"}))
       ->capture_default_str();
-  app.add_option("--telegram-ms", telegram_ms,
-                 "brick time each telegram takes before it is answered (the link's latency; "
-                 "with --clock real a real delay)")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
+  CLI::Option* telegram_flag =
+      app.add_option("--telegram-ms", telegram_ms,
+                     "brick time each telegram takes before it is handled, the link's latency "
+                     "(default 10 with --clock fast; 60, a Bluetooth link's, with --clock "
+                     "real, a real delay)")
+          ->check(CLI::Range(0, 1000));
+  CLI::Option* penalty_flag =
+      app.add_option("--reply-penalty-ms", reply_penalty_ms,
+                     "brick time a telegram that wants a reply (type 0x00/0x01) costs on top, "
+                     "the Bluecore's switch from receiving to transmitting (default 0 with "
+                     "--clock fast, 30 with --clock real)")
+          ->check(CLI::Range(0, 1000));
   app.add_option("--left-motor", left_motor, "output port of the left wheel (A, B, C)")
       ->check(CLI::IsMember({"A", "B", "C"}))
       ->capture_default_str();
@@ -131,18 +166,28 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--name", options.name, "the brick's name in GETDEVICEINFO (<= 14 characters)")
       ->capture_default_str();
+  // Checked by ValidateVirtualBrickOptions rather than CLI11, so the message is the brick's.
+  app.add_option("--i2c-error-rate", options.i2c_error_rate,
+                 "probability (0-1) that an LSWRITE answers 0xE0 or an LSGETSTATUS/LSREAD "
+                 "0xDD (a failed I2C transaction)")
+      ->capture_default_str();
+  app.add_option("--i2c-pending-rate", options.i2c_pending_rate,
+                 "probability (0-1) that an LSGETSTATUS/LSREAD answers 0x20 (pending) once more")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   options.left_port = MotorPort(left_motor);
   options.right_port = MotorPort(right_motor);
   options.sonar_port = static_cast<std::uint8_t>(sonar_port - 1);
   options.battery_millivolts = static_cast<std::uint16_t>(battery_mv);
+  if (clock_kind == "real") {
+    if (telegram_flag->count() == 0) telegram_ms = kRealTelegramMs;
+    if (penalty_flag->count() == 0) reply_penalty_ms = kRealReplyPenaltyMs;
+  }
   options.telegram_duration = std::chrono::milliseconds(telegram_ms);
+  options.reply_penalty = std::chrono::milliseconds(reply_penalty_ms);
   if (Status valid = nxt::ValidateVirtualBrickOptions(options); !valid.ok()) {
-    const std::string& why = valid.error().message;
-    return Fail(why == "left_port and right_port must differ"
-                    ? "--left-motor and --right-motor must differ"
-                    : why);
+    return Fail(FlagMessage(valid.error().message));
   }
 
   auto world = world::LoadWorld(world_spec);

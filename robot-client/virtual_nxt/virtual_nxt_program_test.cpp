@@ -21,15 +21,17 @@
 namespace nxtmap::nxt {
 namespace {
 
-// The program, started with `args`; its first stdout line is kept.
+// The program, started with `args`; its first stdout line is kept (with `with_stderr`, the
+// first line of stdout and stderr together).
 class Program {
  public:
-  explicit Program(std::vector<std::string> args) {
+  explicit Program(std::vector<std::string> args, bool with_stderr = false) {
     int out[2];
     if (::pipe(out) != 0) return;
     pid_ = ::fork();
     if (pid_ == 0) {
       ::dup2(out[1], STDOUT_FILENO);
+      if (with_stderr) ::dup2(out[1], STDERR_FILENO);
       ::close(out[0]);
       ::close(out[1]);
       std::vector<char*> argv;
@@ -117,6 +119,51 @@ TEST(VirtualNxtProgramTest, ServesOnATcpPortAndPrintsIt) {
     EXPECT_EQ(*mv, 8100);
     (*stream)->Close();
   }
+  EXPECT_EQ(program.Terminate(), 0);
+}
+
+TEST(VirtualNxtProgramTest, RealClockHasBluetoothLatencyByDefault) {
+  // docs/nxt.md §1.8: 60 ms a telegram, 30 ms more for the reply's turnaround.
+  Program program({"--tcp", "0", "--clock", "real"});
+  const int port = std::atoi(program.first_line().c_str());
+  ASSERT_GT(port, 0) << program.first_line();
+  auto stream = transport::ConnectTcp("127.0.0.1", static_cast<std::uint16_t>(port),
+                                      std::chrono::seconds(2));
+  ASSERT_TRUE(stream.ok()) << stream.error().ToString();
+  NxtBrick brick(**stream);
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(brick.BatteryMillivolts().ok());
+  EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(90));
+  (*stream)->Close();
+  EXPECT_EQ(program.Terminate(), 0);
+}
+
+TEST(VirtualNxtProgramTest, RefusesABadFaultRateNamingTheFlag) {
+  Program program({"--i2c-error-rate", "1.5"}, /*with_stderr=*/true);
+  EXPECT_EQ(program.first_line(), "nxtmap-virtual-nxt: --i2c-error-rate must be in [0, 1]");
+  EXPECT_NE(program.Terminate(), 0);
+  Program pending({"--i2c-pending-rate", "-0.5"}, /*with_stderr=*/true);
+  EXPECT_EQ(pending.first_line(), "nxtmap-virtual-nxt: --i2c-pending-rate must be in [0, 1]");
+  EXPECT_NE(pending.Terminate(), 0);
+}
+
+TEST(VirtualNxtProgramTest, ServesWithInjectedI2cFaults) {
+  Program program({"--tcp", "0", "--world", "two-boxes", "--i2c-error-rate", "0.1",
+                   "--i2c-pending-rate", "0.1"});
+  const int port = std::atoi(program.first_line().c_str());
+  ASSERT_GT(port, 0) << program.first_line();
+  auto stream = transport::ConnectTcp("127.0.0.1", static_cast<std::uint16_t>(port),
+                                      std::chrono::seconds(2));
+  ASSERT_TRUE(stream.ok()) << stream.error().ToString();
+  NxtBrick brick(**stream);
+  FakeClock clock;
+  auto sonar = NxtUltrasonic::Create(brick, clock);
+  ASSERT_TRUE(sonar.ok()) << sonar.error().ToString();
+  int failed = 0;
+  for (int i = 0; i < 40; ++i) failed += (*sonar)->Ping().ok() ? 0 : 1;
+  EXPECT_GT((*sonar)->retries(), 0);
+  EXPECT_LE(failed, 2);
+  (*stream)->Close();
   EXPECT_EQ(program.Terminate(), 0);
 }
 

@@ -97,11 +97,24 @@ void Session::DoSetStartPose() {
   phase_ = SessionPhase::kFirstSweep;
 }
 
+std::vector<SonarReading> Session::UsableReadings(const std::vector<SonarReading>& readings) {
+  std::vector<SonarReading> usable;
+  usable.reserve(readings.size());
+  for (const SonarReading& r : readings) {
+    if (r.failed) {
+      ++counters_.failed_readings;
+    } else {
+      usable.push_back(r);
+    }
+  }
+  return usable;
+}
+
 // "sweep at the start node, apply to every map (no weighting)".
 void Session::DoFirstSweep() {
   Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
   if (!readings.ok()) return Fail(readings.error());
-  maps_.ApplyFirstSweep(*readings);
+  maps_.ApplyFirstSweep(UsableReadings(*readings));
   SweepDoneEvent event;
   event.node = current_node_;
   event.weighted = false;
@@ -117,13 +130,14 @@ void Session::DoFirstSweep() {
 void Session::DoSweep() {
   Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
   if (!readings.ok()) return Fail(readings.error());
-  maps_.WeightSweep(*readings);
+  const std::vector<SonarReading> usable = UsableReadings(*readings);
+  maps_.WeightSweep(usable);
   SweepDoneEvent swept;
   swept.node = current_node_;
   swept.weighted = true;
   for (const Particle& p : maps_.particles()) swept.weights.push_back(p.weight);
   swept.effective_sample_size = maps_.EffectiveSampleSize();
-  maps_.ApplySweep(*readings);
+  maps_.ApplySweep(usable);
   ResampledEvent resampled{maps_.Resample(rng_)};
   RecordSweep(std::move(readings).value());
   for (SessionObserver* o : observers_) o->OnSweepDone(swept);

@@ -96,6 +96,8 @@ class Session {
   void ApplyMove(const Pose2& odom_pose);
   // Records a sweep's readings, marks the current node explored.
   void RecordSweep(std::vector<SonarReading> readings);
+  // The readings the maps use: every one but those the sensor failed on (counted).
+  std::vector<SonarReading> UsableReadings(const std::vector<SonarReading>& readings);
   void Fail(Error error);
   void Publish();
 

@@ -42,6 +42,7 @@ struct SessionCounters {
   int blocked_moves = 0;   // moves to a node stopped by an obstacle (not back-offs)
   int nodes_explored = 0;
   int nodes_total = 0;
+  int failed_readings = 0;  // sweep readings the sensor gave nothing for, left out of the maps
 };
 
 struct SessionSnapshot {

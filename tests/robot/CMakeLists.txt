@@ -33,6 +33,7 @@ if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt AND TARGE
     SOURCES nxt_session_test.cpp
     LIBS nxtmap_common nlohmann_json::nlohmann_json
     LABELS slow
+    SERIAL
     TIMEOUT 300)
   target_compile_definitions(nxt_session_test PRIVATE
     NXTMAP_ROBOT_BIN="$<TARGET_FILE:nxtmap-robot>"

@@ -43,6 +43,7 @@ Result<std::vector<SonarReading>> OdometryRecorder::Sweep(const SweepSpec& spec)
   // Each reading at its odometry-only pose: the pose now, moved by the odometry change
   // from the last known pose to the reading's (the sweep's turning).
   for (const SonarReading& reading : *r) {
+    if (reading.failed) continue;  // no evidence either way (common/sonar_reading.h)
     const Pose2 robot = Compose(dead_reckoned_, Between(robot_odom_, reading.odom_pose));
     InsertReading(map_, SensorPose(robot, reading.bearing_rad), reading.range_m, sonar_);
   }

@@ -13,7 +13,7 @@ namespace {
 bool IsCommand(const protocol::Message& m) { return protocol::IsCommand(protocol::TypeOf(m)); }
 
 bool IsLinkHousekeeping(const protocol::Message& m) {
-  return std::holds_alternative<protocol::Heartbeat>(m) ||
+  return std::holds_alternative<protocol::Heartbeat>(m) || protocol::IsStatusReport(protocol::TypeOf(m)) ||
          std::holds_alternative<protocol::Ack>(m) || std::holds_alternative<protocol::Hello>(m) ||
          std::holds_alternative<protocol::HelloAck>(m);
 }

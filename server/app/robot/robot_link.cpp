@@ -1,5 +1,7 @@
 #include "server/app/robot/robot_link.h"
 
+#include <cstdio>
+
 namespace nxtmap::app {
 namespace {
 
@@ -38,6 +40,21 @@ Result<std::unique_ptr<RobotLink>> RobotLink::Connect(Opener open, RobotLinkOpti
   return link;
 }
 
+void RobotLink::NoteStatus(const protocol::Message& message) {
+  const auto* battery = std::get_if<protocol::BatteryReport>(&message);
+  if (battery == nullptr) return;
+  battery_v_ = battery->millivolts / 1000.0;
+  if (!info_) return;
+  char text[96];
+  if (*battery_v_ < kLowBatteryV) {
+    std::snprintf(text, sizeof text, "warning: the robot's battery is low: %.2f V (under %.1f V)",
+                  *battery_v_, kLowBatteryV);
+  } else {
+    std::snprintf(text, sizeof text, "robot battery %.2f V", *battery_v_);
+  }
+  info_(text);
+}
+
 Status RobotLink::Open() {
   if (connection_) last_stats_ = connection_->stats();
   robot_.reset();
@@ -48,6 +65,7 @@ Status RobotLink::Open() {
   stream_ = std::move(stream).value();
   connection_ = std::make_unique<protocol::Connection>(*stream_, clock_);
   connection_->SetFrameTap(log_.Tap());
+  connection_->SetStatusHandler([this](const protocol::Message& m) { NoteStatus(m); });
   log_.WriteConnect(stream_->Describe());
   protocol::Hello hello;
   hello.name = kServerName;

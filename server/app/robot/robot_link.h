@@ -10,6 +10,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "common/byte_stream.h"
@@ -19,6 +20,10 @@
 #include "server/app/formats/session_log.h"
 
 namespace nxtmap::app {
+
+// Under this the NXT's six AA cells are nearly flat: motors slow down and the brick may
+// reset (LEGO's low-battery warning sits about here).
+inline constexpr double kLowBatteryV = 6.5;
 
 struct RobotLinkOptions {
   Duration connect_timeout = std::chrono::seconds(5);  // one open plus handshake
@@ -50,6 +55,8 @@ class RobotLink final : public Robot {
     return connection_ ? connection_->stats() : last_stats_;
   }
   int reconnects() const { return reconnects_; }
+  // The robot's last BATTERY_REPORT in volts; nullopt before the first (or a 1.0 robot).
+  std::optional<double> battery_v() const { return battery_v_; }
   // For a watcher between commands (the GUI, while idle or paused): keeps the link alive
   // (protocol::Connection::Poll: heartbeats, acknowledgements) and reports its state and
   // endpoint. No reconnect here: a dropped link is reopened by the next command.
@@ -79,6 +86,9 @@ class RobotLink final : public Robot {
   protocol::HelloAck hello_;
   protocol::LinkStats last_stats_;
   int reconnects_ = 0;
+  std::optional<double> battery_v_;
+  // A status report from the robot: the battery, logged, with a warning when it is low.
+  void NoteStatus(const protocol::Message& message);
 };
 
 }  // namespace nxtmap::app

@@ -117,10 +117,12 @@ struct SimHost::Parts {
     protocol::Connection connection(*robot_end, link_clock);
     robot::RobotOptions robot_options;
     robot_options.name = "nxtmap-sim";
+    // In process there is no link latency to make up for (move_executor.h, predict_stop).
+    robot_options.move.predict_stop = false;
     driver.Describe(robot_options.capabilities);
     // A real-time clock sleeps outside the lock, so the session thread is not held up.
     Clock& clock = realtime ? hardware.clock : static_cast<Clock&>(locked_clock);
-    robot::CommandLoop loop(connection, {locked_drive, locked_sensor, clock, {}, {}}, link_clock,
+    robot::CommandLoop loop(connection, {locked_drive, locked_sensor, clock, {}, {}, hardware.battery_mv}, link_clock,
                             robot_options);
     Status result;
     while (!stop.load()) {

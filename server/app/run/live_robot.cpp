@@ -229,6 +229,7 @@ void LiveRobot::Finish(RunSummary& summary, const RobotLink::Info& info) {
   }
   summary.metrics["link"] = LinkJson(robot_->stats());
   summary.metrics["link"]["reconnects"] = robot_->reconnects();
+  if (robot_->battery_v()) summary.metrics["battery_v"] = *robot_->battery_v();
   if (Status s = WriteJson(paths_.metrics_json, summary.metrics); !s.ok()) {
     if (info) info("warning: " + s.error().ToString());
   }

@@ -37,8 +37,11 @@ void ProgressPrinter::PrintSummary(const RunSummary& s) {
   EndLine();
   const SessionCounters& c = s.counters;
   std::fprintf(out_, "session %s: %s\n", ToString(s.end), s.message.c_str());
-  std::fprintf(out_, "  nodes explored %d of %d, %d sweeps, %d blocked moves\n", c.nodes_explored,
+  std::fprintf(out_, "  nodes explored %d of %d, %d sweeps, %d blocked moves", c.nodes_explored,
                c.nodes_total, c.sweeps, c.blocked_moves);
+  // Only when the sensor failed: a clean run's summary reads as before.
+  if (c.failed_readings > 0) std::fprintf(out_, ", %d failed readings", c.failed_readings);
+  std::fprintf(out_, "\n");
   std::fprintf(out_, "  robot time %.1f s, wall time %.2f s, CPU time %.2f s", s.robot_time_s,
                s.wall_time_s, s.cpu_time_s);
   if (c.sweeps > 0) {

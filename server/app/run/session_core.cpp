@@ -113,6 +113,7 @@ nlohmann::json MetricsJson(const CoreInputs& in, const RunSummary& summary,
   m["nodes_explored"] = summary.counters.nodes_explored;
   m["nodes_total"] = summary.counters.nodes_total;
   m["blocked_moves"] = summary.counters.blocked_moves;
+  m["failed_readings"] = summary.counters.failed_readings;
   m["sweeps"] = sweeps;
   m["requests"] = summary.counters.requests;
   m["robot_time_s"] = summary.robot_time_s;
