@@ -6,7 +6,7 @@ namespace nxtmap::robot {
 
 Result<std::size_t> ServingStream::ReadSome(std::span<std::uint8_t> out, Duration timeout) {
   if (hook_) hook_();
-  return inner_->ReadSome(out, std::min(timeout, kSlice));
+  return inner().ReadSome(out, std::min(timeout, kSlice));
 }
 
 }  // namespace nxtmap::robot

@@ -9,16 +9,16 @@
 #include <memory>
 #include <string>
 
-#include "common/byte_stream.h"
+#include "common/forwarding_stream.h"
 
 namespace nxtmap::robot {
 
-class ServingStream final : public ByteStream {
+class ServingStream final : public ForwardingStream {
  public:
   // How long one slice of a wait lasts before the hook runs again.
   static constexpr Duration kSlice = std::chrono::milliseconds(10);
 
-  explicit ServingStream(std::unique_ptr<ByteStream> inner) : inner_(std::move(inner)) {}
+  explicit ServingStream(std::unique_ptr<ByteStream> inner) : ForwardingStream(std::move(inner)) {}
 
   // Runs between the slices of every wait; empty: none. Set by the command loop of the
   // connection being served, cleared when that loop ends.
@@ -27,15 +27,8 @@ class ServingStream final : public ByteStream {
   // Waits at most one slice (less when `timeout` is shorter), after running the hook: a
   // reader that loops to its own deadline (the NXT brick client does) sees the same bytes.
   Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override;
-  Status WriteAll(std::span<const std::uint8_t> bytes, Duration timeout) override {
-    return inner_->WriteAll(bytes, timeout);
-  }
-  void Close() override { inner_->Close(); }
-  bool IsOpen() const override { return inner_->IsOpen(); }
-  std::string Describe() const override { return inner_->Describe(); }
 
  private:
-  std::unique_ptr<ByteStream> inner_;
   std::function<void()> hook_;
 };
 

@@ -7,28 +7,21 @@
 #include <functional>
 #include <memory>
 
-#include "common/byte_stream.h"
+#include "common/forwarding_stream.h"
 
 namespace nxtmap::host {
 
 inline constexpr auto kLinkReportInterval = std::chrono::milliseconds(200);
 
-class ReportingStream final : public ByteStream {
+class ReportingStream final : public ForwardingStream {
  public:
   // `report` must outlive the stream; while it is empty nothing is reported.
   ReportingStream(std::unique_ptr<ByteStream> inner, const std::function<void()>& report)
-      : inner_(std::move(inner)), report_(report) {}
+      : ForwardingStream(std::move(inner)), report_(report) {}
 
   Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration timeout) override;
-  Status WriteAll(std::span<const std::uint8_t> bytes, Duration timeout) override {
-    return inner_->WriteAll(bytes, timeout);
-  }
-  void Close() override { inner_->Close(); }
-  bool IsOpen() const override { return inner_->IsOpen(); }
-  std::string Describe() const override { return inner_->Describe(); }
 
  private:
-  std::unique_ptr<ByteStream> inner_;
   const std::function<void()>& report_;
   std::chrono::steady_clock::time_point last_report_{};
 };
