@@ -10,6 +10,19 @@ option(NXTMAP_WERROR "Treat warnings as errors" OFF)
 option(NXTMAP_BUILD_GUI "Build the Qt5 desktop GUI" ON)
 option(NXTMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NXTMAP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(NXTMAP_CCACHE "Compile through ccache when it is installed" ON)
+
+# A rebuild from a fresh clone (CI, a second checkout) reuses what an earlier build of the
+# same sources compiled: paths under the source tree are hashed relative to it.
+if(NXTMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(NXTMAP_CCACHE_PROGRAM ccache)
+  if(NXTMAP_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER
+        ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        ${NXTMAP_CCACHE_PROGRAM})
+  endif()
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(NXTMAP_WERROR)
@@ -34,6 +47,17 @@ if(NXTMAP_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
 endif()
 
+# One precompiled GoogleTest header that every test executable reuses: each test source
+# would otherwise parse gtest and gmock anew. A test whose flags differ from it (Qt's
+# -fPIC) could not use it, so the header and every test are compiled with -fPIC.
+if(BUILD_TESTING)
+  file(WRITE ${CMAKE_BINARY_DIR}/nxtmap_test_pch.cpp "// the precompiled test header's own unit\n")
+  add_library(nxtmap_test_pch OBJECT ${CMAKE_BINARY_DIR}/nxtmap_test_pch.cpp)
+  target_link_libraries(nxtmap_test_pch PUBLIC GTest::gtest GTest::gmock)
+  target_precompile_headers(nxtmap_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  target_compile_options(nxtmap_test_pch PRIVATE -fPIC)
+endif()
+
 # Adds a GoogleTest executable discovered by ctest. Usage:
 #   nxtmap_add_test(NAME name SOURCES a_test.cpp ... LIBS lib ... [SERIAL])
 # SERIAL: the tests run alone (real-time tests whose timing another test's load would skew).
@@ -44,6 +68,12 @@ function(nxtmap_add_test)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock)
+  target_precompile_headers(${T_NAME} REUSE_FROM nxtmap_test_pch)
+  # g++ 12 reports std::string copies as out of bounds or overflowing once the precompiled
+  # gtest header changes its inlining (the known false positives of these warnings in that
+  # release's libstdc++); the production code keeps them.
+  target_compile_options(${T_NAME} PRIVATE -fPIC -Wno-array-bounds -Wno-stringop-overflow
+                                           -Wno-stringop-overread -Wno-restrict)
   if(NOT "GTest::gtest_main" IN_LIST T_LIBS AND NOT "nxtmap_qt_test_main" IN_LIST T_LIBS)
     target_link_libraries(${T_NAME} PRIVATE GTest::gtest_main)
   endif()

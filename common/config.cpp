@@ -48,6 +48,15 @@ bool ConfigReader::Has(const std::string& key) const {
   return n.IsDefined() && !n.IsNull();
 }
 
+void ConfigReader::FailRequired(const std::string& key, const char* type_name) const {
+  Fail(key, "is required (" + std::string(type_name) + ")");
+}
+
+void ConfigReader::FailExpected(const std::string& key, const char* type_name,
+                                const YAML::Node& value) const {
+  Fail(key, "expected " + std::string(type_name) + ", got " + Describe(value));
+}
+
 std::string ConfigReader::Describe(const YAML::Node& value) {
   std::string what;
   if (value.IsScalar()) {

@@ -80,11 +80,9 @@ class ConfigReader {
   template <typename T>
   T Require(const std::string& key, const Validator<T>& check = {}) const {
     const YAML::Node value = Child(key);
-    if (!value.IsDefined() || value.IsNull()) Fail(key, std::string("is required (") + TypeName<T>::kName + ")");
+    if (!value.IsDefined() || value.IsNull()) FailRequired(key, TypeName<T>::kName);
     T out{};
-    if (!value.IsScalar() || !Convert(value, out)) {
-      Fail(key, std::string("expected ") + TypeName<T>::kName + ", got " + Describe(value));
-    }
+    if (!value.IsScalar() || !Convert(value, out)) FailExpected(key, TypeName<T>::kName, value);
     if (check) {
       const std::string why = check(out);
       if (!why.empty()) Fail(key, why + ", got " + Describe(value));
@@ -103,6 +101,11 @@ class ConfigReader {
   void RejectUnknownKeys(std::initializer_list<const char*> known) const;
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  // "is required (an integer)"; "expected an integer, got 'abc' (line 4)". Out of line: the
+  // messages need not be built in every instantiation of Require.
+  [[noreturn]] void FailRequired(const std::string& key, const char* type_name) const;
+  [[noreturn]] void FailExpected(const std::string& key, const char* type_name,
+                                 const YAML::Node& value) const;
 
   const YAML::Node& node() const { return node_; }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "common/angle.h"
 #include "protocol/conformance/conformance_checks.h"
@@ -52,6 +53,13 @@ bool PosesMatch(const Pose2& a, const Pose2& b, double tolerance_m, double toler
 
 std::string Ms(Duration d) {
   return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
+}
+
+std::string Seconds(Duration d) {
+  const double s = std::chrono::duration<double>(d).count();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", s);
+  return text;
 }
 
 }  // namespace checks

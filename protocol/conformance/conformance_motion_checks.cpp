@@ -68,6 +68,7 @@ Outcome Sweep(Suite& s) {
   if (!start) return Fail(start.error().message);
   const protocol::SweepRequest request{kSweepReadings,
                                        kSweepStepRad};
+  const TimePoint asked_at = s.probe.link().clock().Now();
   Result<std::uint8_t> seq = s.probe.Command(request);
   if (!seq) return Fail(seq.error().message);
   std::vector<SonarReading> readings;
@@ -88,6 +89,8 @@ Outcome Sweep(Suite& s) {
     if (part.readings.empty()) return Fail("an empty SWEEP_READINGS frame inside a sweep");
     readings.insert(readings.end(), part.readings.begin(), part.readings.end());
   }
+  // The robot's time for the sweep, as a server sees it: request sent to last frame read.
+  const Duration took = s.probe.link().clock().Now() - asked_at;
   const int expected_frames = (request.count + 2) / 3;
   if (frames != expected_frames) {
     return Fail(std::to_string(frames) + " SWEEP_READINGS frames, expected " +
@@ -119,9 +122,14 @@ Outcome Sweep(Suite& s) {
   Result<protocol::MoveResult> back = MoveTo(s, *start);
   if (!back) return Fail("turning back: " + back.error().message);
   int echoes = 0;
-  for (const SonarReading& r : readings) echoes += r.range_m ? 1 : 0;
-  return Pass("23 readings in 8 frames, 15 deg apart in place (" + std::to_string(echoes) +
-              " echoes); a sweep of 0 is one empty frame");
+  int failed = 0;
+  for (const SonarReading& r : readings) {
+    echoes += r.range_m ? 1 : 0;
+    failed += r.failed ? 1 : 0;
+  }
+  return Pass("23 readings in 8 frames in " + Seconds(took) + ", 15 deg apart in place (" +
+              std::to_string(echoes) + " echoes, " + std::to_string(failed) +
+              " failed); a sweep of 0 is one empty frame");
 }
 
 Outcome StopDuringMove(Suite& s) {

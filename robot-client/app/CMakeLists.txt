@@ -5,6 +5,7 @@ add_library(nxtmap_robot
   link_sources.cpp
   move_executor.cpp
   robot_host.cpp
+  serving_clock.cpp
   serving_stream.cpp
   sonar_reader.cpp
   sweep_executor.cpp
@@ -27,7 +28,7 @@ install(TARGETS nxtmap-robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(BUILD_TESTING)
   nxtmap_add_test(NAME robot_app_test
     SOURCES command_loop_test.cpp move_executor_test.cpp sweep_executor_test.cpp
-            serving_stream_test.cpp
+            serving_stream_test.cpp serving_clock_test.cpp
     LIBS nxtmap_robot)
   nxtmap_add_test(NAME move_latency_test
     SOURCES move_executor_latency_test.cpp

@@ -180,8 +180,14 @@ Status CommandLoop::CheckWatchdog() {
   if (watchdog_tripped_ || silent < options_.watchdog) return Status::Ok();
   // docs/protocol.md "Liveness": the robot-side safety watchdog.
   watchdog_tripped_ = true;
-  if (Status s = AbortMotion(/*defer=*/true); !s) return s;
-  return drive_.Stop();
+  // The server may be heard again while the brake goes out (the busy hook): time the stop
+  // from the frame the silence began after.
+  const TimePoint silent_since = last_heard_;
+  // The brake first: ending the motion's bookkeeping (its result's pose) can wait.
+  if (Status s = drive_.Stop(); !s) return s;
+  ++watchdog_stops_;
+  last_watchdog_stop_ = WatchdogStop{silent, clock_.Now() - silent_since};
+  return AbortMotion(/*defer=*/true);
 }
 
 Status CommandLoop::Handle(const Message& message) {

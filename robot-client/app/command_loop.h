@@ -45,6 +45,9 @@ struct RobotHardware {
   std::function<void(std::function<void()>)> set_busy_hook;
   // The battery's voltage in millivolts (the NXT: GETBATTERYLEVEL); empty: not known.
   std::function<Result<int>()> battery_mv;
+  // One line on the hardware's faults so far, for the log ("sonar on port 4: 12 queries
+  // retried, 0 failed every try"); empty: nothing to tell.
+  std::function<std::string()> health;
 };
 
 struct RobotOptions {
@@ -73,6 +76,12 @@ struct RobotOptions {
 // Refuses out-of-range options with a message naming the option.
 Status Validate(const RobotOptions& options);
 
+// One stop by the watchdog, timed on the link clock from the server's last frame.
+struct WatchdogStop {
+  Duration silent;         // when the watchdog tripped
+  Duration stopped_after;  // when the brake was confirmed: the drive's Stop() returned
+};
+
 class CommandLoop {
  public:
   // `link_clock` times the link and the watchdog (real time, or a FakeClock in tests).
@@ -94,6 +103,9 @@ class CommandLoop {
   bool handshaken() const { return handshaken_; }
   bool busy() const { return move_.active() || sweep_.active(); }
   bool watchdog_tripped() const { return watchdog_tripped_; }
+  // How many times the watchdog has stopped the motors, and the last of them.
+  int watchdog_stops() const { return watchdog_stops_; }
+  const std::optional<WatchdogStop>& last_watchdog_stop() const { return last_watchdog_stop_; }
   // How many commands of `type` this loop has executed (tests: a duplicate is not).
   int executed(protocol::MessageType type) const;
 
@@ -138,6 +150,8 @@ class CommandLoop {
   SweepExecutor sweep_;
   bool handshaken_ = false;
   bool watchdog_tripped_ = false;
+  int watchdog_stops_ = 0;
+  std::optional<WatchdogStop> last_watchdog_stop_;
   std::uint64_t frames_seen_ = 0;
   TimePoint last_heard_;
   TimePoint last_keep_alive_;

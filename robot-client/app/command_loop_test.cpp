@@ -5,6 +5,7 @@
 #include <atomic>
 #include <functional>
 #include <future>
+#include <optional>
 #include <thread>
 
 #include "common/angle.h"
@@ -34,7 +35,7 @@ class CommandLoopTest : public ::testing::Test {
     robot_thread_ = std::thread([this] {
       protocol::Connection connection(*robot_end_, link_clock_);
       RangeSensor& sensor = sensor_override_ != nullptr ? *sensor_override_ : *sonar_;
-      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_, battery_mv_},
+      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_, battery_mv_, {}},
                        link_clock_, options_);
       while (!stop_.load()) {
         if (!loop.Step()) break;
@@ -213,6 +214,8 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
     bool moving = true;
     int stops = 0;
     double x = 0.0;
+    int watchdog_stops = 0;
+    std::optional<WatchdogStop> timing;
   };
   std::promise<Tripped> tripped;
   std::atomic<bool> stop{false};
@@ -223,13 +226,14 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
     options.motion_poll = 20ms;
     options.give_up_after = 0ms;
     protocol::Connection connection(*robot_end, clock);
-    CommandLoop loop(connection, {drive, sonar, clock, {}, {}, {}}, clock, options);
+    CommandLoop loop(connection, {drive, sonar, clock, {}, {}, {}, {}}, clock, options);
     bool reported = false;
     while (!stop.load()) {
       if (!loop.Step()) break;
       if (!reported && loop.watchdog_tripped()) {
         reported = true;
-        tripped.set_value({true, drive.moving(), drive.stops(), drive.pose().x});
+        tripped.set_value({true, drive.moving(), drive.stops(), drive.pose().x,
+                           loop.watchdog_stops(), loop.last_watchdog_stop()});
       }
     }
     if (!reported) tripped.set_value({});
@@ -249,6 +253,13 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
   EXPECT_GE(t.stops, 1);
   // 1.5 s at 20 ms and 1 cm a step: 75 steps, 0.75 m.
   EXPECT_NEAR(t.x, 0.75, 0.03);
+  // The stop is timed from the server's last frame: tripped at the period (within a
+  // motion poll), the motors' stop confirmed no earlier.
+  EXPECT_EQ(t.watchdog_stops, 1);
+  ASSERT_TRUE(t.timing.has_value());
+  EXPECT_GE(t.timing->silent, 1500ms);
+  EXPECT_LE(t.timing->silent, 1500ms + 2 * 20ms);
+  EXPECT_GE(t.timing->stopped_after, t.timing->silent);
 
   // The server speaks again: the held-back MOVE_RESULT comes first, blocked where it
   // stopped, then the answer to what the server said.

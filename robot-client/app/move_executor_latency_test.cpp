@@ -5,58 +5,26 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "common/byte_stream.h"
 #include "common/fake_clock.h"
 #include "common/rng.h"
 #include "common/world/world.h"
 #include "common/world/world_file.h"
 #include "robot-client/app/move_executor.h"
-#include "robot-client/nxt/bluetooth_frame.h"
 #include "robot-client/nxt/nxt_brick.h"
 #include "robot-client/nxt/nxt_drive.h"
 #include "robot-client/nxt/nxt_ultrasonic.h"
 #include "robot-client/sim/sim_robot.h"
+#include "robot-client/virtual_nxt/loopback_brick_stream.h"
 #include "robot-client/virtual_nxt/virtual_brick.h"
 
 namespace nxtmap::robot {
 namespace {
 
-// Frames written are handled by `brick` at once (its time passing on the shared clock);
-// its replies wait to be read.
-class LoopbackBrickStream final : public ByteStream {
- public:
-  explicit LoopbackBrickStream(nxt::VirtualBrick& brick) : brick_(brick) {}
-  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration) override {
-    const std::size_t n = std::min(out.size(), replies_.size());
-    std::copy_n(replies_.begin(), n, out.begin());
-    replies_.erase(replies_.begin(), replies_.begin() + static_cast<std::ptrdiff_t>(n));
-    return n;
-  }
-  Status WriteAll(std::span<const std::uint8_t> bytes, Duration) override {
-    parser_.Feed(bytes);
-    while (auto telegram = parser_.Next()) {
-      if (auto reply = brick_.Handle(*telegram)) {
-        const std::vector<std::uint8_t> frame = nxt::FrameBluetooth(*reply);
-        replies_.insert(replies_.end(), frame.begin(), frame.end());
-      }
-    }
-    return Status::Ok();
-  }
-  void Close() override {}
-  bool IsOpen() const override { return true; }
-  std::string Describe() const override { return "loopback virtual brick"; }
-
- private:
-  nxt::VirtualBrick& brick_;
-  nxt::BluetoothFrameParser parser_;
-  std::vector<std::uint8_t> replies_;
-};
+using nxt::LoopbackBrickStream;
 
 constexpr double kWallXM = 2.0;
 

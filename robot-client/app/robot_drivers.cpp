@@ -1,11 +1,13 @@
 #include "robot-client/app/robot_drivers.h"
 
+#include <string>
 #include <utility>
 
 #include "common/clock.h"
 #include "common/world/arenas.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
+#include "robot-client/app/serving_clock.h"
 #include "robot-client/app/serving_stream.h"
 #include "robot-client/nxt/nxt_brick.h"
 #include "robot-client/nxt/nxt_drive.h"
@@ -16,8 +18,9 @@ namespace nxtmap::robot {
 namespace {
 
 // A LEGO NXT over direct commands: the brick's byte stream, the brick client, the drive
-// and the ultrasonic sensor, all on the real clock. The stream serves the server's link
-// while the brick is busy (serving_stream.h).
+// and the ultrasonic sensor, all on the real clock. The stream and the clock serve the
+// server's link while the brick is busy: its replies' waits (serving_stream.h) and the
+// drive's and the sensor's own waits (serving_clock.h).
 class NxtDriver final : public RobotDriver {
  public:
   NxtDriver(std::unique_ptr<ByteStream> stream, double wheel_diameter_m, double track_width_m)
@@ -40,11 +43,19 @@ class NxtDriver final : public RobotDriver {
   RobotHardware hardware() override {
     // The brick switches itself off after its sleep time unless kept alive (docs/nxt.md).
     return {*drive_, *sonar_, clock_, [this] { return brick_.KeepAliveNoReply(); },
-            [this](std::function<void()> hook) { stream_->SetHook(std::move(hook)); },
+            [this](std::function<void()> hook) {
+              stream_->SetHook(hook);
+              clock_.SetHook(std::move(hook));
+            },
             [this]() -> Result<int> {
               Result<std::uint16_t> mv = brick_.BatteryMillivolts();
               if (!mv) return mv.error();
               return static_cast<int>(*mv);
+            },
+            [this] {
+              return "sonar on port " + std::to_string(sonar_->config().port + 1) + ": " +
+                     std::to_string(sonar_->retries()) + " queries retried, " +
+                     std::to_string(sonar_->failed_queries()) + " failed every try";
             }};
   }
 
@@ -58,7 +69,8 @@ class NxtDriver final : public RobotDriver {
  private:
   std::unique_ptr<ServingStream> stream_;
   nxt::NxtBrick brick_;
-  SteadyClock clock_;
+  SteadyClock steady_clock_;
+  ServingClock clock_{steady_clock_};
   double wheel_diameter_m_, track_width_m_;
   std::unique_ptr<nxt::NxtDrive> drive_;
   std::unique_ptr<nxt::NxtUltrasonic> sonar_;

@@ -1,6 +1,16 @@
 #include "robot-client/app/robot_host.h"
 
+#include <chrono>
+#include <string>
+
 namespace nxtmap::robot {
+namespace {
+
+std::string Milliseconds(Duration d) {
+  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
+}
+
+}  // namespace
 
 Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_clock,
                         const HostOptions& options, const std::atomic<bool>& stop,
@@ -15,14 +25,22 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
     Status over;
     {
       CommandLoop loop(connection, hardware, link_clock, options.robot);
+      int watchdog_stops = 0;
       while (!stop.load()) {
         over = loop.Step();
+        if (log && loop.watchdog_stops() != watchdog_stops) {
+          watchdog_stops = loop.watchdog_stops();
+          const WatchdogStop& w = *loop.last_watchdog_stop();
+          log("watchdog: the server was silent for " + Milliseconds(w.silent) +
+              ": motors stopped " + Milliseconds(w.stopped_after) + " after its last frame");
+        }
         if (!over) break;
       }
     }
     stream->Close();
     (void)hardware.drive.Stop();
     if (log) log("link over: " + (over ? std::string("stopped") : over.error().ToString()));
+    if (log && hardware.health) log(hardware.health());
   }
   return Status::Ok();
 }

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "common/clock.h"
@@ -103,6 +104,21 @@ int main(int argc, char** argv) {
                  "stop the motors when the server has been silent this long (ms)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  int pings = host.robot.sonar.filter.pings;
+  app.add_option("--pings", pings, "sonar pings per filtered reading (seed 4.1: several)")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  std::string agreeing = "auto";
+  app.add_option("--agreeing-pings", agreeing,
+                 "end a reading early once this many first pings agree (0: never; auto: 3 "
+                 "with --driver nxt, where each ping is a Bluetooth round trip, 0 with sim)")
+      ->capture_default_str();
+  std::string predict = "auto";
+  app.add_option("--predict-stop", predict,
+                 "brake for an obstacle early by the range's closing per check (auto: on "
+                 "with --driver nxt, off with sim)")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
   app.add_flag("--bench", bench,
                "a robot on a bench: refuse moves and sweeps (capabilities: cannot move)");
   CLI11_PARSE(app, argc, argv);
@@ -121,8 +137,27 @@ int main(int argc, char** argv) {
   host.robot.watchdog = std::chrono::milliseconds(watchdog_ms);
   host.robot.capabilities.can_move = !bench;
   // The simulator answers at once: with no link latency to make up for, predicting the
-  // stop from noisy range deltas would only add false stops (move_executor.h).
-  host.robot.move.predict_stop = driver.driver != "sim";
+  // stop from noisy range deltas would only add false stops (move_executor.h), and a ping
+  // costs nothing, so every reading takes all its pings as the seed's did.
+  const bool slow_link = driver.driver != "sim";
+  host.robot.move.predict_stop = predict == "auto" ? slow_link : predict == "on";
+  host.robot.sonar.filter.pings = pings;
+  if (agreeing == "auto") {
+    host.robot.sonar.filter.agreeing_pings = slow_link && pings >= 3 ? 3 : 0;
+  } else {
+    try {
+      std::size_t used = 0;
+      host.robot.sonar.filter.agreeing_pings = std::stoi(agreeing, &used);
+      if (used != agreeing.size()) throw std::invalid_argument(agreeing);
+    } catch (const std::exception&) {
+      return Fail("--agreeing-pings: expected auto or a number, got '" + agreeing + "'");
+    }
+    const int k = host.robot.sonar.filter.agreeing_pings;
+    if (k != 0 && (k < 2 || k > pings)) {
+      return Fail("--agreeing-pings must be 0 or from 2 to --pings (" + std::to_string(pings) +
+                  "), got " + agreeing);
+    }
+  }
 
   Result<std::unique_ptr<robot::RobotDriver>> made = robot::MakeDriver(driver);
   if (!made) return Fail(made.error().ToString());

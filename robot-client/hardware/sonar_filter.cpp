@@ -24,6 +24,10 @@ Status ValidateSonarFilterOptions(const SonarFilterOptions& options) {
   if (!(options.min_echo_fraction > 0.0 && options.min_echo_fraction <= 1.0)) {
     return InvalidArgument("min_echo_fraction must be in (0, 1]");
   }
+  if (options.agreeing_pings != 0 &&
+      (options.agreeing_pings < 2 || options.agreeing_pings > options.pings)) {
+    return InvalidArgument("agreeing_pings must be 0 (off) or in [2, pings]");
+  }
   return Status::Ok();
 }
 
@@ -47,6 +51,31 @@ std::optional<double> FilterPings(std::span<const std::optional<double>> pings,
   return Mean(kept);
 }
 
+std::optional<std::optional<double>> EarlyReading(std::span<const std::optional<double>> pings,
+                                                  int failed, const SonarFilterOptions& options) {
+  if (options.agreeing_pings == 0) return std::nullopt;
+  int echoes = 0;
+  for (const auto& p : pings) echoes += p ? 1 : 0;
+  // The full reading filters the pings that answered; the most it can still have is every
+  // ping not yet taken answering with an echo.
+  const int left = options.pings - static_cast<int>(pings.size()) - failed;
+  const int most_answered = static_cast<int>(pings.size()) + left;
+  if (most_answered > 0 &&
+      static_cast<double>(echoes + left) < options.min_echo_fraction * most_answered) {
+    return std::optional<double>{};
+  }
+  if (static_cast<int>(pings.size()) != options.agreeing_pings || echoes != options.agreeing_pings) {
+    return std::nullopt;
+  }
+  std::vector<double> values;
+  for (const auto& p : pings) values.push_back(*p);
+  const double mean = Mean(values);
+  for (double v : values) {
+    if (std::abs(v - mean) > options.outlier_threshold_m) return std::nullopt;
+  }
+  return std::optional<double>{mean};
+}
+
 FilteredRangeSensor::FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions options)
     : inner_(inner), options_(options) {
   NXTMAP_CHECK(ValidateSonarFilterOptions(options_).ok(), "invalid SonarFilterOptions");
@@ -61,6 +90,7 @@ Result<std::optional<double>> FilteredRangeSensor::Ping() {
     auto ping = inner_.Ping();
     if (ping.ok()) {
       pings.push_back(*ping);
+      if (auto decided = EarlyReading(pings, last_failed_pings_, options_)) return *decided;
       continue;
     }
     ++last_failed_pings_;

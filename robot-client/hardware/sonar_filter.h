@@ -18,7 +18,19 @@ struct SonarFilterOptions {
   int pings = 5;                     // pings per reading, >= 1
   double outlier_threshold_m = 0.08; // a ping farther than this from the mean is discarded
   double min_echo_fraction = 0.5;    // in (0, 1]: fewer echoes than this fraction: no echo
+  // 0: every reading takes all `pings` (seed 4.1). k in [2, pings]: a reading ends early
+  // once its first k pings are echoes all within outlier_threshold_m of their mean (the
+  // filter would keep them all; that mean is the reading), or once too few pings are left
+  // for min_echo_fraction to be met (no echo, as the full reading would be). On a slow
+  // link every ping is a round trip or more (docs/nxt.md §1.8).
+  int agreeing_pings = 0;
 };
+
+// The reading `pings` (the first of options.pings, failed ones left out; `failed` of them
+// failed) already decide, when options.agreeing_pings allows ending early; else nullopt.
+// The outer optional is "decided", the inner the filtered range (nullopt: no echo).
+std::optional<std::optional<double>> EarlyReading(std::span<const std::optional<double>> pings,
+                                                  int failed, const SonarFilterOptions& options);
 
 // The filtered reading of `pings`. When every echo is out of character (two clusters
 // equally far from the mean), the nearest echo is returned: a departure from the seed,

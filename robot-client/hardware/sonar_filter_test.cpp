@@ -69,6 +69,64 @@ TEST(FilterPingsTest, OptionsAreValidated) {
   EXPECT_EQ(ValidateSonarFilterOptions({5, 0.08, 0.0}).error().message,
             "min_echo_fraction must be in (0, 1]");
   EXPECT_EQ(ValidateSonarFilterOptions({5, 0.08, 1.5}).error().code, ErrorCode::kInvalidArgument);
+  EXPECT_TRUE(ValidateSonarFilterOptions({5, 0.08, 0.5, 3}).ok());
+  EXPECT_TRUE(ValidateSonarFilterOptions({5, 0.08, 0.5, 5}).ok());
+  for (const int k : {1, 6, -1}) {
+    EXPECT_EQ(ValidateSonarFilterOptions({5, 0.08, 0.5, k}).error().message,
+              "agreeing_pings must be 0 (off) or in [2, pings]")
+        << k;
+  }
+}
+
+SonarFilterOptions Agreeing(int k) {
+  SonarFilterOptions options;
+  options.agreeing_pings = k;
+  return options;
+}
+
+TEST(EarlyReadingTest, OffByDefaultNothingIsDecidedEarly) {
+  EXPECT_FALSE(EarlyReading(Pings{0.30, 0.30, 0.30}, 0, {}).has_value());
+  EXPECT_FALSE(EarlyReading(Pings{std::nullopt, std::nullopt, std::nullopt}, 0, {}).has_value());
+}
+
+TEST(EarlyReadingTest, AgreeingFirstPingsDecideWithTheirMean) {
+  const auto r = EarlyReading(Pings{0.30, 0.34, 0.32}, 0, Agreeing(3));
+  ASSERT_TRUE(r.has_value());
+  ASSERT_TRUE(r->has_value());
+  EXPECT_NEAR(**r, 0.32, 1e-12);
+  // Not yet k pings, a ping out of character, or a no echo among them: the reading goes on.
+  EXPECT_FALSE(EarlyReading(Pings{0.30, 0.30}, 0, Agreeing(3)).has_value());
+  EXPECT_FALSE(EarlyReading(Pings{0.30, 0.30, 0.50}, 0, Agreeing(3)).has_value());
+  EXPECT_FALSE(EarlyReading(Pings{0.30, std::nullopt, 0.30}, 0, Agreeing(3)).has_value());
+}
+
+TEST(EarlyReadingTest, NoEchoIsDecidedOnceTheEchoesCanNoLongerReachTheFraction) {
+  // 5 pings, half must echo: after 3 no echoes at most 2 of 5 can.
+  const auto r = EarlyReading(Pings{std::nullopt, std::nullopt, std::nullopt}, 0, Agreeing(3));
+  ASSERT_TRUE(r.has_value());
+  EXPECT_FALSE(r->has_value());
+  EXPECT_FALSE(EarlyReading(Pings{std::nullopt, std::nullopt}, 0, Agreeing(3)).has_value());
+  // A failed ping counts for neither side: 2 no echoes and a failure leave 2 pings, and 2
+  // echoes of 4 answers would still meet the fraction.
+  EXPECT_FALSE(EarlyReading(Pings{std::nullopt, std::nullopt}, 1, Agreeing(3)).has_value());
+}
+
+TEST(EarlyReadingTest, AnEarlyNoEchoIsWhatTheFullReadingWouldSay) {
+  // Every completion of the first pings: whenever EarlyReading decides no echo, filtering
+  // all five pings says no echo too.
+  const std::optional<double> kNone;
+  const std::vector<std::optional<double>> kValues{kNone, 0.3};
+  for (int code = 0; code < 32; ++code) {
+    Pings all;
+    for (int i = 0; i < 5; ++i) all.push_back(kValues[static_cast<std::size_t>((code >> i) & 1)]);
+    for (std::size_t taken = 1; taken <= all.size(); ++taken) {
+      const Pings first(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(taken));
+      const auto early = EarlyReading(first, 0, Agreeing(3));
+      if (early && !early->has_value()) {
+        EXPECT_FALSE(FilterPings(all, Agreeing(3)).has_value()) << code << " " << taken;
+      }
+    }
+  }
 }
 
 // A range sensor that answers from a script and counts its pings.
@@ -179,6 +237,25 @@ TEST(FilteredRangeSensorTest, ALinkThatWentAwayEndsTheReadingAtOnce) {
   EXPECT_EQ(r.error().code, ErrorCode::kDisconnected);
   EXPECT_EQ(inner.pings, 2);
   EXPECT_EQ(filtered.last_failed_pings(), 1);
+}
+
+TEST(FilteredRangeSensorTest, AgreeingPingsEndTheReadingEarly) {
+  ScriptedSensor inner({Echo(0.50), Echo(0.52), Echo(0.51), Echo(0.9), Echo(0.9)});
+  FilteredRangeSensor filtered(inner, Agreeing(3));
+  const auto r = filtered.Ping();
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r->has_value());
+  EXPECT_NEAR(**r, 0.51, 1e-12);
+  EXPECT_EQ(inner.pings, 3);
+
+  // Without agreement the reading takes all five and filters them (0.70 discarded).
+  ScriptedSensor spread({Echo(0.50), Echo(0.70), Echo(0.51), Echo(0.52), Echo(0.50)});
+  FilteredRangeSensor full(spread, Agreeing(3));
+  const auto all = full.Ping();
+  ASSERT_TRUE(all.ok());
+  ASSERT_TRUE(all->has_value());
+  EXPECT_NEAR(**all, 0.5075, 1e-12);
+  EXPECT_EQ(spread.pings, 5);
 }
 
 }  // namespace

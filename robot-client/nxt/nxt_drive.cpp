@@ -72,7 +72,9 @@ Status NxtDrive::Poll() {
   }
   timing_.round_trip = round_trips / 2;
   // The interval the loop polls at, without this drive's own waits.
-  if (moving_) timing_.poll_interval = stamps[0] - wheels_[0].stamp - waited_;
+  // Not after a start that skipped its poll: the last reading is then from before the rest.
+  if (moving_ && !start_unpolled_) timing_.poll_interval = stamps[0] - wheels_[0].stamp - waited_;
+  start_unpolled_ = false;
   waited_ = Duration::zero();
   const double sign = config_.reversed ? -1.0 : 1.0;
   const double metres_per_degree = kPi * config_.wheel_diameter_m / kDegreesPerTurn;
@@ -101,25 +103,51 @@ Status NxtDrive::Command(Wheel& w, int power, bool timed) {
   const SetOutputStateRequest r{w.port, static_cast<std::int8_t>(w.direction * power), kDriveMode,
                                 kRegulationMotorSpeed, 0, kRunStateRunning, 0};
   const TimePoint sent = std::max(clock_.Now(), last_stamp_);
+  at_rest_ = false;
   if (auto s = brick_.SetOutputState(r, ReplyMode::kNotWanted); !s) return s;
   send_cost_ = clock_.Now() - sent;
-  if (power == 0) {
-    w.phase = Phase::kBraked;
-    w.readings_since_brake = 0;
-    w.brake = {timed, static_cast<double>(w.state.tacho_count), SpeedDegPerS(timing_, w.power),
-               w.stamp, sent};
-  }
+  if (power == 0) NoteBrake(w, timed, sent);
   w.power = power;
   w.span_open = false;
   w.pending = {};
   return Status::Ok();
 }
 
+Status NxtDrive::BrakeBoth(bool timed) {
+  // Port 0xFF: every output at once (docs/nxt.md §1.3); a third motor on port A is held too.
+  const SetOutputStateRequest r{kOutputPortAll, 0, kDriveMode, kRegulationMotorSpeed, 0,
+                                kRunStateRunning, 0};
+  const TimePoint sent = std::max(clock_.Now(), last_stamp_);
+  at_rest_ = false;
+  if (auto s = brick_.SetOutputState(r, ReplyMode::kNotWanted); !s) return s;
+  send_cost_ = clock_.Now() - sent;
+  for (Wheel& w : wheels_) {
+    if (w.phase == Phase::kIdle) continue;
+    NoteBrake(w, timed, sent);
+    w.power = 0;
+    w.span_open = false;
+    w.pending = {};
+  }
+  return Status::Ok();
+}
+
+void NxtDrive::NoteBrake(Wheel& w, bool timed, TimePoint sent) {
+  w.phase = Phase::kBraked;
+  w.readings_since_brake = 0;
+  w.brake = {timed, static_cast<double>(w.state.tacho_count), SpeedDegPerS(timing_, w.power),
+             w.stamp, sent};
+}
+
 Status NxtDrive::StartMotion(double left_degrees, double right_degrees, int power) {
   if (moving_) {
     if (auto braked = Brake(); !braked) return braked;
   }
-  if (auto polled = Poll(); !polled) return polled;
+  // At rest the counts cannot have changed since the readings that showed it.
+  if (at_rest_) {
+    start_unpolled_ = true;
+  } else if (auto polled = Poll(); !polled) {
+    return polled;
+  }
   last_stalled_ = false;
   const double sign = config_.reversed ? -1.0 : 1.0;
   const int approach = ApproachPower(timing_, config_.approach_power);
@@ -181,8 +209,15 @@ Status NxtDrive::StartTravel(double distance_m) {
 
 void NxtDrive::Observe(Wheel& w) {
   if (w.phase == Phase::kBraked) {
-    // At rest when two readings after the brake agree.
-    if (++w.readings_since_brake < 2 || w.state.tacho_count != w.previous_count) return;
+    // At rest when two readings after the brake agree, or when the first was asked for so
+    // long after the brake that the firmware's hold has stopped the wheel (a slow link:
+    // the second reading would cost another round trip and tell nothing new).
+    ++w.readings_since_brake;
+    const bool settled =
+        w.readings_since_brake == 1 &&
+        w.stamp - timing_.round_trip - w.brake.sent >= drive_timing::kBrakeSettle;
+    const bool agreed = w.readings_since_brake >= 2 && w.state.tacho_count == w.previous_count;
+    if (!settled && !agreed) return;
     if (w.brake.timed) {
       // How much longer the wheel ran than the round trip and the wait explain.
       const double ran_deg = w.direction * (w.state.tacho_count - w.brake.count);
@@ -254,6 +289,7 @@ Result<bool> NxtDrive::Update() {
   for (Wheel& w : wheels_) Observe(w);
   if (wheels_[0].phase == Phase::kIdle && wheels_[1].phase == Phase::kIdle) {
     moving_ = false;
+    at_rest_ = true;
     return false;
   }
   const TimePoint now = clock_.Now();
@@ -269,10 +305,8 @@ Result<bool> NxtDrive::Update() {
 }
 
 Status NxtDrive::Brake() {
-  for (Wheel& w : wheels_) {
-    if (auto s = Command(w, 0, /*timed=*/false); !s) return s;
-    w.phase = Phase::kIdle;
-  }
+  if (auto s = BrakeBoth(/*timed=*/false); !s) return s;
+  for (Wheel& w : wheels_) w.phase = Phase::kIdle;
   moving_ = false;
   return Status::Ok();
 }
@@ -283,6 +317,7 @@ Status NxtDrive::Stop() {
 }
 
 Result<Pose2> NxtDrive::OdometryPose() {
+  if (at_rest_) return pose_;
   if (auto polled = Poll(); !polled) return polled.error();
   return pose_;
 }

@@ -19,6 +19,12 @@
 // brake take the same time to land). Every motion (arrived, stalled, Stop(), pre-empted by
 // a new Start) ends with a brake, so nothing is carried into the next.
 //
+// A motion ends at rest: braked, and two readings of each wheel after the brake agree (or
+// one, asked for kBrakeSettle after the brake). The
+// firmware then holds the wheels, so until the next command the odometry is known without
+// asking: OdometryPose() and the next start send no GETOUTPUTSTATE (on Bluetooth a poll is
+// two round trips, and a sweep asks for the pose twice a reading).
+//
 // The drive's clock must run at a steady pace against the brick's. When it does not pace
 // the brick at all (a round trip takes no time on it: a fake clock, or a simulated brick in
 // another process), a wait would mean nothing: each brake then falls at the nearest poll,
@@ -47,7 +53,9 @@ struct NxtDriveConfig {
   int travel_power = 50;            // percent, 1..100
   int rotate_power = 30;            // percent, 1..100
   // Percent power of each wheel's last stretch before its target, where the brake is
-  // timed, 1..100: at 10 (about 72 deg/s) 10 ms of timing error is under a degree.
+  // timed, 1..100: at 10 (about 72 deg/s) 10 ms of timing error is under a degree. (At 15
+  // a sweep's turns are 3 s faster at 60 ms a telegram, but a turn on a real-time link
+  // then misses its target by over 2 degrees.)
   int approach_power = 10;
   // Motors mounted so that positive power drives the robot backwards.
   bool reversed = false;
@@ -88,6 +96,9 @@ inline constexpr double kMinPacingRoundTripFraction = 0.1;
 inline constexpr double kForgetting = 0.98;    // per learned step: about 50 steps' memory
 inline constexpr double kLearningGain = 0.3;  // of the brake's extra time, per landing
 inline constexpr double kMinSpeedDegPerS = 1.0;
+// A reading asked for this long after a brake was sent sees the wheel at rest: the
+// firmware's brake holds a wheel within a few milliseconds of landing.
+inline constexpr Duration kBrakeSettle = std::chrono::milliseconds(100);
 }  // namespace drive_timing
 
 inline Duration PollInterval(const DriveTiming& t) {
@@ -155,6 +166,7 @@ class NxtDrive final : public robot::Drive {
   // moment up to about one poll). True until both wheels are braked and at rest.
   Result<bool> Update() override;
   Status Stop() override;
+  // Polls both motors, unless the last motion ended at rest and nothing was sent since.
   Result<Pose2> OdometryPose() override;
   Status SetOdometryPose(const Pose2& pose) override;
 
@@ -220,6 +232,10 @@ class NxtDrive final : public robot::Drive {
   Action Plan(const Wheel& wheel) const;
   // Runs `wheel` forever toward its target at `power` percent, or brakes it (power 0).
   Status Command(Wheel& wheel, int power, bool timed);
+  // Brakes every moving wheel with one telegram (port 0xFF): their brakes land together.
+  Status BrakeBoth(bool timed);
+  // Records a brake sent at `sent` for `wheel`: the reading it was timed from, its speed.
+  void NoteBrake(Wheel& wheel, bool timed, TimePoint sent);
   Status Brake();
   // Sleeps until `t` (if later), counting the wait out of the poll interval.
   void WaitUntil(TimePoint t);
@@ -231,6 +247,10 @@ class NxtDrive final : public robot::Drive {
   Pose2 pose_;
   bool moving_ = false;
   bool last_stalled_ = false;
+  // The last motion ended at rest and no command went out since.
+  bool at_rest_ = false;
+  // The motion in progress started without a poll of its own (at rest).
+  bool start_unpolled_ = false;
   TimePoint last_progress_;
   TimePoint last_stamp_;
   Duration waited_ = Duration::zero();  // slept since the last poll

@@ -3,6 +3,7 @@
 # simulated world (robot-client/sim); the nxtmap-virtual-nxt program serves it on a pty
 # or TCP, so the real driver (robot-client/nxt) can be run without hardware.
 add_library(nxtmap_virtual_nxt
+  loopback_brick_stream.cpp
   virtual_brick.cpp
   virtual_brick_server.cpp
   virtual_input_port.cpp

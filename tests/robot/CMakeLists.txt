@@ -19,6 +19,16 @@ if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt)
   target_compile_definitions(robot_conformance_test PRIVATE ${robot_bins})
   add_dependencies(robot_conformance_test nxtmap-robot nxtmap-conformance nxtmap-virtual-nxt)
 
+  # Real time at Bluetooth latencies (a few minutes at 150 ms a telegram): labelled slow.
+  nxtmap_add_test(NAME nxt_conformance_latency_test
+    SOURCES nxt_conformance_latency_test.cpp
+    LIBS nxtmap_conformance nxtmap_transport
+    LABELS slow
+    TIMEOUT 400)
+  target_compile_definitions(nxt_conformance_latency_test PRIVATE ${robot_bins})
+  add_dependencies(nxt_conformance_latency_test nxtmap-robot nxtmap-conformance
+                   nxtmap-virtual-nxt)
+
   nxtmap_add_test(NAME robot_program_test
     SOURCES robot_program_test.cpp
     LIBS nxtmap_protocol nxtmap_transport
@@ -28,12 +38,11 @@ if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt)
 endif()
 
 if(BUILD_TESTING AND TARGET nxtmap-robot AND TARGET nxtmap-virtual-nxt AND TARGET nxtmap-server)
-  # A real-time session at Bluetooth speed (about a minute): labelled slow.
+  # Real-time sessions at Bluetooth speed (about a minute each): labelled slow.
   nxtmap_add_test(NAME nxt_session_test
     SOURCES nxt_session_test.cpp
     LIBS nxtmap_common nlohmann_json::nlohmann_json
     LABELS slow
-    SERIAL
     TIMEOUT 300)
   target_compile_definitions(nxt_session_test PRIVATE
     NXTMAP_ROBOT_BIN="$<TARGET_FILE:nxtmap-robot>"

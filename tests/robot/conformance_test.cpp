@@ -17,56 +17,17 @@
 #include "protocol/transport/tcp_stream.h"
 #include "protocol/conformance/raw_link.h"
 #include "tests/robot/child_process.h"
+#include "tests/robot/robot_conformance_run.h"
 
 namespace nxtmap::conformance {
 namespace {
 
 using namespace std::chrono_literals;
 using nxtmap::testing::ChildProcess;
+using testing::ExpectFullPass;
+using testing::Find;
+using testing::RunAgainstRobot;
 using protocol::Message;
-
-const CheckResult* Find(const ConformanceReport& report, const std::string& id) {
-  for (const CheckResult& r : report.results) {
-    if (r.id == id) return &r;
-  }
-  return nullptr;
-}
-
-// Starts nxtmap-robot with `args` listening on a free port and runs the whole suite on it.
-ConformanceReport RunAgainstRobot(std::vector<std::string> args, std::string& log) {
-  args.insert(args.begin(), {NXTMAP_ROBOT_BIN, "--listen", "tcp://127.0.0.1:0"});
-  ChildProcess robot(args);
-  EXPECT_TRUE(robot.started());
-  const std::optional<std::string> port = robot.WaitForLine(R"(listening on .* port (\d+))", 10s);
-  if (!port) {
-    ADD_FAILURE() << "nxtmap-robot did not start: " << robot.output();
-    return {};
-  }
-  Result<std::unique_ptr<ByteStream>> stream =
-      transport::ConnectTcp("127.0.0.1", static_cast<std::uint16_t>(std::stoi(*port)), 5s);
-  if (!stream.ok()) {
-    ADD_FAILURE() << stream.error().ToString();
-    return {};
-  }
-  SteadyClock clock;
-  std::ostringstream out;
-  ConformanceReport report = RunConformance(**stream, clock, ConformanceOptions{}, &out);
-  log = out.str();
-  return report;
-}
-
-void ExpectFullPass(const ConformanceReport& report, const std::string& log) {
-  EXPECT_EQ(report.failed, 0) << log;
-  EXPECT_EQ(report.skipped, 0) << log;
-  EXPECT_GE(report.passed, 20) << log;
-  EXPECT_TRUE(report.ok()) << log;
-  for (const char* id : {"duplicates", "watchdog", "sweep", "blocked-move", "bad-frames"}) {
-    const CheckResult* r = Find(report, id);
-    ASSERT_NE(r, nullptr) << id;
-    EXPECT_EQ(r->verdict, Verdict::kPass) << FormatLine(*r);
-  }
-  EXPECT_NE(log.find(FormatSummary(report)), std::string::npos);
-}
 
 TEST(ConformanceTest, PassesInFullAgainstTheSimulatedRobot) {
   std::string log;

@@ -19,7 +19,8 @@ TEST(RobotProgramTest, HelpDocumentsEveryFlag) {
   for (const char* flag : {"--listen", "--connect", "--driver", "--world", "--seed", "--realtime",
                            "--speed", "--truth-log", "--nxt", "--left-motor", "--right-motor",
                            "--sonar-port", "--wheel-diameter-m", "--track-width-m", "--name",
-                           "--stop-distance-m", "--watchdog-ms", "--bench"}) {
+                           "--stop-distance-m", "--watchdog-ms", "--pings", "--agreeing-pings",
+                           "--predict-stop", "--bench"}) {
     EXPECT_NE(robot.output().find(flag), std::string::npos) << flag << "\n" << robot.output();
   }
 }
@@ -37,6 +38,11 @@ TEST(RobotProgramTest, BadInvocationsAreClearErrors) {
       {{"--listen", "tcp://127.0.0.1:0", "--world", "no-such-arena"}, "no-such-arena"},
       {{"--listen", "tcp://127.0.0.1:0", "--driver", "nxt"}, "--nxt"},
       {{"--listen", "tcp://127.0.0.1:0", "--watchdog-ms", "0"}, "--watchdog-ms"},
+      {{"--listen", "tcp://127.0.0.1:0", "--agreeing-pings", "many"}, "--agreeing-pings"},
+      {{"--listen", "tcp://127.0.0.1:0", "--pings", "3", "--agreeing-pings", "4"},
+       "--agreeing-pings must be 0 or from 2 to --pings (3), got 4"},
+      {{"--listen", "tcp://127.0.0.1:0", "--predict-stop", "maybe"}, "--predict-stop"},
+      {{"--listen", "tcp://127.0.0.1:0", "--pings", "0"}, "--pings"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> argv = {NXTMAP_ROBOT_BIN};

@@ -122,8 +122,9 @@ struct SimHost::Parts {
     driver.Describe(robot_options.capabilities);
     // A real-time clock sleeps outside the lock, so the session thread is not held up.
     Clock& clock = realtime ? hardware.clock : static_cast<Clock&>(locked_clock);
-    robot::CommandLoop loop(connection, {locked_drive, locked_sensor, clock, {}, {}, hardware.battery_mv}, link_clock,
-                            robot_options);
+    robot::CommandLoop loop(connection,
+                            {locked_drive, locked_sensor, clock, {}, {}, hardware.battery_mv, {}},
+                            link_clock, robot_options);
     Status result;
     while (!stop.load()) {
       if (Status s = loop.Step(); !s.ok()) {
