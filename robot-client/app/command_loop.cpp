@@ -53,7 +53,8 @@ CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardwar
       last_heard_(link_clock.Now()),
       last_keep_alive_(link_clock.Now()),
       set_busy_hook_(hardware.set_busy_hook),
-      battery_mv_(hardware.battery_mv) {
+      battery_mv_(hardware.battery_mv),
+      brake_now_(hardware.brake_now) {
   NXTMAP_CHECK(Validate(options_).ok(), "CommandLoop needs validated RobotOptions");
   if (set_busy_hook_) set_busy_hook_([this] { ServeLinkWhileBusy(); });
 }
@@ -83,6 +84,14 @@ void CommandLoop::ServeLinkWhileBusy() {
     if (message->has_value() && protocol::TypeOf(**message) != MessageType::kHeartbeat) {
       inbox_.push_back(std::move(**message));
     }
+  }
+  // The period ran out inside this step (a filtered reading, a check of a move on a slow
+  // link): brake now rather than when the step ends.
+  const Duration silent = clock_.Now() - last_heard_;
+  if (brake_now_ && busy() && !watchdog_tripped_ && !early_brake_ &&
+      silent >= options_.watchdog) {
+    const TimePoint since = last_heard_;
+    if (brake_now_()) early_brake_ = EarlyBrake{silent, since, clock_.Now()};
   }
   serving_link_ = false;
 }
@@ -177,16 +186,25 @@ Status CommandLoop::CheckWatchdog() {
                                               std::to_string(options_.give_up_after.count()) +
                                               " ms; waiting for a new connection");
   }
+  if (early_brake_) {
+    const EarlyBrake early = *early_brake_;
+    early_brake_.reset();
+    return TripWatchdog(early.silent, early.silent_since, early.braked_at);
+  }
   if (watchdog_tripped_ || silent < options_.watchdog) return Status::Ok();
+  return TripWatchdog(silent, last_heard_, std::nullopt);
+}
+
+Status CommandLoop::TripWatchdog(Duration silent, TimePoint silent_since,
+                                 std::optional<TimePoint> braked_at) {
   // docs/protocol.md "Liveness": the robot-side safety watchdog.
   watchdog_tripped_ = true;
-  // The server may be heard again while the brake goes out (the busy hook): time the stop
-  // from the frame the silence began after.
-  const TimePoint silent_since = last_heard_;
   // The brake first: ending the motion's bookkeeping (its result's pose) can wait.
+  const TimePoint stopping = clock_.Now();
   if (Status s = drive_.Stop(); !s) return s;
   ++watchdog_stops_;
-  last_watchdog_stop_ = WatchdogStop{silent, clock_.Now() - silent_since};
+  last_watchdog_stop_ = WatchdogStop{silent, braked_at.value_or(stopping) - silent_since,
+                                     clock_.Now() - silent_since};
   return AbortMotion(/*defer=*/true);
 }
 

@@ -48,6 +48,11 @@ struct RobotHardware {
   // One line on the hardware's faults so far, for the log ("sonar on port 4: 12 queries
   // retried, 0 failed every try"); empty: nothing to tell.
   std::function<std::string()> health;
+  // Brakes every motor at once and changes nothing else, so it may run from the busy hook
+  // in the middle of another hardware call (the NXT: one no-reply SETOUTPUTSTATE to port
+  // 0xFF). The watchdog uses it when the period runs out inside a long step; the stop
+  // that follows the step brings the drive's own state up to date. Empty: none.
+  std::function<Status()> brake_now;
 };
 
 struct RobotOptions {
@@ -79,6 +84,7 @@ Status Validate(const RobotOptions& options);
 // One stop by the watchdog, timed on the link clock from the server's last frame.
 struct WatchdogStop {
   Duration silent;         // when the watchdog tripped
+  Duration braked_after;   // when the first brake went out
   Duration stopped_after;  // when the brake was confirmed: the drive's Stop() returned
 };
 
@@ -126,6 +132,8 @@ class CommandLoop {
   Status ReplyError(protocol::ErrorKind kind, std::string text);
   Status Reply(const protocol::Message& message);
   Status CheckWatchdog();
+  // Stops the motors for the watchdog and ends the motion (its reply held back).
+  Status TripWatchdog(Duration silent, TimePoint silent_since, std::optional<TimePoint> braked_at);
   protocol::HelloAck MakeHelloAck() const;
   // The busy hook: while the hardware blocks, the server's link is read without waiting
   // (ACKs sent, heartbeats answered and sent, retransmissions), its sign of life noted for
@@ -152,6 +160,13 @@ class CommandLoop {
   bool watchdog_tripped_ = false;
   int watchdog_stops_ = 0;
   std::optional<WatchdogStop> last_watchdog_stop_;
+  // The period ran out inside a step and hardware.brake_now braked the motors: the trip
+  // the step's end owes, timed from the silence it ended.
+  struct EarlyBrake {
+    Duration silent;
+    TimePoint silent_since, braked_at;
+  };
+  std::optional<EarlyBrake> early_brake_;
   std::uint64_t frames_seen_ = 0;
   TimePoint last_heard_;
   TimePoint last_keep_alive_;
@@ -161,6 +176,7 @@ class CommandLoop {
   std::array<int, 256> executed_{};
   std::function<void(std::function<void()>)> set_busy_hook_;
   std::function<Result<int>()> battery_mv_;
+  std::function<Status()> brake_now_;
   std::uint8_t server_minor_ = 0;
   TimePoint next_battery_report_;
   bool serving_link_ = false;

@@ -35,7 +35,7 @@ class CommandLoopTest : public ::testing::Test {
     robot_thread_ = std::thread([this] {
       protocol::Connection connection(*robot_end_, link_clock_);
       RangeSensor& sensor = sensor_override_ != nullptr ? *sensor_override_ : *sonar_;
-      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_, battery_mv_, {}},
+      CommandLoop loop(connection, {*drive_, sensor, robot_clock_, {}, set_busy_hook_, battery_mv_, {}, brake_now_},
                        link_clock_, options_);
       while (!stop_.load()) {
         if (!loop.Step()) break;
@@ -88,6 +88,7 @@ class CommandLoopTest : public ::testing::Test {
   RangeSensor* sensor_override_ = nullptr;
   std::function<void(std::function<void()>)> set_busy_hook_;
   std::function<Result<int>()> battery_mv_;
+  std::function<Status()> brake_now_;
   std::atomic<bool> stop_{false};
   std::thread robot_thread_;
   int executed_moves_ = -1;
@@ -226,7 +227,7 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
     options.motion_poll = 20ms;
     options.give_up_after = 0ms;
     protocol::Connection connection(*robot_end, clock);
-    CommandLoop loop(connection, {drive, sonar, clock, {}, {}, {}, {}}, clock, options);
+    CommandLoop loop(connection, {drive, sonar, clock, {}, {}, {}, {}, {}}, clock, options);
     bool reported = false;
     while (!stop.load()) {
       if (!loop.Step()) break;
@@ -326,6 +327,46 @@ TEST_F(CommandLoopTest, TheLinkIsServedWhileTheHardwareBlocks) {
   EXPECT_EQ(server_.state(), protocol::LinkState::kConnected);
   // The loop is alive and answers at once afterwards.
   Ask(protocol::GetPose{}, MessageType::kPoseReport);
+}
+
+
+// The server falls silent while a 1.75 s reading blocks: the busy hook brakes the motors
+// (hardware.brake_now) once the 1.5 s period has run out, not when the reading ends, and
+// the sweep is then ended as the watchdog ends it.
+TEST_F(CommandLoopTest, TheWatchdogBrakesInsideALongStep) {
+  SlowSensor slow(sonar_, 350ms);
+  sensor_override_ = &slow;
+  set_busy_hook_ = [&slow](std::function<void()> hook) { slow.hook_ = std::move(hook); };
+  std::atomic<int> brakes{0};
+  std::atomic<std::int64_t> braked_at_ms{-1};
+  const auto t0 = std::chrono::steady_clock::now();
+  brake_now_ = [&] {
+    ++brakes;
+    braked_at_ms.store(std::chrono::duration_cast<std::chrono::milliseconds>(
+                           std::chrono::steady_clock::now() - t0)
+                           .count());
+    return Status::Ok();
+  };
+  StartRobot();
+  Handshake();
+  // A sweep, then silence: the server's Connection sends nothing while it is not called.
+  ASSERT_TRUE(server_.SendReliable(protocol::SweepRequest{3, DegToRad(15)}).ok());
+  const auto silent_from = std::chrono::duration_cast<std::chrono::milliseconds>(
+                               std::chrono::steady_clock::now() - t0)
+                               .count();
+  std::this_thread::sleep_for(2500ms);
+  ASSERT_EQ(brakes.load(), 1);
+  const std::int64_t after_ms = braked_at_ms.load() - silent_from;
+  // At the period, within the hook's 10 ms slices (and a loaded machine's delays), and
+  // well before the reading under way ends.
+  EXPECT_GE(after_ms, 1500);
+  EXPECT_LT(after_ms, 1700);
+  // Speaking again: the sweep was cut short at its first reading, held back until now.
+  ASSERT_TRUE(server_.SendReliable(protocol::GetPose{}).ok());
+  const Message first = Next();
+  ASSERT_TRUE(std::holds_alternative<protocol::SweepReadings>(first));
+  EXPECT_EQ(std::get<protocol::SweepReadings>(first).total, 1);
+  EXPECT_TRUE(std::holds_alternative<protocol::PoseReport>(Next()));
 }
 
 }  // namespace

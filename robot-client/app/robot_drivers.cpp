@@ -56,7 +56,8 @@ class NxtDriver final : public RobotDriver {
               return "sonar on port " + std::to_string(sonar_->config().port + 1) + ": " +
                      std::to_string(sonar_->retries()) + " queries retried, " +
                      std::to_string(sonar_->failed_queries()) + " failed every try";
-            }};
+            },
+            [this] { return drive_->BrakeNow(); }};
   }
 
   void Describe(protocol::Capabilities& capabilities) const override {

@@ -32,7 +32,8 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
           watchdog_stops = loop.watchdog_stops();
           const WatchdogStop& w = *loop.last_watchdog_stop();
           log("watchdog: the server was silent for " + Milliseconds(w.silent) +
-              ": motors stopped " + Milliseconds(w.stopped_after) + " after its last frame");
+              ": brake sent " + Milliseconds(w.braked_after) + " and confirmed " +
+              Milliseconds(w.stopped_after) + " after its last frame");
         }
         if (!over) break;
       }

@@ -30,7 +30,7 @@ SimDriver::SimDriver(world::World world, const DriverOptions& options)
 
 RobotHardware SimDriver::hardware() {
   // The simulated robot's six AA cells stay as fresh as the virtual brick's default.
-  return {drive_, sonar_, *clock_, {}, {}, [] { return Result<int>(kSimBatteryMillivolts); }, {}};
+  return {drive_, sonar_, *clock_, {}, {}, [] { return Result<int>(kSimBatteryMillivolts); }, {}, {}};
 }
 
 void SimDriver::Describe(protocol::Capabilities& capabilities) const {

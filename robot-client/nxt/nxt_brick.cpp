@@ -42,6 +42,7 @@ void NxtBrick::DrainStaleInput() {
 
 Status NxtBrick::Send(std::span<const std::uint8_t> telegram) {
   NXTMAP_CHECK(telegram.size() >= 2 && !WantsReply(telegram[0]), "Send() takes no-reply telegrams");
+  sent_since_reply_ = true;
   return WriteFrame(telegram);
 }
 
@@ -58,6 +59,7 @@ Result<std::vector<std::uint8_t>> NxtBrick::Transact(std::span<const std::uint8_
     while (auto reply = parser_.Next()) {
       // A reply to another opcode is a leftover from an earlier exchange: skip it.
       if (reply->size() >= 2 && (*reply)[0] == kReplyTelegram && (*reply)[1] != opcode) continue;
+      sent_since_reply_ = false;
       if (auto header = ParseReplyHeader(*reply); !header) return header.error();
       return std::move(*reply);
     }

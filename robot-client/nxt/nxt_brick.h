@@ -71,6 +71,11 @@ class NxtBrick {
 
   std::string Describe() const { return stream_.Describe(); }
 
+  // A no-reply telegram went out since the last reply came: the brick may still be busy
+  // with it (it handles telegrams one after another), so the next request's round trip
+  // includes that telegram's time and is no measure of the link.
+  bool sent_since_reply() const { return sent_since_reply_; }
+
  private:
   Status WriteFrame(std::span<const std::uint8_t> telegram);
   void DrainStaleInput();
@@ -78,6 +83,7 @@ class NxtBrick {
   ByteStream& stream_;
   NxtBrickOptions options_;
   BluetoothFrameParser parser_;
+  bool sent_since_reply_ = false;
 };
 
 }  // namespace nxtmap::nxt

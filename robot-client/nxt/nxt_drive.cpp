@@ -61,16 +61,24 @@ NxtDrive::NxtDrive(NxtBrick& brick, Clock& clock, NxtDriveConfig config)
 Status NxtDrive::Poll() {
   std::array<OutputState, 2> read;
   std::array<TimePoint, 2> stamps;
+  // Only a request the brick was free for measures the link: one behind a no-reply
+  // command (a start or a brake just sent) waits for that command's time too. The second
+  // request follows the first's reply, so each poll measures at least once.
   Duration round_trips = Duration::zero();
+  int measured = 0;
   for (std::size_t i = 0; i < wheels_.size(); ++i) {
+    const bool queued = brick_.sent_since_reply();
     const TimePoint asked = clock_.Now();
     auto state = brick_.GetOutputState(wheels_[i].port);
     if (!state) return state.error();
-    round_trips += clock_.Now() - asked;
+    if (!queued) {
+      round_trips += clock_.Now() - asked;
+      ++measured;
+    }
     read[i] = *state;
     stamps[i] = last_stamp_ = std::max(clock_.Now(), last_stamp_ + kFrozenClockStep);
   }
-  timing_.round_trip = round_trips / 2;
+  if (measured > 0) timing_.round_trip = round_trips / measured;
   // The interval the loop polls at, without this drive's own waits.
   // Not after a start that skipped its poll: the last reading is then from before the rest.
   if (moving_ && !start_unpolled_) timing_.poll_interval = stamps[0] - wheels_[0].stamp - waited_;
@@ -113,13 +121,17 @@ Status NxtDrive::Command(Wheel& w, int power, bool timed) {
   return Status::Ok();
 }
 
-Status NxtDrive::BrakeBoth(bool timed) {
+Status NxtDrive::BrakeNow() {
   // Port 0xFF: every output at once (docs/nxt.md §1.3); a third motor on port A is held too.
   const SetOutputStateRequest r{kOutputPortAll, 0, kDriveMode, kRegulationMotorSpeed, 0,
                                 kRunStateRunning, 0};
+  return brick_.SetOutputState(r, ReplyMode::kNotWanted);
+}
+
+Status NxtDrive::BrakeBoth(bool timed) {
   const TimePoint sent = std::max(clock_.Now(), last_stamp_);
   at_rest_ = false;
-  if (auto s = brick_.SetOutputState(r, ReplyMode::kNotWanted); !s) return s;
+  if (auto s = BrakeNow(); !s) return s;
   send_cost_ = clock_.Now() - sent;
   for (Wheel& w : wheels_) {
     if (w.phase == Phase::kIdle) continue;

@@ -54,8 +54,8 @@ struct NxtDriveConfig {
   int rotate_power = 30;            // percent, 1..100
   // Percent power of each wheel's last stretch before its target, where the brake is
   // timed, 1..100: at 10 (about 72 deg/s) 10 ms of timing error is under a degree. (At 15
-  // a sweep's turns are 3 s faster at 60 ms a telegram, but a turn on a real-time link
-  // then misses its target by over 2 degrees.)
+  // a sweep is 3 s faster at 60 ms a telegram, but at 150 ms a turn on a real-time link
+  // then misses its target by 3 degrees.)
   int approach_power = 10;
   // Motors mounted so that positive power drives the robot backwards.
   bool reversed = false;
@@ -74,7 +74,8 @@ double WheelDegreesForDistance(double distance_m, double wheel_diameter_m);
 // What the drive knows of its link and motors: measured by its polls, learned from the
 // wheels' runs and landings. The pure functions below turn it into the drive's timing.
 struct DriveTiming {
-  Duration round_trip = Duration::zero();     // of one GETOUTPUTSTATE
+  // Of one GETOUTPUTSTATE the brick was free for (not queued behind a no-reply command).
+  Duration round_trip = Duration::zero();
   Duration poll_interval = Duration::zero();  // between readings, the drive's waits left out
   // Degrees per second per percent of power: learned_deg / learned_power_s over the clean
   // steps seen, slowly forgetting. The start value: the NXT's ~720 deg/s at power 100.
@@ -166,6 +167,10 @@ class NxtDrive final : public robot::Drive {
   // moment up to about one poll). True until both wheels are braked and at rest.
   Result<bool> Update() override;
   Status Stop() override;
+  // One brake for every motor (port 0xFF) and nothing else changed, so it is safe from
+  // inside another call of the drive (the command loop's busy hook, for the watchdog); the
+  // next Stop() brings the drive's state up to date.
+  Status BrakeNow();
   // Polls both motors, unless the last motion ended at rest and nothing was sent since.
   Result<Pose2> OdometryPose() override;
   Status SetOdometryPose(const Pose2& pose) override;

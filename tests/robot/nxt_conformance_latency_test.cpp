@@ -1,9 +1,8 @@
 // The conformance suite in full through nxtmap-robot --driver nxt on the strict virtual
-// brick in real time at 10 and 60 ms a telegram (each reply-required telegram 30 ms more,
-// docs/nxt.md §1.8): USB-like, and a Bluetooth link. Each run records the sweep's time and
-// the watchdog's stop. (At 150 ms, the slow end users measure, every check passes but
-// move-to: its 45 degree turns end about 4 degrees short on the real-time brick, though
-// they land within 2 degrees on the in-process one, nxt_drive_landing_test.cpp.)
+// brick in real time at 10, 60 and 150 ms a telegram (each reply-required telegram 30 ms
+// more, docs/nxt.md §1.8): USB-like, a Bluetooth link, and the slow end users measure. Each
+// run records the sweep's time and the watchdog's stop. Real time shows what the
+// in-process brick cannot: no-reply commands queue at the brick (nxt_drive_queue_test.cpp).
 
 #include <gtest/gtest.h>
 
@@ -47,7 +46,7 @@ TEST_P(NxtConformanceAtLatencyTest, PassesInFull) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Telegram, NxtConformanceAtLatencyTest, ::testing::Values(10, 60),
+INSTANTIATE_TEST_SUITE_P(Telegram, NxtConformanceAtLatencyTest, ::testing::Values(10, 60, 150),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return std::to_string(info.param) + "ms";
                          });

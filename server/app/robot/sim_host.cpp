@@ -123,7 +123,7 @@ struct SimHost::Parts {
     // A real-time clock sleeps outside the lock, so the session thread is not held up.
     Clock& clock = realtime ? hardware.clock : static_cast<Clock&>(locked_clock);
     robot::CommandLoop loop(connection,
-                            {locked_drive, locked_sensor, clock, {}, {}, hardware.battery_mv, {}},
+                            {locked_drive, locked_sensor, clock, {}, {}, hardware.battery_mv, {}, {}},
                             link_clock, robot_options);
     Status result;
     while (!stop.load()) {
