@@ -33,6 +33,7 @@ Status Validate(const RobotOptions& o) {
   if (o.watchdog.count() <= 0) return bad("watchdog: must be positive");
   if (o.idle_wait.count() < 0) return bad("idle wait: must not be negative");
   if (o.motion_poll.count() < 0) return bad("motion poll: must not be negative");
+  if (o.handshake_deadline.count() < 0) return bad("handshake deadline: must not be negative");
   if (o.keep_alive_interval.count() <= 0) return bad("keep-alive interval: must be positive");
   if (o.battery_interval.count() <= 0) return bad("battery interval: must be positive");
   if (o.capabilities.max_sweep_count < 1) return bad("max sweep count: must be at least 1");
@@ -51,6 +52,7 @@ CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardwar
       move_(hardware.drive, hardware.sensor, options_.move),
       sweep_(hardware.drive, reader_),
       last_heard_(link_clock.Now()),
+      opened_at_(link_clock.Now()),
       last_keep_alive_(link_clock.Now()),
       set_busy_hook_(hardware.set_busy_hook),
       battery_mv_(hardware.battery_mv),
@@ -162,6 +164,12 @@ Status CommandLoop::Step() {
 }
 
 Status CommandLoop::TryHandshake() {
+  if (options_.handshake_deadline.count() > 0 &&
+      clock_.Now() - opened_at_ >= options_.handshake_deadline) {
+    return MakeError(ErrorCode::kTimeout,
+                     "no HELLO within " + std::to_string(options_.handshake_deadline.count()) +
+                         " ms of connecting; waiting for a new connection");
+  }
   Result<protocol::Hello> hello =
       protocol::AcceptHandshake(connection_, MakeHelloAck(), options_.idle_wait);
   if (hello) {

@@ -73,6 +73,10 @@ struct RobotOptions {
   // new connection (a server gone without closing its end: Bluetooth out of range). Well
   // past the protocol's 5 s "lost", so a server busy mapping is not dropped. Zero: never.
   std::chrono::milliseconds give_up_after{30000};
+  // A connection whose handshake has not succeeded this long after it opened ends the loop:
+  // a client that is silent, or sends only garbage, must not hold the robot from the real
+  // server. Zero: never.
+  std::chrono::milliseconds handshake_deadline{5000};
   // How often the battery is reported to the server (BATTERY_REPORT), besides once right
   // after the handshake.
   std::chrono::milliseconds battery_interval{30000};
@@ -169,6 +173,7 @@ class CommandLoop {
   std::optional<EarlyBrake> early_brake_;
   std::uint64_t frames_seen_ = 0;
   TimePoint last_heard_;
+  TimePoint opened_at_;
   TimePoint last_keep_alive_;
   // Replies held back while the server is silent (the watchdog ended a motion).
   std::vector<protocol::Message> deferred_replies_;

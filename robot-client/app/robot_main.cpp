@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   robot::HostOptions host;
   double stop_distance_m = host.robot.move.stop_distance_m;
   int watchdog_ms = static_cast<int>(host.robot.watchdog.count());
+  int handshake_ms = static_cast<int>(host.robot.handshake_deadline.count());
   bool bench = false;
 
   auto* listen = app.add_option("--listen", listen_uri,
@@ -104,6 +105,12 @@ int main(int argc, char** argv) {
                  "stop the motors when the server has been silent this long (ms)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--handshake-timeout-ms", handshake_ms,
+                 "with --listen: drop a connection that has not sent a valid HELLO this long "
+                 "after it was accepted, so a silent client cannot hold the robot (ms; 0: "
+                 "never). A --connect link is the robot's own and waits for its server")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   int pings = host.robot.sonar.filter.pings;
   app.add_option("--pings", pings, "sonar pings per filtered reading (seed 4.1: several)")
       ->check(CLI::Range(1, 20))
@@ -135,6 +142,10 @@ int main(int argc, char** argv) {
   }
   host.robot.move.stop_distance_m = stop_distance_m;
   host.robot.watchdog = std::chrono::milliseconds(watchdog_ms);
+  // A link the robot opened itself (a serial line, RFCOMM) waits for a server that may come
+  // much later; closing it to reopen could lose that server's HELLO.
+  host.robot.handshake_deadline =
+      std::chrono::milliseconds(listen_uri.empty() ? 0 : handshake_ms);
   host.robot.capabilities.can_move = !bench;
   // The simulator answers at once: with no link latency to make up for, predicting the
   // stop from noisy range deltas would only add false stops (move_executor.h), and a ping

@@ -6,6 +6,7 @@
 #include "common/clock.h"
 #include "protocol/connection.h"
 #include "protocol/transport/tcp_listener.h"
+#include "protocol/transport/tcp_stream.h"
 #include "tests/robot/child_process.h"
 
 namespace nxtmap::testing {
@@ -20,7 +21,7 @@ TEST(RobotProgramTest, HelpDocumentsEveryFlag) {
                            "--speed", "--truth-log", "--nxt", "--left-motor", "--right-motor",
                            "--sonar-port", "--wheel-diameter-m", "--track-width-m", "--name",
                            "--stop-distance-m", "--watchdog-ms", "--pings", "--agreeing-pings",
-                           "--predict-stop", "--bench"}) {
+                           "--predict-stop", "--handshake-timeout-ms", "--bench"}) {
     EXPECT_NE(robot.output().find(flag), std::string::npos) << flag << "\n" << robot.output();
   }
 }
@@ -43,6 +44,7 @@ TEST(RobotProgramTest, BadInvocationsAreClearErrors) {
        "--agreeing-pings must be 0 or from 2 to --pings (3), got 4"},
       {{"--listen", "tcp://127.0.0.1:0", "--predict-stop", "maybe"}, "--predict-stop"},
       {{"--listen", "tcp://127.0.0.1:0", "--pings", "0"}, "--pings"},
+      {{"--listen", "tcp://127.0.0.1:0", "--handshake-timeout-ms", "-1"}, "--handshake-timeout-ms"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> argv = {NXTMAP_ROBOT_BIN};
@@ -75,6 +77,30 @@ TEST(RobotProgramTest, ConnectsToAListeningServerAndAgainAfterItLeaves) {
             .ok());
     (*stream)->Close();
   }
+}
+
+// A client that connects and never sends HELLO (a port scanner, a stuck program) is
+// dropped after the handshake deadline, and the real server then gets the robot.
+TEST(RobotProgramTest, AClientThatNeverSaysHelloIsDroppedAndTheServerThenConnects) {
+  ChildProcess robot({NXTMAP_ROBOT_BIN, "--listen", "tcp://127.0.0.1:0",
+                      "--handshake-timeout-ms", "500"});
+  const std::optional<std::string> port = robot.WaitForLine(R"(listening on .* port (\d+))", 10s);
+  ASSERT_TRUE(port.has_value()) << robot.output();
+  const auto port_number = static_cast<std::uint16_t>(std::stoi(*port));
+  Result<std::unique_ptr<ByteStream>> idle = transport::ConnectTcp("127.0.0.1", port_number, 5s);
+  ASSERT_TRUE(idle.ok()) << idle.error().ToString();
+  const std::optional<std::string> dropped =
+      robot.WaitForLine("(link over: .*no HELLO within 500 ms.*)", 5s);
+  ASSERT_TRUE(dropped.has_value()) << robot.output();
+
+  Result<std::unique_ptr<ByteStream>> stream = transport::ConnectTcp("127.0.0.1", port_number, 5s);
+  ASSERT_TRUE(stream.ok()) << stream.error().ToString();
+  SteadyClock clock;
+  protocol::Connection server(**stream, clock);
+  Result<protocol::HelloAck> ack = protocol::Handshake(server, {1, 0, "test"}, 5s);
+  ASSERT_TRUE(ack.ok()) << ack.error().ToString() << "\n" << robot.output();
+  EXPECT_TRUE(
+      protocol::Request(server, protocol::GetPose{}, protocol::MessageType::kPoseReport, 5s).ok());
 }
 
 }  // namespace
