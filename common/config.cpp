@@ -1,17 +1,52 @@
 #include "common/config.h"
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 namespace nxtmap {
 
+namespace {
+
+// YAML forbids a key twice in one mapping, but yaml-cpp keeps both and a lookup would take
+// one of them silently: refuse, naming the key and both lines.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& source_name,
+                         const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      RejectDuplicateKeys(node[i], source_name, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    const int line = it->first.Mark().line + 1;
+    if (it->first.IsScalar()) {
+      auto [at, fresh] = first_line.emplace(key, line);
+      if (!fresh) {
+        throw ConfigError(source_name + ": line " + std::to_string(line) + ": duplicate key '" +
+                          key_path + "' (first at line " + std::to_string(at->second) + ")");
+      }
+    }
+    RejectDuplicateKeys(it->second, source_name, key_path);
+  }
+}
+
+}  // namespace
+
 YAML::Node ParseYamlText(const std::string& text, const std::string& source_name) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source_name + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+  RejectDuplicateKeys(root, source_name, "");
+  return root;
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {

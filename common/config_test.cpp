@@ -46,6 +46,20 @@ TEST(ConfigTest, SyntaxErrorNamesLine) {
   EXPECT_NE(e.find("bad.yaml: line"), std::string::npos) << e;
 }
 
+TEST(ConfigTest, ADuplicateKeyIsRefusedNamingItAndBothLines) {
+  const std::string e = ErrorOf([] {
+    (void)ParseYamlText("mapping:\n  maps: 10\n  grid: {cell_m: 0.05}\n  maps: 50\n", "dup.yaml");
+  });
+  EXPECT_EQ(e, "dup.yaml: line 4: duplicate key 'mapping.maps' (first at line 2)");
+  // Deep in lists and flow mappings too.
+  const std::string deep = ErrorOf([] {
+    (void)ParseYamlText("obstacles:\n  - {box: [0, 0, 1, 1], box: [1, 1, 2, 2]}\n", "w.yaml");
+  });
+  EXPECT_NE(deep.find("duplicate key 'obstacles[0].box'"), std::string::npos) << deep;
+  // The same key in different mappings is no duplicate.
+  EXPECT_NO_THROW((void)ParseYamlText("a: {x: 1}\nb: {x: 2}\n", "ok.yaml"));
+}
+
 TEST(ConfigTest, NumberListChecksLength) {
   const ConfigReader r(ParseYamlText("start: [1, 2]\nok: [1, 2, 3]\n", "t"), "", "t");
   EXPECT_EQ(r.GetNumbers("ok", 3)->at(2), 3.0);

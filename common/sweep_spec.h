@@ -10,6 +10,9 @@ namespace nxtmap {
 
 inline constexpr int kSweepReadings = 23;
 inline constexpr double kSweepStepRad = DegToRad(15.0);
+// The most readings a sweep can have: SWEEP_REQUEST carries the count in one byte
+// (protocol/README.md). A robot may accept fewer (its HELLO_ACK's max sweep count).
+inline constexpr int kMaxSweepReadings = 255;
 
 struct SweepSpec {
   int count = kSweepReadings;

@@ -156,9 +156,10 @@ Error Invalid(MessageType type, const std::string& what) {
 
 Status CheckEncodable(const Message& message) {
   if (const auto* s = std::get_if<SweepRequest>(&message)) {
-    if (s->count < 0 || s->count > 255) {
-      return Invalid(MessageType::kSweepRequest,
-                     "count " + std::to_string(s->count) + " is outside 0..255");
+    if (s->count < 0 || s->count > kMaxSweepReadings) {
+      return Invalid(MessageType::kSweepRequest, "count " + std::to_string(s->count) +
+                                                     " is outside 0.." +
+                                                     std::to_string(kMaxSweepReadings));
     }
   }
   if (const auto* s = std::get_if<SweepReadings>(&message)) {

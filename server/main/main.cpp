@@ -75,10 +75,20 @@ int main(int argc, char** argv) {
                  "Session config (YAML; every key and default: server/session/default_config.yaml, "
                  "plus the app section in server/app/README.md); default: built-in defaults");
   app.add_option("--seed", seed,
-                 "Seed of the session's generator and of the simulator (default: the config's, 1)");
+                 "Seed of the session's generator and of the simulator (default: the config's, 1)")
+      ->check(
+          [](const std::string& v) -> std::string {
+            // A uint64 would take "-1" as 2^64-1 without a word.
+            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? "" : "must be a non-negative integer, got '" + v + "'";
+          },
+          "UINT64");
   app.add_option("--particles", particles,
                  "Number of maps of the particle set (default: the config's, 100)");
   app.add_option("--out", options.out_dir, "Output folder, created if missing")
+      ->check([](const std::string& v) -> std::string {
+        return v.empty() ? "must name a folder (an empty --out would fall back silently)" : "";
+      })
       ->default_str("out/session-YYYYmmdd-HHMMSS");
   app.add_flag(
       "--realtime", options.realtime_sim,

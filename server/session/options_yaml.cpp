@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/angle.h"
+#include "common/sweep_spec.h"
 #include "common/config_values.h"
 
 namespace nxtmap {
@@ -117,7 +118,8 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
                                             FiniteBetween(-360.0, true, 360.0, true));
   const ConfigReader sweep = s.Section("sweep");
   sweep.RejectUnknownKeys({"count", "step_deg"});
-  o.sweep.count = sweep.Get<int>("count", o.sweep.count, Positive<int>());
+  // Checked here, not after connecting: no robot can take more than the wire carries.
+  o.sweep.count = sweep.Get<int>("count", o.sweep.count, InRange<int>(1, kMaxSweepReadings));
   o.sweep.step_rad = GetDegreesAsRadians(sweep, "step_deg", o.sweep.step_rad,
                                          FiniteBetween(0.0, false, 360.0, true));
 

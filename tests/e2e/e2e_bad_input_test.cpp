@@ -21,6 +21,16 @@ TEST(BadInputTest, UnknownFlag) {
   EXPECT_NE(r.output.find("--bogus-flag"), std::string::npos) << r.output;
 }
 
+TEST(BadInputTest, ANegativeSeedOrAnEmptyOutIsRefused) {
+  const ProcessRun seed = Shell(kServer + " --headless --seed -1 --out " + FreshDir("seed").string());
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_NE(seed.output.find("--seed: must be a non-negative integer, got '-1'"), std::string::npos)
+      << seed.output;
+  const ProcessRun out = Shell(kServer + " --headless --out ''");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_NE(out.output.find("--out: must name a folder"), std::string::npos) << out.output;
+}
+
 TEST(BadInputTest, MissingWorldFile) {
   const ProcessRun r = Shell(kServer + " --headless --robot sim:/nonexistent/world.yaml --out " +
                              FreshDir("noworld").string());
