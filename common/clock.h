@@ -25,6 +25,7 @@ class SteadyClock final : public Clock {
 };
 
 inline double ToSeconds(Duration d) { return std::chrono::duration<double>(d).count(); }
+
 inline Duration FromSeconds(double s) {
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "common/duration_text.h"
 #include "protocol/codec.h"
 #include "protocol/duplicate_filter.h"
 #include "protocol/error_text.h"
@@ -17,7 +18,6 @@
 namespace nxtmap::protocol {
 namespace {
 
-using detail::Millis;
 
 constexpr std::size_t kReadChunk = 256;
 
@@ -163,7 +163,7 @@ struct Connection::Impl {
                            std::string("no acknowledgement of ") + ToString(type) + " (seq " +
                                std::to_string(header.seq) + ") from " + stream.Describe() +
                                " after " + std::to_string(sender.tries()) + " tries in " +
-                               Millis(now - sender.first_sent()));
+                               MillisText(now - sender.first_sent()));
         case ReliableSender::Action::kRetransmit: {
           FrameHeader again = header;
           again.flags |= kFlagRetransmit;

@@ -7,15 +7,11 @@
 #include <string>
 
 #include "common/clock.h"
+#include "common/duration_text.h"
 #include "common/result.h"
 #include "protocol/messages.h"
 
 namespace nxtmap::protocol::detail {
-
-// "<d> ms", in whole milliseconds.
-inline std::string Millis(Duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
-}
 
 // The robot answered `command` with ERROR `e`: a kDevice error naming both.
 inline Error RefusedError(MessageType command, const ErrorMessage& e) {

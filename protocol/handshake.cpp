@@ -2,6 +2,7 @@
 // refusal"): the server's HELLO and the robot's HELLO_ACK, or its refusal when the major
 // versions differ.
 
+#include "common/duration_text.h"
 #include "protocol/connection.h"
 
 #include <string>
@@ -12,7 +13,6 @@
 namespace nxtmap::protocol {
 namespace {
 
-using detail::Millis;
 using detail::RefusedError;
 
 std::string Version(int major, int minor) {
@@ -25,7 +25,7 @@ Result<HelloAck> Handshake(Connection& connection, const Hello& hello, Duration 
   const TimePoint deadline = connection.now() + timeout;
   const std::string ours = Version(hello.major, hello.minor);
   if (Status s = connection.SendReliable(hello); !s.ok()) return s.error();
-  Result<Message> got = NextReply(connection, deadline, "HELLO_ACK within " + Millis(timeout));
+  Result<Message> got = NextReply(connection, deadline, "HELLO_ACK within " + MillisText(timeout));
   if (!got.ok()) return got.error();
   if (const auto* e = std::get_if<ErrorMessage>(&*got)) {
     if (e->kind == ErrorKind::kVersionMismatch) {
@@ -51,7 +51,7 @@ Result<Hello> AcceptHandshake(Connection& connection, const HelloAck& ack, Durat
   const TimePoint deadline = connection.now() + timeout;
   const std::string ours = Version(ack.major, ack.minor);
   for (;;) {
-    Result<Message> got = NextReply(connection, deadline, "HELLO within " + Millis(timeout));
+    Result<Message> got = NextReply(connection, deadline, "HELLO within " + MillisText(timeout));
     if (!got.ok()) return got.error();
     const auto* hello = std::get_if<Hello>(&*got);
     if (!hello) continue;  // anything before the handshake is ignored

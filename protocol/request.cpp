@@ -2,6 +2,7 @@
 // and the reply it waits for (NextReply, Request), and a sweep gathered from, or split
 // into, SWEEP_READINGS frames (RequestSweep, SendSweep).
 
+#include "common/duration_text.h"
 #include "protocol/connection.h"
 
 #include <algorithm>
@@ -17,7 +18,6 @@
 namespace nxtmap::protocol {
 namespace {
 
-using detail::Millis;
 using detail::RefusedError;
 
 Duration Remaining(const Connection& c, TimePoint deadline) {
@@ -52,7 +52,7 @@ Result<Message> Request(Connection& connection, const Message& command, MessageT
   if (Status s = connection.SendReliable(command); !s.ok()) return s.error();
   Result<Message> got = NextReply(connection, deadline,
                                   std::string(ToString(reply)) + " reply to " + ToString(sent) +
-                                      " within " + Millis(timeout),
+                                      " within " + MillisText(timeout),
                                   cancel);
   if (!got.ok()) return got;
   if (const auto* e = std::get_if<ErrorMessage>(&*got)) return RefusedError(sent, *e);
@@ -75,7 +75,7 @@ Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
     Result<Message> got = NextReply(connection, deadline,
                                     "complete SWEEP_READINGS (" + std::to_string(filled) + " of " +
                                         std::to_string(request.count) + " in) within " +
-                                        Millis(timeout),
+                                        MillisText(timeout),
                                     cancel);
     if (!got.ok()) return got.error();
     if (const auto* e = std::get_if<ErrorMessage>(&*got)) {

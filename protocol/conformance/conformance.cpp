@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/angle.h"
+#include "common/duration_text.h"
 #include "protocol/conformance/conformance_checks.h"
 #include "protocol/conformance/raw_link.h"
 
@@ -49,10 +50,6 @@ Result<Pose2> AskPose(Suite& suite) {
 bool PosesMatch(const Pose2& a, const Pose2& b, double tolerance_m, double tolerance_rad) {
   return std::abs(a.x - b.x) <= tolerance_m && std::abs(a.y - b.y) <= tolerance_m &&
          std::abs(AngleDiff(a.theta, b.theta)) <= tolerance_rad;
-}
-
-std::string Ms(Duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
 }
 
 std::string Seconds(Duration d) {

@@ -46,7 +46,6 @@ std::span<const CheckDef> FinalChecks();
 // Shared helpers.
 Result<Pose2> AskPose(Suite& suite);
 bool PosesMatch(const Pose2& a, const Pose2& b, double tolerance_m, double tolerance_rad);
-std::string Ms(Duration d);
 // "27.4 s"
 std::string Seconds(Duration d);
 

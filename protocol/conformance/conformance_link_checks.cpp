@@ -3,6 +3,7 @@
 // types, bad payloads, heartbeats, and the audit of the robot's sequence numbers. They run
 // from the bench checks' table (conformance_bench_checks.cpp), the audit last.
 
+#include "common/duration_text.h"
 #include "protocol/conformance/conformance_link_checks.h"
 
 #include <array>
@@ -97,7 +98,7 @@ Outcome Acknowledgement(Suite& s) {
     return Fail("GET_POSE (seq " + std::to_string(*seq) + ") acknowledged " +
                 std::to_string(s.probe.AcksOf(*seq)) + " times, sent once");
   }
-  return Pass("ACK of seq " + std::to_string(*seq) + " after " + Ms(latency) +
+  return Pass("ACK of seq " + std::to_string(*seq) + " after " + MillisText(latency) +
               "; every ACK so far well formed");
 }
 
@@ -129,10 +130,10 @@ Outcome RobotRetransmits(Suite& s) {
     }
   }
   link.set_auto_ack(true);
-  if (!first) return Fail("no POSE_REPORT to GET_POSE within " + Ms(s.options.reply_timeout));
+  if (!first) return Fail("no POSE_REPORT to GET_POSE within " + MillisText(s.options.reply_timeout));
   if (!again) {
     return Fail("the unacknowledged POSE_REPORT (seq " + std::to_string(first->header.seq) +
-                ") was not sent again within " + Ms(s.options.reply_timeout));
+                ") was not sent again within " + MillisText(s.options.reply_timeout));
   }
   if (Status acked = link.SendAck(first->header.seq); !acked) return Fail(acked.error().message);
   const TimePoint ack_time = link.clock().Now();
@@ -153,7 +154,7 @@ Outcome RobotRetransmits(Suite& s) {
     }
   }
   return Pass("POSE_REPORT seq " + std::to_string(first->header.seq) +
-              " sent again with IS_RETRANSMIT after " + Ms(again->at - first->at) +
+              " sent again with IS_RETRANSMIT after " + MillisText(again->at - first->at) +
               "; no copy after the ACK");
 }
 
@@ -309,13 +310,13 @@ Outcome Heartbeats(Suite& s) {
     uptimes.push_back(std::get<protocol::Heartbeat>(*f.message).uptime_ms);
   }
   if (uptimes.size() < 2) {
-    return Fail(std::to_string(uptimes.size()) + " HEARTBEAT(s) in " + Ms(kHeartbeatListen) +
+    return Fail(std::to_string(uptimes.size()) + " HEARTBEAT(s) in " + MillisText(kHeartbeatListen) +
                 " of an idle link");
   }
   for (std::size_t i = 1; i < uptimes.size(); ++i) {
     if (uptimes[i] <= uptimes[i - 1]) return Fail("HEARTBEAT uptime went back");
   }
-  return Pass(std::to_string(uptimes.size()) + " HEARTBEATs in " + Ms(kHeartbeatListen) +
+  return Pass(std::to_string(uptimes.size()) + " HEARTBEATs in " + MillisText(kHeartbeatListen) +
               ", uptime " + std::to_string(uptimes.front()) + " -> " +
               std::to_string(uptimes.back()) + " ms, best-effort");
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/angle.h"
+#include "common/duration_text.h"
 #include "protocol/conformance/conformance_checks.h"
 
 namespace nxtmap::conformance::checks {
@@ -224,7 +225,7 @@ Outcome Watchdog(Suite& s) {
   }
   Result<Pose2> b = AskPose(s);
   if (!b) return Fail(b.error().message);
-  const std::string silence = Ms(s.options.watchdog + 800ms);
+  const std::string silence = MillisText(s.options.watchdog + 800ms);
   if (!PosesMatch(*a, *b, kStillToleranceM, kStillToleranceRad)) {
     return Fail("still moving after " + silence + " of silence: " + Describe(*a) + " then " +
                 Describe(*b));
@@ -236,7 +237,7 @@ Outcome Watchdog(Suite& s) {
     return Skip(
         "the 1 m move ended (" +
         std::string(result->outcome == protocol::MoveOutcome::kArrived ? "arrived" : "blocked") +
-        ") after " + Ms(result_frame->at - silent_from) +
+        ") after " + MillisText(result_frame->at - silent_from) +
         ", before the watchdog period: nothing was left to stop (a robot faster than "
         "real time?)");
   }
@@ -244,7 +245,7 @@ Outcome Watchdog(Suite& s) {
     return Fail("the robot drove on to the target through " + silence + " of silence");
   }
   return Pass("motors stopped after " + Metres(driven) + " of 1 m: MOVE_RESULT blocked " +
-              (result_frame ? "after " + Ms(result_frame->at - silent_from) + " of silence"
+              (result_frame ? "after " + MillisText(result_frame->at - silent_from) + " of silence"
                             : std::string("when the server spoke again")));
 }
 

@@ -4,16 +4,13 @@
 #include <cstdio>
 
 #include "common/angle.h"
+#include "common/duration_text.h"
 
 namespace nxtmap::conformance {
 namespace {
 
 using protocol::Message;
 using protocol::MessageType;
-
-std::string Millis(Duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
-}
 
 }  // namespace
 
@@ -68,7 +65,7 @@ Status Probe::AwaitAck(std::uint8_t seq, Duration timeout) {
     const Duration left = deadline - link_.clock().Now();
     if (left <= Duration::zero()) {
       return MakeError(ErrorCode::kTimeout,
-                       "no ACK of seq " + std::to_string(seq) + " within " + Millis(timeout));
+                       "no ACK of seq " + std::to_string(seq) + " within " + MillisText(timeout));
     }
     Result<bool> got = Pump(left);
     if (!got) return got.error();
@@ -90,7 +87,7 @@ Result<std::uint8_t> Probe::Command(const Message& command) {
       return MakeError(ErrorCode::kTimeout, std::string("no ACK of ") + Describe(command) +
                                                 " (seq " + std::to_string(seq) + ") after " +
                                                 std::to_string(kSends) + " sends in " +
-                                                Millis(reply_timeout_));
+                                                MillisText(reply_timeout_));
     }
     if (Status s = link_.Resend(command, seq); !s) return s.error();
   }
@@ -101,7 +98,7 @@ Result<Message> Probe::NextReply(Duration timeout, const std::string& awaited) {
   while (inbox_.empty()) {
     const Duration left = deadline - link_.clock().Now();
     if (left <= Duration::zero()) {
-      return MakeError(ErrorCode::kTimeout, "no " + awaited + " within " + Millis(timeout));
+      return MakeError(ErrorCode::kTimeout, "no " + awaited + " within " + MillisText(timeout));
     }
     Result<bool> got = Pump(left);
     if (!got) return got.error();

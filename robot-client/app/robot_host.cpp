@@ -3,15 +3,9 @@
 #include <chrono>
 #include <string>
 
+#include "common/duration_text.h"
+
 namespace nxtmap::robot {
-namespace {
-
-std::string Milliseconds(Duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
-}
-
-}  // namespace
-
 Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_clock,
                         const HostOptions& options, const std::atomic<bool>& stop,
                         const HostLog& log) {
@@ -31,9 +25,9 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
         if (log && loop.watchdog_stops() != watchdog_stops) {
           watchdog_stops = loop.watchdog_stops();
           const WatchdogStop& w = *loop.last_watchdog_stop();
-          log("watchdog: the server was silent for " + Milliseconds(w.silent) +
-              ": brake sent " + Milliseconds(w.braked_after) + " and confirmed " +
-              Milliseconds(w.stopped_after) + " after its last frame");
+          log("watchdog: the server was silent for " + MillisText(w.silent) +
+              ": brake sent " + MillisText(w.braked_after) + " and confirmed " +
+              MillisText(w.stopped_after) + " after its last frame");
         }
         if (!over) break;
       }

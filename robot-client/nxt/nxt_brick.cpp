@@ -2,16 +2,13 @@
 
 #include <array>
 
+#include "common/duration_text.h"
 #include "robot-client/nxt/direct_command.h"
 
 namespace nxtmap::nxt {
 namespace {
 
 using std::chrono::steady_clock;
-
-std::string Millis(Duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
-}
 
 }  // namespace
 
@@ -67,7 +64,7 @@ Result<std::vector<std::uint8_t>> NxtBrick::Transact(std::span<const std::uint8_
     if (now >= deadline) {
       return MakeError(ErrorCode::kTimeout,
                        "NXT on " + stream_.Describe() + " did not answer " + OpcodeName(opcode) +
-                           " within " + Millis(options_.reply_timeout) +
+                           " within " + MillisText(options_.reply_timeout) +
                            (parser_.buffered() ? " (partial frame of " +
                                                      std::to_string(parser_.buffered()) +
                                                      " bytes)"

@@ -128,21 +128,6 @@ Status NxtDrive::BrakeNow() {
   return brick_.SetOutputState(r, ReplyMode::kNotWanted);
 }
 
-Status NxtDrive::BrakeBoth(bool timed) {
-  const TimePoint sent = std::max(clock_.Now(), last_stamp_);
-  at_rest_ = false;
-  if (auto s = BrakeNow(); !s) return s;
-  send_cost_ = clock_.Now() - sent;
-  for (Wheel& w : wheels_) {
-    if (w.phase == Phase::kIdle) continue;
-    NoteBrake(w, timed, sent);
-    w.power = 0;
-    w.span_open = false;
-    w.pending = {};
-  }
-  return Status::Ok();
-}
-
 void NxtDrive::NoteBrake(Wheel& w, bool timed, TimePoint sent) {
   w.phase = Phase::kBraked;
   w.readings_since_brake = 0;
@@ -317,8 +302,18 @@ Result<bool> NxtDrive::Update() {
 }
 
 Status NxtDrive::Brake() {
-  if (auto s = BrakeBoth(/*timed=*/false); !s) return s;
-  for (Wheel& w : wheels_) w.phase = Phase::kIdle;
+  // One telegram for both wheels: two would land a telegram apart (the brick handles them in
+  // turn) and the robot would turn as it stopped.
+  const TimePoint sent = std::max(clock_.Now(), last_stamp_);
+  at_rest_ = false;
+  if (auto s = BrakeNow(); !s) return s;
+  send_cost_ = clock_.Now() - sent;
+  for (Wheel& w : wheels_) {
+    w.phase = Phase::kIdle;
+    w.power = 0;
+    w.span_open = false;
+    w.pending = {};
+  }
   moving_ = false;
   return Status::Ok();
 }

@@ -237,10 +237,9 @@ class NxtDrive final : public robot::Drive {
   Action Plan(const Wheel& wheel) const;
   // Runs `wheel` forever toward its target at `power` percent, or brakes it (power 0).
   Status Command(Wheel& wheel, int power, bool timed);
-  // Brakes every moving wheel with one telegram (port 0xFF): their brakes land together.
-  Status BrakeBoth(bool timed);
   // Records a brake sent at `sent` for `wheel`: the reading it was timed from, its speed.
   void NoteBrake(Wheel& wheel, bool timed, TimePoint sent);
+  // Brakes both wheels with one telegram (BrakeNow) and ends the motion.
   Status Brake();
   // Sleeps until `t` (if later), counting the wait out of the poll interval.
   void WaitUntil(TimePoint t);
