@@ -18,6 +18,10 @@ struct SonarReading {
   // range_m is then nullopt, and unlike a missing echo the reading says nothing about the
   // space in front of the sensor: the maps leave it out.
   bool failed = false;
+  // The robot's clock when the ping was taken: seconds since the robot program started
+  // (0: not known). It orders readings and times them against the robot's motion; the maps
+  // do not use it.
+  double robot_time_s = 0.0;
 
   friend bool operator==(const SonarReading&, const SonarReading&) = default;
 };

@@ -3,6 +3,7 @@
 # Boost.Asio, are protocol/transport/; the conformance suite is protocol/conformance/.
 add_library(nxtmap_protocol
   crc16.cpp
+  crc32c.cpp
   cobs.cpp
   frame.cpp
   frame_parser.cpp

@@ -16,7 +16,9 @@ namespace {
 
 constexpr double kDecidegreesPerRadian = 1800.0 / kPi;
 constexpr std::uint8_t kCapabilityCanMove = 0x01;
-constexpr std::uint8_t kMoveOutcomeMax = static_cast<std::uint8_t>(MoveOutcome::kBlocked);
+constexpr std::uint8_t kMoveOutcomeMax = static_cast<std::uint8_t>(MoveOutcome::kWatchdog);
+constexpr std::uint8_t kHelloAckResumed = 0x01;
+constexpr double kMsPerSecond = 1000.0;
 
 // Rounds to the nearest integer of type T, saturating at its limits (NaN becomes 0).
 template <typename T>
@@ -74,10 +76,17 @@ class Writer {
     I16(PoseTheta(p.theta));
   }
   // bearing 0.1 degree (int16), range cm (uint8, 255 = no echo), odometry pose.
+  // + the robot's clock in ms (uint32, wrapping): kReadingRecordSize bytes.
   void Reading(const SonarReading& r) {
     I16(ToDecidegrees(r.bearing_rad));
     U8(ToRangeCm(r));
     Pose(r.odom_pose);
+    U32(static_cast<std::uint32_t>(
+        static_cast<std::uint64_t>(std::max(0.0, std::round(r.robot_time_s * kMsPerSecond)))));
+  }
+  void U64(std::uint64_t v) {
+    U32(static_cast<std::uint32_t>(v & 0xFFFFFFFFu));
+    U32(static_cast<std::uint32_t>(v >> 32));
   }
   std::vector<std::uint8_t> Take() { return std::move(bytes_); }
 
@@ -106,6 +115,10 @@ class Reader {
     return lo | (static_cast<std::uint32_t>(U16()) << 16);
   }
   std::int32_t I32() { return static_cast<std::int32_t>(U32()); }
+  std::uint64_t U64() {
+    const std::uint64_t lo = U32();
+    return lo | (static_cast<std::uint64_t>(U32()) << 32);
+  }
   // A length-prefixed string of at most `max` bytes.
   std::string String(std::size_t max) {
     const std::size_t n = U8();
@@ -131,11 +144,34 @@ class Reader {
       r.range_m = cm / units::kCentimetresPerMetre;
     }
     r.odom_pose = Pose();
+    r.robot_time_s = U32() / kMsPerSecond;
+    return r;
+  }
+  // A record of `size` bytes (>= kReadingRecordSize) whose first bytes are a reading; the
+  // rest, fields of a later minor version, is skipped.
+  SonarReading ReadingRecord(std::size_t size) {
+    const std::size_t end = pos_ + size;
+    SonarReading r = Reading();
+    Skip(end);
     return r;
   }
   void Fail() { failed_ = true; }
-  // True when every byte was read and nothing was invalid.
-  bool Done() const { return !failed_ && pos_ == bytes_.size(); }
+  std::size_t Remaining() const { return pos_ <= bytes_.size() ? bytes_.size() - pos_ : 0; }
+  // True when every field read was there and valid. Bytes after them are fields a later
+  // minor version appended (README "Growth"): ignored.
+  bool Done() const { return !failed_; }
+
+ private:
+  void Skip(std::size_t to) {
+    if (to > bytes_.size()) {
+      failed_ = true;
+      pos_ = bytes_.size();
+    } else {
+      pos_ = std::max(pos_, to);
+    }
+  }
+
+ public:
 
  private:
   std::span<const std::uint8_t> bytes_;
@@ -167,7 +203,9 @@ Status CheckEncodable(const Message& message) {
       return Invalid(MessageType::kSweepReadings,
                      "readings [" + std::to_string(s->first_index) + ", +" +
                          std::to_string(s->readings.size()) + ") of " + std::to_string(s->total) +
-                         " do not fit one frame (at most 3 readings, indices within 0..255)");
+                         " do not fit one frame (at most " +
+                         std::to_string(kMaxReadingsPerFrame) +
+                         " readings, indices within 0..255)");
     }
   }
   return Status::Ok();
@@ -183,6 +221,10 @@ std::vector<std::uint8_t> Encode(const Message& message) {
           w.U8(m.major);
           w.U8(m.minor);
           w.String(m.name, kMaxNameLength);
+          w.U32(m.session_id);
+          w.U32(m.schema_hash);
+          w.U64(m.nonce);
+          w.U64(m.proof);
         } else if constexpr (std::is_same_v<T, HelloAck>) {
           const Capabilities& c = m.capabilities;
           w.U8(m.major);
@@ -195,40 +237,55 @@ std::vector<std::uint8_t> Encode(const Message& message) {
           w.U8(Saturate<std::uint8_t>(c.max_sweep_count));
           w.U8(c.can_move ? kCapabilityCanMove : 0);
           w.String(m.name, kMaxNameLength);
+          w.U32(m.session_id);
+          w.U32(m.schema_hash);
+          w.U64(m.proof);
+          w.U8(m.resumed ? kHelloAckResumed : 0);
         } else if constexpr (std::is_same_v<T, Heartbeat>) {
           w.U32(m.uptime_ms);
         } else if constexpr (std::is_same_v<T, ErrorMessage>) {
           w.U8(static_cast<std::uint8_t>(m.kind));
           w.String(m.text, kMaxErrorTextLength);
+          w.U16(m.command);
         } else if constexpr (std::is_same_v<T, MoveTo>) {
+          w.U16(m.command);
           w.Pose(m.target);
         } else if constexpr (std::is_same_v<T, MoveResult>) {
+          w.U16(m.command);
           w.U8(static_cast<std::uint8_t>(m.outcome));
           w.Pose(m.odom_pose);
         } else if constexpr (std::is_same_v<T, PoseReport>) {
+          w.U16(m.command);
           w.Pose(m.odom_pose);
         } else if constexpr (std::is_same_v<T, SetPose>) {
+          w.U16(m.command);
           w.Pose(m.pose);
         } else if constexpr (std::is_same_v<T, SweepRequest>) {
+          w.U16(m.command);
           w.U8(static_cast<std::uint8_t>(m.count));
           w.I16(ToDecidegrees(m.step_rad));
         } else if constexpr (std::is_same_v<T, SweepReadings>) {
+          w.U16(m.command);
           w.U8(static_cast<std::uint8_t>(m.first_index));
           w.U8(static_cast<std::uint8_t>(m.total));
           w.U8(static_cast<std::uint8_t>(m.readings.size()));
+          w.U8(static_cast<std::uint8_t>(kReadingRecordSize));
           for (const SonarReading& r : m.readings) w.Reading(r);
         } else if constexpr (std::is_same_v<T, Reading>) {
+          w.U16(m.command);
           w.Reading(m.reading);
         } else if constexpr (std::is_same_v<T, BatteryReport>) {
           w.U16(Saturate<std::uint16_t>(m.millivolts));
+        } else if constexpr (std::is_same_v<T, GetPose> || std::is_same_v<T, ReadingRequest> ||
+                             std::is_same_v<T, Stop>) {
+          w.U16(m.command);
         } else {
-          // Ack, GetPose, ReadingRequest, Stop: empty payloads.
-          static_assert(std::is_empty_v<T>, "a message without fields");
+          static_assert(std::is_same_v<T, Ack>, "Ack is the one message without fields");
         }
       },
       message);
   std::vector<std::uint8_t> bytes = w.Take();
-  NXTMAP_CHECK(bytes.size() <= kMaxPayloadSize, "an encoded payload over 48 bytes");
+  NXTMAP_CHECK(bytes.size() <= kMaxPayloadSize, "an encoded payload over kMaxPayloadSize bytes");
   return bytes;
 }
 
@@ -241,6 +298,13 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       m.major = r.U8();
       m.minor = r.U8();
       m.name = r.String(kMaxNameLength);
+      // A HELLO of major version 1 ends here; it is read whole so that it can be refused.
+      if (r.Remaining() > 0) {
+        m.session_id = r.U32();
+        m.schema_hash = r.U32();
+        m.nonce = r.U64();
+        m.proof = r.U64();
+      }
       message = std::move(m);
       break;
     }
@@ -259,6 +323,10 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       if ((flags & ~kCapabilityCanMove) != 0) r.Fail();
       c.can_move = (flags & kCapabilityCanMove) != 0;
       m.name = r.String(kMaxNameLength);
+      m.session_id = r.U32();
+      m.schema_hash = r.U32();
+      m.proof = r.U64();
+      m.resumed = (r.U8() & kHelloAckResumed) != 0;
       message = std::move(m);
       break;
     }
@@ -272,19 +340,26 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       ErrorMessage m;
       const std::uint8_t kind = r.U8();
       if (kind < static_cast<std::uint8_t>(ErrorKind::kVersionMismatch) ||
-          kind > static_cast<std::uint8_t>(ErrorKind::kNotSupported)) {
+          kind > static_cast<std::uint8_t>(ErrorKind::kNotAuthorised)) {
         r.Fail();
       }
       m.kind = static_cast<ErrorKind>(kind);
       m.text = r.String(kMaxErrorTextLength);
+      // An ERROR of major version 1 (a refusal from an older peer) ends here.
+      if (r.Remaining() > 0) m.command = r.U16();
       message = std::move(m);
       break;
     }
-    case MessageType::kMoveTo:
-      message = MoveTo{r.Pose()};
+    case MessageType::kMoveTo: {
+      MoveTo m;
+      m.command = r.U16();
+      m.target = r.Pose();
+      message = m;
       break;
+    }
     case MessageType::kMoveResult: {
       MoveResult m;
+      m.command = r.U16();
       const std::uint8_t outcome = r.U8();
       if (outcome > kMoveOutcomeMax) r.Fail();
       m.outcome = static_cast<MoveOutcome>(outcome);
@@ -293,16 +368,25 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       break;
     }
     case MessageType::kGetPose:
-      message = GetPose{};
+      message = GetPose{r.U16()};
       break;
-    case MessageType::kPoseReport:
-      message = PoseReport{r.Pose()};
+    case MessageType::kPoseReport: {
+      PoseReport m;
+      m.command = r.U16();
+      m.odom_pose = r.Pose();
+      message = m;
       break;
-    case MessageType::kSetPose:
-      message = SetPose{r.Pose()};
+    }
+    case MessageType::kSetPose: {
+      SetPose m;
+      m.command = r.U16();
+      m.pose = r.Pose();
+      message = m;
       break;
+    }
     case MessageType::kSweepRequest: {
       SweepRequest m;
+      m.command = r.U16();
       m.count = r.U8();
       m.step_rad = FromDecidegrees(r.I16());
       message = m;
@@ -310,24 +394,30 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
     }
     case MessageType::kSweepReadings: {
       SweepReadings m;
+      m.command = r.U16();
       m.first_index = r.U8();
       m.total = r.U8();
       const std::size_t n = r.U8();
-      if (!SweepShapeValid(m.first_index, m.total, n)) r.Fail();
-      for (std::size_t i = 0; i < n && i < kMaxReadingsPerFrame; ++i) {
-        m.readings.push_back(r.Reading());
+      const std::size_t record = r.U8();
+      if (!SweepShapeValid(m.first_index, m.total, n) || record < kReadingRecordSize) r.Fail();
+      for (std::size_t i = 0; i < n && i < kMaxReadingsPerFrame && r.Done(); ++i) {
+        m.readings.push_back(r.ReadingRecord(record));
       }
       message = std::move(m);
       break;
     }
     case MessageType::kReadingRequest:
-      message = ReadingRequest{};
+      message = ReadingRequest{r.U16()};
       break;
-    case MessageType::kReading:
-      message = Reading{r.Reading()};
+    case MessageType::kReading: {
+      Reading m;
+      m.command = r.U16();
+      m.reading = r.Reading();
+      message = m;
       break;
+    }
     case MessageType::kStop:
-      message = Stop{};
+      message = Stop{r.U16()};
       break;
     case MessageType::kBatteryReport:
       message = BatteryReport{r.U16()};

@@ -13,10 +13,13 @@
 
 namespace nxtmap::protocol {
 
-// Readings per SweepReadings frame: 3 + 3 x 13 = 42 payload bytes <= 48.
-inline constexpr std::size_t kMaxReadingsPerFrame = 3;
+// A reading on the wire: bearing, range, pose and the robot's clock (README "Messages").
+inline constexpr std::size_t kReadingRecordSize = 17;
+// Readings per SweepReadings frame: 6 + 2 x 17 = 40 payload bytes <= 48, leaving a later
+// minor version room to lengthen the record.
+inline constexpr std::size_t kMaxReadingsPerFrame = 2;
 inline constexpr std::uint8_t kNoEchoCm = 255;
-// A reading whose every ping failed (since protocol 1.1; a 1.0 peer is sent kNoEchoCm).
+// A reading whose every ping failed.
 inline constexpr std::uint8_t kFailedReadingCm = 0;
 
 // Whether Encode can represent `message`: counts and indices fit their bytes and a
@@ -28,8 +31,9 @@ Status CheckEncodable(const Message& message);
 // hold (checked).
 std::vector<std::uint8_t> Encode(const Message& message);
 
-// The message of `type` in `payload`; a kProtocol error naming the type when the length,
-// an enum value, a flag bit or an index is not valid. Never throws.
+// The message of `type` in `payload`; a kProtocol error naming the type when a field is
+// missing, or an enum value, a flag bit or an index is not valid. Bytes after the fields
+// this version knows are ignored (fields a later minor version appended). Never throws.
 Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload);
 
 // Splits a whole sweep into SweepReadings frames of at most kMaxReadingsPerFrame readings

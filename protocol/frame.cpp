@@ -2,6 +2,7 @@
 
 #include "common/check.h"
 #include "protocol/crc16.h"
+#include "protocol/crc32c.h"
 
 namespace nxtmap::protocol {
 
@@ -13,7 +14,7 @@ bool IsVersionIndependent(std::uint8_t type) {
 
 std::size_t EncodeFrame(const FrameHeader& header, std::span<const std::uint8_t> payload,
                         std::span<std::uint8_t> out) {
-  NXTMAP_CHECK(payload.size() <= kMaxPayloadSize, "frame payload over 48 bytes");
+  NXTMAP_CHECK(payload.size() <= kMaxPayloadSize, "frame payload over kMaxPayloadSize bytes");
   NXTMAP_CHECK(out.size() >= kMaxEncodedFrameSize, "frame output buffer too small");
   std::array<std::uint8_t, kMaxRawFrameSize> raw{};
   raw[0] = header.version;
@@ -23,9 +24,11 @@ std::size_t EncodeFrame(const FrameHeader& header, std::span<const std::uint8_t>
   raw[4] = header.flags;
   std::size_t n = kHeaderSize;
   for (const std::uint8_t b : payload) raw[n++] = b;
-  const std::uint16_t crc = Crc16({raw.data(), n});
-  raw[n++] = static_cast<std::uint8_t>(crc & 0xFF);
-  raw[n++] = static_cast<std::uint8_t>(crc >> 8);
+  const std::uint32_t check =
+      header.version == 1 ? Crc16({raw.data(), n}) : Crc32c({raw.data(), n});
+  for (std::size_t i = 0; i < CheckSize(header.version); ++i) {
+    raw[n++] = static_cast<std::uint8_t>((check >> (8 * i)) & 0xFF);
+  }
 
   out[0] = kDelimiter;
   const std::size_t stuffed = CobsEncode({raw.data(), n}, out.subspan(1, kMaxStuffedFrameSize));

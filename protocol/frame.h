@@ -1,6 +1,9 @@
 #pragma once
 // One frame of the nxtmap link (protocol/README.md, "Frame layout"):
-//   0x00 | COBS( ver | type | seq | ack | flags | payload[0..48] | crc16 LE ) | 0x00
+//   0x00 | COBS( ver | type | seq | ack | flags | payload[0..48] | check LE ) | 0x00
+// The check is CRC-32C (4 bytes) in major version 2 and later; a frame whose version byte
+// is 1 carries version 1's CRC-16 (2 bytes), so that a peer of version 1 can still be read
+// and refused (README "Handshake and version refusal").
 // FrameHeader is the five header bytes as they are on the wire; EncodeFrame builds the
 // complete frame, delimiters included.
 
@@ -16,12 +19,16 @@
 namespace nxtmap::protocol {
 
 inline constexpr std::size_t kHeaderSize = 5;
-inline constexpr std::size_t kCrcSize = 2;
+inline constexpr std::size_t kCrcSize = 4;        // CRC-32C, major version 2 on
+inline constexpr std::size_t kCrc16Size = 2;      // major version 1
 inline constexpr std::size_t kMaxPayloadSize = 48;
-// Header + payload + CRC before COBS, and after it (without the two delimiters).
-inline constexpr std::size_t kMaxRawFrameSize = kHeaderSize + kMaxPayloadSize + kCrcSize;  // 55
-inline constexpr std::size_t kMaxStuffedFrameSize = CobsMaxEncodedSize(kMaxRawFrameSize);  // 56
-inline constexpr std::size_t kMaxEncodedFrameSize = kMaxStuffedFrameSize + 2;  // 58 <= 64
+// Header + payload + check before COBS, and after it (without the two delimiters).
+inline constexpr std::size_t kMaxRawFrameSize = kHeaderSize + kMaxPayloadSize + kCrcSize;  // 57
+inline constexpr std::size_t kMaxStuffedFrameSize = CobsMaxEncodedSize(kMaxRawFrameSize);  // 58
+inline constexpr std::size_t kMaxEncodedFrameSize = kMaxStuffedFrameSize + 2;  // 60 <= 64
+
+// The size of the check a frame of major version `version` carries.
+constexpr std::size_t CheckSize(std::uint8_t version) { return version == 1 ? kCrc16Size : kCrcSize; }
 inline constexpr std::uint8_t kDelimiter = 0x00;
 
 // Header flag bits.

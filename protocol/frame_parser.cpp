@@ -2,6 +2,7 @@
 
 #include "common/check.h"
 #include "protocol/crc16.h"
+#include "protocol/crc32c.h"
 
 namespace nxtmap::protocol {
 
@@ -44,13 +45,21 @@ std::optional<Frame> FrameParser::Next() {
 std::optional<Frame> FrameParser::Finish() {
   std::array<std::uint8_t, kMaxRawFrameSize> raw{};
   const std::optional<std::size_t> n = CobsDecode({stuffed_.data(), size_}, raw);
-  if (!n || *n < kHeaderSize + kCrcSize) {
+  // The version byte says which check follows (frame.h); an unchecked byte, so a damaged
+  // one only makes the check fail.
+  const std::size_t check_size = n && *n > 0 ? CheckSize(raw[0]) : kCrcSize;
+  if (!n || *n < kHeaderSize + check_size) {
     ++counters_.framing_errors;
     return std::nullopt;
   }
-  const std::size_t body = *n - kCrcSize;
-  const auto received_crc = static_cast<std::uint16_t>(raw[body] | (raw[body + 1] << 8));
-  if (Crc16({raw.data(), body}) != received_crc) {
+  const std::size_t body = *n - check_size;
+  std::uint32_t received = 0;
+  for (std::size_t i = 0; i < check_size; ++i) {
+    received |= static_cast<std::uint32_t>(raw[body + i]) << (8 * i);
+  }
+  const std::uint32_t computed =
+      raw[0] == 1 ? Crc16({raw.data(), body}) : Crc32c({raw.data(), body});
+  if (computed != received) {
     ++counters_.crc_errors;
     return std::nullopt;
   }

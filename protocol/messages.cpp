@@ -34,6 +34,7 @@ const char* ToString(ErrorKind kind) {
     case ErrorKind::kHardware: return "hardware";
     case ErrorKind::kBusy: return "busy";
     case ErrorKind::kNotSupported: return "not supported";
+    case ErrorKind::kNotAuthorised: return "not authorised";
   }
   return "unknown error kind";
 }
@@ -95,6 +96,16 @@ bool IsReliable(MessageType type) {
 
 bool IsStatusReport(MessageType type) { return type == MessageType::kBatteryReport; }
 
+const char* ToString(MoveOutcome outcome) {
+  switch (outcome) {
+    case MoveOutcome::kArrived: return "arrived";
+    case MoveOutcome::kBlocked: return "blocked";
+    case MoveOutcome::kStopped: return "stopped";
+    case MoveOutcome::kWatchdog: return "stopped by the watchdog";
+  }
+  return "?";
+}
+
 bool IsCommand(MessageType type) {
   switch (type) {
     case MessageType::kMoveTo:
@@ -107,6 +118,53 @@ bool IsCommand(MessageType type) {
     default:
       return false;
   }
+}
+
+namespace {
+
+template <typename T>
+constexpr bool kNumbered = requires(T t) { t.command; };
+
+// The reply type of each command (README "Session flow").
+std::optional<MessageType> ReplyTypeOf(MessageType command) {
+  switch (command) {
+    case MessageType::kMoveTo: return MessageType::kMoveResult;
+    case MessageType::kGetPose:
+    case MessageType::kSetPose:
+    case MessageType::kStop: return MessageType::kPoseReport;
+    case MessageType::kSweepRequest: return MessageType::kSweepReadings;
+    case MessageType::kReadingRequest: return MessageType::kReading;
+    default: return std::nullopt;
+  }
+}
+
+}  // namespace
+
+CommandId CommandOf(const Message& message) {
+  return std::visit(
+      [](const auto& m) -> CommandId {
+        if constexpr (kNumbered<std::decay_t<decltype(m)>>) {
+          return m.command;
+        } else {
+          return 0;
+        }
+      },
+      message);
+}
+
+Message WithCommand(Message message, CommandId command) {
+  std::visit(
+      [command](auto& m) {
+        if constexpr (kNumbered<std::decay_t<decltype(m)>>) m.command = command;
+      },
+      message);
+  return message;
+}
+
+bool Answers(const Message& reply, MessageType command, CommandId id) {
+  if (CommandOf(reply) != id) return false;
+  const MessageType type = TypeOf(reply);
+  return type == MessageType::kError || ReplyTypeOf(command) == type;
 }
 
 }  // namespace nxtmap::protocol

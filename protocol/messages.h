@@ -22,8 +22,8 @@
 
 namespace nxtmap::protocol {
 
-inline constexpr std::uint8_t kProtocolMajor = 1;
-inline constexpr std::uint8_t kProtocolMinor = 1;  // 1.1: BATTERY_REPORT, failed readings
+inline constexpr std::uint8_t kProtocolMajor = 2;
+inline constexpr std::uint8_t kProtocolMinor = 0;
 inline constexpr std::size_t kMaxNameLength = 16;        // bytes of a robot/server name
 inline constexpr std::size_t kMaxErrorTextLength = 40;   // bytes of an Error's text
 
@@ -52,11 +52,24 @@ const char* ToString(MessageType type);
 // The MessageType with wire id `id`, or nullopt for an id this version does not know.
 std::optional<MessageType> ToMessageType(std::uint8_t id);
 
-// Server -> robot, first frame of a session.
+// The number the server gives each command of a session (from 1, wrapping past 65535 to 1;
+// 0: none). A reply carries the number of the command it answers, so a late reply of an
+// earlier command is never taken for the answer to a later one, and a command sent again
+// after a reconnect under the same number is recognised and never executed twice.
+using CommandId = std::uint16_t;
+
+// Server -> robot, first frame of every connection. Its first three fields are those of
+// every major version (README "Handshake"); the rest came with 2.0.
 struct Hello {
   std::uint8_t major = kProtocolMajor;
   std::uint8_t minor = kProtocolMinor;
   std::string name;  // the server's name, at most kMaxNameLength bytes
+  // The server's session: the same for every connection of one session (a reconnect), a
+  // new one for each session; never 0 from a 2.0 server.
+  std::uint32_t session_id = 0;
+  std::uint32_t schema_hash = 0;  // kSchemaHash of the sender's message set
+  std::uint64_t nonce = 0;        // the server's fresh random number for this connection
+  std::uint64_t proof = 0;        // with a shared token: HelloProof (hello_proof.h); else 0
   friend bool operator==(const Hello&, const Hello&) = default;
 };
 
@@ -77,6 +90,12 @@ struct HelloAck {
   std::uint8_t minor = kProtocolMinor;
   std::string name;  // the robot's name
   Capabilities capabilities;
+  std::uint32_t session_id = 0;   // the Hello's, echoed
+  std::uint32_t schema_hash = 0;  // kSchemaHash of the robot's message set
+  std::uint64_t proof = 0;        // with a shared token: AckProof over the Hello's nonce
+  // The robot still holds this session (a reconnect): its last command and any reply not
+  // yet acknowledged are kept, and that reply is sent again right after this HelloAck.
+  bool resumed = false;
   friend bool operator==(const HelloAck&, const HelloAck&) = default;
 };
 
@@ -97,6 +116,7 @@ enum class ErrorKind : std::uint8_t {
   kHardware = 4,
   kBusy = 5,
   kNotSupported = 6,
+  kNotAuthorised = 7,  // the shared token's proof is missing or wrong
 };
 
 const char* ToString(ErrorKind kind);
@@ -104,64 +124,81 @@ const char* ToString(ErrorKind kind);
 struct ErrorMessage {
   ErrorKind kind = ErrorKind::kHardware;
   std::string text;  // at most kMaxErrorTextLength bytes
+  CommandId command = 0;  // the command it answers instead of its reply; 0: none
   friend bool operator==(const ErrorMessage&, const ErrorMessage&) = default;
 };
 
 // Move to an absolute pose in the robot's odometry frame, as rotate-translate-rotate.
 struct MoveTo {
   Pose2 target;
+  CommandId command = 0;
   friend bool operator==(const MoveTo&, const MoveTo&) = default;
 };
 
-enum class MoveOutcome : std::uint8_t { kArrived = 0, kBlocked = 1 };
+// How a move ended: at its target; stopped short by an obstacle ahead; ended by a STOP;
+// ended by the robot's watchdog because the server fell silent (the move was not finished:
+// a server that wants the target sends a new MOVE_TO).
+enum class MoveOutcome : std::uint8_t { kArrived = 0, kBlocked = 1, kStopped = 2, kWatchdog = 3 };
+
+const char* ToString(MoveOutcome outcome);
 
 struct MoveResult {
   MoveOutcome outcome = MoveOutcome::kArrived;
   Pose2 odom_pose;  // where the robot stopped, by its odometry
+  CommandId command = 0;
   friend bool operator==(const MoveResult&, const MoveResult&) = default;
 };
 
 struct GetPose {
+  CommandId command = 0;
   friend bool operator==(const GetPose&, const GetPose&) = default;
 };
 
 // The answer to GetPose, SetPose and Stop.
 struct PoseReport {
   Pose2 odom_pose;
+  CommandId command = 0;
   friend bool operator==(const PoseReport&, const PoseReport&) = default;
 };
 
 // Overwrite the robot's odometry pose (the synchronisation after resampling).
 struct SetPose {
   Pose2 pose;
+  CommandId command = 0;
   friend bool operator==(const SetPose&, const SetPose&) = default;
 };
 
 struct SweepRequest {
   int count = kSweepReadings;      // common/sweep_spec.h
   double step_rad = kSweepStepRad;
+  CommandId command = 0;
   friend bool operator==(const SweepRequest&, const SweepRequest&) = default;
 };
 
 // One frame of a sweep's answer: readings [first_index, first_index + readings.size())
-// of `total`.
+// of `total`. A whole sweep has `total` equal to the count asked; an interrupted one (STOP,
+// the watchdog) a smaller total: the readings taken before it ended.
 struct SweepReadings {
   int first_index = 0;
   int total = 0;
   std::vector<SonarReading> readings;
+  CommandId command = 0;
   friend bool operator==(const SweepReadings&, const SweepReadings&) = default;
 };
 
 struct ReadingRequest {
+  CommandId command = 0;
   friend bool operator==(const ReadingRequest&, const ReadingRequest&) = default;
 };
 
 struct Reading {
   SonarReading reading;
+  CommandId command = 0;
   friend bool operator==(const Reading&, const Reading&) = default;
 };
 
 struct Stop {
+  CommandId command = 0;
   friend bool operator==(const Stop&, const Stop&) = default;
 };
 
@@ -189,5 +226,14 @@ bool IsStatusReport(MessageType type);
 // A command: what the server asks of the robot (MOVE_TO, GET_POSE, SET_POSE, SWEEP_REQUEST,
 // READING_REQUEST, STOP), each answered by its reply (protocol/README.md, "Messages").
 bool IsCommand(MessageType type);
+
+// The command number a command or a reply (ERROR included) carries; 0 for the others.
+CommandId CommandOf(const Message& message);
+// The same message with its command number set (commands and replies; others unchanged).
+Message WithCommand(Message message, CommandId command);
+
+// Whether `reply` is an answer (reply or ERROR) to the command of type `command` numbered
+// `id`: README "Session flow" pairs each command type with its reply type.
+bool Answers(const Message& reply, MessageType command, CommandId id);
 
 }  // namespace nxtmap::protocol
