@@ -20,6 +20,8 @@ namespace {
 
 
 constexpr std::size_t kReadChunk = 256;
+// How long a send waits at most between two calls of SendOptions::while_waiting.
+constexpr Duration kWhileWaitingSlice = std::chrono::milliseconds(20);
 
 RetransmitOptions ToRetransmitOptions(const ConnectionOptions& o) {
   return {o.initial_rto, o.min_rto, o.max_rto, o.max_tries};
@@ -50,8 +52,12 @@ struct Connection::Impl {
     return Status::Ok();
   }
 
+  // HELLO, ACK and ERROR go out in the framing of the peer's last version-independent
+  // frame, so a peer of another major version can read its refusal (README "Handshake").
   FrameHeader NewHeader(MessageType type, std::uint8_t flags) {
-    return {kProtocolMajor, static_cast<std::uint8_t>(type), next_seq++, 0, flags};
+    const std::uint8_t version =
+        IsVersionIndependent(static_cast<std::uint8_t>(type)) ? peer_version : kProtocolMajor;
+    return {version, static_cast<std::uint8_t>(type), next_seq++, 0, flags};
   }
 
   Status SendAck(std::uint8_t seq) {
@@ -82,6 +88,7 @@ struct Connection::Impl {
     ++stats.frames_received;
     monitor.OnValidFrame(now);
     const FrameHeader& h = frame.header;
+    peer_version = h.version;
     if (h.has_ack()) sender.OnAck(h.ack, now);
     const SeqOrder order = tracker.Observe(h.seq);
 
@@ -147,23 +154,41 @@ struct Connection::Impl {
 
   Duration UntilHeartbeat() const { return monitor.NextHeartbeat() - clock.Now(); }
 
-  Status SendReliable(const Message& message) {
+  bool Answered(const SendOptions& o) const {
+    if (!o.answered) return false;
+    return std::any_of(inbox.begin(), inbox.end(), o.answered);
+  }
+
+  Status SendReliable(const Message& message, const SendOptions& o) {
     if (Status s = CheckEncodable(message); !s.ok()) return s;
     const std::vector<std::uint8_t> payload = Encode(message);
     const MessageType type = TypeOf(message);
     const FrameHeader header = NewHeader(type, kFlagAckRequested);
     if (Status s = WriteFrame(header, payload); !s.ok()) return s;
     sender.Start(header.seq, clock.Now());
+    const auto give_up = [&](TimePoint now, const std::string& why) {
+      sender.Abandon();
+      return MakeError(ErrorCode::kTimeout,
+                       std::string("no acknowledgement of ") + ToString(type) + " (seq " +
+                           std::to_string(header.seq) + ") from " + stream.Describe() +
+                           " after " + std::to_string(sender.tries()) + " tries in " +
+                           MillisText(now - sender.first_sent()) + ": " + why);
+    };
     for (;;) {
       if (!sender.in_flight()) return Status::Ok();
+      if (Answered(o)) {
+        sender.Abandon();
+        return Status::Ok();
+      }
       const TimePoint now = clock.Now();
+      if (!o.deadline && monitor.State(now) == LinkState::kLost) {
+        return give_up(now, "nothing heard for " + MillisText(options.lost_after) +
+                                " (link lost)");
+      }
+      if (o.deadline && now >= *o.deadline) return give_up(now, "its time ran out");
       switch (sender.Check(now)) {
         case ReliableSender::Action::kGiveUp:
-          return MakeError(ErrorCode::kTimeout,
-                           std::string("no acknowledgement of ") + ToString(type) + " (seq " +
-                               std::to_string(header.seq) + ") from " + stream.Describe() +
-                               " after " + std::to_string(sender.tries()) + " tries in " +
-                               MillisText(now - sender.first_sent()));
+          return give_up(now, "the most tries allowed");
         case ReliableSender::Action::kRetransmit: {
           FrameHeader again = header;
           again.flags |= kFlagRetransmit;
@@ -176,7 +201,12 @@ struct Connection::Impl {
           break;
       }
       if (Status s = MaybeHeartbeat(); !s.ok()) return s;
-      const Duration wait = std::min(sender.deadline() - clock.Now(), UntilHeartbeat());
+      Duration wait = std::min(sender.deadline() - clock.Now(), UntilHeartbeat());
+      if (o.deadline) wait = std::min(wait, *o.deadline - clock.Now());
+      if (o.while_waiting) {
+        wait = std::min<Duration>(wait, kWhileWaitingSlice);
+        o.while_waiting();
+      }
       if (Status s = Pump(wait); !s.ok()) return s;
     }
   }
@@ -211,6 +241,7 @@ struct Connection::Impl {
   ReliableSender sender;
   LinkMonitor monitor;
   std::uint8_t next_seq = 0;
+  std::uint8_t peer_version = kProtocolMajor;
   std::deque<Message> inbox;
   LinkStats stats;
   FrameTap tap;
@@ -223,7 +254,9 @@ Connection::Connection(ByteStream& stream, Clock& clock, ConnectionOptions optio
 
 Connection::~Connection() = default;
 
-Status Connection::SendReliable(const Message& message) { return impl_->SendReliable(message); }
+Status Connection::SendReliable(const Message& message, const SendOptions& options) {
+  return impl_->SendReliable(message, options);
+}
 
 Status Connection::SendBestEffort(const Message& message) {
   return impl_->SendBestEffort(message);

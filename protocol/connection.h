@@ -27,10 +27,15 @@ namespace nxtmap::protocol {
 
 struct ConnectionOptions {
   std::chrono::milliseconds initial_rto{300};  // first retransmission timeout
-  std::chrono::milliseconds min_rto{150};      // RTO = clamp(3 x smoothed RTT, min, max)
+  std::chrono::milliseconds min_rto{10};       // RTO = clamp(3 x smoothed RTT, min, max)
   std::chrono::milliseconds max_rto{1000};
-  int max_tries = 5;                           // sends of one reliable frame before giving up
-  std::chrono::milliseconds heartbeat_interval{1000};  // sent when the link is idle
+  // Sends of one reliable frame before giving up; 0 (the default): no limit, a frame is
+  // given up only when the link is lost (nothing valid from the peer for lost_after) or its
+  // deadline passes (README "Reliability").
+  int max_tries = 0;
+  // Sent when the link is idle, four times within the robot's 1 s watchdog, so that three
+  // heartbeats in a row can be lost without the robot stopping.
+  std::chrono::milliseconds heartbeat_interval{250};
   std::chrono::milliseconds stale_after{2000};  // no valid frame for this long: stale
   std::chrono::milliseconds lost_after{5000};   // ...and for this long: lost
   std::chrono::milliseconds write_timeout{1000};  // for each frame written
@@ -56,6 +61,20 @@ struct LinkStats {
 
 enum class FrameDirection { kIncoming, kOutgoing };
 
+// How one reliable send ends besides its acknowledgement.
+struct SendOptions {
+  // Given up at this time (kTimeout), however alive the link (a handshake retried over a
+  // very noisy link); none: given up when the link is lost.
+  std::optional<TimePoint> deadline;
+  // A delivered message for which this returns true acknowledges the frame implicitly: the
+  // peer answered it, so it was received (its ACK may have been lost). The message stays
+  // queued for Receive.
+  std::function<bool(const Message&)> answered;
+  // Called once each time the send waits (between reads), for a caller that must keep
+  // other work going while a send is retried (the robot's motion). It must not send.
+  std::function<void()> while_waiting;
+};
+
 class Connection {
  public:
   Connection(ByteStream& stream, Clock& clock, ConnectionOptions options = {});
@@ -63,10 +82,11 @@ class Connection {
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;
 
-  // Sends `message` reliably: waits for its acknowledgement, retransmitting with the same
-  // sequence number, up to max_tries sends (kTimeout naming the message after that).
+  // Sends `message` reliably: waits for its acknowledgement (or an answer, `options`),
+  // retransmitting with the same sequence number, until the link is lost, the deadline
+  // passes or max_tries sends went unanswered (a kTimeout error naming the message).
   // Messages that arrive meanwhile are queued for Receive.
-  Status SendReliable(const Message& message);
+  Status SendReliable(const Message& message, const SendOptions& options = {});
 
   // Sends once; no acknowledgement is expected.
   Status SendBestEffort(const Message& message);
@@ -111,32 +131,50 @@ class Connection {
 // acknowledgement awaited, either way: the caller stops the robot next.
 inline constexpr Duration kCancelPollInterval = std::chrono::milliseconds(50);
 
-// The next delivered message that is not a heartbeat, before `deadline`; else a kTimeout
-// error "no <awaited>" (or kCancelled, above).
+// The next delivered message that is not a heartbeat or a status report (and that `accept`
+// takes, if given: others are dropped), before `deadline`; else a kTimeout error
+// "no <awaited>" (or kCancelled, above).
 Result<Message> NextReply(Connection& connection, TimePoint deadline, const std::string& awaited,
-                          const std::atomic<bool>* cancel = nullptr);
+                          const std::atomic<bool>* cancel = nullptr,
+                          const std::function<bool(const Message&)>& accept = nullptr);
 
-// Sends `command` reliably and waits up to `timeout` for a reply of type `reply`.
-// Heartbeats meanwhile are skipped; an ErrorMessage reply becomes a kDevice error naming
-// its text; any other message is a kProtocol error naming what came instead.
+// Sends `command` (its command number set by the caller) reliably and waits up to
+// `timeout` for its reply of type `reply`. Its answer acknowledges it too, should every
+// ACK be lost. Heartbeats and answers to other command numbers (late replies of earlier
+// commands) are skipped; an ErrorMessage reply becomes a kDevice error naming its text;
+// a reply of another type is a kProtocol error naming what came instead.
 Result<Message> Request(Connection& connection, const Message& command, MessageType reply,
                         Duration timeout, const std::atomic<bool>* cancel = nullptr);
 
-// A whole sweep: sends `request`, gathers SweepReadings frames until `total` readings are
-// in (in index order), or fails on timeout / error / inconsistent frames.
+// A whole sweep: sends `request`, gathers the SweepReadings frames of its command number
+// until `total` readings are in (in index order), or fails on timeout / error /
+// inconsistent frames. `total` is request.count for a whole sweep; an interrupted sweep (a
+// STOP, the robot's watchdog) returns fewer readings. Frames sent twice count once.
 Result<std::vector<SonarReading>> RequestSweep(Connection& connection,
                                                const SweepRequest& request, Duration timeout,
                                                const std::atomic<bool>* cancel = nullptr);
 
-// Robot side of a sweep: sends `readings` reliably as SweepReadings frames (SplitSweep).
-Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings);
+// Robot side of a sweep: sends `readings` reliably as SweepReadings frames (SplitSweep),
+// answering the SWEEP_REQUEST numbered `command`.
+Status SendSweep(Connection& connection, const std::vector<SonarReading>& readings,
+                 CommandId command = 0);
 
-// Server side of the handshake: sends Hello, returns the robot's HelloAck; a major-version
-// mismatch is a kProtocol error naming both versions.
+// Server side of the handshake: sends Hello, resent until `timeout` runs out however
+// noisy the link, and returns the robot's HelloAck; a major-version mismatch, a refusal
+// (ERROR) or a HelloAck of another session is an error naming both sides.
 Result<HelloAck> Handshake(Connection& connection, const Hello& hello, Duration timeout);
 
-// Robot side: waits for Hello; answers HelloAck when the major versions match, else sends
-// ErrorMessage{kVersionMismatch} and returns a kProtocol error naming both versions.
+// The robot's answer to a Hello of its own major version: a HelloAck, or an ErrorMessage
+// refusing it (busy with another server, a wrong token).
+using HelloAnswer = std::function<Message(const Hello&)>;
+
+// Robot side: waits up to `timeout` for Hello and sends `answer`'s reply. A Hello of
+// another major version is refused with ErrorMessage{kVersionMismatch} in that version's
+// framing (a kProtocol error naming both versions); a refusal by `answer` is a kDevice
+// error naming it. Anything else before the Hello is ignored.
+Result<Hello> AcceptHandshake(Connection& connection, const HelloAnswer& answer,
+                              Duration timeout);
+// The same, answering every Hello with `ack` (its session id set to the Hello's).
 Result<Hello> AcceptHandshake(Connection& connection, const HelloAck& ack, Duration timeout);
 
 }  // namespace nxtmap::protocol

@@ -127,10 +127,11 @@ TEST(ConnectionTest, CommandsGetThroughExactlyOnceOverALossyLink) {
             0u);
 }
 
-TEST(ConnectionTest, DeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRto) {
+TEST(ConnectionTest, WithATryLimitADeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRto) {
   SilentStream silent;
   FakeClock clock;
-  ConnectionOptions options;  // defaults: 300 ms initial, 5 tries, 1 s max
+  ConnectionOptions options;  // 300 ms initial, 1 s max
+  options.max_tries = 5;
   Connection c(silent, clock, options);
   const TimePoint start = clock.Now();
   Status s = c.SendReliable(MoveTo{WirePose(1000, 0, 0)});
@@ -154,6 +155,72 @@ TEST(ConnectionTest, DeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRto) {
   EXPECT_EQ(c.state(), LinkState::kConnecting);
 }
 
+// The default: a frame is never given up while the link lives; only a link silent for
+// lost_after ends the send.
+TEST(ConnectionTest, ByDefaultASendIsGivenUpOnlyWhenTheLinkIsLost) {
+  SilentStream silent;
+  FakeClock clock;
+  ConnectionOptions options;  // lost after 5 s
+  Connection c(silent, clock, options);
+  const TimePoint start = clock.Now();
+  Status s = c.SendReliable(MoveTo{WirePose(1000, 0, 0)});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kTimeout);
+  EXPECT_NE(s.error().message.find("link lost"), std::string::npos) << s.error().message;
+  EXPECT_GE(clock.Now() - start, options.lost_after);
+  EXPECT_LE(clock.Now() - start, options.lost_after + options.heartbeat_interval);
+  int moves = 0;
+  for (const Frame& f : ParseAll(silent.written)) {
+    if (f.header.type == static_cast<std::uint8_t>(MessageType::kMoveTo)) ++moves;
+  }
+  EXPECT_EQ(moves, 7);  // at 0, 0.3, 0.9, 1.9, 2.9, 3.9 and 4.9 s: past a limit of 5 tries
+  EXPECT_EQ(c.state(), LinkState::kLost);
+}
+
+// A reply that arrived acknowledges its command even when every ACK was lost.
+TEST(ConnectionTest, AnAnswerAcknowledgesTheCommandWhenItsAckIsLost) {
+  auto [a, b] = MakeMemoryStreamPair("pipe");
+  FakeClock clock;
+  Connection server(*a, clock);
+  // The robot's answer is already on its way; no ACK ever comes.
+  PoseReport report{WirePose(10, 20, 0)};
+  report.command = 7;
+  const Bytes reply = EncodeFrame(
+      {kProtocolMajor, static_cast<std::uint8_t>(MessageType::kPoseReport), 0, 0, kFlagAckRequested},
+      Encode(report));
+  ASSERT_TRUE(b->WriteAll(reply, milliseconds(100)).ok());
+  SendOptions send;
+  send.answered = [](const Message& m) { return Answers(m, MessageType::kGetPose, 7); };
+  GetPose ask;
+  ask.command = 7;
+  const TimePoint start = clock.Now();
+  ASSERT_TRUE(server.SendReliable(ask, send).ok());
+  EXPECT_LT(clock.Now() - start, milliseconds(300));  // before its first retransmission
+  Result<std::optional<Message>> got = server.Receive(milliseconds(0));
+  ASSERT_TRUE(got.ok() && got->has_value());
+  EXPECT_EQ(std::get<PoseReport>(**got), report);
+}
+
+// HELLO is resent for as long as the connect time allows, however many sends are lost,
+// and a HELLO_ACK whose ACK never came still completes the handshake.
+TEST(ConnectionTest, HelloIsRetriedWithinTheConnectTime) {
+  SilentStream silent;
+  FakeClock clock;
+  ConnectionOptions options;
+  options.lost_after = milliseconds(2000);  // shorter than the connect time: not used for HELLO
+  Connection c(silent, clock, options);
+  const TimePoint start = clock.Now();
+  Result<HelloAck> r = Handshake(c, Hello{}, std::chrono::seconds(20));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(clock.Now() - start, std::chrono::seconds(20));
+  int hellos = 0;
+  for (const Frame& f : ParseAll(silent.written)) {
+    if (f.header.type == static_cast<std::uint8_t>(MessageType::kHello)) ++hellos;
+  }
+  EXPECT_GE(hellos, 20);  // 300, 600, then every 1 s
+  EXPECT_NE(r.error().message.find("1.x"), std::string::npos) << r.error().message;
+}
+
 TEST(ConnectionTest, PeerThatGoesAwayIsDisconnected) {
   auto [a, b] = MakeMemoryStreamPair("pipe");
   SteadyClock clock;
@@ -170,8 +237,8 @@ TEST(ConnectionTest, RetransmittedCommandIsAcknowledgedButNotDeliveredTwice) {
   Connection robot(*a, clock);
   const Bytes payload = Encode(MoveTo{WirePose(10, 20, 30)});
   const std::uint8_t type = static_cast<std::uint8_t>(MessageType::kMoveTo);
-  const Bytes first = EncodeFrame({1, type, 77, 0, kFlagAckRequested}, payload);
-  const Bytes again = EncodeFrame({1, type, 77, 0, kFlagAckRequested | kFlagRetransmit}, payload);
+  const Bytes first = EncodeFrame({kProtocolMajor, type, 77, 0, kFlagAckRequested}, payload);
+  const Bytes again = EncodeFrame({kProtocolMajor, type, 77, 0, kFlagAckRequested | kFlagRetransmit}, payload);
   ASSERT_TRUE(b->WriteAll(first, milliseconds(100)).ok());
   ASSERT_TRUE(b->WriteAll(again, milliseconds(100)).ok());
   ASSERT_TRUE(b->WriteAll(again, milliseconds(100)).ok());
@@ -201,7 +268,9 @@ TEST(ConnectionTest, RetransmittedCommandIsAcknowledgedButNotDeliveredTwice) {
 TEST(ConnectionTest, HeartbeatsWhenIdleAndLinkStateFromTheLastValidFrame) {
   SilentStream silent;
   FakeClock clock;
-  Connection c(silent, clock);  // heartbeat 1 s, stale 2 s, lost 5 s
+  ConnectionOptions options;  // stale 2 s, lost 5 s
+  options.heartbeat_interval = milliseconds(1000);
+  Connection c(silent, clock, options);
   EXPECT_EQ(c.state(), LinkState::kConnecting);
   Result<std::optional<Message>> r = c.Receive(milliseconds(3500));
   ASSERT_TRUE(r.ok());
@@ -224,7 +293,7 @@ TEST(ConnectionTest, StaleThenLostAfterThePeerFallsSilent) {
   auto [a, b] = MakeMemoryStreamPair("pipe");
   FakeClock clock;
   Connection c(*a, clock);
-  const Bytes hb = EncodeFrame({1, static_cast<std::uint8_t>(MessageType::kHeartbeat), 0, 0, 0},
+  const Bytes hb = EncodeFrame({kProtocolMajor, static_cast<std::uint8_t>(MessageType::kHeartbeat), 0, 0, 0},
                                Encode(Heartbeat{1}));
   ASSERT_TRUE(b->WriteAll(hb, milliseconds(100)).ok());
   ASSERT_TRUE(c.Poll().ok());
@@ -247,7 +316,7 @@ TEST(ConnectionTest, FrameTapSeesBothDirections) {
     seen.emplace_back(d, Bytes(bytes.begin(), bytes.end()));
   });
   ASSERT_TRUE(c.SendBestEffort(Heartbeat{9}).ok());
-  const Bytes in = EncodeFrame({1, static_cast<std::uint8_t>(MessageType::kHeartbeat), 5, 0, 0},
+  const Bytes in = EncodeFrame({kProtocolMajor, static_cast<std::uint8_t>(MessageType::kHeartbeat), 5, 0, 0},
                                Encode(Heartbeat{7}));
   ASSERT_TRUE(b->WriteAll(in, milliseconds(100)).ok());
   Result<std::optional<Message>> got = c.Receive(milliseconds(200));

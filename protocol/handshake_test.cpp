@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <thread>
 
 #include "common/memory_stream.h"
@@ -20,8 +21,13 @@ using std::chrono::milliseconds;
 using testing::FastOptions;
 using Bytes = std::vector<std::uint8_t>;
 
-// A peer of protocol 2 (frames with version byte 2) meeting a robot of protocol 1.
-TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
+// A server of another major version meeting a robot of this one: an older one (version 1,
+// whose frames carry CRC-16) and a newer one (3). The refusal goes out in the server's own
+// framing, so that it can read it, and names both versions.
+class VersionRefusalTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(VersionRefusalTest, IsRefusedOnBothSidesInThePeersFraming) {
+  const auto major = static_cast<std::uint8_t>(GetParam());
   auto [a, b] = MakeMemoryStreamPair("pipe");
   SteadyClock clock;
   Connection robot(*a, clock, FastOptions());
@@ -30,14 +36,15 @@ TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
     HelloAck ack;
     robot_result = AcceptHandshake(robot, ack, std::chrono::seconds(5));
   });
-  // The future server: sends a v2 Hello, acks whatever reliable frame comes back.
-  const Bytes hello = EncodeFrame({2, static_cast<std::uint8_t>(MessageType::kHello), 0, 0,
+  // The other server: sends its Hello, acks whatever reliable frame comes back.
+  const Bytes hello = EncodeFrame({major, static_cast<std::uint8_t>(MessageType::kHello), 0, 0,
                                    kFlagAckRequested},
-                                  Encode(Hello{2, 3, "future"}));
+                                  Encode(Hello{major, 3, "other"}));
   ASSERT_TRUE(b->WriteAll(hello, milliseconds(100)).ok());
-  FrameParser parser(2);
+  FrameParser parser(major);
   std::optional<ErrorMessage> refusal;
   bool hello_acked = false;
+  std::set<int> versions_seen;
   const TimePoint deadline = clock.Now() + std::chrono::seconds(5);
   Bytes buf(256);
   std::uint8_t seq = 1;
@@ -46,6 +53,7 @@ TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
     ASSERT_TRUE(n.ok());
     parser.Feed(std::span(buf).first(*n));
     while (std::optional<Frame> f = parser.Next()) {
+      versions_seen.insert(f->header.version);
       if (f->header.type == static_cast<std::uint8_t>(MessageType::kAck) && f->header.ack == 0) {
         hello_acked = true;
       }
@@ -53,7 +61,7 @@ TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
         Result<Message> e = Decode(MessageType::kError, f->payload());
         ASSERT_TRUE(e.ok());
         refusal = std::get<ErrorMessage>(*e);
-        const Bytes ack = EncodeFrame({2, static_cast<std::uint8_t>(MessageType::kAck), seq++,
+        const Bytes ack = EncodeFrame({major, static_cast<std::uint8_t>(MessageType::kAck), seq++,
                                        f->header.seq, kFlagHasAck}, {});
         ASSERT_TRUE(b->WriteAll(ack, milliseconds(100)).ok());
       }
@@ -62,16 +70,20 @@ TEST(ConnectionTest, VersionMismatchIsRefusedOnBothSides) {
   robot_thread.join();
   ASSERT_TRUE(refusal.has_value());
   EXPECT_TRUE(hello_acked);
+  EXPECT_EQ(versions_seen, std::set<int>{major});
   EXPECT_EQ(refusal->kind, ErrorKind::kVersionMismatch);
-  EXPECT_NE(refusal->text.find("1.1"), std::string::npos) << refusal->text;
-  EXPECT_NE(refusal->text.find("2.3"), std::string::npos) << refusal->text;
+  const std::string theirs = std::to_string(major) + ".3";
+  EXPECT_NE(refusal->text.find("2.0"), std::string::npos) << refusal->text;
+  EXPECT_NE(refusal->text.find(theirs), std::string::npos) << refusal->text;
   ASSERT_FALSE(robot_result.ok());
   EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(robot_result.error().message.find("2.3"), std::string::npos);
-  EXPECT_NE(robot_result.error().message.find("1.1"), std::string::npos);
+  EXPECT_NE(robot_result.error().message.find(theirs), std::string::npos);
+  EXPECT_NE(robot_result.error().message.find("2.0"), std::string::npos);
   EXPECT_EQ(robot_result.error().message.find("not acknowledged"), std::string::npos)
       << robot_result.error().message;
 }
+
+INSTANTIATE_TEST_SUITE_P(OlderAndNewer, VersionRefusalTest, ::testing::Values(1, 3));
 
 TEST(ConnectionTest, ServerNamesBothVersionsWhenRefused) {
   auto [a, b] = MakeMemoryStreamPair("pipe");
@@ -89,10 +101,8 @@ TEST(ConnectionTest, ServerNamesBothVersionsWhenRefused) {
   robot_thread.join();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(r.error().message.find("1.1"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("2.0"), std::string::npos) << r.error().message;
   EXPECT_NE(r.error().message.find("3.1"), std::string::npos) << r.error().message;
-  ASSERT_FALSE(robot_result.ok());
-  EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ bool ReliableSender::OnAck(std::uint8_t ack, TimePoint now) {
 
 ReliableSender::Action ReliableSender::Check(TimePoint now) {
   if (!in_flight_ || now < deadline_) return Action::kWait;
-  if (tries_ >= options_.max_tries) {
+  if (options_.max_tries > 0 && tries_ >= options_.max_tries) {
     in_flight_ = false;
     return Action::kGiveUp;
   }

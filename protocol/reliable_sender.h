@@ -1,10 +1,10 @@
 #pragma once
 // The sender's half of stop-and-wait ARQ, sans I/O (protocol/README.md, "Reliability"):
-// one reliable frame in flight, resent with the same seq until its
-// ack arrives or max_tries sends have each timed out. The timeout of the k-th send is
+// one reliable frame in flight, resent with the same seq until its ack arrives (or, with
+// max_tries set, until that many sends have each timed out; by default there is no limit and
+// the Connection gives up only when the link is lost). The timeout of the k-th send is
 // min(RTO x 2^(k-1), max_rto), RTO = clamp(3 x SRTT, min_rto, max_rto) (initial_rto until
 // an RTT is measured); SRTT is smoothed by 1/8 from acks of frames sent once (Karn's rule).
-// So a silent peer is given up on within max_tries x max_rto.
 
 #include <cstdint>
 #include <optional>
@@ -15,9 +15,9 @@ namespace nxtmap::protocol {
 
 struct RetransmitOptions {
   Duration initial_rto = std::chrono::milliseconds(300);
-  Duration min_rto = std::chrono::milliseconds(150);
+  Duration min_rto = std::chrono::milliseconds(10);
   Duration max_rto = std::chrono::milliseconds(1000);
-  int max_tries = 5;
+  int max_tries = 0;  // 0: no limit
 };
 
 class ReliableSender {
@@ -36,6 +36,9 @@ class ReliableSender {
   // which the sender is idle).
   Action Check(TimePoint now);
   void OnRetransmitted(TimePoint now);
+  // The frame in flight needs no acknowledgement any more (its answer arrived, which says
+  // it was received): idle, no RTT sample.
+  void Abandon() { in_flight_ = false; }
 
   bool in_flight() const { return in_flight_; }
   std::uint8_t seq() const { return seq_; }

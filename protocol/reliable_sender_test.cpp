@@ -21,7 +21,8 @@ TEST(ReliableSenderTest, AckOfTheFrameInFlightCompletesIt) {
 }
 
 TEST(ReliableSenderTest, RetransmitsWithBackoffThenGivesUpWithinMaxTriesTimesMaxRto) {
-  RetransmitOptions o;  // 300 ms initial, 150..1000, 5 tries
+  RetransmitOptions o;  // 300 ms initial, 10..1000
+  o.max_tries = 5;
   ReliableSender s(o);
   s.Start(1, At(0));
   std::vector<int> sends = {0};
@@ -41,6 +42,27 @@ TEST(ReliableSenderTest, RetransmitsWithBackoffThenGivesUpWithinMaxTriesTimesMax
   EXPECT_FALSE(s.in_flight());
 }
 
+TEST(ReliableSenderTest, WithoutATryLimitKeepsResendingAtMaxRto) {
+  ReliableSender s;  // max_tries 0: the Connection decides when the link is lost
+  s.Start(1, At(0));
+  std::vector<int> sends = {0};
+  for (int i = 0; i < 12; ++i) {
+    const int now = static_cast<int>(
+        std::chrono::duration_cast<milliseconds>(s.deadline() - TimePoint{}).count());
+    ASSERT_EQ(s.Check(At(now)), ReliableSender::Action::kRetransmit) << "send " << i + 2;
+    s.OnRetransmitted(At(now));
+    sends.push_back(now);
+  }
+  EXPECT_EQ(sends[1], 300);
+  EXPECT_EQ(sends[2], 900);
+  EXPECT_EQ(sends[12] - sends[11], 1000);  // backed off to max_rto, never given up
+  EXPECT_TRUE(s.in_flight());
+  s.Abandon();  // its answer came instead of its ack
+  EXPECT_FALSE(s.in_flight());
+  EXPECT_EQ(s.Check(At(100000)), ReliableSender::Action::kWait);
+  EXPECT_FALSE(s.smoothed_rtt().has_value());
+}
+
 TEST(ReliableSenderTest, RtoIsThreeSmoothedRttsClamped) {
   ReliableSender s;
   EXPECT_EQ(s.rto(), milliseconds(300));
@@ -53,9 +75,9 @@ TEST(ReliableSenderTest, RtoIsThreeSmoothedRttsClamped) {
   EXPECT_EQ(s.rto(), milliseconds(270));
   for (int i = 0; i < 50; ++i) {
     s.Start(static_cast<std::uint8_t>(3 + i), At(2000 + 100 * i));
-    s.OnAck(static_cast<std::uint8_t>(3 + i), At(2000 + 100 * i + 10));
+    s.OnAck(static_cast<std::uint8_t>(3 + i), At(2000 + 100 * i + 2));
   }
-  EXPECT_EQ(s.rto(), milliseconds(150));  // 3 x ~10 ms, clamped up
+  EXPECT_EQ(s.rto(), milliseconds(10));  // 3 x ~2 ms, clamped up
   s.Start(99, At(10000));
   s.OnAck(99, At(15000));
   s.Start(100, At(20000));

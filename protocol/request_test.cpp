@@ -43,7 +43,7 @@ TEST(ConnectionTest, SessionExchangeOverMemoryStreams) {
     ServeRobot(robot, &moves, &robot_status);
   });
 
-  Result<HelloAck> ack = Handshake(server, Hello{1, 0, "server"}, std::chrono::seconds(5));
+  Result<HelloAck> ack = Handshake(server, Hello{2, 0, "server"}, std::chrono::seconds(5));
   ASSERT_TRUE(ack.ok()) << ack.error().ToString();
   EXPECT_EQ(ack->name, "robot");
   Result<Message> pose = Request(server, GetPose{}, MessageType::kPoseReport, std::chrono::seconds(5));
@@ -119,11 +119,12 @@ class ScriptedPeer final : public ByteStream {
 // What a robot sends: the ack of the server's first command (seq 0), then `replies`.
 Bytes AckThenReplies(const std::vector<Message>& replies) {
   Bytes script =
-      EncodeFrame({1, static_cast<std::uint8_t>(MessageType::kAck), 0, 0, kFlagHasAck}, {});
+      EncodeFrame({kProtocolMajor, static_cast<std::uint8_t>(MessageType::kAck), 0, 0, kFlagHasAck}, {});
   std::uint8_t seq = 1;
   for (const Message& m : replies) {
     const Bytes frame = EncodeFrame(
-        {1, static_cast<std::uint8_t>(TypeOf(m)), seq++, 0, kFlagAckRequested}, Encode(m));
+        {kProtocolMajor, static_cast<std::uint8_t>(TypeOf(m)), seq++, 0, kFlagAckRequested},
+        Encode(m));
     script.insert(script.end(), frame.begin(), frame.end());
   }
   return script;
@@ -149,8 +150,8 @@ TEST(RequestTest, CancelledWaitEndsWithinOnePollInterval) {
 
 TEST(RequestTest, CancelledSweepSaysHowManyReadingsWereIn) {
   FakeClock clock;
-  const std::vector<SonarReading> three(3, testing::WireReading(0, 40, WirePose(0, 0, 0)));
-  ScriptedPeer peer(clock, AckThenReplies({SweepReadings{0, 23, three}}));
+  const std::vector<SonarReading> two(2, testing::WireReading(0, 40, WirePose(0, 0, 0)));
+  ScriptedPeer peer(clock, AckThenReplies({SweepReadings{0, 23, two}}));
   std::atomic<bool> cancel{false};
   peer.CancelAt(&cancel, clock.Now() + milliseconds(100));
   Connection c(peer, clock);
@@ -158,7 +159,7 @@ TEST(RequestTest, CancelledSweepSaysHowManyReadingsWereIn) {
       RequestSweep(c, SweepRequest{}, std::chrono::seconds(120), &cancel);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kCancelled);
-  EXPECT_NE(r.error().message.find("(3 of 23 in)"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("(2 of 23 in)"), std::string::npos) << r.error().message;
 }
 
 // A flag that is never raised changes nothing: the reply gets through, and a silent robot
@@ -185,6 +186,41 @@ TEST(RequestTest, UnraisedFlagLeavesRepliesAndTimeoutsAsWithout) {
     EXPECT_EQ(r.error().message, "no POSE_REPORT reply to GET_POSE within 700 ms");
     EXPECT_EQ(clock.Now() - start, milliseconds(700));
   }
+}
+
+// Replies are matched by their command number: a late answer to an earlier command (sent
+// again by a robot after a reconnect) is passed over, not taken for this one's.
+TEST(RequestTest, AnswersToOtherCommandNumbersArePassedOver) {
+  FakeClock clock;
+  PoseReport stale{WirePose(9, 9, 9)};
+  stale.command = 4;
+  PoseReport ours{WirePose(1, 2, 3)};
+  ours.command = 5;
+  ScriptedPeer peer(clock, AckThenReplies({stale, ours}));
+  Connection c(peer, clock);
+  GetPose ask;
+  ask.command = 5;
+  Result<Message> r = Request(c, ask, MessageType::kPoseReport, milliseconds(700));
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(std::get<PoseReport>(*r), ours);
+}
+
+// A sweep's frames sent twice (a robot re-delivering its reply) count once; an interrupted
+// sweep (total below the count) returns the readings it has.
+TEST(RequestTest, SweepFramesSentAgainCountOnceAndAShortTotalEndsTheSweep) {
+  FakeClock clock;
+  const std::vector<SonarReading> two(2, testing::WireReading(0, 40, WirePose(0, 0, 0)));
+  std::vector<SonarReading> one(1, testing::WireReading(0, 90, WirePose(0, 0, 0)));
+  const SweepReadings first{0, 3, two, 8}, again{0, 3, two, 8}, last{2, 3, one, 8};
+  ScriptedPeer peer(clock, AckThenReplies({first, again, last}));
+  Connection c(peer, clock);
+  SweepRequest ask;
+  ask.count = 23;
+  ask.command = 8;
+  Result<std::vector<SonarReading>> r = RequestSweep(c, ask, std::chrono::seconds(5));
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  ASSERT_EQ(r->size(), 3u);  // interrupted after 3 of 23
+  EXPECT_EQ((*r)[2].range_m, one[0].range_m);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ Status Validate(const RobotOptions& o) {
   return Validate(o.sonar);
 }
 
-CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardware,
+CommandLoop::CommandLoop(protocol::Connection* connection, RobotHardware hardware,
                          Clock& link_clock, RobotOptions options)
     : connection_(connection),
       drive_(hardware.drive),
@@ -48,11 +48,11 @@ CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardwar
       keep_alive_(hardware.keep_alive),
       clock_(link_clock),
       options_(std::move(options)),
-      reader_(hardware.sensor, hardware.drive, options_.sonar),
+      reader_(hardware.sensor, hardware.drive, options_.sonar, &hardware.clock),
       move_(hardware.drive, hardware.sensor, options_.move),
       sweep_(hardware.drive, reader_),
-      last_heard_(link_clock.Now()),
       opened_at_(link_clock.Now()),
+      last_heard_(link_clock.Now()),
       last_keep_alive_(link_clock.Now()),
       set_busy_hook_(hardware.set_busy_hook),
       battery_mv_(hardware.battery_mv),
@@ -63,22 +63,42 @@ CommandLoop::CommandLoop(protocol::Connection& connection, RobotHardware hardwar
 
 CommandLoop::~CommandLoop() {
   // Whatever ends the loop, the robot does not drive on by itself.
-  (void)AbortMotion(/*defer=*/true);
+  connection_ = nullptr;
+  (void)EndMotion(Ending::kSessionOver);
+  (void)drive_.Stop();
   if (set_busy_hook_) set_busy_hook_(nullptr);
 }
 
+void CommandLoop::Attach(protocol::Connection& connection, std::optional<protocol::Hello> hello) {
+  connection_ = &connection;
+  handshaken_ = false;
+  pending_hello_ = std::move(hello);
+  frames_seen_ = connection.stats().frames_received;
+  opened_at_ = clock_.Now();
+  inbox_.clear();
+  busy_link_error_.reset();
+}
+
+void CommandLoop::Detach() {
+  connection_ = nullptr;
+  handshaken_ = false;
+  pending_hello_.reset();
+  inbox_.clear();
+  busy_link_error_.reset();
+}
+
 void CommandLoop::NoteHeard() {
-  if (connection_.stats().frames_received == frames_seen_) return;
-  frames_seen_ = connection_.stats().frames_received;
+  if (connection_ == nullptr || connection_->stats().frames_received == frames_seen_) return;
+  frames_seen_ = connection_->stats().frames_received;
+  if (!handshaken_) return;  // a stranger's frames do not keep a session's robot moving
   last_heard_ = clock_.Now();
   watchdog_tripped_ = false;
-  defer_replies_ = false;
 }
 
 void CommandLoop::ServeLinkWhileBusy() {
-  if (serving_link_ || !handshaken_ || busy_link_error_) return;
+  if (serving_link_ || !handshaken_ || busy_link_error_ || connection_ == nullptr) return;
   serving_link_ = true;
-  Result<std::optional<Message>> message = connection_.Receive(Duration::zero());
+  Result<std::optional<Message>> message = connection_->Receive(Duration::zero());
   if (!message) {
     busy_link_error_ = message.error();
   } else {
@@ -98,6 +118,16 @@ void CommandLoop::ServeLinkWhileBusy() {
   serving_link_ = false;
 }
 
+void CommandLoop::KeepMoving() {
+  if (keeping_moving_) return;
+  keeping_moving_ = true;
+  NoteHeard();
+  // Errors end the motion with their own reply (queued); the send goes on.
+  (void)AdvanceMotion();
+  (void)CheckWatchdog();
+  keeping_moving_ = false;
+}
+
 int CommandLoop::executed(MessageType type) const {
   return executed_[static_cast<std::size_t>(type)];
 }
@@ -109,56 +139,86 @@ protocol::HelloAck CommandLoop::MakeHelloAck() const {
   return ack;
 }
 
+bool CommandLoop::Accepts(const protocol::Hello& hello) const {
+  return !options_.check_hello || !options_.check_hello(hello).has_value();
+}
+
+protocol::Message CommandLoop::AnswerHello(const protocol::Hello& hello) {
+  if (options_.check_hello) {
+    if (std::optional<protocol::ErrorMessage> refusal = options_.check_hello(hello)) {
+      return *refusal;
+    }
+  }
+  protocol::HelloAck ack = MakeHelloAck();
+  ack.session_id = hello.session_id;
+  if (options_.ack_proof) ack.proof = options_.ack_proof(hello);
+  if (hello.session_id != 0 && hello.session_id == session_id_) {
+    ack.resumed = true;  // the same session over a new link: everything is kept
+  } else {
+    // A new session: what ran belongs to the old one, and so do its replies.
+    (void)EndMotion(Ending::kSessionOver);
+    recent_.clear();
+    outbox_.clear();
+    session_id_ = hello.session_id;
+  }
+  return ack;
+}
+
 Status CommandLoop::Run() {
   for (;;) {
     if (Status s = Step(); !s) return s;
   }
 }
 
+Status CommandLoop::StepDetached() {
+  Status status = AdvanceMotion();
+  if (status) status = CheckWatchdog();
+  return status;
+}
+
 Status CommandLoop::Step() {
+  if (connection_ == nullptr) return MakeError(ErrorCode::kDisconnected, "no connection");
   Status status = handshaken_ ? Status::Ok() : TryHandshake();
-  if (status && handshaken_) {
-    // A command that came while the hardware was busy goes first; then the link, without
-    // waiting while a motion runs.
-    const Duration wait = busy() || !inbox_.empty() ? Duration::zero() : Duration(options_.idle_wait);
-    Result<std::optional<Message>> message = connection_.Receive(wait);
-    if (busy_link_error_) {
-      message = *busy_link_error_;
-      busy_link_error_.reset();
+  if (!status || !handshaken_) {
+    // Waiting for a Hello: the motion of a session goes on meanwhile.
+    if (status) status = StepDetached();
+    return status;
+  }
+  // A command that came while the hardware was busy goes first; then the link, without
+  // waiting while a motion runs.
+  const Duration wait = busy() || !inbox_.empty() ? Duration::zero() : Duration(options_.idle_wait);
+  Result<std::optional<Message>> message = connection_->Receive(wait);
+  if (busy_link_error_) {
+    message = *busy_link_error_;
+    busy_link_error_.reset();
+  }
+  if (message && !inbox_.empty()) {
+    if (message->has_value() && protocol::TypeOf(**message) != MessageType::kHeartbeat) {
+      inbox_.push_back(std::move(**message));
     }
-    if (message && !inbox_.empty()) {
-      if (message->has_value() && protocol::TypeOf(**message) != MessageType::kHeartbeat) {
-        inbox_.push_back(std::move(**message));
-      }
-      message = std::optional<Message>(std::move(inbox_.front()));
-      inbox_.pop_front();
-    }
-    if (!message) {
-      status = message.error();
-    } else {
-      NoteHeard();
-      if (!defer_replies_ && !deferred_replies_.empty()) {
-        std::vector<Message> replies = std::move(deferred_replies_);
-        deferred_replies_.clear();
-        for (const Message& reply : replies) {
-          if (status) status = Reply(reply);
-        }
-      }
-      if (status) status = MaybeReportBattery();
-      if (status && message->has_value()) status = Handle(**message);
-      if (status) status = AdvanceMotion();
-      if (status) status = CheckWatchdog();
-      if (status && keep_alive_ &&
-          clock_.Now() - last_keep_alive_ >= options_.keep_alive_interval) {
-        last_keep_alive_ = clock_.Now();
-        // A brick that stops answering shows up in the next motion or ping.
-        (void)keep_alive_();
-      }
+    message = std::optional<Message>(std::move(inbox_.front()));
+    inbox_.pop_front();
+  }
+  if (!message) return message.error();
+  NoteHeard();
+  status = Flush();  // replies held back while the server was silent
+  if (status) status = MaybeReportBattery();
+  if (status && message->has_value()) status = Handle(**message);
+  if (status) status = AdvanceMotion();
+  if (status) status = CheckWatchdog();
+  if (status) status = Flush();
+  if (status) {
+    const Duration silent = clock_.Now() - last_heard_;
+    if (options_.give_up_after.count() > 0 && silent >= options_.give_up_after) {
+      status = MakeError(ErrorCode::kTimeout,
+                         "server silent for " + std::to_string(options_.give_up_after.count()) +
+                             " ms; waiting for a new connection");
     }
   }
-  if (!status) {
-    (void)AbortMotion(/*defer=*/true);
-    (void)drive_.Stop();
+  if (status && keep_alive_ && clock_.Now() - last_keep_alive_ >= options_.keep_alive_interval) {
+    last_keep_alive_ = clock_.Now();
+    // A brick that stops answering shows up in the next motion or ping.
+    (void)keep_alive_();
   }
   return status;
 }
@@ -170,18 +230,29 @@ Status CommandLoop::TryHandshake() {
                      "no HELLO within " + std::to_string(options_.handshake_deadline.count()) +
                          " ms of connecting; waiting for a new connection");
   }
-  Result<protocol::Hello> hello =
-      protocol::AcceptHandshake(connection_, MakeHelloAck(), options_.idle_wait);
+  Result<protocol::Hello> hello = MakeError(ErrorCode::kTimeout, "no HELLO yet");
+  if (pending_hello_) {
+    const protocol::Hello taken = *pending_hello_;
+    pending_hello_.reset();
+    const Message answer = AnswerHello(taken);
+    if (Status s = connection_->SendReliable(answer); !s) return s;
+    hello = taken;
+  } else {
+    hello = protocol::AcceptHandshake(
+        *connection_, [this](const protocol::Hello& h) { return AnswerHello(h); },
+        options_.idle_wait);
+  }
   if (hello) {
     handshaken_ = true;
-    server_minor_ = hello->minor;
-    frames_seen_ = connection_.stats().frames_received;
+    frames_seen_ = connection_->stats().frames_received;
     last_heard_ = clock_.Now();
+    watchdog_tripped_ = false;
     next_battery_report_ = clock_.Now();
-    return Status::Ok();
+    // README "Sessions and reconnects": what was not acknowledged goes again, first.
+    return Flush();
   }
   // No Hello yet, or one of the wrong version (already refused with an Error): keep
-  // waiting for the server's next Hello.
+  // waiting for the server's next Hello. A Hello this robot refused ends the connection.
   const ErrorCode code = hello.error().code;
   if (code == ErrorCode::kTimeout || code == ErrorCode::kProtocol) return Status::Ok();
   return hello.error();
@@ -189,11 +260,6 @@ Status CommandLoop::TryHandshake() {
 
 Status CommandLoop::CheckWatchdog() {
   const Duration silent = clock_.Now() - last_heard_;
-  if (options_.give_up_after.count() > 0 && silent >= options_.give_up_after) {
-    return MakeError(ErrorCode::kTimeout, "server silent for " +
-                                              std::to_string(options_.give_up_after.count()) +
-                                              " ms; waiting for a new connection");
-  }
   if (early_brake_) {
     const EarlyBrake early = *early_brake_;
     early_brake_.reset();
@@ -213,7 +279,14 @@ Status CommandLoop::TripWatchdog(Duration silent, TimePoint silent_since,
   ++watchdog_stops_;
   last_watchdog_stop_ = WatchdogStop{silent, braked_at.value_or(stopping) - silent_since,
                                      clock_.Now() - silent_since};
-  return AbortMotion(/*defer=*/true);
+  return EndMotion(Ending::kWatchdog);
+}
+
+CommandLoop::CommandRecord* CommandLoop::FindRecord(protocol::CommandId id) {
+  for (CommandRecord& r : recent_) {
+    if (r.id == id) return &r;
+  }
+  return nullptr;
 }
 
 Status CommandLoop::Handle(const Message& message) {
@@ -221,40 +294,64 @@ Status CommandLoop::Handle(const Message& message) {
   switch (type) {
     case MessageType::kHeartbeat:
     case MessageType::kAck:
-      return Status::Ok();
     case MessageType::kError:
-      // The server reports a problem with something we sent; nothing to execute.
+      // An ERROR reports a problem with something we sent; nothing to execute.
       return Status::Ok();
+    case MessageType::kHello:
+      ++executed_[static_cast<std::size_t>(type)];
+      return HandleHello(std::get<protocol::Hello>(message));
     default:
       break;
   }
+  const protocol::CommandId id = protocol::CommandOf(message);
+  if (protocol::IsCommand(type) && id != 0) {
+    if (CommandRecord* known = FindRecord(id); known != nullptr && known->type == type) {
+      // Sent again under the same number (the server lost our reply with its link): never
+      // executed twice. A finished command's reply goes again; a running one's follows.
+      ++repeats_;
+      if (known->done) {
+        for (const Message& reply : known->replies) outbox_.push_back(reply);
+      }
+      return Status::Ok();
+    }
+    // Remembered until a few newer commands have come (a server waits for each reply).
+    constexpr std::size_t kRemembered = 8;
+    recent_.push_back(CommandRecord{id, type, false, {}});
+    if (recent_.size() > kRemembered) recent_.pop_front();
+  }
   ++executed_[static_cast<std::size_t>(type)];
+  return Execute(message);
+}
+
+Status CommandLoop::Execute(const Message& message) {
+  const MessageType type = protocol::TypeOf(message);
+  const protocol::CommandId id = protocol::CommandOf(message);
   return std::visit(
       [&](const auto& m) -> Status {
         using T = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, protocol::Hello>) {
-          return HandleHello(m);
-        } else if constexpr (std::is_same_v<T, protocol::MoveTo>) {
+        if constexpr (std::is_same_v<T, protocol::MoveTo>) {
           return HandleMoveTo(m);
         } else if constexpr (std::is_same_v<T, protocol::GetPose>) {
-          return ReplyPose();
+          return ReplyPose(id);
         } else if constexpr (std::is_same_v<T, protocol::SetPose>) {
-          if (busy()) return ReplyError(ErrorKind::kBusy, "SET_POSE while moving");
+          if (busy()) return ReplyError(id, ErrorKind::kBusy, "SET_POSE while moving");
           if (Status s = drive_.SetOdometryPose(m.pose); !s) {
-            return ReplyError(ErrorKind::kHardware, s.error().message);
+            return ReplyError(id, ErrorKind::kHardware, s.error().message);
           }
-          return ReplyPose();
+          return ReplyPose(id);
         } else if constexpr (std::is_same_v<T, protocol::SweepRequest>) {
           return HandleSweep(m);
         } else if constexpr (std::is_same_v<T, protocol::ReadingRequest>) {
-          if (busy()) return ReplyError(ErrorKind::kBusy, "READING_REQUEST while moving");
+          if (busy()) return ReplyError(id, ErrorKind::kBusy, "READING_REQUEST while moving");
           Result<SonarReading> reading = reader_.Take();
-          if (!reading) return ReplyError(ErrorKind::kHardware, reading.error().message);
-          return Reply(protocol::Reading{ForServer(*reading)});
+          if (!reading) return ReplyError(id, ErrorKind::kHardware, reading.error().message);
+          protocol::Reading reply{*reading};
+          reply.command = id;
+          return Reply(reply);
         } else if constexpr (std::is_same_v<T, protocol::Stop>) {
-          return HandleStop();
+          return HandleStop(id);
         } else {
-          return ReplyError(ErrorKind::kUnknownCommand,
+          return ReplyError(id, ErrorKind::kUnknownCommand,
                             std::string("not a command: ") + protocol::ToString(type));
         }
       },
@@ -262,30 +359,38 @@ Status CommandLoop::Handle(const Message& message) {
 }
 
 Status CommandLoop::HandleHello(const protocol::Hello& hello) {
-  // A new session on the same link (the server restarted its side): a motion in progress
-  // belongs to the old one.
-  if (Status s = AbortMotion(/*defer=*/false); !s) return s;
+  // A Hello on a link already handshaken: the server restarted its side (a new session,
+  // unless it carries this one's id).
   if (hello.major != protocol::kProtocolMajor) {
-    return ReplyError(ErrorKind::kVersionMismatch, "robot speaks " +
-                                                       std::to_string(protocol::kProtocolMajor) +
-                                                       ", server " + std::to_string(hello.major));
+    return ReplyError(0, ErrorKind::kVersionMismatch,
+                      "robot speaks " + std::to_string(protocol::kProtocolMajor) + ", server " +
+                          std::to_string(hello.major));
   }
-  server_minor_ = hello.minor;
-  return Reply(MakeHelloAck());
+  const Message answer = AnswerHello(hello);
+  if (connection_ == nullptr) return Status::Ok();
+  const Status sent = connection_->SendReliable(answer);
+  if (!sent && sent.error().code == ErrorCode::kDisconnected) return sent;
+  if (std::holds_alternative<protocol::ErrorMessage>(answer)) {
+    return MakeError(ErrorCode::kDevice, "refused a HELLO: " +
+                                             std::get<protocol::ErrorMessage>(answer).text);
+  }
+  return Flush();
 }
 
 Status CommandLoop::HandleMoveTo(const protocol::MoveTo& move) {
+  const protocol::CommandId id = move.command;
   if (!options_.capabilities.can_move) {
-    return ReplyError(ErrorKind::kNotSupported, "this robot cannot move");
+    return ReplyError(id, ErrorKind::kNotSupported, "this robot cannot move");
   }
-  if (busy()) return ReplyError(ErrorKind::kBusy, "MOVE_TO while moving");
+  if (busy()) return ReplyError(id, ErrorKind::kBusy, "MOVE_TO while moving");
   if (!std::isfinite(move.target.x) || !std::isfinite(move.target.y) ||
       !std::isfinite(move.target.theta)) {
-    return ReplyError(ErrorKind::kBadArgument, "MOVE_TO target is not finite");
+    return ReplyError(id, ErrorKind::kBadArgument, "MOVE_TO target is not finite");
   }
+  motion_command_ = id;
   if (Status s = move_.Start(move.target); !s) {
     (void)drive_.Stop();
-    return ReplyError(ErrorKind::kHardware, s.error().message);
+    return ReplyError(id, ErrorKind::kHardware, s.error().message);
   }
   // Already there, or blocked before moving at all.
   if (!move_.active()) return ReplyMove();
@@ -293,31 +398,34 @@ Status CommandLoop::HandleMoveTo(const protocol::MoveTo& move) {
 }
 
 Status CommandLoop::HandleSweep(const protocol::SweepRequest& request) {
+  const protocol::CommandId id = request.command;
   if (!options_.capabilities.can_move) {
-    return ReplyError(ErrorKind::kNotSupported, "this robot cannot turn to sweep");
+    return ReplyError(id, ErrorKind::kNotSupported, "this robot cannot turn to sweep");
   }
-  if (busy()) return ReplyError(ErrorKind::kBusy, "SWEEP_REQUEST while moving");
+  if (busy()) return ReplyError(id, ErrorKind::kBusy, "SWEEP_REQUEST while moving");
   if (request.count < 0 || request.count > options_.capabilities.max_sweep_count) {
-    return ReplyError(ErrorKind::kBadArgument,
+    return ReplyError(id, ErrorKind::kBadArgument,
                       "sweep count " + std::to_string(request.count) + " not in 0.." +
                           std::to_string(options_.capabilities.max_sweep_count));
   }
   if (!std::isfinite(request.step_rad)) {
-    return ReplyError(ErrorKind::kBadArgument, "sweep step is not finite");
+    return ReplyError(id, ErrorKind::kBadArgument, "sweep step is not finite");
   }
-  // README section 9: a sweep of 0 is answered by one frame with no readings.
-  if (request.count == 0) return Reply(protocol::SweepReadings{0, 0, {}});
+  motion_command_ = id;
+  // README "Session flow": a sweep of 0 is answered by one frame with no readings.
+  if (request.count == 0) return Reply(protocol::SweepReadings{0, 0, {}, id});
   if (Status s = sweep_.Start(request); !s) {
-    return ReplyError(ErrorKind::kHardware, s.error().message);
+    return ReplyError(id, ErrorKind::kHardware, s.error().message);
   }
   if (!sweep_.active()) return ReplySweep();
   return Status::Ok();
 }
 
-Status CommandLoop::HandleStop() {
-  if (Status s = AbortMotion(/*defer=*/false); !s) return s;
-  if (Status s = drive_.Stop(); !s) return ReplyError(ErrorKind::kHardware, s.error().message);
-  return ReplyPose();
+Status CommandLoop::HandleStop(protocol::CommandId id) {
+  // The interrupted command's reply first, then STOP's (README "Session flow").
+  if (Status s = EndMotion(Ending::kStop); !s) return s;
+  if (Status s = drive_.Stop(); !s) return ReplyError(id, ErrorKind::kHardware, s.error().message);
+  return ReplyPose(id);
 }
 
 Status CommandLoop::AdvanceMotion() {
@@ -325,80 +433,111 @@ Status CommandLoop::AdvanceMotion() {
   robot_clock_.SleepFor(options_.motion_poll);
   if (move_.active()) {
     Result<bool> moving = move_.Step();
-    if (!moving) return ReplyError(ErrorKind::kHardware, moving.error().message);
+    if (!moving) return ReplyError(motion_command_, ErrorKind::kHardware, moving.error().message);
     if (!*moving) return ReplyMove();
   } else if (sweep_.active()) {
     Result<bool> sweeping = sweep_.Step();
-    if (!sweeping) return ReplyError(ErrorKind::kHardware, sweeping.error().message);
+    if (!sweeping) {
+      return ReplyError(motion_command_, ErrorKind::kHardware, sweeping.error().message);
+    }
     if (!*sweeping) return ReplySweep();
   }
   return Status::Ok();
 }
 
-Status CommandLoop::AbortMotion(bool defer) {
+Status CommandLoop::EndMotion(Ending ending) {
   const bool was_moving = move_.active(), was_sweeping = sweep_.active();
   if (!was_moving && !was_sweeping) return Status::Ok();
-  defer_replies_ = defer_replies_ || defer;
+  const protocol::CommandId id = motion_command_;
   if (was_moving) {
-    if (Status s = move_.Abort(); !s) return ReplyError(ErrorKind::kHardware, s.error().message);
-    return ReplyMove();
+    if (Status s = move_.Abort(); !s) {
+      return ending == Ending::kSessionOver
+                 ? s
+                 : ReplyError(id, ErrorKind::kHardware, s.error().message);
+    }
+  } else if (Status s = sweep_.Abort(); !s) {
+    return ending == Ending::kSessionOver ? s
+                                          : ReplyError(id, ErrorKind::kHardware, s.error().message);
   }
-  if (Status s = sweep_.Abort(); !s) return ReplyError(ErrorKind::kHardware, s.error().message);
-  // The readings taken so far, as a complete (shorter) sweep.
-  return ReplySweep();
+  if (ending == Ending::kSessionOver) return Status::Ok();  // nobody is left to tell
+  if (was_sweeping) return ReplySweep();  // the readings taken so far: total < count
+  protocol::MoveResult result = *move_.result();
+  result.outcome = ending == Ending::kStop ? protocol::MoveOutcome::kStopped
+                                           : protocol::MoveOutcome::kWatchdog;
+  result.command = id;
+  return Reply(result);
 }
 
 Status CommandLoop::ReplyMove() {
   NXTMAP_CHECK(move_.result().has_value(), "ReplyMove without a finished move");
-  return Reply(*move_.result());
-}
-
-SonarReading CommandLoop::ForServer(SonarReading reading) const {
-  if (server_minor_ < 1) reading.failed = false;  // range_m is nullopt: "no echo"
-  return reading;
+  protocol::MoveResult result = *move_.result();
+  result.command = motion_command_;
+  return Reply(result);
 }
 
 Status CommandLoop::MaybeReportBattery() {
-  if (!battery_mv_ || server_minor_ < 1 || clock_.Now() < next_battery_report_) {
+  if (!battery_mv_ || clock_.Now() < next_battery_report_ || connection_ == nullptr) {
     return Status::Ok();
   }
   next_battery_report_ = clock_.Now() + options_.battery_interval;
   Result<int> mv = battery_mv_();
   // A battery that cannot be read now is read again next time; the link carries on.
   if (!mv) return Status::Ok();
-  return Reply(protocol::BatteryReport{*mv});
+  // Best-effort, never queued: a lost report is replaced by the next.
+  const Status sent = connection_->SendBestEffort(protocol::BatteryReport{*mv});
+  if (!sent && sent.error().code == ErrorCode::kDisconnected) return sent;
+  return Status::Ok();
 }
 
 Status CommandLoop::ReplySweep() {
-  std::vector<SonarReading> readings;
-  for (const SonarReading& r : sweep_.readings()) readings.push_back(ForServer(r));
-  for (const protocol::SweepReadings& frame : protocol::SplitSweep(readings)) {
-    if (Status s = Reply(frame); !s) return s;
+  for (const protocol::SweepReadings& frame : protocol::SplitSweep(sweep_.readings())) {
+    if (Status s = Reply(protocol::WithCommand(frame, motion_command_)); !s) return s;
   }
   return Status::Ok();
 }
 
-Status CommandLoop::ReplyPose() {
+Status CommandLoop::ReplyPose(protocol::CommandId id) {
   Result<Pose2> pose = drive_.OdometryPose();
-  if (!pose) return ReplyError(ErrorKind::kHardware, pose.error().message);
-  return Reply(protocol::PoseReport{*pose});
+  if (!pose) return ReplyError(id, ErrorKind::kHardware, pose.error().message);
+  protocol::PoseReport report{*pose};
+  report.command = id;
+  return Reply(report);
 }
 
-Status CommandLoop::ReplyError(ErrorKind kind, std::string text) {
-  return Reply(
-      protocol::ErrorMessage{kind, Truncate(std::move(text), protocol::kMaxErrorTextLength)});
+Status CommandLoop::ReplyError(protocol::CommandId id, ErrorKind kind, std::string text) {
+  protocol::ErrorMessage error{kind, Truncate(std::move(text), protocol::kMaxErrorTextLength)};
+  error.command = id;
+  return Reply(error);
 }
 
 Status CommandLoop::Reply(const Message& message) {
-  if (defer_replies_) {
-    deferred_replies_.push_back(message);
+  if (CommandRecord* record = FindRecord(protocol::CommandOf(message)); record != nullptr) {
+    record->replies.push_back(message);
+    record->done = true;
+  }
+  outbox_.push_back(message);
+  return Flush();
+}
+
+Status CommandLoop::Flush() {
+  // One reply in flight at a time (stop-and-wait); a reply queued while one is sent goes
+  // after it. Nothing goes to a silent server: it goes when the server is heard again.
+  if (flushing_ || connection_ == nullptr || !handshaken_ || watchdog_tripped_) {
     return Status::Ok();
   }
-  Status sent = connection_.Send(message);
-  // A reply the server never acknowledged is given up (the server will ask again); only a
-  // link that is gone ends the loop.
-  if (!sent && sent.error().code == ErrorCode::kDisconnected) return sent;
-  return Status::Ok();
+  flushing_ = true;
+  Status status;
+  protocol::SendOptions send;
+  send.while_waiting = [this] { KeepMoving(); };
+  while (!outbox_.empty() && status) {
+    const Message next = outbox_.front();
+    status = connection_->SendReliable(next, send);
+    // Sent and acknowledged: it is the server's now. Otherwise the link is over, and the
+    // reply stays queued for the next connection of this session.
+    if (status) outbox_.pop_front();
+  }
+  flushing_ = false;
+  return status;
 }
 
 }  // namespace nxtmap::robot

@@ -52,7 +52,7 @@ class CommandLoopTest : public ::testing::Test {
   }
 
   protocol::HelloAck Handshake() {
-    Result<protocol::HelloAck> ack = protocol::Handshake(server_, {1, 0, "test"}, kTimeout);
+    Result<protocol::HelloAck> ack = protocol::Handshake(server_, {2, 0, "test"}, kTimeout);
     EXPECT_TRUE(ack.ok()) << ack.error().ToString();
     return ack.ok() ? *ack : protocol::HelloAck{};
   }
@@ -108,7 +108,7 @@ TEST_F(CommandLoopTest, HandshakeCarriesTheNameAndCapabilities) {
 
 TEST_F(CommandLoopTest, AnotherMajorVersionIsRefusedAndTheRobotWaitsForTheNextHello) {
   StartRobot();
-  Result<protocol::HelloAck> refused = protocol::Handshake(server_, {2, 0, "future"}, kTimeout);
+  Result<protocol::HelloAck> refused = protocol::Handshake(server_, {3, 0, "future"}, kTimeout);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("version mismatch"), std::string::npos)
       << refused.error().message;
@@ -184,7 +184,7 @@ TEST_F(CommandLoopTest, StopEndsAMoveAndOtherCommandsAreRefusedMeanwhile) {
   const Message first = Next();
   ASSERT_TRUE(std::holds_alternative<protocol::MoveResult>(first));
   const auto& result = std::get<protocol::MoveResult>(first);
-  EXPECT_EQ(result.outcome, protocol::MoveOutcome::kBlocked);
+  EXPECT_EQ(result.outcome, protocol::MoveOutcome::kStopped);
   EXPECT_LT(result.odom_pose.x, 1.0);
   const Message second = Next();
   ASSERT_TRUE(std::holds_alternative<protocol::PoseReport>(second));
@@ -205,7 +205,7 @@ TEST_F(CommandLoopTest, ABenchRobotRefusesMotion) {
 
 // The watchdog on a FakeClock: the robot's thread owns the clock (the link's and the
 // motions'), which moves only by the loop's sleeps between motion updates, so the trip
-// comes after exactly 1.5 s of robot time however fast the machine is.
+// comes after exactly 1 s of robot time however fast the machine is.
 TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
   auto [server_end, robot_end] = MakeMemoryStreamPair("watchdog");
   FakeDrive drive({0.0, 0.0, 0.0}, /*step_m=*/0.01);
@@ -242,7 +242,7 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
 
   SteadyClock server_clock;
   protocol::Connection server(*server_end, server_clock);
-  ASSERT_TRUE(protocol::Handshake(server, {1, 0, "test"}, kTimeout).ok());
+  ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
   // A 10 m move, then silence: not even a heartbeat (the server's Connection sends them
   // only while it is called).
   ASSERT_TRUE(server.SendReliable(protocol::MoveTo{MakePose(10.0, 0.0, 0.0)}).ok());
@@ -252,14 +252,14 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
   EXPECT_TRUE(t.tripped);
   EXPECT_FALSE(t.moving);
   EXPECT_GE(t.stops, 1);
-  // 1.5 s at 20 ms and 1 cm a step: 75 steps, 0.75 m.
-  EXPECT_NEAR(t.x, 0.75, 0.03);
+  // 1 s at 20 ms and 1 cm a step: 50 steps, 0.5 m.
+  EXPECT_NEAR(t.x, 0.5, 0.03);
   // The stop is timed from the server's last frame: tripped at the period (within a
   // motion poll), the motors' stop confirmed no earlier.
   EXPECT_EQ(t.watchdog_stops, 1);
   ASSERT_TRUE(t.timing.has_value());
-  EXPECT_GE(t.timing->silent, 1500ms);
-  EXPECT_LE(t.timing->silent, 1500ms + 2 * 20ms);
+  EXPECT_GE(t.timing->silent, 1000ms);
+  EXPECT_LE(t.timing->silent, 1000ms + 2 * 20ms);
   EXPECT_GE(t.timing->stopped_after, t.timing->silent);
 
   // The server speaks again: the held-back MOVE_RESULT comes first, blocked where it
@@ -275,7 +275,8 @@ TEST(CommandLoopWatchdogTest, ASilentServerStopsTheMotors) {
   ASSERT_TRUE(server.SendReliable(protocol::GetPose{}).ok());
   const Message first = next();
   ASSERT_TRUE(std::holds_alternative<protocol::MoveResult>(first));
-  EXPECT_EQ(std::get<protocol::MoveResult>(first).outcome, protocol::MoveOutcome::kBlocked);
+  // Ended by the watchdog, not finished: the server may send it again.
+  EXPECT_EQ(std::get<protocol::MoveResult>(first).outcome, protocol::MoveOutcome::kWatchdog);
   EXPECT_NEAR(std::get<protocol::MoveResult>(first).odom_pose.x, t.x, 1e-3);
   const Message second = next();
   ASSERT_TRUE(std::holds_alternative<protocol::PoseReport>(second));
@@ -308,7 +309,7 @@ class SlowSensor final : public RangeSensor {
   std::chrono::milliseconds ping_;
 };
 
-// One filtered reading (5 pings of 350 ms) takes longer than the 1.5 s watchdog. The loop
+// One filtered reading (5 pings of 350 ms) takes longer than the 1 s watchdog. The loop
 // serves the link from the busy hook meanwhile, so the server's heartbeats keep the
 // watchdog quiet and the whole sweep is answered; without it the watchdog would cut the
 // sweep short after its first reading.
@@ -331,7 +332,7 @@ TEST_F(CommandLoopTest, TheLinkIsServedWhileTheHardwareBlocks) {
 
 
 // The server falls silent while a 1.75 s reading blocks: the busy hook brakes the motors
-// (hardware.brake_now) once the 1.5 s period has run out, not when the reading ends, and
+// (hardware.brake_now) once the 1 s period has run out, not when the reading ends, and
 // the sweep is then ended as the watchdog ends it.
 TEST_F(CommandLoopTest, TheWatchdogBrakesInsideALongStep) {
   SlowSensor slow(sonar_, 350ms);
@@ -359,8 +360,8 @@ TEST_F(CommandLoopTest, TheWatchdogBrakesInsideALongStep) {
   const std::int64_t after_ms = braked_at_ms.load() - silent_from;
   // At the period, within the hook's 10 ms slices (and a loaded machine's delays), and
   // well before the reading under way ends.
-  EXPECT_GE(after_ms, 1500);
-  EXPECT_LT(after_ms, 1700);
+  EXPECT_GE(after_ms, 1000);
+  EXPECT_LT(after_ms, 1200);
   // Speaking again: the sweep was cut short at its first reading, held back until now.
   ASSERT_TRUE(server_.SendReliable(protocol::GetPose{}).ok());
   const Message first = Next();

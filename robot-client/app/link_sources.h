@@ -23,6 +23,7 @@ class ListenSource final : public LinkSource {
 
   Result<std::unique_ptr<ByteStream>> Next(Duration timeout) override;
   std::string Describe() const override;
+  bool accepts_many() const override { return true; }
   std::uint16_t port() const { return listener_->LocalPort(); }
 
  private:

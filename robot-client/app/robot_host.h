@@ -25,6 +25,9 @@ class LinkSource {
   // is a source that cannot give any more (a listener that failed).
   virtual Result<std::unique_ptr<ByteStream>> Next(Duration timeout) = 0;
   virtual std::string Describe() const = 0;
+  // Whether Next can give a second connection while one is served (a listener): it is then
+  // asked, and a second client refused (README "One server at a time").
+  virtual bool accepts_many() const { return false; }
 };
 
 struct HostOptions {
@@ -40,8 +43,12 @@ struct HostOptions {
 using HostLog = std::function<void(const std::string&)>;
 
 // Serves connections from `source` until `stop` turns true or the source fails (returned).
-// Each connection gets its own Connection and CommandLoop; the motors are stopped between
-// connections.
+// Each connection gets its own Connection; one CommandLoop serves them all, so a session
+// survives a dropped link: between connections its motion goes on, watched by the watchdog
+// (which stops it if no new link comes within the watchdog's period), and its replies wait.
+// While a connection is served, a second client of a listening source is refused with
+// ERROR busy, unless its HELLO carries the served session's id: the old link is then
+// dropped and the new one serves the session.
 // `link_clock` times the links (real time).
 Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_clock,
                         const HostOptions& options, const std::atomic<bool>& stop,

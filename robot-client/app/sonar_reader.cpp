@@ -15,21 +15,27 @@ Status Validate(const SonarReaderOptions& options) {
   return Status::Ok();
 }
 
-SonarReader::SonarReader(RangeSensor& sensor, Drive& drive, SonarReaderOptions options)
-    : filtered_(sensor, options.filter), drive_(drive), options_(std::move(options)) {}
+SonarReader::SonarReader(RangeSensor& sensor, Drive& drive, SonarReaderOptions options,
+                         Clock* clock)
+    : filtered_(sensor, options.filter),
+      drive_(drive),
+      options_(std::move(options)),
+      clock_(clock),
+      epoch_(clock != nullptr ? clock->Now() : TimePoint{}) {}
 
 Result<SonarReading> SonarReader::Take() {
   // The pose first: the robot stands still while it pings.
   Result<Pose2> pose = drive_.OdometryPose();
   if (!pose) return pose.error();
+  const double taken_s = clock_ != nullptr ? ToSeconds(clock_->Now() - epoch_) : 0.0;
   Result<std::optional<double>> range = filtered_.Ping();
   if (!range) {
     // A brick that is gone ends the command; a sensor that failed every ping of this
     // reading (I2C errors, timeouts) gives a failed reading, and the sweep goes on.
     if (range.error().code == ErrorCode::kDisconnected) return range.error();
-    return SonarReading{options_.bearing_rad, std::nullopt, *pose, /*failed=*/true};
+    return SonarReading{options_.bearing_rad, std::nullopt, *pose, /*failed=*/true, taken_s};
   }
-  return SonarReading{options_.bearing_rad, *range, *pose};
+  return SonarReading{options_.bearing_rad, *range, *pose, /*failed=*/false, taken_s};
 }
 
 }  // namespace nxtmap::robot

@@ -4,6 +4,7 @@
 // ones discarded), the sensor's bearing on the robot, and the odometry pose it was taken
 // from.
 
+#include "common/clock.h"
 #include "common/result.h"
 #include "common/sonar_reading.h"
 #include "robot-client/hardware/drive.h"
@@ -22,8 +23,10 @@ Status Validate(const SonarReaderOptions& options);
 
 class SonarReader {
  public:
-  // Aborts on invalid options (validate them where they are loaded).
-  SonarReader(RangeSensor& sensor, Drive& drive, SonarReaderOptions options);
+  // Aborts on invalid options (validate them where they are loaded). With `clock`, each
+  // reading is stamped with its time since the reader was made (SonarReading::robot_time_s).
+  SonarReader(RangeSensor& sensor, Drive& drive, SonarReaderOptions options,
+              Clock* clock = nullptr);
 
   // Pings options.filter.pings times, filters, and stamps the odometry pose. A reading
   // whose every ping failed is returned with `failed` set; only a sensor that is gone
@@ -34,6 +37,8 @@ class SonarReader {
   FilteredRangeSensor filtered_;
   Drive& drive_;
   SonarReaderOptions options_;
+  Clock* clock_;
+  TimePoint epoch_{};
 };
 
 }  // namespace nxtmap::robot

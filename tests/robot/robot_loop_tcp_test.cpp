@@ -95,7 +95,7 @@ TEST_F(RobotOverTcpTest, AWholeSweepHasTheBearingsAndPosesOfATurnInPlace) {
   std::unique_ptr<ByteStream> stream = Connect();
   ASSERT_TRUE(stream);
   protocol::Connection server(*stream, server_clock_);
-  ASSERT_TRUE(protocol::Handshake(server, {1, 0, "test"}, kTimeout).ok());
+  ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
   const Pose2 start = AskPose(server);
   EXPECT_NEAR(start.x, 0.8, 1e-3);
   EXPECT_NEAR(start.y, 0.8, 1e-3);
@@ -127,7 +127,7 @@ TEST_F(RobotOverTcpTest, AMoveTowardAWallIsBlockedShortOfIt) {
   std::unique_ptr<ByteStream> stream = Connect();
   ASSERT_TRUE(stream);
   protocol::Connection server(*stream, server_clock_);
-  ASSERT_TRUE(protocol::Handshake(server, {1, 0, "test"}, kTimeout).ok());
+  ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
   // Facing +x from (0.8, 0.8): the east wall at x = 1.6, nothing on the way.
   const protocol::MoveResult result = MoveTo(server, MakePose(2.0, 0.8, 0.0));
   EXPECT_EQ(result.outcome, protocol::MoveOutcome::kBlocked);
@@ -142,7 +142,7 @@ TEST_F(RobotOverTcpTest, SetPoseOverwritesTheOdometry) {
   std::unique_ptr<ByteStream> stream = Connect();
   ASSERT_TRUE(stream);
   protocol::Connection server(*stream, server_clock_);
-  ASSERT_TRUE(protocol::Handshake(server, {1, 0, "test"}, kTimeout).ok());
+  ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
   const Pose2 set = MakePose(0.3, -0.2, DegToRad(135.0));
   Result<Message> got =
       protocol::Request(server, protocol::SetPose{set}, MessageType::kPoseReport, kTimeout);
@@ -165,7 +165,7 @@ TEST_F(RobotOverTcpTest, ARetransmittedMoveIsAcknowledgedTwiceAndExecutedOnce) {
   ASSERT_TRUE(stream);
   conformance::RawLink link(*stream, server_clock_);
   conformance::Probe probe(link, kTimeout);
-  ASSERT_TRUE(probe.Ask(protocol::Hello{1, 0, "test"}, MessageType::kHelloAck, kTimeout).ok());
+  ASSERT_TRUE(probe.Ask(protocol::Hello{2, 0, "test"}, MessageType::kHelloAck, kTimeout).ok());
   // A move of 10 cm, sent, then sent again with the same seq as a retransmission would be.
   const protocol::MoveTo move{MakePose(0.9, 0.8, 0.0)};
   const std::uint8_t seq = link.next_seq();
@@ -187,7 +187,7 @@ TEST_F(RobotOverTcpTest, AReconnectingServerFindsTheOdometryWhereItWas) {
     std::unique_ptr<ByteStream> stream = Connect();
     ASSERT_TRUE(stream);
     protocol::Connection server(*stream, server_clock_);
-    ASSERT_TRUE(protocol::Handshake(server, {1, 0, "test"}, kTimeout).ok());
+    ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
     const protocol::MoveResult moved = MoveTo(server, MakePose(1.0, 0.9, DegToRad(90.0)));
     ASSERT_EQ(moved.outcome, protocol::MoveOutcome::kArrived);
     before = moved.odom_pose;
@@ -196,7 +196,7 @@ TEST_F(RobotOverTcpTest, AReconnectingServerFindsTheOdometryWhereItWas) {
   std::unique_ptr<ByteStream> stream = Connect();
   ASSERT_TRUE(stream);
   protocol::Connection server(*stream, server_clock_);
-  ASSERT_TRUE(protocol::Handshake(server, {1, 0, "test"}, kTimeout).ok());
+  ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
   EXPECT_EQ(AskPose(server), before);
   EXPECT_EQ(connections_.load(), 2);
 }

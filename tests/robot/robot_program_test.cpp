@@ -69,7 +69,7 @@ TEST(RobotProgramTest, ConnectsToAListeningServerAndAgainAfterItLeaves) {
     Result<std::unique_ptr<ByteStream>> stream = (*listener)->Accept(10s);
     ASSERT_TRUE(stream.ok()) << stream.error().ToString() << "\n" << robot.output();
     protocol::Connection server(**stream, clock);
-    Result<protocol::HelloAck> ack = protocol::Handshake(server, {1, 0, "test"}, 5s);
+    Result<protocol::HelloAck> ack = protocol::Handshake(server, {2, 0, "test"}, 5s);
     ASSERT_TRUE(ack.ok()) << ack.error().ToString();
     EXPECT_EQ(ack->name, "outbound");
     EXPECT_TRUE(
@@ -97,7 +97,7 @@ TEST(RobotProgramTest, AClientThatNeverSaysHelloIsDroppedAndTheServerThenConnect
   ASSERT_TRUE(stream.ok()) << stream.error().ToString();
   SteadyClock clock;
   protocol::Connection server(**stream, clock);
-  Result<protocol::HelloAck> ack = protocol::Handshake(server, {1, 0, "test"}, 5s);
+  Result<protocol::HelloAck> ack = protocol::Handshake(server, {2, 0, "test"}, 5s);
   ASSERT_TRUE(ack.ok()) << ack.error().ToString() << "\n" << robot.output();
   EXPECT_TRUE(
       protocol::Request(server, protocol::GetPose{}, protocol::MessageType::kPoseReport, 5s).ok());

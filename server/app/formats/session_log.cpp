@@ -182,6 +182,7 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
         if (!bytes.ok())
           return MakeError(ErrorCode::kInvalidArgument, where + bytes.error().message);
         f.bytes = std::move(bytes).value();
+        f.line = static_cast<int>(i + 1);
         log.frames.push_back(std::move(f));
       } else if (type == "sweep") {
         SweepNote n;
@@ -205,7 +206,21 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
     }
   }
   if (!seen_header) return MakeError(ErrorCode::kInvalidArgument, path + ": no header record");
+  log.lines = static_cast<int>(lines.size()) - (log.truncated ? 1 : 0);
   return log;
+}
+
+std::string DescribeCut(const SessionLog& log, const std::string& path) {
+  if (log.truncated) {
+    return path + " is cut short: line " + std::to_string(log.lines + 1) +
+           " is incomplete (the live session was killed or crashed while writing it); "
+           "replaying the " + std::to_string(log.lines) + " lines before it";
+  }
+  if (!log.end) {
+    return path + " is cut short after line " + std::to_string(log.lines) +
+           ": it has no end record (the live session was killed or crashed)";
+  }
+  return {};
 }
 
 }  // namespace nxtmap::app

@@ -34,6 +34,7 @@ struct LoggedFrame {
   protocol::FrameDirection direction = protocol::FrameDirection::kOutgoing;
   int connection = 0;  // 0 for the first connection, +1 after every reconnect
   std::vector<std::uint8_t> bytes;
+  int line = 0;  // in the file, from 1 (0: not read from a file)
 };
 
 // What the server knew after each sweep, for trajectory.csv and scoring in replays.
@@ -94,7 +95,12 @@ struct SessionLog {
   std::vector<SweepNote> sweeps;
   std::optional<SessionEnd> end;  // absent when the session crashed
   bool truncated = false;         // the last line was cut short (a crash mid-write)
+  int lines = 0;                  // complete records read
 };
+
+// One sentence on where and why `log` is cut short (no end record, a last line cut in the
+// middle), naming the line; empty for a log that ends as a session does.
+std::string DescribeCut(const SessionLog& log, const std::string& path);
 
 // Reads a whole session.log; a malformed line (other than a cut-short last line) is an
 // error naming its line number.

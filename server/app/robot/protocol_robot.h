@@ -27,12 +27,27 @@ struct ProtocolRobotOptions {
 // replay robot so that a replay sees exactly what the live session saw.
 RobotMoveResult ToRobotMoveResult(const protocol::MoveResult& reply);
 std::string DescribeCommand(const protocol::Message& command);
+// Whether the `attempt`-th (from 0) move or sweep of one session step is asked for again:
+// the robot's watchdog ended it (we were silent), so it is not what the step wanted.
+bool AskAgainAfterMove(const protocol::MoveResult& reply, int attempt);
+bool AskAgainAfterSweep(std::size_t readings, int count, int attempt);
 
+// Each command gets the next command number (protocol/README.md "Sessions and
+// reconnects"); replies are matched by it, so a late reply of an earlier command is never
+// taken for the answer to this one. A move or sweep the robot's watchdog ended (the server
+// was silent, e.g. while its link was down) is asked for again under a new number.
 class ProtocolRobot final : public Robot {
  public:
   // `stop` (may be null) is polled while waiting; it must outlive the robot.
   ProtocolRobot(protocol::Connection& connection, ProtocolRobotOptions options = {},
                 const std::atomic<bool>* stop = nullptr);
+
+  // The link was opened again (robot_link.h): commands go over `connection` from now on.
+  void Rebind(protocol::Connection& connection) { connection_ = &connection; }
+  // The next command goes under the last one's number again: the same command sent again
+  // after a reconnect, which the robot answers from memory instead of executing it twice.
+  void RepeatLastCommand() { repeat_ = true; }
+  protocol::CommandId last_command() const { return last_; }
 
   Result<RobotMoveResult> MoveTo(const Pose2& target) override;
   Result<Pose2> GetPose() override;
@@ -48,9 +63,13 @@ class ProtocolRobot final : public Robot {
   Result<protocol::Message> Call(const protocol::Message& command, protocol::MessageType reply,
                                  Duration timeout);
 
-  protocol::Connection& connection_;
+  protocol::CommandId NextCommand();
+
+  protocol::Connection* connection_;
   ProtocolRobotOptions options_;
   const std::atomic<bool>* stop_;
+  protocol::CommandId last_ = 0;
+  bool repeat_ = false;
 };
 
 }  // namespace nxtmap::app

@@ -54,8 +54,9 @@ TEST(ProtocolRobotTest, AnswersEveryRequestOverTheLink) {
 
 TEST(ProtocolRobotTest, RefusalIsADeviceErrorNamingTheCommand) {
   Link link;
-  FakeRobotEnd robot_end(*link.robot, [](protocol::Connection& c, const protocol::Message&) {
-    (void)c.SendReliable(protocol::ErrorMessage{protocol::ErrorKind::kHardware, "motor B stalled"});
+  FakeRobotEnd robot_end(*link.robot, [](protocol::Connection& c, const protocol::Message& m) {
+    (void)testing::Answer(c, m,
+                          protocol::ErrorMessage{protocol::ErrorKind::kHardware, "motor B stalled"});
     return true;
   });
   SteadyClock clock;

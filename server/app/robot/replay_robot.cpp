@@ -1,5 +1,6 @@
 #include "server/app/robot/replay_robot.h"
 
+#include <algorithm>
 #include <array>
 #include <variant>
 
@@ -40,7 +41,8 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
     const bool outgoing = f.direction == protocol::FrameDirection::kOutgoing;
     const auto bad = [&](const std::string& why) {
       return MakeError(ErrorCode::kInvalidArgument,
-                       "session log frame " + std::to_string(i + 1) + ": " + why);
+                       "session log line " + std::to_string(f.line) + " (frame " +
+                           std::to_string(i + 1) + "): " + why);
     };
     protocol::FrameParser parser;
     parser.Feed(f.bytes);
@@ -59,54 +61,76 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
     Result<protocol::Message> message = protocol::Decode(*type, frame->payload());
     if (!message.ok()) return bad(message.error().ToString());
     if (IsLinkHousekeeping(*message)) continue;
-    events.push_back({outgoing, std::move(message).value(), i, f.connection});
+    events.push_back({outgoing, std::move(message).value(), f.line, f.connection});
   }
   return ReplayRobot(std::move(events));
 }
 
-Status ReplayRobot::ExpectCommand(const protocol::Message& command) {
+Result<std::size_t> ReplayRobot::ExpectCommand(const protocol::Message& command) {
+  // Passed over: replies (those of this number come later, in AnswersOf), and commands sent
+  // again under the last number (after a reconnect).
   while (cursor_ < events_.size() &&
-         !(events_[cursor_].outgoing && IsCommand(events_[cursor_].message))) {
-    ++cursor_;  // a stray reply (after a timeout in the live session) is skipped
+         !(events_[cursor_].outgoing && IsCommand(events_[cursor_].message) &&
+           protocol::CommandOf(events_[cursor_].message) != last_number_)) {
+    ++cursor_;
   }
   if (cursor_ == events_.size()) {
     return MakeError(ErrorCode::kCancelled,
                      "the session log ends before " + DescribeCommand(command));
   }
-  const protocol::Message& logged = events_[cursor_].message;
-  if (!(logged == WireForm(command))) {
-    if (std::holds_alternative<protocol::Stop>(logged)) {
-      return MakeError(ErrorCode::kCancelled, "the live session was stopped here");
+  const Event& e = events_[cursor_];
+  if (!(protocol::WithCommand(e.message, 0) == WireForm(command))) {
+    if (std::holds_alternative<protocol::Stop>(e.message)) {
+      return MakeError(ErrorCode::kCancelled, "the live session was stopped here (log line " +
+                                                  std::to_string(e.line) + ")");
     }
-    return MakeError(ErrorCode::kInternal, "replay diverged at log frame " +
-                                               std::to_string(events_[cursor_].frame_index + 1) +
+    return MakeError(ErrorCode::kInternal, "replay diverged at log line " + std::to_string(e.line) +
                                                ": the session asks for " +
                                                DescribeCommand(command) + ", the log has " +
-                                               DescribeCommand(logged));
+                                               DescribeCommand(e.message));
   }
-  command_ = logged;
-  command_connection_ = events_[cursor_].connection;
-  ++cursor_;
-  return {};
+  last_number_ = protocol::CommandOf(e.message);
+  return cursor_++;
 }
 
-Result<protocol::Message> ReplayRobot::NextReply(const protocol::Message& command) {
-  while (cursor_ < events_.size() && events_[cursor_].outgoing && command_ &&
-         events_[cursor_].message == *command_ &&
-         events_[cursor_].connection != command_connection_) {
-    command_connection_ = events_[cursor_++].connection;  // sent again after a reconnect
+std::vector<protocol::Message> ReplayRobot::AnswersOf(std::size_t at) const {
+  const protocol::MessageType type = protocol::TypeOf(events_[at].message);
+  const protocol::CommandId id = protocol::CommandOf(events_[at].message);
+  std::vector<protocol::Message> answers;
+  for (std::size_t i = at + 1; i < events_.size(); ++i) {
+    const Event& e = events_[i];
+    if (e.outgoing) {
+      // The live session waited for these answers until it sent its next command.
+      if (IsCommand(e.message) && protocol::CommandOf(e.message) != id) break;
+      continue;
+    }
+    if (protocol::Answers(e.message, type, id)) answers.push_back(e.message);
   }
-  if (cursor_ < events_.size() && events_[cursor_].outgoing) {
-    const bool stopped = std::holds_alternative<protocol::Stop>(events_[cursor_].message);
+  return answers;
+}
+
+Error ReplayRobot::NoReply(std::size_t at, const protocol::Message& command) const {
+  const protocol::CommandId id = protocol::CommandOf(events_[at].message);
+  for (std::size_t i = at + 1; i < events_.size(); ++i) {
+    const Event& e = events_[i];
+    if (!e.outgoing || !IsCommand(e.message) || protocol::CommandOf(e.message) == id) continue;
+    const bool stopped = std::holds_alternative<protocol::Stop>(e.message);
     return MakeError(stopped ? ErrorCode::kCancelled : ErrorCode::kTimeout,
-                     DescribeCommand(command) + ": no reply in the log" +
+                     DescribeCommand(command) + ": no reply in the log before line " +
+                         std::to_string(e.line) +
                          (stopped ? " (the live session was stopped)" : ""));
   }
-  if (cursor_ == events_.size()) {
-    return MakeError(ErrorCode::kTimeout,
-                     DescribeCommand(command) + ": the log ends before its reply");
-  }
-  return events_[cursor_++].message;
+  return MakeError(ErrorCode::kTimeout, DescribeCommand(command) +
+                                            ": the log ends before its reply (sent at line " +
+                                            std::to_string(events_[at].line) + ")");
+}
+
+Result<protocol::Message> ReplayRobot::Exchange(const protocol::Message& command) {
+  Result<std::size_t> at = ExpectCommand(command);
+  if (!at.ok()) return at.error();
+  const std::vector<protocol::Message> answers = AnswersOf(*at);
+  if (answers.empty()) return NoReply(*at, command);
+  return answers.front();  // the live Request took the first
 }
 
 namespace {
@@ -127,49 +151,64 @@ Result<T> As(const protocol::Message& command, Result<protocol::Message> got) {
 
 Result<RobotMoveResult> ReplayRobot::MoveTo(const Pose2& target) {
   const protocol::Message command = protocol::MoveTo{target};
-  if (Status s = ExpectCommand(command); !s.ok()) return s.error();
-  Result<protocol::MoveResult> r = As<protocol::MoveResult>(command, NextReply(command));
-  if (!r.ok()) return r.error();
-  return ToRobotMoveResult(*r);
+  for (int attempt = 0;; ++attempt) {
+    Result<protocol::MoveResult> r = As<protocol::MoveResult>(command, Exchange(command));
+    if (!r.ok()) return r.error();
+    if (AskAgainAfterMove(*r, attempt)) continue;
+    return ToRobotMoveResult(*r);
+  }
 }
 
 Result<Pose2> ReplayRobot::GetPose() {
   const protocol::Message command = protocol::GetPose{};
-  if (Status s = ExpectCommand(command); !s.ok()) return s.error();
-  Result<protocol::PoseReport> r = As<protocol::PoseReport>(command, NextReply(command));
+  Result<protocol::PoseReport> r = As<protocol::PoseReport>(command, Exchange(command));
   if (!r.ok()) return r.error();
   return r->odom_pose;
 }
 
 Status ReplayRobot::SetPose(const Pose2& pose) {
   const protocol::Message command = protocol::SetPose{pose};
-  if (Status s = ExpectCommand(command); !s.ok()) return s;
-  Result<protocol::PoseReport> r = As<protocol::PoseReport>(command, NextReply(command));
+  Result<protocol::PoseReport> r = As<protocol::PoseReport>(command, Exchange(command));
   if (!r.ok()) return r.error();
   return {};
 }
 
 Result<std::vector<SonarReading>> ReplayRobot::Sweep(const SweepSpec& spec) {
   const protocol::Message command = protocol::SweepRequest{spec.count, spec.step_rad};
-  if (Status s = ExpectCommand(command); !s.ok()) return s.error();
-  std::vector<std::optional<SonarReading>> slots(static_cast<std::size_t>(std::max(0, spec.count)));
-  std::size_t filled = 0;
-  while (filled < slots.size()) {
-    Result<protocol::SweepReadings> part = As<protocol::SweepReadings>(command, NextReply(command));
-    if (!part.ok()) return part.error();
-    if (part->first_index < 0 ||
-        static_cast<std::size_t>(part->first_index) + part->readings.size() > slots.size()) {
-      return MakeError(ErrorCode::kProtocol, DescribeCommand(command) + ": readings out of range");
+  for (int attempt = 0;; ++attempt) {
+    Result<std::size_t> at = ExpectCommand(command);
+    if (!at.ok()) return at.error();
+    // As protocol::RequestSweep: the total of the first frame; the first copy of a reading.
+    std::vector<std::optional<SonarReading>> slots;
+    std::optional<int> total;
+    std::size_t filled = 0;
+    for (const protocol::Message& answer : AnswersOf(*at)) {
+      Result<protocol::SweepReadings> part = As<protocol::SweepReadings>(command, answer);
+      if (!part.ok()) return part.error();
+      if (!total) {
+        total = std::clamp(part->total, 0, spec.count);
+        slots.resize(static_cast<std::size_t>(*total));
+      }
+      for (std::size_t i = 0; i < part->readings.size(); ++i) {
+        const std::size_t index = static_cast<std::size_t>(part->first_index) + i;
+        if (index >= slots.size() || slots[index]) continue;
+        slots[index] = part->readings[i];
+        ++filled;
+      }
+      if (filled == slots.size()) break;
     }
-    for (std::size_t i = 0; i < part->readings.size(); ++i) {
-      auto& slot = slots[static_cast<std::size_t>(part->first_index) + i];
-      if (!slot) ++filled;
-      slot = part->readings[i];
+    if (!total || filled < slots.size()) return NoReply(*at, command);
+    std::vector<SonarReading> readings;
+    for (const auto& slot : slots) readings.push_back(*slot);
+    if (static_cast<int>(readings.size()) == spec.count ||
+        !AskAgainAfterSweep(readings.size(), spec.count, attempt)) {
+      if (static_cast<int>(readings.size()) != spec.count) {
+        return MakeError(ErrorCode::kDevice, DescribeCommand(command) +
+                                                 ": the robot ended the sweep early");
+      }
+      return readings;
     }
   }
-  std::vector<SonarReading> readings;
-  for (const auto& slot : slots) readings.push_back(*slot);
-  return readings;
 }
 
 bool ReplayRobot::IsSessionStep(protocol::MessageType type) {
@@ -178,10 +217,14 @@ bool ReplayRobot::IsSessionStep(protocol::MessageType type) {
 
 int ReplayRobot::RemainingCommands() const {
   int n = 0;
+  protocol::CommandId last = last_number_;
   for (std::size_t i = cursor_; i < events_.size(); ++i) {
-    if (events_[i].outgoing && IsSessionStep(protocol::TypeOf(events_[i].message))) {
-      ++n;
-    }
+    const Event& e = events_[i];
+    if (!e.outgoing || !IsCommand(e.message)) continue;
+    const protocol::CommandId id = protocol::CommandOf(e.message);
+    if (id == last) continue;  // sent again after a reconnect
+    last = id;
+    if (IsSessionStep(protocol::TypeOf(e.message))) ++n;
   }
   return n;
 }

@@ -3,10 +3,15 @@
 // the replies recorded in a session.log, in order, decoded by the same codec as in the live
 // session (protocol/frame_parser.h, protocol/codec.h), so a session built with the logged
 // config and seed makes the same requests, gets the same answers and builds the same maps
-// bit for bit. Each request is checked against the command the live session sent next; a
-// difference means the replay diverged (another build or config) and is an error naming
-// both. A request whose reply never came in the live session (the link was lost, or the
-// user stopped it: a STOP was sent first) fails here the same way.
+// bit for bit. Each request is checked against the command the live session sent next
+// under a new command number; a difference means the replay diverged (another build or
+// config) and is an error naming both and the log's line. Commands sent again under the
+// same number (after a reconnect) are passed over, and the reply taken is the one the live
+// session took: the first answer of that number (for a sweep, the first copy of each
+// reading), so a log with reconnects, retransmissions and re-delivered replies replays
+// exactly. A move or sweep the robot's watchdog ended is asked for again as the live
+// ProtocolRobot did (AskAgainAfter*). A request whose reply never came in the live session
+// (the link was lost, or the user stopped it: a STOP was sent first) fails here the same way.
 
 #include <optional>
 #include <string>
@@ -38,23 +43,25 @@ class ReplayRobot final : public Robot {
   struct Event {
     bool outgoing = false;  // server -> robot
     protocol::Message message;
-    std::size_t frame_index = 0;  // in the log's frames
-    int connection = 0;           // the link it went over (session_log.h "connect")
+    int line = 0;        // in session.log
+    int connection = 0;  // the link it went over (session_log.h "connect")
   };
 
  private:
   explicit ReplayRobot(std::vector<Event> events) : events_(std::move(events)) {}
-  // Finds the next outgoing command and checks it is `command`'s wire form.
-  Status ExpectCommand(const protocol::Message& command);
-  // The next reply before the next command; kTimeout / kCancelled as the live session saw.
-  Result<protocol::Message> NextReply(const protocol::Message& command);
+  // Finds the next command of a new number and checks it is `command`'s wire form (the
+  // number aside). Returns the index of its event.
+  Result<std::size_t> ExpectCommand(const protocol::Message& command);
+  // The answers of the command at event `at`, up to the live session's next command.
+  std::vector<protocol::Message> AnswersOf(std::size_t at) const;
+  // What the live session met when the answers ran out: the log's end, or a STOP.
+  Error NoReply(std::size_t at, const protocol::Message& command) const;
+  // The one reply of a command (not a sweep), or the error the live session had.
+  Result<protocol::Message> Exchange(const protocol::Message& command);
 
   std::vector<Event> events_;
-  std::size_t cursor_ = 0;
-  // The command being answered, and the link it was last sent over: the live server sends
-  // a command again after a reconnect (robot_link.h), which the replay passes over.
-  std::optional<protocol::Message> command_;
-  int command_connection_ = 0;
+  std::size_t cursor_ = 0;  // the next event to look at for a command
+  protocol::CommandId last_number_ = 0;
 };
 
 }  // namespace nxtmap::app

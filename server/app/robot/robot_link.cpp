@@ -1,13 +1,47 @@
 #include "server/app/robot/robot_link.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <random>
 
 namespace nxtmap::app {
 namespace {
 
 constexpr const char* kServerName = "nxtmap-server";
-// Pause between two attempts to open the endpoint again.
-constexpr Duration kReopenPause = std::chrono::seconds(1);
+// The pauses between attempts to open the endpoint again: none before the first (a cut
+// link is usually back at once), then doubling up to the last.
+constexpr Duration kFirstReopenPause = std::chrono::milliseconds(50);
+constexpr Duration kLastReopenPause = std::chrono::seconds(2);
+
+// Not a draw of the session's seeded generator: the id names this run to the robot and
+// must differ between two runs of the same seed, or the robot would take the second for a
+// reconnect of the first.
+std::uint32_t FreshSessionId() {
+  std::random_device device;
+  std::uint32_t id = 0;
+  while (id == 0) id = device();
+  return id;
+}
+
+std::uint64_t FreshNonce() {
+  std::random_device device;
+  return (static_cast<std::uint64_t>(device()) << 32) | device();
+}
+
+void Add(protocol::LinkStats& sum, const protocol::LinkStats& s) {
+  sum.frames_sent += s.frames_sent;
+  sum.frames_received += s.frames_received;
+  sum.retransmits += s.retransmits;
+  sum.crc_errors += s.crc_errors;
+  sum.framing_errors += s.framing_errors;
+  sum.overlong += s.overlong;
+  sum.seq_gaps += s.seq_gaps;
+  sum.duplicates += s.duplicates;
+  sum.unknown_types += s.unknown_types;
+  sum.version_errors += s.version_errors;
+  sum.bad_payloads += s.bad_payloads;
+  if (s.smoothed_rtt_s > 0.0) sum.smoothed_rtt_s = s.smoothed_rtt_s;
+}
 
 bool LinkIsGone(const Error& e) {
   return e.code == ErrorCode::kDisconnected || e.code == ErrorCode::kTimeout ||
@@ -29,7 +63,14 @@ RobotLink::RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& lo
       log_(log),
       clock_(clock),
       stop_(stop),
-      info_(std::move(info)) {}
+      info_(std::move(info)),
+      session_id_(FreshSessionId()) {}
+
+protocol::LinkStats RobotLink::stats() const {
+  protocol::LinkStats sum = past_stats_;
+  if (connection_) Add(sum, connection_->stats());
+  return sum;
+}
 
 Result<std::unique_ptr<RobotLink>> RobotLink::Connect(Opener open, RobotLinkOptions options,
                                                       SessionLogWriter& log, Clock& clock,
@@ -56,48 +97,71 @@ void RobotLink::NoteStatus(const protocol::Message& message) {
 }
 
 Status RobotLink::Open() {
-  if (connection_) last_stats_ = connection_->stats();
-  robot_.reset();
-  connection_.reset();
+  // The old stream and connection stay (closed) until a new stream replaces them, so the
+  // robot never refers to a connection that is gone.
   if (stream_) stream_->Close();
   Result<std::unique_ptr<ByteStream>> stream = open_(options_.connect_timeout);
   if (!stream.ok()) return stream.error();
+  if (connection_) Add(past_stats_, connection_->stats());
+  auto old_stream = std::move(stream_);
+  auto old_connection = std::move(connection_);
   stream_ = std::move(stream).value();
   connection_ = std::make_unique<protocol::Connection>(*stream_, clock_);
+  if (robot_) robot_->Rebind(*connection_);
+  old_connection.reset();
+  old_stream.reset();
   connection_->SetFrameTap(log_.Tap());
   connection_->SetStatusHandler([this](const protocol::Message& m) { NoteStatus(m); });
   log_.WriteConnect(stream_->Describe());
   protocol::Hello hello;
   hello.name = kServerName;
+  hello.session_id = session_id_;
+  hello.nonce = FreshNonce();
   Result<protocol::HelloAck> ack =
       protocol::Handshake(*connection_, hello, options_.connect_timeout);
   if (!ack.ok()) return MakeError(ack.error().code, "no handshake: " + ack.error().ToString());
+  const bool reconnect = robot_ != nullptr;
+  if (reconnect && !ack->resumed && info_) {
+    info_("warning: the robot did not keep this session (was it restarted?): the command "
+          "runs afresh");
+  }
   hello_ = *ack;
-  robot_ = std::make_unique<ProtocolRobot>(*connection_, options_.robot, stop_);
+  if (!robot_) robot_ = std::make_unique<ProtocolRobot>(*connection_, options_.robot, stop_);
   return {};
 }
 
 template <typename R, typename F>
 R RobotLink::WithReconnect(F call) {
   R result = call(*robot_);
-  const Error* error = ErrorOf(result);
-  if (error == nullptr || !LinkIsGone(*error) || options_.reconnect_for <= Duration::zero()) {
-    return result;
-  }
-  const TimePoint deadline = clock_.Now() + options_.reconnect_for;
-  if (info_) info_("link lost (" + error->ToString() + "); reconnecting...");
-  while (clock_.Now() < deadline && !(stop_ != nullptr && stop_->load())) {
-    if (Status s = Open(); s.ok()) {
-      ++reconnects_;
-      if (info_) info_("reconnected to " + stream_->Describe() + "; sending the command again");
-      return call(*robot_);  // once: a link that drops again fails the command
+  for (;;) {
+    const Error* error = ErrorOf(result);
+    if (error == nullptr || !LinkIsGone(*error) || options_.reconnect_for <= Duration::zero()) {
+      return result;
     }
-    clock_.SleepFor(kReopenPause);
+    const TimePoint deadline = clock_.Now() + options_.reconnect_for;
+    if (info_) info_("link lost (" + error->ToString() + "); reconnecting...");
+    Duration pause = Duration::zero();
+    Status opened = MakeError(ErrorCode::kCancelled, "stopped on request");
+    while (clock_.Now() < deadline && !(stop_ != nullptr && stop_->load())) {
+      opened = Open();
+      if (opened.ok()) break;
+      clock_.SleepFor(std::min(pause, deadline - clock_.Now()));
+      pause = std::clamp(2 * pause, kFirstReopenPause, kLastReopenPause);
+    }
+    if (!opened.ok()) {
+      return MakeError(error->code, error->message + "; no new link within " +
+                                        std::to_string(ToSeconds(options_.reconnect_for)) +
+                                        " s (last attempt: " + opened.error().ToString() + ")");
+    }
+    ++reconnects_;
+    if (info_) {
+      info_("reconnected to " + stream_->Describe() + " (session " +
+            std::to_string(session_id_) + (hello_.resumed ? ", resumed" : ", not kept") +
+            "); asking for command " + std::to_string(robot_->last_command()) + " again");
+    }
+    robot_->RepeatLastCommand();
+    result = call(*robot_);
   }
-  if (robot_ == nullptr) {  // the last attempt failed half way: keep a usable (dead) link
-    return MakeError(error->code, error->message + "; no new link within the reconnect time");
-  }
-  return result;
 }
 
 Result<RobotMoveResult> RobotLink::MoveTo(const Pose2& target) {

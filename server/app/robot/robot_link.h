@@ -2,10 +2,13 @@
 // The robot at the end of a link that may drop (a Bluetooth link out of range, a robot
 // restarted): a Robot that owns the byte stream, the Connection and the ProtocolRobot, logs
 // every frame (session_log.h), and, when a command fails because the link is gone
-// (kDisconnected, kTimeout, kIo), opens the endpoint again and handshakes for up to
-// `reconnect_for`, then sends the command again on the new link (every command is
-// idempotent: absolute targets and poses, and a sweep starts afresh). Only when no new
-// link comes within `reconnect_for` is the link lost for good and the error returned.
+// (kDisconnected, kTimeout, kIo), opens the endpoint again and handshakes, backing off
+// between attempts for up to `reconnect_for`, then sends the command again under its own
+// command number (protocol/README.md "Sessions and reconnects"): every HELLO of a session
+// carries its session id, so the robot recognises the command, never executes it twice, and
+// answers it from memory or when it is done. A link that drops again is reopened again, each
+// outage with its own `reconnect_for`; only when no new link comes within it is the link
+// lost for good and the error returned.
 
 #include <atomic>
 #include <functional>
@@ -50,10 +53,10 @@ class RobotLink final : public Robot {
   Result<Pose2> Stop();
 
   const protocol::HelloAck& hello() const { return hello_; }
-  // The current (or last) connection's statistics.
-  const protocol::LinkStats& stats() const {
-    return connection_ ? connection_->stats() : last_stats_;
-  }
+  // The statistics of every connection of the session, summed (the smoothed RTT is the
+  // last connection's).
+  protocol::LinkStats stats() const;
+  std::uint32_t session_id() const { return session_id_; }
   int reconnects() const { return reconnects_; }
   // The robot's last BATTERY_REPORT in volts; nullopt before the first (or a 1.0 robot).
   std::optional<double> battery_v() const { return battery_v_; }
@@ -84,7 +87,9 @@ class RobotLink final : public Robot {
   std::unique_ptr<protocol::Connection> connection_;
   std::unique_ptr<ProtocolRobot> robot_;
   protocol::HelloAck hello_;
-  protocol::LinkStats last_stats_;
+  // The connections before the current one, summed.
+  protocol::LinkStats past_stats_;
+  std::uint32_t session_id_ = 0;
   int reconnects_ = 0;
   std::optional<double> battery_v_;
   // A status report from the robot: the battery, logged, with a warning when it is low.

@@ -105,7 +105,10 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
                      log_path + ": the config's seed and the log's differ");
   }
   Result<ReplayRobot> robot = ReplayRobot::FromLog(*log);
-  if (!robot.ok()) return robot.error();
+  if (!robot.ok()) return MakeError(robot.error().code, log_path + ": " + robot.error().message);
+  if (const std::string cut = DescribeCut(*log, log_path); !cut.empty() && observer != nullptr) {
+    observer->OnInfo("note: " + cut);
+  }
 
   std::shared_ptr<const world::World> world;
   if (Result<transport::EndpointUri> uri = transport::ParseEndpointUri(log->header.robot);
@@ -173,6 +176,9 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   }
   RunSummary summary = RunSessionCore(in);
   summary.metrics["unreplayed_commands"] = robot->RemainingCommands();
+  if (const std::string cut = DescribeCut(*log, log_path); !cut.empty()) {
+    summary.metrics["log_cut_short"] = cut;
+  }
   if (Status s = WriteJson(paths.metrics_json, summary.metrics); !s.ok() && observer != nullptr) {
     observer->OnInfo("warning: " + s.error().ToString());
   }

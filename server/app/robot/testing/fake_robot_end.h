@@ -40,8 +40,10 @@ class FakeRobotEnd {
       Result<std::optional<protocol::Message>> got = connection_.Receive(20ms);
       if (!got.ok()) return;
       if (!got->has_value() || std::holds_alternative<protocol::Heartbeat>(**got)) continue;
-      if (std::holds_alternative<protocol::Hello>(**got)) {
-        (void)connection_.SendReliable(protocol::HelloAck{});
+      if (const auto* hello = std::get_if<protocol::Hello>(&**got)) {
+        protocol::HelloAck ack;
+        ack.session_id = hello->session_id;
+        (void)connection_.SendReliable(ack);
         continue;
       }
       answer_(connection_, **got);
@@ -65,16 +67,22 @@ struct Link {
 
 // Answers every command as a well-behaved robot: a MOVE_TO beyond x = 1 m is blocked at
 // x = 0.5 m, a sweep reports no echo on every third reading.
+// Replies carry their command's number (protocol/README.md "Sessions and reconnects").
+inline Status Answer(protocol::Connection& c, const protocol::Message& command,
+                     protocol::Message reply) {
+  return c.SendReliable(protocol::WithCommand(std::move(reply), protocol::CommandOf(command)));
+}
+
 inline bool AnswerEverything(protocol::Connection& c, const protocol::Message& m) {
   if (const auto* move = std::get_if<protocol::MoveTo>(&m)) {
     const bool blocked = move->target.x > 1.0;
-    (void)c.SendReliable(protocol::MoveResult{
+    (void)Answer(c, m, protocol::MoveResult{
         blocked ? protocol::MoveOutcome::kBlocked : protocol::MoveOutcome::kArrived,
         blocked ? Pose2{0.5, 0.0, 0.0} : move->target});
   } else if (std::holds_alternative<protocol::GetPose>(m)) {
-    (void)c.SendReliable(protocol::PoseReport{{0.1, 0.2, 0.3}});
+    (void)Answer(c, m, protocol::PoseReport{{0.1, 0.2, 0.3}});
   } else if (const auto* set = std::get_if<protocol::SetPose>(&m)) {
-    (void)c.SendReliable(protocol::PoseReport{set->pose});
+    (void)Answer(c, m, protocol::PoseReport{set->pose});
   } else if (const auto* sweep = std::get_if<protocol::SweepRequest>(&m)) {
     std::vector<SonarReading> readings;
     for (int i = 0; i < sweep->count; ++i) {
@@ -82,9 +90,9 @@ inline bool AnswerEverything(protocol::Connection& c, const protocol::Message& m
                           i % 3 == 0 ? std::nullopt : std::optional<double>(0.1 + 0.01 * i),
                           {0.0, 0.0, NormaliseAngle(i * sweep->step_rad)}});
     }
-    (void)protocol::SendSweep(c, readings);
+    (void)protocol::SendSweep(c, readings, sweep->command);
   } else if (std::holds_alternative<protocol::Stop>(m)) {
-    (void)c.SendReliable(protocol::PoseReport{{0.0, 0.0, 0.0}});
+    (void)Answer(c, m, protocol::PoseReport{{0.0, 0.0, 0.0}});
   }
   return true;
 }
