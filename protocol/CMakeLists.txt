@@ -9,6 +9,7 @@ add_library(nxtmap_protocol
   frame_parser.cpp
   messages.cpp
   codec.cpp
+  hello_proof.cpp
   sequence_tracker.cpp
   duplicate_filter.cpp
   reliable_sender.cpp
@@ -22,7 +23,8 @@ target_link_libraries(nxtmap_protocol PUBLIC nxtmap_common)
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME protocol_test
-    SOURCES crc16_test.cpp cobs_test.cpp codec_test.cpp frame_parser_test.cpp
+    SOURCES crc16_test.cpp crc32c_test.cpp cobs_test.cpp codec_test.cpp codec_growth_test.cpp
+            frame_parser_test.cpp hello_proof_test.cpp
             sequence_tracker_test.cpp duplicate_filter_test.cpp reliable_sender_test.cpp
             link_monitor_test.cpp connection_test.cpp request_test.cpp handshake_test.cpp
             spec_vectors_test.cpp

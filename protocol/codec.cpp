@@ -19,6 +19,7 @@ constexpr std::uint8_t kCapabilityCanMove = 0x01;
 constexpr std::uint8_t kMoveOutcomeMax = static_cast<std::uint8_t>(MoveOutcome::kWatchdog);
 constexpr std::uint8_t kHelloAckResumed = 0x01;
 constexpr double kMsPerSecond = 1000.0;
+constexpr double kRobotClockWrapMs = 4294967296.0;  // 2^32
 
 // Rounds to the nearest integer of type T, saturating at its limits (NaN becomes 0).
 template <typename T>
@@ -42,7 +43,7 @@ std::int16_t PoseTheta(double theta_rad) {
   return ddeg == -kHalfTurnDecidegrees ? kHalfTurnDecidegrees : ddeg;
 }
 
-// 0 is a failed reading (since 1.1), so a real echo is sent as at least 1 cm.
+// 0 is a failed reading, so a real echo is sent as at least 1 cm.
 std::uint8_t ToRangeCm(const SonarReading& r) {
   if (r.failed) return kFailedReadingCm;
   if (!r.range_m) return kNoEchoCm;
@@ -81,8 +82,10 @@ class Writer {
     I16(ToDecidegrees(r.bearing_rad));
     U8(ToRangeCm(r));
     Pose(r.odom_pose);
-    U32(static_cast<std::uint32_t>(
-        static_cast<std::uint64_t>(std::max(0.0, std::round(r.robot_time_s * kMsPerSecond)))));
+    // The clock wraps at 2^32 ms (49.7 days); a time that is not known is sent as 0.
+    double ms = std::round(r.robot_time_s * kMsPerSecond);
+    if (!std::isfinite(ms) || ms < 0) ms = 0;
+    U32(static_cast<std::uint32_t>(std::fmod(ms, kRobotClockWrapMs)));
   }
   void U64(std::uint64_t v) {
     U32(static_cast<std::uint32_t>(v & 0xFFFFFFFFu));
@@ -162,6 +165,7 @@ class Reader {
   bool Done() const { return !failed_; }
 
  private:
+  // Moves on to byte `to` (the end of a record), failing when the payload ends before it.
   void Skip(std::size_t to) {
     if (to > bytes_.size()) {
       failed_ = true;
@@ -171,9 +175,6 @@ class Reader {
     }
   }
 
- public:
-
- private:
   std::span<const std::uint8_t> bytes_;
   std::size_t pos_ = 0;
   bool failed_ = false;
@@ -289,6 +290,22 @@ std::vector<std::uint8_t> Encode(const Message& message) {
   return bytes;
 }
 
+std::vector<std::uint8_t> EncodeV1(const Message& message) {
+  Writer w;
+  if (const auto* hello = std::get_if<Hello>(&message)) {
+    w.U8(hello->major);
+    w.U8(hello->minor);
+    w.String(hello->name, kMaxNameLength);
+  } else if (const auto* error = std::get_if<ErrorMessage>(&message)) {
+    NXTMAP_CHECK(error->kind <= ErrorKind::kNotSupported, "EncodeV1 of an ERROR kind 1.x lacks");
+    w.U8(static_cast<std::uint8_t>(error->kind));
+    w.String(error->text, kMaxErrorTextLength);
+  } else {
+    NXTMAP_CHECK(std::holds_alternative<Ack>(message), "EncodeV1 of a type 1.x does not share");
+  }
+  return w.Take();
+}
+
 Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) {
   Reader r(payload);
   Message message;
@@ -304,6 +321,8 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
         m.schema_hash = r.U32();
         m.nonce = r.U64();
         m.proof = r.U64();
+      } else {
+        m.schema_hash = 0;
       }
       message = std::move(m);
       break;
@@ -326,7 +345,9 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       m.session_id = r.U32();
       m.schema_hash = r.U32();
       m.proof = r.U64();
-      m.resumed = (r.U8() & kHelloAckResumed) != 0;
+      const std::uint8_t ack_flags = r.U8();
+      if ((ack_flags & ~kHelloAckResumed) != 0) r.Fail();
+      m.resumed = (ack_flags & kHelloAckResumed) != 0;
       message = std::move(m);
       break;
     }

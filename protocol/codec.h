@@ -31,6 +31,13 @@ Status CheckEncodable(const Message& message);
 // hold (checked).
 std::vector<std::uint8_t> Encode(const Message& message);
 
+// The payload of `message` in major version 1's layout, for the three types whose first
+// fields every major version keeps (README "Version refusal"): HELLO (major, minor, name),
+// ACK (empty) and ERROR (kind 1..6, text). A 1.x peer requires payloads of exactly these
+// fields, so a 2.0 robot refuses its HELLO with an ERROR encoded so. Another type, or an
+// ERROR kind 1.x does not know, is a bug (checked).
+std::vector<std::uint8_t> EncodeV1(const Message& message);
+
 // The message of `type` in `payload`; a kProtocol error naming the type when a field is
 // missing, or an enum value, a flag bit or an index is not valid. Bytes after the fields
 // this version knows are ignored (fields a later minor version appended). Never throws.

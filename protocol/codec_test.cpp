@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <span>
 
 #include "common/rng.h"
 #include "protocol/frame.h"
@@ -39,7 +41,8 @@ TEST(CodecTest, OffGridValuesRoundTripWithinWireResolution) {
     reading.bearing_rad = rng.Uniform(-3, 6);
     reading.range_m = rng.Uniform(0.005, 2.5);  // under 0.5 cm is sent as 1 cm (0 is "failed")
     reading.odom_pose = pose;
-    const Message m = Reading{reading};
+    reading.robot_time_s = rng.Uniform(0, 4e6);
+    const Message m = Reading{reading, 3};
     Result<Message> back = Decode(MessageType::kReading, Encode(m));
     ASSERT_TRUE(back.ok());
     const SonarReading& r = std::get<Reading>(*back).reading;
@@ -51,27 +54,51 @@ TEST(CodecTest, OffGridValuesRoundTripWithinWireResolution) {
     EXPECT_NEAR(r.bearing_rad, reading.bearing_rad, Ddeg(1) / 2 + 1e-12);
     ASSERT_TRUE(r.range_m.has_value());
     EXPECT_NEAR(*r.range_m, *reading.range_m, 0.005 + 1e-12);
+    EXPECT_NEAR(r.robot_time_s, reading.robot_time_s, 0.0005 + 1e-9);
     EXPECT_EQ(Encode(*back), Encode(m));  // decoding is canonical
   }
+}
+
+// README "Messages": a reading record is bearing, range, pose and the robot's clock; in a
+// READING they follow the command number.
+TEST(CodecTest, AReadingIs17BytesAfterTheCommandNumber) {
+  const SonarReading r = testing::WireReading(-150, 123, WirePose(1, -2, 3), 0x01020304);
+  const std::vector<std::uint8_t> payload = Encode(Reading{r, 0xBEEF});
+  ASSERT_EQ(payload.size(), 2 + kReadingRecordSize);
+  EXPECT_EQ(payload, (std::vector<std::uint8_t>{0xEF, 0xBE, 0x6A, 0xFF, 123, 1, 0, 0, 0, 0xFE,
+                                                0xFF, 0xFF, 0xFF, 3, 0, 4, 3, 2, 1}));
+}
+
+TEST(CodecTest, TheRobotClockWrapsAt2To32Ms) {
+  SonarReading r;
+  r.robot_time_s = 4294967.296 + 1.5;  // 2^32 ms + 1500 ms
+  std::vector<std::uint8_t> payload = Encode(Reading{r});
+  Result<Message> back = Decode(MessageType::kReading, payload);
+  ASSERT_TRUE(back.ok());
+  EXPECT_DOUBLE_EQ(std::get<Reading>(*back).reading.robot_time_s, 1.5);
+  r.robot_time_s = -1;  // not known
+  back = Decode(MessageType::kReading, Encode(Reading{r}));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(std::get<Reading>(*back).reading.robot_time_s, 0.0);
 }
 
 TEST(CodecTest, NoEchoIs255OnTheWireAndNulloptInside) {
   SonarReading r;
   r.range_m = std::nullopt;
   const std::vector<std::uint8_t> payload = Encode(Reading{r});
-  EXPECT_EQ(payload[2], kNoEchoCm);
+  EXPECT_EQ(payload[4], kNoEchoCm);
   Result<Message> back = Decode(MessageType::kReading, payload);
   ASSERT_TRUE(back.ok());
   EXPECT_FALSE(std::get<Reading>(*back).reading.range_m.has_value());
 }
 
-// Since 1.1: a failed reading is 0 on the wire, so a real echo, however near, is at least
-// 1 cm; both come back as they were sent.
+// A failed reading is 0 on the wire, so a real echo, however near, is at least 1 cm; both
+// come back as they were sent.
 TEST(CodecTest, AFailedReadingIs0OnTheWireAndARealEchoAtLeast1Cm) {
   SonarReading failed;
   failed.failed = true;
   std::vector<std::uint8_t> payload = Encode(Reading{failed});
-  EXPECT_EQ(payload[2], kFailedReadingCm);
+  EXPECT_EQ(payload[4], kFailedReadingCm);
   Result<Message> back = Decode(MessageType::kReading, payload);
   ASSERT_TRUE(back.ok());
   EXPECT_TRUE(std::get<Reading>(*back).reading.failed);
@@ -80,33 +107,38 @@ TEST(CodecTest, AFailedReadingIs0OnTheWireAndARealEchoAtLeast1Cm) {
   SonarReading near;
   near.range_m = 0.002;
   payload = Encode(Reading{near});
-  EXPECT_EQ(payload[2], 1);
+  EXPECT_EQ(payload[4], 1);
   back = Decode(MessageType::kReading, payload);
   ASSERT_TRUE(back.ok());
   EXPECT_FALSE(std::get<Reading>(*back).reading.failed);
   EXPECT_DOUBLE_EQ(*std::get<Reading>(*back).reading.range_m, 0.01);
 }
 
+// README "Messages": every echo beyond 2.535 m is sent as 254, the field's end.
 TEST(CodecTest, FarRangesSaturateBelowNoEcho) {
   SonarReading r;
   r.range_m = 7.0;
-  EXPECT_EQ(Encode(Reading{r})[2], 254);
+  EXPECT_EQ(Encode(Reading{r})[4], 254);
+  r.range_m = 2.536;
+  EXPECT_EQ(Encode(Reading{r})[4], 254);
+  r.range_m = 2.534;
+  EXPECT_EQ(Encode(Reading{r})[4], 253);
   r.range_m = -1.0;  // a real echo is at least 1 cm: 0 means a failed reading
-  EXPECT_EQ(Encode(Reading{r})[2], 1);
+  EXPECT_EQ(Encode(Reading{r})[4], 1);
 }
 
 TEST(CodecTest, MinusHalfTurnIsSentAsPlusHalfTurn) {
   const std::vector<std::uint8_t> payload = Encode(PoseReport{Pose2{0, 0, -kPi + 1e-6}});
-  EXPECT_EQ(payload[8] | (payload[9] << 8), 1800);
+  EXPECT_EQ(payload[10] | (payload[11] << 8), 1800);
   std::vector<std::uint8_t> minus = payload;
   const auto m1800 = static_cast<std::uint16_t>(-1800);
-  minus[8] = static_cast<std::uint8_t>(m1800 & 0xFF);
-  minus[9] = static_cast<std::uint8_t>(m1800 >> 8);
+  minus[10] = static_cast<std::uint8_t>(m1800 & 0xFF);
+  minus[11] = static_cast<std::uint8_t>(m1800 >> 8);
   EXPECT_FALSE(Decode(MessageType::kPoseReport, minus).ok());
 }
 
 TEST(CodecTest, NamesAndTextsAreTruncated) {
-  const Hello hello{1, 0, "a-name-much-longer-than-sixteen-bytes"};
+  const Hello hello{2, 0, "a-name-much-longer-than-sixteen-bytes"};
   Result<Message> back = Decode(MessageType::kHello, Encode(hello));
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(std::get<Hello>(*back).name, "a-name-much-long");
@@ -119,39 +151,40 @@ TEST(CodecTest, NamesAndTextsAreTruncated) {
 TEST(CodecTest, LongestMessagesFitOnePayload) {
   HelloAck ack;
   ack.name = std::string(kMaxNameLength, 'n');
-  EXPECT_LE(Encode(ack).size(), kMaxPayloadSize);
-  EXPECT_LE(Encode(ErrorMessage{ErrorKind::kBusy, std::string(kMaxErrorTextLength, 't')}).size(),
-            kMaxPayloadSize);
+  EXPECT_EQ(Encode(ack).size(), kMaxPayloadSize);  // HELLO_ACK is full with a 16-byte name
+  Hello hello;
+  hello.name = std::string(kMaxNameLength, 'n');
+  EXPECT_EQ(Encode(hello).size(), 43u);
+  EXPECT_EQ(Encode(ErrorMessage{ErrorKind::kBusy, std::string(kMaxErrorTextLength, 't')}).size(),
+            44u);
   SweepReadings sweep{0, 3, std::vector<SonarReading>(kMaxReadingsPerFrame)};
-  EXPECT_EQ(Encode(sweep).size(), 3 + 3 * 13u);
+  EXPECT_EQ(Encode(sweep).size(), 6 + 2 * kReadingRecordSize);
 }
 
-TEST(CodecTest, WrongLengthsAndValuesAreRefused) {
-  for (const Message& m : SampleMessages()) {
-    const MessageType type = TypeOf(m);
-    std::vector<std::uint8_t> payload = Encode(m);
-    payload.push_back(0);
-    EXPECT_FALSE(Decode(type, payload).ok()) << ToString(type) << " with a byte too many";
-    payload.pop_back();
-    if (!payload.empty()) {
-      payload.pop_back();
-      Result<Message> shorter = Decode(type, payload);
-      EXPECT_FALSE(shorter.ok()) << ToString(type) << " with a byte too few";
-      if (!shorter.ok()) {
-        EXPECT_EQ(shorter.error().code, ErrorCode::kProtocol);
-      }
-    }
-  }
-  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{0, 0}).ok());    // kind 0
-  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{7, 0}).ok());    // kind 7
+TEST(CodecTest, OutOfRangeValuesAreRefused) {
+  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{0, 0, 0, 0}).ok());  // kind 0
+  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{8, 0, 0, 0}).ok());  // kind 8
+  EXPECT_TRUE(Decode(MessageType::kError, std::vector<std::uint8_t>{7, 0, 0, 0}).ok());
   std::vector<std::uint8_t> move_result = Encode(MoveResult{});
-  move_result[0] = 2;
+  for (std::uint8_t outcome : {0, 1, 2, 3}) {
+    move_result[2] = outcome;
+    Result<Message> back = Decode(MessageType::kMoveResult, move_result);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(static_cast<int>(std::get<MoveResult>(*back).outcome), outcome);
+  }
+  move_result[2] = 4;
   EXPECT_FALSE(Decode(MessageType::kMoveResult, move_result).ok());
   std::vector<std::uint8_t> sweep = Encode(SweepReadings{21, 23, {SonarReading{}, SonarReading{}}});
-  sweep[0] = 22;  // 22 + 2 > 23
+  sweep[2] = 22;  // 22 + 2 > 23
+  EXPECT_FALSE(Decode(MessageType::kSweepReadings, sweep).ok());
+  sweep = Encode(SweepReadings{0, 23, {SonarReading{}, SonarReading{}}});
+  sweep[4] = 3;  // n over 2
   EXPECT_FALSE(Decode(MessageType::kSweepReadings, sweep).ok());
   std::vector<std::uint8_t> hello_ack = Encode(HelloAck{});
   hello_ack[13] |= 0x80;  // a reserved capability bit
+  EXPECT_FALSE(Decode(MessageType::kHelloAck, hello_ack).ok());
+  hello_ack = Encode(HelloAck{});
+  hello_ack.back() |= 0x02;  // a reserved HELLO_ACK flag
   EXPECT_FALSE(Decode(MessageType::kHelloAck, hello_ack).ok());
 }
 
@@ -159,7 +192,7 @@ TEST(CodecTest, CheckEncodableRefusesWhatCannotBeSent) {
   EXPECT_TRUE(CheckEncodable(SweepRequest{}).ok());
   EXPECT_FALSE(CheckEncodable(SweepRequest{256, 0.1}).ok());
   EXPECT_FALSE(CheckEncodable(SweepRequest{-1, 0.1}).ok());
-  EXPECT_FALSE(CheckEncodable(SweepReadings{0, 23, std::vector<SonarReading>(4)}).ok());
+  EXPECT_FALSE(CheckEncodable(SweepReadings{0, 23, std::vector<SonarReading>(3)}).ok());
   EXPECT_FALSE(CheckEncodable(SweepReadings{22, 23, std::vector<SonarReading>(2)}).ok());
   EXPECT_EQ(CheckEncodable(SweepReadings{0, 300, {}}).error().code, ErrorCode::kInvalidArgument);
 }
@@ -167,10 +200,10 @@ TEST(CodecTest, CheckEncodableRefusesWhatCannotBeSent) {
 TEST(CodecTest, SplitSweepCoversEveryReadingInOrder) {
   std::vector<SonarReading> readings;
   for (int i = 0; i < kSweepReadings; ++i) {
-    readings.push_back(testing::WireReading(150 * i, i, WirePose(i, 0, 0)));
+    readings.push_back(testing::WireReading(0, i + 1, WirePose(i, 0, 150 * i), 1000 * i));
   }
   const std::vector<SweepReadings> parts = SplitSweep(readings);
-  ASSERT_EQ(parts.size(), 8u);  // 23 = 7 x 3 + 2
+  ASSERT_EQ(parts.size(), 12u);  // ceil(23 / 2)
   std::vector<SonarReading> joined;
   for (const SweepReadings& p : parts) {
     EXPECT_EQ(p.total, kSweepReadings);
@@ -181,6 +214,7 @@ TEST(CodecTest, SplitSweepCoversEveryReadingInOrder) {
   }
   EXPECT_EQ(joined, readings);
   EXPECT_EQ(SplitSweep({}).size(), 1u);
+  EXPECT_TRUE(SplitSweep({}).front().readings.empty());
 }
 
 TEST(MessagesTest, TypesNamesAndReliability) {
@@ -197,6 +231,24 @@ TEST(MessagesTest, TypesNamesAndReliability) {
   EXPECT_FALSE(ToMessageType(0x06));
   EXPECT_FALSE(ToMessageType(0xFF));
   EXPECT_STREQ(ToString(MessageType::kMoveTo), "MOVE_TO");
+}
+
+TEST(MessagesTest, CommandNumbersOfCommandsAndReplies) {
+  for (const Message& m : SampleMessages()) {
+    const MessageType t = TypeOf(m);
+    const bool numbered = IsCommand(t) || t == MessageType::kMoveResult ||
+                          t == MessageType::kPoseReport || t == MessageType::kSweepReadings ||
+                          t == MessageType::kReading || t == MessageType::kError;
+    EXPECT_EQ(CommandOf(WithCommand(m, 4242)), numbered ? 4242 : 0) << ToString(t);
+  }
+  EXPECT_TRUE(Answers(MoveResult{MoveOutcome::kStopped, {}, 5}, MessageType::kMoveTo, 5));
+  EXPECT_FALSE(Answers(MoveResult{MoveOutcome::kStopped, {}, 4}, MessageType::kMoveTo, 5));
+  EXPECT_TRUE(Answers(ErrorMessage{ErrorKind::kBusy, "", 5}, MessageType::kMoveTo, 5));
+  EXPECT_FALSE(Answers(PoseReport{{}, 5}, MessageType::kMoveTo, 5));
+  EXPECT_TRUE(Answers(PoseReport{{}, 6}, MessageType::kStop, 6));
+  EXPECT_TRUE(Answers(SweepReadings{0, 0, {}, 7}, MessageType::kSweepRequest, 7));
+  EXPECT_STREQ(ToString(MoveOutcome::kWatchdog), "stopped by the watchdog");
+  EXPECT_STREQ(ToString(ErrorKind::kNotAuthorised), "not authorised");
 }
 
 }  // namespace

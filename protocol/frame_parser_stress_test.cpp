@@ -1,8 +1,10 @@
-// The parser under a flood of random and mutated frames (at least 100,000, also run
-// under ASan+UBSan by tools/test). Properties: no crash; every frame the parser accepts re-encodes to
-// exactly the bytes it was read from (so nothing is "repaired" into a frame); a frame that
-// differs from every frame really sent is accepted only by a CRC collision, at the 2^-16
-// rate; every payload that decodes re-encodes to the same bytes.
+// The parser under a flood of random and mutated frames (at least 100,000 for each check,
+// also run under ASan+UBSan by tools/test), for both checks: version 2's CRC-32C and version
+// 1's CRC-16. Properties: no crash; every frame the parser accepts re-encodes to exactly the
+// bytes it was read from (so nothing is "repaired" into a frame); a frame that differs from
+// every frame really sent is accepted only by a check collision, at the 2^-16 rate for
+// CRC-16 and 2^-32 for CRC-32C; every payload that decodes re-encodes to its known fields.
+// tools/frame_integrity measures the collision rates on 10^7 to 10^8 frames.
 
 #include <gtest/gtest.h>
 
@@ -31,8 +33,9 @@ struct Outcome {
 
 // A random valid frame: a sample message with random header fields, or random payload bytes
 // under a random (possibly unknown) type.
-Bytes RandomFrame(Rng& rng, const std::vector<Message>& samples) {
+Bytes RandomFrame(Rng& rng, const std::vector<Message>& samples, std::uint8_t version) {
   FrameHeader h;
+  h.version = version;
   h.seq = static_cast<std::uint8_t>(rng());
   h.ack = static_cast<std::uint8_t>(rng());
   h.flags = static_cast<std::uint8_t>(rng() & 0x07);
@@ -84,7 +87,8 @@ void Mutate(Rng& rng, Bytes& f) {
 }
 
 // Feeds `stream` in random chunks; checks every accepted frame.
-Outcome ParseAndCheck(Rng& rng, const Bytes& stream, const std::set<Bytes>& sent, FrameParser& parser) {
+Outcome ParseAndCheck(Rng& rng, const Bytes& stream, const std::set<Bytes>& sent,
+                      FrameParser& parser) {
   Outcome o;
   std::size_t pos = 0;
   while (pos < stream.size()) {
@@ -104,8 +108,20 @@ Outcome ParseAndCheck(Rng& rng, const Bytes& stream, const std::set<Bytes>& sent
       if (const std::optional<MessageType> type = ToMessageType(f->header.type)) {
         Result<Message> m = Decode(*type, f->payload());
         if (m.ok()) {
+          // The known fields re-encode to the payload's first bytes (a version-1 HELLO or
+          // ERROR in version 1's layout; random payloads may carry ignored bytes after them).
           const Bytes payload(f->payload().begin(), f->payload().end());
-          EXPECT_EQ(Encode(*m), payload) << ToString(*type);
+          Bytes again_payload = Encode(*m);
+          if (again_payload.size() > payload.size()) again_payload = EncodeV1(*m);
+          if (*type != MessageType::kSweepReadings || payload.size() < 6 ||
+              payload[5] == kReadingRecordSize) {
+            EXPECT_TRUE(std::equal(again_payload.begin(), again_payload.end(), payload.begin(),
+                                   payload.end() - static_cast<std::ptrdiff_t>(
+                                                       payload.size() - again_payload.size())))
+                << ToString(*type);
+          }
+          Result<Message> twice = Decode(*type, again_payload);
+          EXPECT_TRUE(twice.ok() && *twice == *m) << ToString(*type);
         }
       }
     }
@@ -113,14 +129,22 @@ Outcome ParseAndCheck(Rng& rng, const Bytes& stream, const std::set<Bytes>& sent
   return o;
 }
 
-TEST(FrameParserStressTest, MutatedFramesAreRejectedAndIntactOnesKept) {
+class FrameParserStressTest : public ::testing::TestWithParam<std::uint8_t> {
+ protected:
+  std::uint8_t version() const { return GetParam(); }
+  // Frames that pass by a check collision, out of about 60,000 mutated ones: ~1 expected
+  // at 2^-16, ~0 at 2^-32.
+  std::uint64_t max_collisions() const { return version() == 1 ? 8 : 0; }
+};
+
+TEST_P(FrameParserStressTest, MutatedFramesAreRejectedAndIntactOnesKept) {
   Rng rng(2026);
   const std::vector<Message> samples = testing::SampleMessages();
   Bytes stream;
   std::set<Bytes> sent;
   std::uint64_t intact = 0;
   for (int i = 0; i < kFrames; ++i) {
-    Bytes f = RandomFrame(rng, samples);
+    Bytes f = RandomFrame(rng, samples, version());
     // A mutation that hits only a delimiter leaves the original frame intact, and the
     // parser rightly accepts it: so every original counts as sent.
     sent.insert(f);
@@ -133,20 +157,20 @@ TEST(FrameParserStressTest, MutatedFramesAreRejectedAndIntactOnesKept) {
     // Ensure the next frame starts fresh even if the mutation removed a delimiter.
     stream.push_back(kDelimiter);
   }
-  FrameParser parser;
+  FrameParser parser(version());
   const Outcome o = ParseAndCheck(rng, stream, sent, parser);
   // Every intact frame came through (a mutated neighbour cannot swallow it: each frame
   // begins and ends with a delimiter).
   EXPECT_GE(o.genuine, intact);
-  // Mutated frames pass only by a CRC collision: about 60,000 x 2^-16 ~ 1 expected.
-  EXPECT_LE(o.collisions, 8u);
+  EXPECT_LE(o.collisions, max_collisions());
   const FrameParserCounters& c = parser.counters();
   EXPECT_EQ(c.ok, o.accepted);
   EXPECT_GT(c.crc_errors, 10000u);
   EXPECT_GT(c.framing_errors, 1000u);
   EXPECT_GT(c.overlong, 1000u);
-  std::printf("%d frames (%llu intact), %llu accepted, %llu CRC collisions; crc %llu framing %llu overlong %llu\n",
-              kFrames, static_cast<unsigned long long>(intact),
+  std::printf("version %d: %d frames (%llu intact), %llu accepted, %llu check collisions; crc %llu "
+              "framing %llu overlong %llu\n",
+              version(), kFrames, static_cast<unsigned long long>(intact),
               static_cast<unsigned long long>(o.accepted),
               static_cast<unsigned long long>(o.collisions),
               static_cast<unsigned long long>(c.crc_errors),
@@ -154,27 +178,28 @@ TEST(FrameParserStressTest, MutatedFramesAreRejectedAndIntactOnesKept) {
               static_cast<unsigned long long>(c.overlong));
 }
 
-TEST(FrameParserStressTest, RandomNoiseYieldsAlmostNothing) {
+TEST_P(FrameParserStressTest, RandomNoiseYieldsAlmostNothing) {
   Rng rng(99);
   Bytes noise(2'000'000);
   for (auto& b : noise) b = rng.Bernoulli(1.0 / 30) ? 0 : static_cast<std::uint8_t>(rng());
-  FrameParser parser;
+  FrameParser parser(version());
   const Outcome o = ParseAndCheck(rng, noise, {}, parser);
-  // About 65,000 candidates, most failing COBS or CRC; valid by chance at ~2^-16 each.
-  EXPECT_LE(o.accepted, 8u);
+  // About 65,000 candidates, most failing COBS or the check; valid by chance at ~2^-16
+  // (CRC-16) or ~2^-32 (CRC-32C) each.
+  EXPECT_LE(o.accepted, max_collisions());
   EXPECT_GT(parser.counters().crc_errors + parser.counters().framing_errors, 30000u);
 }
 
-TEST(FrameParserStressTest, FatigueRunWithASlowReaderLosesNothing) {
+TEST_P(FrameParserStressTest, FatigueRunWithASlowReaderLosesNothing) {
   Rng rng(5);
   const std::vector<Message> samples = testing::SampleMessages();
   Bytes stream;
   std::vector<Bytes> frames;
   for (int i = 0; i < 2048; ++i) {
-    frames.push_back(RandomFrame(rng, samples));
+    frames.push_back(RandomFrame(rng, samples, version()));
     stream.insert(stream.end(), frames.back().begin(), frames.back().end());
   }
-  FrameParser parser;
+  FrameParser parser(version());
   std::size_t pos = 0, got = 0;
   while (pos < stream.size()) {
     const std::size_t n = std::min<std::size_t>(stream.size() - pos, 1 + rng.UniformIndex(3));
@@ -188,6 +213,12 @@ TEST(FrameParserStressTest, FatigueRunWithASlowReaderLosesNothing) {
   }
   EXPECT_EQ(got, frames.size());
 }
+
+INSTANTIATE_TEST_SUITE_P(BothChecks, FrameParserStressTest, ::testing::Values(2, 1),
+                         [](const ::testing::TestParamInfo<std::uint8_t>& info) {
+                           return info.param == 1 ? std::string("Crc16Version1")
+                                                  : std::string("Crc32cVersion2");
+                         });
 
 }  // namespace
 }  // namespace nxtmap::protocol

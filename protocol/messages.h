@@ -19,6 +19,7 @@
 #include "common/pose2.h"
 #include "common/sonar_reading.h"
 #include "common/sweep_spec.h"
+#include "protocol/schema.h"
 
 namespace nxtmap::protocol {
 
@@ -67,7 +68,7 @@ struct Hello {
   // The server's session: the same for every connection of one session (a reconnect), a
   // new one for each session; never 0 from a 2.0 server.
   std::uint32_t session_id = 0;
-  std::uint32_t schema_hash = 0;  // kSchemaHash of the sender's message set
+  std::uint32_t schema_hash = kSchemaHash;  // of the sender's message set; 0 from a 1.x HELLO
   std::uint64_t nonce = 0;        // the server's fresh random number for this connection
   std::uint64_t proof = 0;        // with a shared token: HelloProof (hello_proof.h); else 0
   friend bool operator==(const Hello&, const Hello&) = default;
@@ -91,7 +92,7 @@ struct HelloAck {
   std::string name;  // the robot's name
   Capabilities capabilities;
   std::uint32_t session_id = 0;   // the Hello's, echoed
-  std::uint32_t schema_hash = 0;  // kSchemaHash of the robot's message set
+  std::uint32_t schema_hash = kSchemaHash;  // of the robot's message set
   std::uint64_t proof = 0;        // with a shared token: AckProof over the Hello's nonce
   // The robot still holds this session (a reconnect): its last command and any reply not
   // yet acknowledged are kept, and that reply is sent again right after this HelloAck.
@@ -202,7 +203,7 @@ struct Stop {
   friend bool operator==(const Stop&, const Stop&) = default;
 };
 
-// Robot -> server, unsolicited and best-effort (since 1.1): the brick's battery, sent after
+// Robot -> server, unsolicited and best-effort: the brick's battery, sent after
 // the handshake and then every 30 s. Not a reply: receivers set it aside (Connection's
 // status handler) and never take it for the answer to a command.
 struct BatteryReport {
