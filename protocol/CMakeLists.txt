@@ -24,7 +24,7 @@ target_link_libraries(nxtmap_protocol PUBLIC nxtmap_common)
 if(BUILD_TESTING)
   nxtmap_add_test(NAME protocol_test
     SOURCES crc16_test.cpp crc32c_test.cpp cobs_test.cpp codec_test.cpp codec_growth_test.cpp
-            frame_parser_test.cpp hello_proof_test.cpp
+            frame_parser_test.cpp hello_proof_test.cpp schema_test.cpp
             sequence_tracker_test.cpp duplicate_filter_test.cpp reliable_sender_test.cpp
             link_monitor_test.cpp connection_test.cpp request_test.cpp handshake_test.cpp
             spec_vectors_test.cpp
