@@ -366,8 +366,13 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       }
       m.kind = static_cast<ErrorKind>(kind);
       m.text = r.String(kMaxErrorTextLength);
-      // An ERROR of major version 1 (a refusal from an older peer) ends here.
-      if (r.Remaining() > 0) m.command = r.U16();
+      // An ERROR of major version 1 (a refusal from an older peer) ends here, and has
+      // only version 1's kinds.
+      if (r.Remaining() > 0) {
+        m.command = r.U16();
+      } else if (m.kind > ErrorKind::kNotSupported) {
+        r.Fail();
+      }
       message = std::move(m);
       break;
     }

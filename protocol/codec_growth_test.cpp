@@ -100,6 +100,9 @@ TEST(CodecGrowthTest, Version1HelloAndErrorDecode) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(std::get<ErrorMessage>(*back), (ErrorMessage{ErrorKind::kVersionMismatch, "old", 0}));
   EXPECT_EQ(EncodeV1(*back), error);
+  // Kind 7 came with 2.0: an ERROR in version 1's layout cannot carry it.
+  EXPECT_FALSE(Decode(MessageType::kError, std::vector<std::uint8_t>{7, 0}).ok());
+  EXPECT_TRUE(Decode(MessageType::kError, std::vector<std::uint8_t>{7, 0, 0, 0}).ok());
   EXPECT_TRUE(EncodeV1(Ack{}).empty());
   // The 2.0 payloads carry their fields after version 1's.
   const std::vector<std::uint8_t> v2 = Encode(ErrorMessage{ErrorKind::kVersionMismatch, "old", 9});

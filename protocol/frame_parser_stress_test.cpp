@@ -17,6 +17,7 @@
 #include "protocol/frame.h"
 #include "protocol/frame_parser.h"
 #include "protocol/test_messages.h"
+#include "protocol/testing/payload_property.h"
 
 namespace nxtmap::protocol {
 namespace {
@@ -106,23 +107,7 @@ Outcome ParseAndCheck(Rng& rng, const Bytes& stream, const std::set<Bytes>& sent
         ++o.collisions;
       }
       if (const std::optional<MessageType> type = ToMessageType(f->header.type)) {
-        Result<Message> m = Decode(*type, f->payload());
-        if (m.ok()) {
-          // The known fields re-encode to the payload's first bytes (a version-1 HELLO or
-          // ERROR in version 1's layout; random payloads may carry ignored bytes after them).
-          const Bytes payload(f->payload().begin(), f->payload().end());
-          Bytes again_payload = Encode(*m);
-          if (again_payload.size() > payload.size()) again_payload = EncodeV1(*m);
-          if (*type != MessageType::kSweepReadings || payload.size() < 6 ||
-              payload[5] == kReadingRecordSize) {
-            EXPECT_TRUE(std::equal(again_payload.begin(), again_payload.end(), payload.begin(),
-                                   payload.end() - static_cast<std::ptrdiff_t>(
-                                                       payload.size() - again_payload.size())))
-                << ToString(*type);
-          }
-          Result<Message> twice = Decode(*type, again_payload);
-          EXPECT_TRUE(twice.ok() && *twice == *m) << ToString(*type);
-        }
+        EXPECT_TRUE(testing::DecodedPayloadReencodes(*type, f->payload())) << ToString(*type);
       }
     }
   }

@@ -1,9 +1,11 @@
 // libFuzzer target: raw bytes into the frame parser and the decoder (protocol/README.md
-// sections 1, 2 and 8).
-// The first byte picks the chunk size the rest is fed in. Traps when an accepted frame does
-// not re-encode to the bytes it was read from, or a decoded payload does not re-encode to
-// itself.
+// sections 1, 2 and 8), for a 2.0 receiver (which also reads version-1 HELLO, ACK and ERROR
+// frames by their CRC-16). The first byte picks the chunk size the rest is fed in. Traps
+// when an accepted frame does not re-encode to the bytes it was read from, or a decoded
+// message does not re-encode to the payload's known fields
+// (protocol/testing/payload_property.h).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -11,6 +13,7 @@
 #include "protocol/codec.h"
 #include "protocol/frame.h"
 #include "protocol/frame_parser.h"
+#include "protocol/testing/payload_property.h"
 
 using namespace nxtmap::protocol;
 
@@ -29,14 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         __builtin_trap();
       }
       if (const std::optional<MessageType> type = ToMessageType(frame->header.type)) {
-        nxtmap::Result<Message> message = Decode(*type, frame->payload());
-        if (message.ok()) {
-          const std::vector<std::uint8_t> payload = Encode(*message);
-          if (!std::equal(payload.begin(), payload.end(), frame->payload().begin(),
-                          frame->payload().end())) {
-            __builtin_trap();
-          }
-        }
+        if (!testing::DecodedPayloadReencodes(*type, frame->payload())) __builtin_trap();
       }
     }
   }

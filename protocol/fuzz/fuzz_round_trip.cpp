@@ -1,7 +1,9 @@
 // libFuzzer target: round trips. The input is a header (5 bytes) and a payload: COBS must
 // round-trip any bytes; a frame built from any header and payload must parse back to the
-// same header and payload (a reserved flag bit or another version aside); a payload that
-// decodes must re-encode to itself, and its message must survive a second round trip.
+// same header and payload (a reserved flag bit aside) through a parser of the header's
+// version, with the check that version calls for; a payload that decodes must re-encode to
+// its known fields, and its message must survive a second round trip
+// (protocol/testing/payload_property.h).
 
 #include <algorithm>
 #include <array>
@@ -13,6 +15,7 @@
 #include "protocol/codec.h"
 #include "protocol/frame.h"
 #include "protocol/frame_parser.h"
+#include "protocol/testing/payload_property.h"
 
 using namespace nxtmap::protocol;
 
@@ -43,15 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   if (const std::optional<MessageType> type = ToMessageType(header.type)) {
-    nxtmap::Result<Message> message = Decode(*type, payload);
-    if (message.ok()) {
-      const std::vector<std::uint8_t> encoded = Encode(*message);
-      if (!std::equal(encoded.begin(), encoded.end(), payload.begin(), payload.end())) {
-        __builtin_trap();
-      }
-      nxtmap::Result<Message> again = Decode(*type, encoded);
-      if (!again.ok() || !(*again == *message)) __builtin_trap();
-    }
+    if (!testing::DecodedPayloadReencodes(*type, payload)) __builtin_trap();
   }
   return 0;
 }
