@@ -1,5 +1,6 @@
 // Encode and parse throughput of the nxtmap link (frames/s and bytes/s), over the sample
-// messages of every type (protocol/test_messages.h). Run from a Release build:
+// messages of every type (protocol/test_messages.h), and the cost of each frame check.
+// Run from a Release build:
 //   build/release/tools/bench_protocol/bench_protocol
 
 #include <benchmark/benchmark.h>
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include "protocol/codec.h"
+#include "protocol/crc16.h"
+#include "protocol/crc32c.h"
 #include "protocol/frame.h"
 #include "protocol/frame_parser.h"
 #include "protocol/test_messages.h"
@@ -46,19 +49,36 @@ void BM_EncodeMessageAndFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodeMessageAndFrame);
 
-// Framing only: header + 42-byte payload (a SweepReadings frame) -> frame.
+// Framing only: header + 40-byte payload (a SweepReadings frame of two readings) -> frame,
+// with the check of version state.range(0): 2 is CRC-32C, 1 version 1's CRC-16.
 void BM_EncodeFrameOnly(benchmark::State& state) {
   const std::vector<std::uint8_t> payload = Encode(testing::SampleMessages()[11]);
+  const auto version = static_cast<std::uint8_t>(state.range(0));
   std::array<std::uint8_t, kMaxEncodedFrameSize> out{};
   std::size_t bytes = 0;
   for (auto _ : state) {
-    bytes += EncodeFrame(FrameHeader{1, 0x16, 1, 0, 1}, payload, out);
+    bytes += EncodeFrame(FrameHeader{version, 0x16, 1, 0, 1}, payload, out);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
 }
-BENCHMARK(BM_EncodeFrameOnly);
+BENCHMARK(BM_EncodeFrameOnly)->Arg(2)->Arg(1);
+
+// The two checks alone over a largest raw frame's 53 covered bytes.
+void BM_Crc32c(benchmark::State& state) {
+  const std::vector<std::uint8_t> bytes(kHeaderSize + kMaxPayloadSize, 0x5A);
+  for (auto _ : state) benchmark::DoNotOptimize(Crc32c(bytes));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes.size()));
+}
+BENCHMARK(BM_Crc32c);
+
+void BM_Crc16(benchmark::State& state) {
+  const std::vector<std::uint8_t> bytes(kHeaderSize + kMaxPayloadSize, 0x5A);
+  for (auto _ : state) benchmark::DoNotOptimize(Crc16(bytes));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes.size()));
+}
+BENCHMARK(BM_Crc16);
 
 // Parse a stream of frames of every type, fed in chunks of state.range(0) bytes.
 void BM_ParseStream(benchmark::State& state) {
