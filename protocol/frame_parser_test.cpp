@@ -261,7 +261,8 @@ TEST(FrameParserTest, OtherVersionsAreDroppedExceptVersionIndependentTypes) {
 }
 
 TEST(FrameParserTest, PartialFrameWaitsForMoreBytes) {
-  const Bytes frame = EncodeFrame(FrameHeader{2, 0x12, 9, 0, kFlagAckRequested}, Encode(GetPose{3}));
+  const Bytes frame =
+      EncodeFrame(FrameHeader{2, 0x12, 9, 0, kFlagAckRequested}, Encode(GetPose{3}));
   FrameParser parser;
   parser.Feed(std::span(frame).first(4));
   EXPECT_FALSE(parser.Next());

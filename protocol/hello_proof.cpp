@@ -37,7 +37,9 @@ struct SipState {
 
 std::uint64_t LoadLe(std::span<const std::uint8_t> bytes) {
   std::uint64_t v = 0;
-  for (std::size_t i = 0; i < bytes.size(); ++i) v |= static_cast<std::uint64_t>(bytes[i]) << (8 * i);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    v |= static_cast<std::uint64_t>(bytes[i]) << (8 * i);
+  }
   return v;
 }
 

@@ -102,7 +102,8 @@ Message RandomMessage(Rng& rng) {
       SweepReadings m;
       m.total = static_cast<int>(rng.UniformIndex(256));
       const int n = static_cast<int>(rng.UniformIndex(std::min(m.total, 2) + 1));
-      m.first_index = static_cast<int>(rng.UniformIndex(static_cast<std::uint64_t>(m.total - n + 1)));
+      m.first_index =
+          static_cast<int>(rng.UniformIndex(static_cast<std::uint64_t>(m.total - n + 1)));
       for (int i = 0; i < n; ++i) m.readings.push_back(RandomReading(rng));
       return Numbered(m, rng);
     }
