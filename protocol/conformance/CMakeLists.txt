@@ -4,8 +4,11 @@
 add_library(nxtmap_conformance
   conformance.cpp
   conformance_bench_checks.cpp
+  conformance_connection_checks.cpp
+  conformance_handshake_checks.cpp
   conformance_link_checks.cpp
   conformance_motion_checks.cpp
+  conformance_stop_checks.cpp
   conformance_probe.cpp
   raw_link.cpp
 )

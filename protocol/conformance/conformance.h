@@ -1,17 +1,24 @@
 #pragma once
 // nxtmap-conformance as a library: plays the server's part against a robot endpoint and
-// checks each requirement of protocol/README.md in turn (handshake and version refusal,
-// every command and its reply, sequence numbers, retransmission and duplicates, heartbeats
-// and the watchdog, bad frames, errors). One result per requirement; requirements that
-// need a robot that can move are marked so and skipped on a bench.
+// checks each requirement of protocol/README.md (2.0) in turn (commands before HELLO,
+// version refusal in the HELLO's framing, the handshake and its session, every command and
+// its reply matched by command number, sequence and command numbers, retransmission and
+// duplicates, a command sent again under its number, heartbeats and the watchdog, STOP
+// during a move or a sweep, bad frames, errors, a second server and a takeover). One
+// result per requirement; requirements that need a robot that can move are marked so and
+// skipped on a bench.
 
 #include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "common/byte_stream.h"
 #include "common/clock.h"
+#include "common/result.h"
 
 namespace nxtmap::conformance {
 
@@ -32,8 +39,16 @@ struct ConformanceOptions {
   std::chrono::milliseconds reply_timeout{5000};
   // Each wait for the end of a move or a sweep.
   std::chrono::milliseconds motion_timeout{60000};
-  // The watchdog period the robot is expected to keep (README section 6: about 1.5 s).
-  std::chrono::milliseconds watchdog{1500};
+  // The watchdog period the robot is expected to keep (README section 6: 1.0 s).
+  std::chrono::milliseconds watchdog{1000};
+  // The shared token (README section 7.4) as the token file holds it; empty: none.
+  std::string token;
+  // The session id of the suite's HELLO; 0: one drawn from the clock, so that a robot does
+  // not take a new run of the suite for a reconnect of the last.
+  std::uint32_t session_id = 0;
+  // Opens another connection to the robot's endpoint (TCP): the checks of a second server
+  // and of a takeover need it; unset, they are skipped.
+  std::function<Result<std::unique_ptr<ByteStream>>()> open_another;
 };
 
 struct ConformanceReport {

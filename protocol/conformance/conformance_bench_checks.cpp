@@ -1,7 +1,8 @@
 // The conformance checks of the bench commands a robot answers without moving
-// (protocol/README.md sections 8 and 9): the handshake, GET_POSE, SET_POSE, READING, STOP,
-// a refused SWEEP_REQUEST and a refused MOVE_TO; and the table of every bench check in the
-// order they run, the link checks (conformance_link_checks.cpp) among them.
+// (protocol/README.md sections 8 and 9): GET_POSE, SET_POSE, READING, STOP, a refused
+// SWEEP_REQUEST and a refused MOVE_TO; and the table of every bench check in the order they
+// run, the link checks (conformance_link_checks.cpp) and the check of a command sent again
+// under its number (conformance_stop_checks.cpp) among them.
 
 #include <cmath>
 #include <string>
@@ -10,33 +11,13 @@
 #include "protocol/conformance/conformance_bench_pose.h"
 #include "protocol/conformance/conformance_checks.h"
 #include "protocol/conformance/conformance_link_checks.h"
+#include "protocol/conformance/conformance_stop_checks.h"
 
 namespace nxtmap::conformance::checks {
 namespace {
 
 using protocol::Message;
 using protocol::MessageType;
-
-Outcome Handshake(Suite& s) {
-  const protocol::Hello hello{protocol::kProtocolMajor, protocol::kProtocolMinor,
-                              "nxtmap-conformance"};
-  Result<Message> reply = s.probe.Ask(hello, MessageType::kHelloAck, s.options.reply_timeout);
-  if (!reply) return Fail(reply.error().message);
-  const auto& ack = std::get<protocol::HelloAck>(*reply);
-  if (ack.major != protocol::kProtocolMajor) {
-    return Fail("HELLO_ACK of major version " + std::to_string(ack.major));
-  }
-  if (ack.name.empty()) return Fail("HELLO_ACK without a robot name");
-  const protocol::Capabilities& c = ack.capabilities;
-  if (!(c.wheel_diameter_m > 0 && c.track_width_m > 0 && c.sonar_range_m > 0 &&
-        c.sonar_half_angle_rad > 0 && c.sonar_half_angle_rad < kPi / 2 && c.max_sweep_count >= 1)) {
-    return Fail("implausible capabilities (a zero wheel, track, sonar range or sweep count)");
-  }
-  s.hello_ack = ack;
-  return Pass("HELLO_ACK " + std::to_string(ack.major) + "." + std::to_string(ack.minor) +
-              " from '" + ack.name + "', " + (c.can_move ? "can move" : "cannot move") +
-              ", max sweep " + std::to_string(c.max_sweep_count));
-}
 
 Outcome GetPose(Suite& s) {
   Result<Pose2> pose = AskPose(s);
@@ -115,10 +96,6 @@ Outcome MoveRefused(Suite& s) {
 }
 
 constexpr CheckDef kBenchChecks[] = {
-    {"version-refusal", "a HELLO of another major version is refused with ERROR version mismatch",
-     false, VersionRefusal},
-    {"handshake", "HELLO 1.0 is answered by HELLO_ACK 1.x with a name and capabilities", false,
-     Handshake},
     {"ack", "a reliable command is acknowledged at once by an ACK (HAS_ACK, ack = its seq)", false,
      Acknowledgement},
     {"get-pose", "GET_POSE is answered by POSE_REPORT", false, GetPose},
@@ -132,20 +109,25 @@ constexpr CheckDef kBenchChecks[] = {
      false, RobotRetransmits},
     {"duplicates", "a command sent twice with the same seq is acknowledged twice and executed once",
      false, Duplicates},
+    {"same-number",
+     "a command sent again as a new frame under the same command number is executed once and "
+     "its reply sent again",
+     false, SameNumber},
     {"bad-frames",
      "garbage, bad CRCs, truncated, overlong, reserved-flag and other-version frames are "
      "ignored without losing the next good frame",
      false, BadFrames},
     {"unknown-type", "a reliable frame of an unknown type is acknowledged, and the link goes on",
      false, UnknownType},
-    {"bad-payload", "a command whose payload does not decode is acknowledged, not executed", false,
-     BadPayload},
-    {"bad-argument", "a SWEEP_REQUEST over the robot's max sweep count is refused with ERROR",
+    {"bad-payload",
+     "a command whose payload does not decode is acknowledged, not executed, not answered",
+     false, BadPayload},
+    {"bad-argument",
+     "a SWEEP_REQUEST over the robot's max sweep count is refused with ERROR bad argument",
      false, BadArgument},
     {"move-refused", "a robot that cannot move refuses MOVE_TO with ERROR not supported", false,
      MoveRefused, /*bench_rig_only=*/true},
-    {"heartbeat", "an idle robot sends best-effort HEARTBEATs about every second", false,
-     Heartbeats},
+    {"heartbeat", "an idle robot sends best-effort HEARTBEATs every 250 ms", false, Heartbeats},
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "protocol/hello_proof.h"
 #include "protocol/messages.h"
 #include "protocol/conformance/conformance.h"
 #include "protocol/conformance/conformance_probe.h"
@@ -16,6 +17,8 @@ struct Suite {
   Probe& probe;
   const ConformanceOptions& options;
   std::optional<protocol::HelloAck> hello_ack;  // set by the handshake check
+  protocol::Hello hello;                        // the suite's HELLO (session id, nonce, proof)
+  std::optional<protocol::TokenKey> key;        // with options.token
 };
 
 struct Outcome {
@@ -37,14 +40,27 @@ struct CheckDef {
   bool bench_rig_only = false;
 };
 
-// In the order they run: the handshake first, the motion checks after the bench checks,
-// the sequence-number audit of the whole run last.
+// In the order they run: the checks before and of the handshake first, the bench checks,
+// the motion checks, the audits of the robot's sequence and command numbers, and last the
+// checks that open other connections (the takeover ends the first one).
+std::span<const CheckDef> HandshakeChecks();
 std::span<const CheckDef> BenchChecks();
 std::span<const CheckDef> MotionChecks();
 std::span<const CheckDef> FinalChecks();
+std::span<const CheckDef> ConnectionChecks();
 
 // Shared helpers.
 Result<Pose2> AskPose(Suite& suite);
+// The suite's HELLO on this connection, with a fresh nonce and its proof.
+protocol::Hello MakeHello(Suite& suite);
+// Collects a sweep's SWEEP_READINGS frames for command `number` until `total` readings
+// (the first frame's total) have come; an error names the frame that was wrong.
+struct SweepReply {
+  int total = 0;
+  int frames = 0;
+  std::vector<SonarReading> readings;
+};
+Result<SweepReply> CollectSweep(Suite& suite, protocol::CommandId number, Duration timeout);
 bool PosesMatch(const Pose2& a, const Pose2& b, double tolerance_m, double tolerance_rad);
 // "27.4 s"
 std::string Seconds(Duration d);

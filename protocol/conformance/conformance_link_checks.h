@@ -1,14 +1,13 @@
 #pragma once
 // Internal to the conformance suite: the checks of the link itself (conformance_link_checks.cpp),
 // which the bench checks' table runs among the command checks (conformance_bench_checks.cpp).
-// The sequence-number audit that ends a run is FinalChecks() (conformance_checks.h).
+// The audits of the robot's sequence and command numbers that end a run are FinalChecks()
+// (conformance_checks.h).
 
 #include "protocol/conformance/conformance_checks.h"
 
 namespace nxtmap::conformance::checks {
 
-// A HELLO of another major version is refused with ERROR version mismatch.
-Outcome VersionRefusal(Suite& s);
 // A reliable command is acknowledged at once by one well-formed ACK.
 Outcome Acknowledgement(Suite& s);
 // A reply left unacknowledged is sent again (same seq, IS_RETRANSMIT) until acknowledged.
@@ -19,9 +18,9 @@ Outcome Duplicates(Suite& s);
 Outcome BadFrames(Suite& s);
 // A reliable frame of an unknown type is acknowledged, and the link goes on.
 Outcome UnknownType(Suite& s);
-// A command whose payload does not decode is acknowledged, not executed.
+// A command whose payload does not decode is acknowledged, not executed, not answered.
 Outcome BadPayload(Suite& s);
-// An idle robot sends best-effort HEARTBEATs about every second.
+// An idle robot sends best-effort HEARTBEATs every 250 ms.
 Outcome Heartbeats(Suite& s);
 
 }  // namespace nxtmap::conformance::checks

@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "common/clock.h"
@@ -40,7 +42,21 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ms", watchdog_ms, "the robot's watchdog period the suite expects (ms)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  std::string token_file;
+  app.add_option("--token-file", token_file,
+                 "the shared token the robot was given (protocol/README.md section 7.4)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
+  if (!token_file.empty()) {
+    std::ifstream in(token_file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    options.token = text.str();
+    if (options.token.find_last_not_of(" \t\r\n\v\f") == std::string::npos) {
+      std::cerr << "nxtmap-conformance: --token-file " << token_file << ": the token is empty\n";
+      return 2;
+    }
+  }
   options.reply_timeout = std::chrono::milliseconds(timeout_ms);
   options.motion_timeout = std::chrono::milliseconds(motion_timeout_ms);
   options.watchdog = std::chrono::milliseconds(watchdog_ms);
@@ -55,6 +71,13 @@ int main(int argc, char** argv) {
     std::cerr << "nxtmap-conformance: --robot " << robot_uri << ": " << stream.error().ToString()
               << "\n";
     return 2;
+  }
+  // A second connection for the checks of another server and of a takeover (TCP only: a
+  // serial line or an RFCOMM channel has room for one).
+  if (uri->kind == transport::EndpointKind::kTcp) {
+    options.open_another = [endpoint = *uri] {
+      return transport::Open(endpoint, std::chrono::seconds(5));
+    };
   }
   std::cout << "nxtmap-conformance: robot at " << (*stream)->Describe() << std::endl;
   SteadyClock clock;

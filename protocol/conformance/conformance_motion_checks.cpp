@@ -1,5 +1,6 @@
-// The conformance checks that need a robot that can move (protocol/README.md section 9:
-// MOVE_TO, SWEEP_REQUEST, STOP during a move; section 6: the watchdog). Each starts from
+// The conformance checks that need a robot that can move (protocol/README.md sections 8
+// and 9: MOVE_TO, SWEEP_REQUEST; STOP during a move or a sweep and a command sent again
+// while it runs, conformance_stop_checks.cpp; section 6: the watchdog). Each starts from
 // the pose the robot reports and the moves are short (a sweep turns back, a stopped move
 // that got far returns), so a robot at the centre of a 1.6 m arena stays clear of the
 // walls until the last check drives into one on purpose.
@@ -11,6 +12,7 @@
 #include "common/angle.h"
 #include "common/duration_text.h"
 #include "protocol/conformance/conformance_checks.h"
+#include "protocol/conformance/conformance_stop_checks.h"
 
 namespace nxtmap::conformance::checks {
 namespace {
@@ -35,6 +37,7 @@ std::string Metres(double m) {
 }
 
 Result<protocol::MoveResult> MoveTo(Suite& s, const Pose2& target) {
+  // Numbered by the probe; its reply matched by that number.
   Result<Message> reply =
       s.probe.Ask(protocol::MoveTo{target}, MessageType::kMoveResult, s.options.motion_timeout);
   if (!reply) return reply.error();
@@ -67,36 +70,24 @@ Outcome MoveToArrives(Suite& s) {
 Outcome Sweep(Suite& s) {
   Result<Pose2> start = AskPose(s);
   if (!start) return Fail(start.error().message);
-  const protocol::SweepRequest request{kSweepReadings,
-                                       kSweepStepRad};
+  const protocol::SweepRequest request{kSweepReadings, kSweepStepRad};
   const TimePoint asked_at = s.probe.link().clock().Now();
-  Result<std::uint8_t> seq = s.probe.Command(request);
-  if (!seq) return Fail(seq.error().message);
-  std::vector<SonarReading> readings;
-  int frames = 0;
-  while (static_cast<int>(readings.size()) < request.count) {
-    Result<Message> got = s.probe.Expect(MessageType::kSweepReadings, s.options.motion_timeout);
-    if (!got) {
-      return Fail("after " + std::to_string(readings.size()) + " readings: " + got.error().message);
-    }
-    const auto& part = std::get<protocol::SweepReadings>(*got);
-    ++frames;
-    if (part.total != request.count || part.first_index != static_cast<int>(readings.size())) {
-      return Fail("SWEEP_READINGS frame " + std::to_string(frames) + ": first " +
-                  std::to_string(part.first_index) + ", total " + std::to_string(part.total) +
-                  " (expected first " + std::to_string(readings.size()) + ", total " +
-                  std::to_string(request.count) + ")");
-    }
-    if (part.readings.empty()) return Fail("an empty SWEEP_READINGS frame inside a sweep");
-    readings.insert(readings.end(), part.readings.begin(), part.readings.end());
-  }
+  Result<SentCommand> sent = s.probe.Command(request);
+  if (!sent) return Fail(sent.error().message);
+  Result<SweepReply> sweep = CollectSweep(s, sent->number, s.options.motion_timeout);
+  if (!sweep) return Fail(sweep.error().message);
   // The robot's time for the sweep, as a server sees it: request sent to last frame read.
   const Duration took = s.probe.link().clock().Now() - asked_at;
-  const int expected_frames = (request.count + 2) / 3;
-  if (frames != expected_frames) {
-    return Fail(std::to_string(frames) + " SWEEP_READINGS frames, expected " +
-                std::to_string(expected_frames));
+  if (sweep->total != request.count) {
+    return Fail("SWEEP_READINGS total " + std::to_string(sweep->total) + " for a count of " +
+                std::to_string(request.count));
   }
+  const int expected_frames = (request.count + 1) / 2;  // README section 9.2
+  if (sweep->frames != expected_frames) {
+    return Fail(std::to_string(sweep->frames) + " SWEEP_READINGS frames, expected " +
+                std::to_string(expected_frames) + " (two readings a frame)");
+  }
+  const std::vector<SonarReading>& readings = sweep->readings;
   for (int i = 0; i < request.count; ++i) {
     const SonarReading& r = readings[static_cast<std::size_t>(i)];
     const double heading = start->theta + i * request.step_rad;
@@ -111,10 +102,27 @@ Outcome Sweep(Suite& s) {
     }
     if (!std::isfinite(r.bearing_rad))
       return Fail("reading " + std::to_string(i) + ": bad bearing");
+    // README section 8: the robot's clock in ms, wrapping; 0 when it has none.
+    const double before = i > 0 ? readings[static_cast<std::size_t>(i - 1)].robot_time_s : 0;
+    if (i > 0 && r.robot_time_s != 0 && before != 0) {
+      const auto ms = [](double t) { return static_cast<std::uint32_t>(std::llround(t * 1000)); };
+      const auto step = static_cast<std::int32_t>(ms(r.robot_time_s) - ms(before));
+      if (step < 0) return Fail("reading " + std::to_string(i) + ": the robot's clock went back");
+    }
   }
-  // A sweep of 0 is one frame with no readings (README section 9).
-  Result<Message> empty = s.probe.Ask(protocol::SweepRequest{0, request.step_rad},
-                                      MessageType::kSweepReadings, s.options.reply_timeout);
+  // README section 8.2: after the last reading the robot stays at its heading.
+  Result<Pose2> after = AskPose(s);
+  if (!after) return Fail(after.error().message);
+  const double last_heading = start->theta + (request.count - 1) * request.step_rad;
+  if (std::abs(AngleDiff(after->theta, last_heading)) > kSweepHeadingToleranceRad) {
+    return Fail("after the sweep the robot faces " + std::to_string(RadToDeg(after->theta)) +
+                " deg, not the last reading's " +
+                std::to_string(RadToDeg(NormaliseAngle(last_heading))) + " (no turn back)");
+  }
+  // A sweep of 0 is one frame with no readings (README section 8.2).
+  Result<SentCommand> zero = s.probe.Command(protocol::SweepRequest{0, request.step_rad});
+  if (!zero) return Fail("SWEEP_REQUEST of 0: " + zero.error().message);
+  Result<Message> empty = s.probe.Expect(MessageType::kSweepReadings, s.options.reply_timeout);
   if (!empty) return Fail("SWEEP_REQUEST of 0: " + empty.error().message);
   const auto& none = std::get<protocol::SweepReadings>(*empty);
   if (none.total != 0 || !none.readings.empty()) {
@@ -128,60 +136,16 @@ Outcome Sweep(Suite& s) {
     echoes += r.range_m ? 1 : 0;
     failed += r.failed ? 1 : 0;
   }
-  return Pass("23 readings in 8 frames in " + Seconds(took) + ", 15 deg apart in place (" +
+  return Pass("23 readings in 12 frames in " + Seconds(took) + ", 15 deg apart in place (" +
               std::to_string(echoes) + " echoes, " + std::to_string(failed) +
-              " failed); a sweep of 0 is one empty frame");
-}
-
-Outcome StopDuringMove(Suite& s) {
-  Result<Pose2> start = AskPose(s);
-  if (!start) return Fail(start.error().message);
-  const Pose2 target = Compose(*start, MakePose(0.3, 0.0, 0.0));
-  Result<std::uint8_t> move = s.probe.Command(protocol::MoveTo{target});
-  if (!move) return Fail(move.error().message);
-  Result<std::uint8_t> stop = s.probe.Command(protocol::Stop{});
-  if (!stop) return Fail(stop.error().message);
-  std::optional<protocol::MoveResult> result;
-  std::optional<Pose2> stopped_at;
-  while (!result || !stopped_at) {
-    Result<Message> got =
-        s.probe.NextReply(s.options.motion_timeout, "MOVE_RESULT and POSE_REPORT");
-    if (!got) return Fail(got.error().message);
-    if (const auto* r = std::get_if<protocol::MoveResult>(&*got); r && !result) {
-      result = *r;
-    } else if (const auto* p = std::get_if<protocol::PoseReport>(&*got); p && !stopped_at) {
-      stopped_at = p->odom_pose;
-    } else {
-      return Fail("unexpected " + Describe(*got) + " after MOVE_TO and STOP");
-    }
-  }
-  Result<Pose2> a = AskPose(s);
-  if (!a) return Fail(a.error().message);
-  if (Result<std::vector<RawFrame>> wait = s.probe.Listen(300ms); !wait) {
-    return Fail(wait.error().message);
-  }
-  Result<Pose2> b = AskPose(s);
-  if (!b) return Fail(b.error().message);
-  if (!PosesMatch(*a, *b, kStillToleranceM, kStillToleranceRad)) {
-    return Fail("still moving after STOP: " + Describe(*a) + " then " + Describe(*b));
-  }
-  const double driven = Distance(*start, result->odom_pose);
-  if (driven > 0.05) {
-    Result<protocol::MoveResult> back = MoveTo(s, *start);
-    if (!back) return Fail("moving back: " + back.error().message);
-  }
-  if (result->outcome == protocol::MoveOutcome::kArrived) {
-    return Pass("the move had ended before the STOP came; POSE_REPORT, and still after");
-  }
-  return Pass("MOVE_RESULT blocked after " + Metres(driven) +
-              " of 0.3 m, POSE_REPORT, and still 300 ms later");
+              " failed), staying at the last heading; a sweep of 0 is one empty frame");
 }
 
 Outcome Watchdog(Suite& s) {
   Result<Pose2> start = AskPose(s);
   if (!start) return Fail(start.error().message);
   const Pose2 target = Compose(*start, MakePose(1.0, 0.0, 0.0));
-  Result<std::uint8_t> move = s.probe.Command(protocol::MoveTo{target});
+  Result<SentCommand> move = s.probe.Command(protocol::MoveTo{target});
   if (!move) return Fail(move.error().message);
   RawLink& link = s.probe.link();
   const TimePoint silent_from = link.clock().Now();
@@ -204,13 +168,14 @@ Outcome Watchdog(Suite& s) {
     }
   }
   // Speak again: the reply comes now if it was held back while we were silent.
-  Result<std::uint8_t> ask = s.probe.Command(protocol::GetPose{});
+  Result<SentCommand> ask = s.probe.Command(protocol::GetPose{});
   if (!ask) return Fail("after the silence: " + ask.error().message);
   std::optional<protocol::MoveResult> result;
   std::optional<Pose2> a;
   while (!result || !a) {
-    Result<Message> got =
-        s.probe.NextReply(s.options.motion_timeout, "MOVE_RESULT and POSE_REPORT");
+    Result<Message> got = s.probe.NextReplyOf({move->number, ask->number},
+                                              s.options.motion_timeout,
+                                              "MOVE_RESULT and POSE_REPORT");
     if (!got) return Fail("after the silence: " + got.error().message);
     if (const auto* r = std::get_if<protocol::MoveResult>(&*got); r && !result) {
       result = *r;
@@ -244,7 +209,11 @@ Outcome Watchdog(Suite& s) {
   if (result->outcome == protocol::MoveOutcome::kArrived) {
     return Fail("the robot drove on to the target through " + silence + " of silence");
   }
-  return Pass("motors stopped after " + Metres(driven) + " of 1 m: MOVE_RESULT blocked " +
+  if (result->outcome != protocol::MoveOutcome::kWatchdog) {
+    return Fail("motors stopped after " + Metres(driven) + " of 1 m, but the move was "
+                "answered " + protocol::ToString(result->outcome) + ", not watchdog (3)");
+  }
+  return Pass("motors stopped after " + Metres(driven) + " of 1 m: MOVE_RESULT watchdog " +
               (result_frame ? "after " + MillisText(result_frame->at - silent_from) + " of silence"
                             : std::string("when the server spoke again")));
 }
@@ -274,13 +243,25 @@ constexpr CheckDef kMotionChecks[] = {
     {"move-to", "MOVE_TO is driven as rotate-translate-rotate and answered by MOVE_RESULT arrived",
      true, MoveToArrives},
     {"sweep",
-     "SWEEP_REQUEST 23 x 15 deg is answered by 8 SWEEP_READINGS frames, turning in place by "
-     "the step",
+     "SWEEP_REQUEST 23 x 15 deg is answered by 12 SWEEP_READINGS frames, turning in place by "
+     "the step and staying at the last heading",
      true, Sweep},
-    {"stop-move", "STOP during a move ends it: MOVE_RESULT and POSE_REPORT, then standing still",
+    {"stop-move",
+     "STOP during a move: MOVE_RESULT stopped (2), then POSE_REPORT, in that order, then "
+     "standing still",
      true, StopDuringMove},
-    {"watchdog", "a robot whose server falls silent stops its motors after about 1.5 s", true,
-     Watchdog},
+    {"stop-sweep",
+     "STOP during a sweep: SWEEP_READINGS of the readings taken (total < count), then "
+     "POSE_REPORT, in that order",
+     true, StopDuringSweep},
+    {"repeat-while-running",
+     "a MOVE_TO sent again under its number while it runs is not executed again: one "
+     "MOVE_RESULT when it ends",
+     true, RepeatWhileRunning},
+    {"watchdog",
+     "a robot whose server falls silent for 1 s stops its motors; the move is answered "
+     "MOVE_RESULT watchdog (3)",
+     true, Watchdog},
     {"blocked-move",
      "a MOVE_TO into an obstacle stops short of it, answered by MOVE_RESULT blocked (needs an "
      "obstacle within 2 m ahead)",

@@ -42,10 +42,9 @@ Status RawLink::Resend(const protocol::Message& message, std::uint8_t seq) {
   return SendFrame(header, protocol::Encode(message));
 }
 
-Status RawLink::SendAck(std::uint8_t seq) {
-  const FrameHeader header{protocol::kProtocolMajor,
-                           static_cast<std::uint8_t>(protocol::MessageType::kAck), TakeSeq(), seq,
-                           protocol::kFlagHasAck};
+Status RawLink::SendAck(std::uint8_t seq, std::uint8_t version) {
+  const FrameHeader header{version, static_cast<std::uint8_t>(protocol::MessageType::kAck),
+                           TakeSeq(), seq, protocol::kFlagHasAck};
   return SendFrame(header, {});
 }
 
@@ -121,7 +120,7 @@ Result<std::optional<RawFrame>> RawLink::Read(Duration timeout) {
         have_reliable_ = true;
         last_reliable_seq_ = raw.header.seq;
         if (auto_ack_) {
-          if (Status s = SendAck(raw.header.seq); !s) return s.error();
+          if (Status s = SendAck(raw.header.seq, raw.header.version); !s) return s.error();
         }
       }
       ready_.push_back(std::move(raw));

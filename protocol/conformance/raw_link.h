@@ -56,20 +56,21 @@ class RawLink {
   Result<std::uint8_t> Send(const protocol::Message& message);
   // Sends `message` again with the same `seq` and IS_RETRANSMIT.
   Status Resend(const protocol::Message& message, std::uint8_t seq);
-  // Acknowledges the robot's frame `seq`.
-  Status SendAck(std::uint8_t seq);
+  // Acknowledges the robot's frame `seq` in the framing of `version` (README section 7.2:
+  // a version-1 frame is acknowledged by a version-1 ACK).
+  Status SendAck(std::uint8_t seq, std::uint8_t version = protocol::kProtocolMajor);
   // Takes a new seq without sending (so a dropped frame's seq is not reused).
   std::uint8_t TakeSeq() { return next_seq_++; }
 
   // The next valid frame within `timeout`, nullopt when none came. With auto_ack, every
-  // reliable frame read is acknowledged at once (as a server must).
+  // reliable frame read is acknowledged at once (as a server must), in its own framing.
   Result<std::optional<RawFrame>> Read(Duration timeout);
 
   void set_auto_ack(bool on) { auto_ack_ = on; }
   // While on (the default), Read sends a HEARTBEAT when nothing was sent for
   // kHeartbeatInterval, as a server's link does; off to play a silent server.
   void set_heartbeats(bool on) { heartbeats_ = on; }
-  static constexpr Duration kHeartbeatInterval = std::chrono::seconds(1);
+  static constexpr Duration kHeartbeatInterval = std::chrono::milliseconds(250);
   const SeqAudit& audit() const { return audit_; }
   const protocol::FrameParserCounters& parser_counters() const { return parser_.counters(); }
   Clock& clock() { return clock_; }
