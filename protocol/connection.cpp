@@ -89,7 +89,8 @@ struct Connection::Impl {
     monitor.OnValidFrame(now);
     const FrameHeader& h = frame.header;
     peer_version = h.version;
-    if (h.has_ack()) sender.OnAck(h.ack, now);
+    // A version-1 ACK acknowledges only a frame sent in version-1 framing (a refusal).
+    if (h.has_ack() && (h.version != 1 || in_flight_version == 1)) sender.OnAck(h.ack, now);
     const SeqOrder order = tracker.Observe(h.seq);
 
     const std::optional<MessageType> type = ToMessageType(h.type);
@@ -161,10 +162,11 @@ struct Connection::Impl {
 
   Status SendReliable(const Message& message, const SendOptions& o) {
     if (Status s = CheckEncodable(message); !s.ok()) return s;
-    const std::vector<std::uint8_t> payload = Encode(message);
     const MessageType type = TypeOf(message);
     const FrameHeader header = NewHeader(type, kFlagAckRequested);
+    const std::vector<std::uint8_t> payload = PayloadFor(header, message);
     if (Status s = WriteFrame(header, payload); !s.ok()) return s;
+    in_flight_version = header.version;
     sender.Start(header.seq, clock.Now());
     const auto give_up = [&](TimePoint now, const std::string& why) {
       sender.Abandon();
@@ -213,7 +215,13 @@ struct Connection::Impl {
 
   Status SendBestEffort(const Message& message) {
     if (Status s = CheckEncodable(message); !s.ok()) return s;
-    return WriteFrame(NewHeader(TypeOf(message), 0), Encode(message));
+    const FrameHeader header = NewHeader(TypeOf(message), 0);
+    return WriteFrame(header, PayloadFor(header, message));
+  }
+
+  // A refusal to a version-1 peer in the layout it can read (codec.h EncodeV1).
+  static std::vector<std::uint8_t> PayloadFor(const FrameHeader& header, const Message& message) {
+    return header.version == 1 ? EncodeV1(message) : Encode(message);
   }
 
   Result<std::optional<Message>> Receive(Duration timeout) {
@@ -242,6 +250,7 @@ struct Connection::Impl {
   LinkMonitor monitor;
   std::uint8_t next_seq = 0;
   std::uint8_t peer_version = kProtocolMajor;
+  std::uint8_t in_flight_version = kProtocolMajor;
   std::deque<Message> inbox;
   LinkStats stats;
   FrameTap tap;

@@ -125,6 +125,7 @@ void CommandLoop::KeepMoving() {
   // Errors end the motion with their own reply (queued); the send goes on.
   (void)AdvanceMotion();
   (void)CheckWatchdog();
+  if (wait_hook_) wait_hook_();
   keeping_moving_ = false;
 }
 

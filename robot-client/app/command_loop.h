@@ -122,6 +122,10 @@ class CommandLoop {
   // acknowledged stay, for the next connection of the same session.
   void Detach();
   bool attached() const { return connection_ != nullptr; }
+  // Called while a reply waits for its acknowledgement (the host watches its listener
+  // meanwhile: a takeover must not wait for a send to a dead link to give up). It must not
+  // call into the loop, but it may close the attached connection's stream.
+  void SetWaitHook(std::function<void()> hook) { wait_hook_ = std::move(hook); }
 
   // One iteration: the handshake while none has succeeded, else at most one delivered
   // message handled, one step of the motion in progress, the watchdog checked, the replies
@@ -241,6 +245,7 @@ class CommandLoop {
   std::function<void(std::function<void()>)> set_busy_hook_;
   std::function<Result<int>()> battery_mv_;
   std::function<Status()> brake_now_;
+  std::function<void()> wait_hook_;
   TimePoint next_battery_report_;
 };
 

@@ -45,11 +45,15 @@ class CommandLoopTest : public ::testing::Test {
     });
   }
 
-  void TearDown() override {
+  // Ends the robot's thread (its loop's destructor included): before any hardware the
+  // test body owns goes.
+  void StopRobot() {
     stop_.store(true);
     server_end_->Close();
     if (robot_thread_.joinable()) robot_thread_.join();
   }
+
+  void TearDown() override { StopRobot(); }
 
   protocol::HelloAck Handshake() {
     Result<protocol::HelloAck> ack = protocol::Handshake(server_, {2, 0, "test"}, kTimeout);
@@ -328,6 +332,7 @@ TEST_F(CommandLoopTest, TheLinkIsServedWhileTheHardwareBlocks) {
   EXPECT_EQ(server_.state(), protocol::LinkState::kConnected);
   // The loop is alive and answers at once afterwards.
   Ask(protocol::GetPose{}, MessageType::kPoseReport);
+  StopRobot();  // before `slow` goes
 }
 
 
@@ -368,6 +373,7 @@ TEST_F(CommandLoopTest, TheWatchdogBrakesInsideALongStep) {
   ASSERT_TRUE(std::holds_alternative<protocol::SweepReadings>(first));
   EXPECT_EQ(std::get<protocol::SweepReadings>(first).total, 1);
   EXPECT_TRUE(std::holds_alternative<protocol::PoseReport>(Next()));
+  StopRobot();  // before `slow` goes
 }
 
 }  // namespace

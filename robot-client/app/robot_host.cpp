@@ -11,7 +11,7 @@ namespace nxtmap::robot {
 namespace {
 
 // How long a refused second client is given to read its refusal before it is closed.
-constexpr Duration kRefusalLinger = std::chrono::seconds(2);
+constexpr Duration kRefusalLinger = std::chrono::milliseconds(200);
 // How often the listener is looked at for a second client while one is served.
 constexpr Duration kSecondClientPoll = std::chrono::milliseconds(100);
 
@@ -63,12 +63,10 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
     takeover_hello.reset();
     std::list<Intruder> intruders;
     TimePoint next_look = link_clock.Now();
-    Status over;
-    while (!stop.load() && !taken_over) {
-      over = loop.Step();
-      LogWatchdog(loop, watchdog_stops, log);
-      if (!over) break;
-      if (!source.accepts_many() || link_clock.Now() < next_look) continue;
+    // A second client: refused, or (the served session's HELLO) the new link of the session,
+    // which ends this connection, also in the middle of a send to it.
+    const auto watch_listener = [&] {
+      if (!source.accepts_many() || taken_over || link_clock.Now() < next_look) return;
       next_look = link_clock.Now() + kSecondClientPoll;
       Result<std::unique_ptr<ByteStream>> other = source.Next(Duration::zero());
       if (other && *other) {
@@ -93,7 +91,9 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
               takeover_hello = *hello;
               taken_over = std::move(it->stream);
               it->connection.reset();
-              break;
+              intruders.erase(it);
+              stream->Close();  // a send under way to the old link ends at once
+              return;
             }
             // Best-effort, so that the served session never waits on a stranger; sent again
             // for each HELLO it retries until it is closed.
@@ -113,7 +113,16 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
           ++it;
         }
       }
+    };
+    loop.SetWaitHook(watch_listener);
+    Status over;
+    while (!stop.load() && !taken_over) {
+      over = loop.Step();
+      LogWatchdog(loop, watchdog_stops, log);
+      if (!over) break;
+      watch_listener();
     }
+    loop.SetWaitHook(nullptr);
     for (Intruder& i : intruders) {
       if (i.stream) i.stream->Close();
     }

@@ -31,7 +31,7 @@ using protocol::Message;
 
 TEST(ConformanceTest, PassesInFullAgainstTheSimulatedRobot) {
   std::string log;
-  // Robot time at 3x real time: fast, yet a 1 m move outlasts the watchdog's 1.5 s, so
+  // Robot time at 3x real time: fast, yet a 1 m move outlasts the watchdog's 1 s, so
   // the watchdog requirement is really exercised.
   const ConformanceReport report = RunAgainstRobot({"--driver", "sim", "--speed", "3"}, log);
   ExpectFullPass(report, log);
@@ -68,6 +68,7 @@ struct BrokenRobot {
       if (frame.repeat && !executes_duplicates) continue;
       std::optional<Message> reply = Answer(*frame.message, pose);
       if (!reply) continue;
+      reply = protocol::WithCommand(*reply, protocol::CommandOf(*frame.message));
       if (reuses_seq) {
         const protocol::MessageType type = protocol::TypeOf(*reply);
         const protocol::FrameHeader h{protocol::kProtocolMajor, static_cast<std::uint8_t>(type), 7,
@@ -82,10 +83,11 @@ struct BrokenRobot {
   static std::optional<Message> Answer(const Message& m, Pose2& pose) {
     using protocol::ErrorKind;
     if (const auto* hello = std::get_if<protocol::Hello>(&m)) {
-      if (hello->major != 1) {
-        return protocol::ErrorMessage{ErrorKind::kVersionMismatch, "robot speaks 1.0"};
+      if (hello->major != protocol::kProtocolMajor) {
+        return protocol::ErrorMessage{ErrorKind::kVersionMismatch, "robot speaks 2.0"};
       }
       protocol::HelloAck ack;
+      ack.session_id = hello->session_id;
       ack.name = "broken";
       ack.capabilities.can_move = false;
       return ack;

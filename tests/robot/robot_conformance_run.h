@@ -38,15 +38,17 @@ inline ConformanceReport RunAgainstRobot(std::vector<std::string> args, std::str
     ADD_FAILURE() << "nxtmap-robot did not start: " << robot.output();
     return {};
   }
-  Result<std::unique_ptr<ByteStream>> stream =
-      transport::ConnectTcp("127.0.0.1", static_cast<std::uint16_t>(std::stoi(*port)), 5s);
+  const auto port_number = static_cast<std::uint16_t>(std::stoi(*port));
+  Result<std::unique_ptr<ByteStream>> stream = transport::ConnectTcp("127.0.0.1", port_number, 5s);
   if (!stream.ok()) {
     ADD_FAILURE() << stream.error().ToString();
     return {};
   }
   SteadyClock clock;
   std::ostringstream out;
-  ConformanceReport report = RunConformance(**stream, clock, ConformanceOptions{}, &out);
+  ConformanceOptions options;
+  options.open_another = [port_number] { return transport::ConnectTcp("127.0.0.1", port_number, 5s); };
+  ConformanceReport report = RunConformance(**stream, clock, options, &out);
   log = out.str();
   if (watchdog_line) *watchdog_line = robot.WaitForLine(R"((watchdog: .*))", 2s);
   return report;
