@@ -11,6 +11,17 @@ AreaRect ExplorationRegion(const ExploreOptions& options) {
   return region;
 }
 
+double NodesPerHalfSide(double half_extent_m, double spacing_m) {
+  constexpr double kSlack = 1e-9;
+  return std::floor(half_extent_m / spacing_m + kSlack);
+}
+
+double SearchNodeCount(const ExploreOptions& options) {
+  const AreaRect region = ExplorationRegion(options);
+  return (2.0 * NodesPerHalfSide(0.5 * region.width_m, options.spacing_m) + 1.0) *
+         (2.0 * NodesPerHalfSide(0.5 * region.height_m, options.spacing_m) + 1.0);
+}
+
 Status ValidateExploreOptions(const ExploreOptions& options) {
   if (!std::isfinite(options.area.centre.x) || !std::isfinite(options.area.centre.y)) {
     return InvalidArgument("area centre must be finite");

@@ -36,6 +36,14 @@ struct ExploreOptions {
 // when the border is too wide (ValidateExploreOptions refuses that).
 AreaRect ExplorationRegion(const ExploreOptions& options);
 
+// How many whole spacings fit between the centre and the edge of a region of half width
+// `half_extent_m` (SearchNodes places that many nodes on each side of the centre). The
+// small slack keeps a node that sits exactly on the edge despite rounding. A double, so
+// that any spacing gives a finite count.
+double NodesPerHalfSide(double half_extent_m, double spacing_m);
+// How many search nodes `options` places (SearchNodes), without placing them.
+double SearchNodeCount(const ExploreOptions& options);
+
 // Ok when `options` can place nodes; otherwise kInvalidArgument saying what is wrong
 // ("spacing_m must be > 0").
 // The config loader reports it with the key path; SearchNodes checks it.

@@ -8,12 +8,11 @@
 namespace nxtmap {
 namespace {
 
-// How many whole spacings fit between the centre and the edge of the region. The small
-// slack keeps a node that sits exactly on the edge (0.3 m in a 0.3 m half-width) despite
-// rounding: the border is a minimum distance, so the edge itself is allowed (seed 3.3).
+// How many whole spacings fit between the centre and the edge of the region: a node may
+// sit exactly on the edge (0.3 m in a 0.3 m half-width), since the border is a minimum
+// distance (seed 3.3).
 int HalfCount(double half_extent_m, double spacing_m) {
-  constexpr double kSlack = 1e-9;
-  return static_cast<int>(std::floor(half_extent_m / spacing_m + kSlack));
+  return static_cast<int>(NodesPerHalfSide(half_extent_m, spacing_m));
 }
 
 }  // namespace

@@ -2,14 +2,19 @@
 # Units are in the key names; angles are in degrees here and radians inside the program.
 # An absent key keeps its default; an unknown key or a bad value is refused with a message
 # naming the key. Loaded by server/session/options_yaml.h; docs/algorithms.md names the models.
+# Sizes are bounded (server/session/option_bounds.h) so that no value makes a session
+# allocate without limit or compute for hours before its first move; a value outside is
+# refused with the key, the value and the range. The memory the map set needs (maps x the
+# grid's tiles within the sonar's reach) is checked against nxtmap-server's
+# app.memory_limit_mb (4096 by default: server/app/README.md).
 
 mapping:
-  maps: 100                # map set size (seed 3.1: 50 to 100 maps)
-  threads: 1               # parallel loop over maps; results are identical for any count
+  maps: 100                # map set size (seed 3.1: 50 to 100 maps); > 0, within app.memory_limit_mb
+  threads: 1               # parallel loop over maps; results are identical for any count; 1 to 256
   grid:                    # the mapped area, centred on explore.area.centre_m
-    cell_m: 0.02           # cell side (seed 5: 2 cm)
-    width_m: 1.6           # seed 5: 1.6 m x 1.6 m
-    height_m: 1.6
+    cell_m: 0.02           # cell side (seed 5: 2 cm); 0.005 to 1: the sonar resolves 1 cm at +/- 5 cm
+    width_m: 1.6           # seed 5: 1.6 m x 1.6 m; at most 10000 cells a side (200 m at 2 cm)
+    height_m: 1.6          # and 25000000 cells in all (100 m x 100 m at 2 cm)
   motion_noise:            # seed Algorithm 2: standard deviation per unit of motion
     a_rad_per_rad: 0.0185  # A: rotation error per radian turned (~5 deg on 90 deg, 3 sigma)
     b_rad_per_m: 0.005     # B: heading error per metre driven
@@ -33,13 +38,14 @@ explore:                   # seed 3.3: search nodes and breadth-first routes
     width_m: 1.6
     height_m: 1.6
   border_m: 0.5            # nodes keep this far from the area's edge (0.6 m x 0.6 m explored)
-  spacing_m: 0.3           # distance between neighbouring nodes (a 3 x 3 grid)
+  spacing_m: 0.3           # distance between neighbouring nodes (a 3 x 3 grid); 0.05 to 100,
+                           # and at most 10000 nodes (a sweep each: days of robot time)
 
 session:                   # seed Figure 4.2
-  seed: 1                  # seed of the random generator: same seed, same maps
+  seed: 1                  # seed of the random generator: same seed, same maps; 0 to 2^64 - 1
   sweep:                   # seed 4.3: 23 readings 15 degrees apart at every node
-    count: 23
-    step_deg: 15
-  max_back_off_attempts: 3 # moves back to the previous node after a blocked move
+    count: 23              # 1 to 255, what a SWEEP_REQUEST carries
+    step_deg: 15           # (0, 360]
+  max_back_off_attempts: 3 # moves back to the previous node after a blocked move; 1 to 100
   synchronise_to: best     # pose the robot is set to after a sweep: best (seed) or weighted_mean
   start_heading_deg: 0     # the robot's heading at the start node in the map frame (sim: the world's)

@@ -7,6 +7,7 @@
 #include "common/angle.h"
 #include "common/sweep_spec.h"
 #include "common/config_values.h"
+#include "server/session/option_bounds.h"
 
 namespace nxtmap {
 namespace {
@@ -19,22 +20,58 @@ const char* MethodName(ResamplingMethod method) {
   return "seed_threshold";
 }
 
+// A count as a whole number ("15000", not "1.5e+04"), for counts that fit one.
+std::string CountText(double count) {
+  return count < 1e18 ? std::to_string(static_cast<long long>(count)) : NumberText(count);
+}
+
+// Cells covering `length_m` as GridGeometry::Centred counts them (rounded up), as a double
+// so that no length overflows.
+double CellsCovering(double length_m, double cell_m) { return std::ceil(length_m / cell_m - 1e-9); }
+
+// The grid's cells per side and in all (option_bounds.h), refused on the key that is too
+// long: "mapping.grid.width_m: 300 m at cell_m 0.02 m is 15000 cells; at most 10000 per
+// side".
+void CheckGridCells(const ConfigReader& grid, const GridOptions& g) {
+  const double width = CellsCovering(g.width_m, g.resolution_m);
+  const double height = CellsCovering(g.height_m, g.resolution_m);
+  const auto per_side = [&](const char* key, double length_m, double cells) {
+    if (cells <= kMaxGridCellsPerSide) return;
+    std::ostringstream why;
+    why << NumberText(length_m) << " m at cell_m " << NumberText(g.resolution_m) << " m is "
+        << CountText(cells) << " cells; at most " << kMaxGridCellsPerSide
+        << " per side (a larger cell_m or a smaller grid)";
+    grid.Fail(key, why.str());
+  };
+  per_side("width_m", g.width_m, width);
+  per_side("height_m", g.height_m, height);
+  if (width * height > static_cast<double>(kMaxGridCells)) {
+    std::ostringstream why;
+    why << CountText(width) << " x " << CountText(height) << " cells is "
+        << CountText(width * height) << " cells; at most " << kMaxGridCells
+        << " in all (a larger cell_m or a smaller grid)";
+    grid.Fail("width_m", why.str());
+  }
+}
+
 }  // namespace
 
 ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
   r.RejectUnknownKeys({"maps", "threads", "grid", "motion_noise", "sonar", "weighting", "resampling"});
   ParticleSetOptions o;
   o.map_count = r.Get<int>("maps", o.map_count, Positive<int>());
-  o.thread_count = r.Get<int>("threads", o.thread_count, Positive<int>());
+  o.thread_count = r.Get<int>("threads", o.thread_count, InRange<int>(1, kMaxThreads));
 
   const ConfigReader grid = r.Section("grid");
   grid.RejectUnknownKeys({"cell_m", "width_m", "height_m"});
-  o.grid.resolution_m = grid.Get<double>("cell_m", o.grid.resolution_m, PositiveFinite());
+  o.grid.resolution_m =
+      grid.Get<double>("cell_m", o.grid.resolution_m, FiniteBetween(kMinCellM, true, kMaxCellM, true));
   o.grid.width_m = grid.Get<double>("width_m", o.grid.width_m, PositiveFinite());
   o.grid.height_m = grid.Get<double>("height_m", o.grid.height_m, PositiveFinite());
   if (o.grid.resolution_m > o.grid.width_m || o.grid.resolution_m > o.grid.height_m) {
     grid.Fail("cell_m", "must not exceed width_m and height_m");
   }
+  CheckGridCells(grid, o.grid);
 
   const ConfigReader noise = r.Section("motion_noise");
   noise.RejectUnknownKeys({"a_rad_per_rad", "b_rad_per_m", "c_m_per_m", "d_m_per_rad"});
@@ -89,9 +126,19 @@ ExploreOptions ReadExploreOptions(const ConfigReader& r) {
   o.area.width_m = area.Get<double>("width_m", o.area.width_m, PositiveFinite());
   o.area.height_m = area.Get<double>("height_m", o.area.height_m, PositiveFinite());
   o.border_m = r.Get<double>("border_m", o.border_m, NonNegativeFinite());
-  o.spacing_m = r.Get<double>("spacing_m", o.spacing_m, PositiveFinite());
+  o.spacing_m = r.Get<double>("spacing_m", o.spacing_m,
+                              FiniteBetween(kMinSpacingM, true, kMaxSpacingM, true));
   if (const Status valid = ValidateExploreOptions(o); !valid.ok()) {
     r.Fail("border_m", valid.error().message);
+  }
+  if (const double nodes = SearchNodeCount(o); nodes > kMaxSearchNodes) {
+    const AreaRect region = ExplorationRegion(o);
+    std::ostringstream why;
+    why << "a " << NumberText(region.width_m) << " m x " << NumberText(region.height_m)
+        << " m region (area less border_m) at " << NumberText(o.spacing_m) << " m gives "
+        << CountText(nodes) << " search nodes; at most " << kMaxSearchNodes
+        << " (a larger spacing_m or a smaller area)";
+    r.Fail("spacing_m", why.str());
   }
   return o;
 }
@@ -113,7 +160,7 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
   }
   o.seed = s.Get<unsigned long>("seed", o.seed);
   o.max_back_off_attempts =
-      s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, Positive<int>());
+      s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, InRange<int>(1, kMaxBackOffAttempts));
   o.start_heading_rad = GetDegreesAsRadians(s, "start_heading_deg", o.start_heading_rad,
                                             FiniteBetween(-360.0, true, 360.0, true));
   const ConfigReader sweep = s.Section("sweep");

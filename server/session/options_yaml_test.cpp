@@ -154,9 +154,9 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
   const Case cases[] = {
       {"mapping:\n  maps: 0\n", "t.yaml: mapping.maps: must be > 0, got '0' (line 2)"},
       {"mapping:\n  maps: lots\n", "mapping.maps: expected an integer, got 'lots'"},
-      {"mapping:\n  threads: -1\n", "mapping.threads: must be > 0"},
-      {"mapping:\n  grid:\n    cell_m: -0.02\n", "mapping.grid.cell_m: must be > 0, got '-0.02' (line 3)"},
-      {"mapping:\n  grid:\n    cell_m: 2\n", "mapping.grid.cell_m: must not exceed width_m and height_m"},
+      {"mapping:\n  threads: -1\n", "mapping.threads: must be in [1, 256], got '-1'"},
+      {"mapping:\n  grid:\n    cell_m: -0.02\n", "mapping.grid.cell_m: must be in [0.005, 1], got '-0.02' (line 3)"},
+      {"mapping:\n  grid:\n    cell_m: 1\n    width_m: 0.5\n", "mapping.grid.cell_m: must not exceed width_m and height_m"},
       {"mapping:\n  grid:\n    width_m: .inf\n", "mapping.grid.width_m: must be a finite number"},
       {"mapping:\n  grid:\n    height_m: .nan\n", "mapping.grid.height_m: must be a finite number"},
       {"mapping:\n  motion_noise:\n    c_m_per_m: -0.1\n", "mapping.motion_noise.c_m_per_m: must be >= 0"},
@@ -169,7 +169,7 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
       {"mapping:\n  resampling:\n    min_effective_fraction: 0\n", "mapping.resampling.min_effective_fraction: must be in (0, 1]"},
       {"explore:\n  area:\n    centre_m: [1]\n", "explore.area.centre_m: expected a list of 2 numbers"},
       {"explore:\n  area:\n    width_m: 0\n", "explore.area.width_m: must be > 0"},
-      {"explore:\n  spacing_m: 0\n", "explore.spacing_m: must be > 0"},
+      {"explore:\n  spacing_m: 0\n", "explore.spacing_m: must be in [0.05, 100], got '0'"},
       {"explore:\n  border_m: 0.9\n", "explore.border_m: leaves no exploration region"},
       {"explore:\n  area: {width_m: 4, height_m: 4}\n", "explore.area: the exploration region"},
       {"session:\n  seed: -1\n", "session.seed: expected a non-negative integer, got '-1'"},
@@ -177,7 +177,7 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
       {"session:\n  sweep:\n    count: 1000\n", "session.sweep.count: must be in [1, 255], got '1000'"},
       {"mapping:\n  maps: 10\n  maps: 20\n", "t.yaml: line 3: duplicate key 'mapping.maps' (first at line 2)"},
       {"session:\n  sweep:\n    step_deg: 400\n", "session.sweep.step_deg: must be in (0, 360]"},
-      {"session:\n  max_back_off_attempts: 0\n", "session.max_back_off_attempts: must be > 0"},
+      {"session:\n  max_back_off_attempts: 0\n", "session.max_back_off_attempts: must be in [1, 100]"},
       {"session:\n  synchronise_to: median\n", "session.synchronise_to: expected best or weighted_mean, got 'median'"},
       {"session:\n  start_heading_deg: 400\n", "session.start_heading_deg: must be in [-360, 360], got '400'"},
       {"mapping: 3\n", "mapping: expected a mapping of keys to values"},
@@ -186,6 +186,48 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
     const std::string e = LoadError(c.yaml);
     EXPECT_NE(e.find(c.expected), std::string::npos) << "yaml:\n" << c.yaml << "message: " << e;
   }
+}
+
+// The bounds of option_bounds.h: each refusal names the key, the value and the range.
+TEST(OptionsYamlTest, PathologicalSizesAreRefusedBeforeAnythingIsAllocated) {
+  struct Case {
+    const char* yaml;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"mapping:\n  grid: {cell_m: 0.0001, width_m: 100}\n",
+       "t.yaml: mapping.grid.cell_m: must be in [0.005, 1], got '0.0001' (line 2)"},
+      {"mapping:\n  grid: {cell_m: 2}\n", "mapping.grid.cell_m: must be in [0.005, 1], got '2'"},
+      {"mapping:\n  grid: {cell_m: 0.005, width_m: 100}\n",
+       "mapping.grid.width_m: 100 m at cell_m 0.005 m is 20000 cells; at most 10000 per side"},
+      {"mapping:\n  grid: {cell_m: 0.01, width_m: 1.6, height_m: 100.5}\n",
+       "mapping.grid.height_m: 100.5 m at cell_m 0.01 m is 10050 cells; at most 10000 per side"},
+      {"mapping:\n  grid: {cell_m: 0.02, width_m: 150, height_m: 150}\n",
+       "mapping.grid.width_m: 7500 x 7500 cells is 56250000 cells; at most 25000000 in all"},
+      {"mapping:\n  grid: {width_m: 1e300}\n", "mapping.grid.width_m: 1e+300 m at cell_m 0.02 m is"},
+      {"mapping:\n  threads: 100000\n", "mapping.threads: must be in [1, 256], got '100000'"},
+      {"explore:\n  spacing_m: 0.0001\n", "explore.spacing_m: must be in [0.05, 100], got '0.0001' (line 2)"},
+      {"explore:\n  spacing_m: 1000\n", "explore.spacing_m: must be in [0.05, 100], got '1000'"},
+      {"mapping:\n  grid: {width_m: 40, height_m: 40}\nexplore:\n  area: {width_m: 40, height_m: 40}\n"
+       "  border_m: 0\n  spacing_m: 0.3\n",
+       "explore.spacing_m: a 40 m x 40 m region (area less border_m) at 0.3 m gives 17689 search "
+       "nodes; at most 10000"},
+      {"session:\n  max_back_off_attempts: 1000000000\n",
+       "session.max_back_off_attempts: must be in [1, 100], got '1000000000'"},
+      {"session:\n  seed: 18446744073709551616\n", "session.seed: expected a non-negative integer"},
+      {"session:\n  seed: 1.5\n", "session.seed: expected a non-negative integer, got '1.5'"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = LoadError(c.yaml);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << "yaml:\n" << c.yaml << "message: " << e;
+  }
+  // The largest grid and node set still load: 100 m x 100 m at 2 cm, 99 x 99 nodes.
+  const SessionOptions big = Load(
+      "mapping:\n  grid: {cell_m: 0.02, width_m: 100, height_m: 100}\n"
+      "explore:\n  area: {width_m: 30, height_m: 30}\n  border_m: 0.3\n  spacing_m: 0.3\n"
+      "session:\n  seed: 18446744073709551615\n");
+  EXPECT_EQ(SearchNodeCount(big.explore), 99.0 * 99.0);
+  EXPECT_EQ(big.seed, 18446744073709551615ull);
 }
 
 TEST(OptionsYamlTest, UnknownKeysAreRefusedWithTheirPath) {
