@@ -15,6 +15,7 @@
 
 #include "common/world/arenas.h"
 #include "common/world/world.h"
+#include "server/app/run/app_config.h"
 #include "server/app/run/progress_printer.h"
 #include "server/app/run/session_runner.h"
 #ifdef NXTMAP_WITH_GUI
@@ -96,6 +97,12 @@ int main(int argc, char** argv) {
   app.add_option(
       "--connect-timeout", connect_timeout_s,
       "Seconds to open the link and handshake (default: the config's app.connect_timeout_s, 5)");
+  int memory_limit_mb = 0;
+  app.add_option("--memory-limit-mb", memory_limit_mb,
+                 "The most memory the map set may need, in MiB, estimated from the maps and the "
+                 "grid before anything is allocated (default: the config's app.memory_limit_mb, "
+                 "4096)")
+      ->check(CLI::Range(1, nxtmap::app::kMaxMemoryLimitMb));
 
   try {
     app.parse(argc, argv);
@@ -109,6 +116,7 @@ int main(int argc, char** argv) {
   }
   if (app.count("--seed") > 0) options.seed = seed;
   if (app.count("--particles") > 0) options.particles = particles;
+  if (app.count("--memory-limit-mb") > 0) options.memory_limit_mb = memory_limit_mb;
   if (app.count("--connect-timeout") > 0) {
     if (!(connect_timeout_s > 0.0)) {
       std::cerr << "nxtmap-server: --connect-timeout: must be > 0\n";

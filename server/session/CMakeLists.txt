@@ -2,6 +2,7 @@
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
+  memory_estimate.cpp
   options_yaml.cpp
   session.cpp
 )
@@ -14,6 +15,9 @@ if(BUILD_TESTING)
     LIBS nxtmap_session)
   nxtmap_add_test(NAME options_yaml_test
     SOURCES options_yaml_test.cpp
+    LIBS nxtmap_session)
+  nxtmap_add_test(NAME memory_estimate_test
+    SOURCES memory_estimate_test.cpp
     LIBS nxtmap_session)
   # Where default_config.yaml is (the test checks that loading it gives the defaults).
   target_compile_definitions(options_yaml_test

@@ -2,14 +2,17 @@
 
 #include <cstdio>
 
+#include "common/config_values.h"
 #include "robot-client/sim/sim_options_yaml.h"
+#include "server/session/memory_estimate.h"
 #include "server/session/options_yaml.h"
 
 namespace nxtmap::app {
 namespace {
 
 Duration ReadSeconds(const ConfigReader& r, const char* key, Duration fallback) {
-  return FromSeconds(r.Get<double>(key, ToSeconds(fallback), Positive<double>()));
+  return FromSeconds(
+      r.Get<double>(key, ToSeconds(fallback), FiniteBetween(0.0, false, kMaxAppSeconds, true)));
 }
 
 std::string Seconds(Duration d) {
@@ -28,13 +31,15 @@ AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) 
   c.session = ReadSessionOptions(reader);
   const ConfigReader app = reader.Section(kAppSection);
   app.RejectUnknownKeys({"connect_timeout_s", "move_timeout_s", "sweep_timeout_s",
-                         "reply_timeout_s", "reconnect_for_s"});
+                         "reply_timeout_s", "reconnect_for_s", "memory_limit_mb"});
   c.connect_timeout = ReadSeconds(app, "connect_timeout_s", c.connect_timeout);
   c.robot.move_timeout = ReadSeconds(app, "move_timeout_s", c.robot.move_timeout);
   c.robot.sweep_timeout = ReadSeconds(app, "sweep_timeout_s", c.robot.sweep_timeout);
   c.robot.reply_timeout = ReadSeconds(app, "reply_timeout_s", c.robot.reply_timeout);
-  c.reconnect_for = FromSeconds(
-      app.Get<double>("reconnect_for_s", ToSeconds(c.reconnect_for), NonNegative<double>()));
+  c.reconnect_for = FromSeconds(app.Get<double>("reconnect_for_s", ToSeconds(c.reconnect_for),
+                                                FiniteBetween(0.0, true, kMaxAppSeconds, true)));
+  c.memory_limit_mb =
+      app.Get<int>("memory_limit_mb", c.memory_limit_mb, InRange<int>(1, kMaxMemoryLimitMb));
   c.sim = sim::ReadSimOptions(reader.Section(sim::kSimSection));
   return c;
 }
@@ -53,8 +58,24 @@ std::string AppConfigToYaml(const AppConfig& c) {
          "\n  move_timeout_s: " + Seconds(c.robot.move_timeout) +
          "\n  sweep_timeout_s: " + Seconds(c.robot.sweep_timeout) +
          "\n  reply_timeout_s: " + Seconds(c.robot.reply_timeout) +
-         "\n  reconnect_for_s: " + Seconds(c.reconnect_for) + "\n" +
+         "\n  reconnect_for_s: " + Seconds(c.reconnect_for) +
+         "\n  memory_limit_mb: " + std::to_string(c.memory_limit_mb) + "\n" +
          sim::SimOptionsToYaml(c.sim);
+}
+
+Status CheckMemory(const AppConfig& config) {
+  const MemoryEstimate e = EstimateSessionMemory(config.session);
+  const std::uint64_t limit = static_cast<std::uint64_t>(config.memory_limit_mb) * 1024 * 1024;
+  if (e.total_bytes <= limit) return Status::Ok();
+  return MakeError(
+      ErrorCode::kInvalidArgument,
+      "mapping.maps x mapping.grid: needs about " + BytesText(e.total_bytes) + " for " +
+          std::to_string(e.maps) + " maps of " + std::to_string(e.width_cells) + " x " +
+          std::to_string(e.height_cells) + " cells (" + BytesText(e.per_map_bytes) +
+          " a map); the limit is " + BytesText(limit) + " (app.memory_limit_mb: " +
+          std::to_string(config.memory_limit_mb) +
+          "). Use fewer maps (--particles, mapping.maps), a coarser or smaller grid "
+          "(mapping.grid), or raise the limit (app.memory_limit_mb, --memory-limit-mb)");
 }
 
 }  // namespace nxtmap::app

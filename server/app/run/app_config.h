@@ -7,6 +7,8 @@
 //     sweep_timeout_s: 120     # one sweep until its last reading
 //     reply_timeout_s: 10      # GET_POSE, SET_POSE, STOP
 //     reconnect_for_s: 30      # a dropped link is reopened for this long (0: never)
+//     memory_limit_mb: 4096    # the most the map set may need (memory_estimate.h)
+// (the times at most a day: kMaxAppSeconds)
 // and the simulated robot's `sim` section (robot-client/sim/sim_options_yaml.h: body,
 // motion noise, drive speeds, sonar), used only with --robot sim:WORLD (accepted and
 // unused with a real robot).
@@ -23,12 +25,23 @@ namespace nxtmap::app {
 
 inline constexpr const char* kAppSection = "app";
 
+// app.*_s: a day is longer than any wait for a robot, and far from Duration's overflow.
+inline constexpr double kMaxAppSeconds = 86'400.0;
+// app.memory_limit_mb, by default 4 GiB: fixed rather than a share of this machine's RAM,
+// so that a config (and a logged session's, which its replay checks again) is accepted
+// or refused the same way everywhere; it leaves an 8 GB laptop room for the GUI (whose
+// snapshots can hold a second copy of the tiles the session is changing), the simulator
+// and the desktop. At most 16 TiB.
+inline constexpr int kDefaultMemoryLimitMb = 4096;
+inline constexpr int kMaxMemoryLimitMb = 16 * 1024 * 1024;
+
 struct AppConfig {
   SessionOptions session;
   Duration connect_timeout = std::chrono::seconds(5);
   Duration reconnect_for = std::chrono::seconds(30);
   ProtocolRobotOptions robot;
   sim::SimOptions sim;  // the in-process simulated robot's (sim:WORLD only)
+  int memory_limit_mb = kDefaultMemoryLimitMb;
 };
 
 // Reads a config document (null: every default).
@@ -38,5 +51,11 @@ AppConfig ParseAppConfigText(const std::string& text, const std::string& source_
 
 // Every key, so that parsing it gives back the same config (the session log's record).
 std::string AppConfigToYaml(const AppConfig& config);
+
+// Ok when the map set's estimated memory (server/session/memory_estimate.h) is within
+// memory_limit_mb; otherwise kInvalidArgument with both: "mapping.maps x mapping.grid:
+// needs about 11.9 GiB for 10000000 maps of 200 x 200 cells; the limit is 4.0 GiB
+// (app.memory_limit_mb: 4096) ...". Called once every override is applied.
+Status CheckMemory(const AppConfig& config);
 
 }  // namespace nxtmap::app

@@ -74,5 +74,46 @@ TEST(AppConfigTest, WrittenYamlReadsBackExactly) {
             sim::SimOptions{});
 }
 
+TEST(AppConfigTest, TimesAndTheMemoryLimitAreBounded) {
+  std::string e = ErrorOf([] { (void)ParseAppConfigText("app:\n  connect_timeout_s: 1e300\n", "c.yaml"); });
+  EXPECT_NE(e.find("c.yaml: app.connect_timeout_s: must be in (0, 86400], got '1e300' (line 2)"),
+            std::string::npos) << e;
+  e = ErrorOf([] { (void)ParseAppConfigText("app:\n  reconnect_for_s: -1\n", "c.yaml"); });
+  EXPECT_NE(e.find("app.reconnect_for_s: must be in [0, 86400]"), std::string::npos) << e;
+  e = ErrorOf([] { (void)ParseAppConfigText("app:\n  memory_limit_mb: 0\n", "c.yaml"); });
+  EXPECT_NE(e.find("app.memory_limit_mb: must be in [1, 16777216], got '0'"), std::string::npos) << e;
+  EXPECT_EQ(ParseAppConfigText("app:\n  memory_limit_mb: 512\n", "c.yaml").memory_limit_mb, 512);
+  EXPECT_EQ(AppConfig{}.memory_limit_mb, 4096);
+}
+
+TEST(AppConfigTest, AMapSetOverTheMemoryLimitIsRefusedWithItsEstimate) {
+  AppConfig c;
+  EXPECT_TRUE(CheckMemory(c).ok());
+  c.session.mapping.map_count = 10'000'000;
+  c.session.mapping.grid.width_m = 4.0;
+  c.session.mapping.grid.height_m = 4.0;
+  const Status s = CheckMemory(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kInvalidArgument);
+  const std::string& m = s.error().message;
+  EXPECT_NE(m.find("mapping.maps x mapping.grid: needs about "), std::string::npos) << m;
+  EXPECT_NE(m.find(" for 10000000 maps of 200 x 200 cells"), std::string::npos) << m;
+  EXPECT_NE(m.find("the limit is 4.0 GiB (app.memory_limit_mb: 4096)"), std::string::npos) << m;
+  // The limit decides: 100,000 default maps (3.5 GiB) pass under 4 GiB, not under 1 GiB.
+  AppConfig d;
+  d.session.mapping.map_count = 100'000;
+  EXPECT_TRUE(CheckMemory(d).ok());
+  d.memory_limit_mb = 1024;
+  EXPECT_FALSE(CheckMemory(d).ok());
+}
+
+TEST(AppConfigTest, TheMemoryLimitIsWrittenAndReadBack) {
+  AppConfig c;
+  c.memory_limit_mb = 1234;
+  const std::string yaml = AppConfigToYaml(c);
+  EXPECT_NE(yaml.find("  memory_limit_mb: 1234\n"), std::string::npos) << yaml;
+  EXPECT_EQ(ParseAppConfigText(yaml, "effective config").memory_limit_mb, 1234);
+}
+
 }  // namespace
 }  // namespace nxtmap::app

@@ -65,7 +65,9 @@ Status LiveRobot::LoadConfig(const RunOptions& options) {
     config_.session.mapping.map_count = *options.particles;
   }
   if (options.connect_timeout_override) config_.connect_timeout = *options.connect_timeout_override;
-  return Status::Ok();
+  if (options.memory_limit_mb) config_.memory_limit_mb = *options.memory_limit_mb;
+  // Before anything is allocated: the map set must fit the memory limit.
+  return CheckMemory(config_);
 }
 
 // 2. The robot endpoint; in simulation the world, whose start pose is the centre node and

@@ -104,6 +104,9 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
     return MakeError(ErrorCode::kInvalidArgument,
                      log_path + ": the config's seed and the log's differ");
   }
+  if (Status s = CheckMemory(config); !s.ok()) {
+    return MakeError(s.error().code, log_path + " (config record): " + s.error().message);
+  }
   Result<ReplayRobot> robot = ReplayRobot::FromLog(*log);
   if (!robot.ok()) return robot.error();
 

@@ -29,6 +29,8 @@ struct RunOptions {
   bool realtime_sim = false;          // sim: motions take real time
   // Overrides the config's app.connect_timeout_s (opening the link and the handshake).
   std::optional<Duration> connect_timeout_override;
+  // Overrides the config's app.memory_limit_mb (the map set's estimated memory).
+  std::optional<int> memory_limit_mb;
 };
 
 // How a session ended, and the program's exit code for it (server/app/README.md).
