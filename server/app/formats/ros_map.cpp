@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "common/check.h"
 #include "common/config.h"
+#include "common/config_values.h"
 #include "server/app/formats/atomic_file.h"
 
 namespace nxtmap::app {
@@ -81,6 +83,19 @@ struct GreyImage {
   std::vector<std::uint8_t> pixels;
 };
 
+// Ok when an image of `width` x `height` is within the bounds (ros_map.h).
+Status CheckImageSize(const std::string& path, long long width, long long height) {
+  if (width <= 0 || height <= 0 || width > kMaxMapSidePixels || height > kMaxMapSidePixels ||
+      width * height > kMaxMapPixels) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     path + ": an image of " + std::to_string(width) + " x " +
+                         std::to_string(height) + " pixels; a map may have 1 to " +
+                         std::to_string(kMaxMapSidePixels) + " a side and at most " +
+                         std::to_string(kMaxMapPixels) + " in all");
+  }
+  return Status::Ok();
+}
+
 // Skips whitespace and '#' comments in a PNM header.
 void SkipPnmSpace(std::istream& in) {
   for (;;) {
@@ -113,14 +128,29 @@ Result<GreyImage> ReadPgm(const std::string& path) {
   in >> img.height;
   SkipPnmSpace(in);
   in >> maxval;
-  if (!in || img.width <= 0 || img.height <= 0 || maxval <= 0 || maxval > 255) {
+  if (!in || maxval <= 0 || maxval > 255) {
     return MakeError(ErrorCode::kInvalidArgument,
                      path + ": bad PGM header (only 8-bit images are supported)");
   }
+  if (Status s = CheckImageSize(path, img.width, img.height); !s.ok()) return s.error();
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  in.get();  // the single whitespace after maxval
+  // The pixels the rest of the file can hold: one byte each (P5), or a digit and a
+  // separator (P2, the last without one).
+  std::error_code ec;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  const std::streamoff header_bytes = in.tellg();
+  const std::uintmax_t rest =
+      ec || header_bytes < 0 ? 0 : file_bytes - std::min<std::uintmax_t>(file_bytes, static_cast<std::uintmax_t>(header_bytes));
+  const std::uintmax_t room = magic == "P5" ? rest : (rest + 1) / 2;
+  if (room < n) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     path + ": PGM data is truncated: the header says " + std::to_string(img.width) +
+                         " x " + std::to_string(img.height) + " pixels, the file holds " +
+                         std::to_string(rest) + " bytes after it");
+  }
   img.pixels.resize(n);
   if (magic == "P5") {
-    in.get();  // the single whitespace after maxval
     in.read(reinterpret_cast<char*>(img.pixels.data()), static_cast<std::streamsize>(n));
     if (in.gcount() != static_cast<std::streamsize>(n)) {
       return MakeError(ErrorCode::kInvalidArgument, path + ": PGM data is truncated");
@@ -144,6 +174,10 @@ Result<GreyImage> ReadPngGrey(const std::string& path) {
   image.version = PNG_IMAGE_VERSION;
   if (png_image_begin_read_from_file(&image, path.c_str()) == 0) {
     return MakeError(ErrorCode::kInvalidArgument, path + ": cannot read PNG: " + image.message);
+  }
+  if (Status s = CheckImageSize(path, image.width, image.height); !s.ok()) {
+    png_image_free(&image);
+    return s.error();
   }
   image.format = PNG_FORMAT_GRAY;  // colour images are averaged to grey, as map_server does
   GreyImage img;
@@ -190,9 +224,13 @@ Result<RosMap> ReadRosMap(const std::string& yaml_path) {
   try {
     const ConfigReader r(LoadYamlFile(yaml_path), "", yaml_path);
     image = r.Require<std::string>("image");
-    resolution = r.Require<double>("resolution", Positive<double>());
+    resolution = r.Require<double>(
+        "resolution", FiniteBetween(kMinMapResolutionM, true, kMaxMapResolutionM, true));
     auto o = r.GetNumbers("origin", 3);
     if (!o) r.Fail("origin", "is required (a list of 3 numbers)");
+    if (!std::isfinite((*o)[0]) || !std::isfinite((*o)[1]) || !std::isfinite((*o)[2])) {
+      r.Fail("origin", "must be three finite numbers [x, y, yaw]");
+    }
     origin = *o;
     negate = r.Get<int>("negate", 0, InRange(0, 1));
     occ = r.Get<double>("occupied_thresh", occ, InRange(0.0, 1.0));

@@ -25,6 +25,15 @@ inline constexpr double kWriteFreeThreshold = 0.25;      // P(occ) < this: free
 inline constexpr double kYamlOccupiedThreshold = 0.65;
 inline constexpr double kYamlFreeThreshold = 0.196;
 
+// What ReadRosMap accepts: wider than the map of any building (20,000 pixels a side is
+// 1 km at 5 cm), narrow enough that no header or YAML makes a reader allocate without
+// limit or score for hours. The resolution is bounded away from 0: at 1e-9 m the scoring's
+// surface points (every half cell along every surface) never end.
+inline constexpr int kMaxMapSidePixels = 20'000;
+inline constexpr long long kMaxMapPixels = 100'000'000;
+inline constexpr double kMinMapResolutionM = 0.001;
+inline constexpr double kMaxMapResolutionM = 100.0;
+
 inline constexpr std::uint8_t kPixelFree = 254;
 inline constexpr std::uint8_t kPixelOccupied = 0;
 inline constexpr std::uint8_t kPixelUnknown = 205;
@@ -67,7 +76,9 @@ RosMap ClassifyProbabilities(int width, int height, double resolution_m, Vec2 or
 // name, relative to the YAML.
 Status WriteRosMap(const RosMap& map, const std::string& stem);
 
-// Reads a map_server YAML and its image, applying its thresholds (trinary).
+// Reads a map_server YAML and its image, applying its thresholds (trinary). A resolution,
+// origin or size outside the bounds above, or a header the file's size cannot hold, is
+// refused (kInvalidArgument) before the pixels are allocated.
 Result<RosMap> ReadRosMap(const std::string& yaml_path);
 
 }  // namespace nxtmap::app
