@@ -86,11 +86,18 @@ int main(int argc, char** argv) {
           "UINT64");
   app.add_option("--particles", particles,
                  "Number of maps of the particle set (default: the config's, 100)");
-  app.add_option("--out", options.out_dir, "Output folder, created if missing")
+  app.add_option("--out", options.out_dir,
+                 "Output folder, created if missing; refused when it holds an earlier session "
+                 "(session.log, metrics.json, map.pgm or trajectory.csv) unless --overwrite. "
+                 "Default: a new folder out/session-YYYYmmdd-HHMMSS (-2, -3, ... when taken)")
       ->check([](const std::string& v) -> std::string {
         return v.empty() ? "must name a folder (an empty --out would fall back silently)" : "";
       })
       ->default_str("out/session-YYYYmmdd-HHMMSS");
+  app.add_flag("--overwrite", options.overwrite,
+               "Let --out name an earlier session's folder: once the robot has answered, that "
+               "session's outputs are removed and replaced (other files are kept); a run that "
+               "cannot reach the robot leaves them as they were");
   app.add_flag(
       "--realtime", options.realtime_sim,
       "sim: let the simulated robot's motions take real time (default: as fast as possible)");

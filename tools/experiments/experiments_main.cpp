@@ -83,7 +83,11 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds, "Seeds 1..N per arena")->capture_default_str();
   app.add_option("--particles", particles, "Maps per session (default: the config's, 100)");
   app.add_option("--config", config, "Session config for every run (default: built-in defaults)");
+  bool overwrite = false;
   app.add_option("--out", out, "Output folder")->capture_default_str();
+  app.add_flag("--overwrite", overwrite,
+               "Replace the sessions of an earlier run in --out (each session's folder is "
+               "refused otherwise)");
   CLI11_PARSE(app, argc, argv);
 
   std::map<std::string, std::map<std::string, Stat>> per_arena;
@@ -100,6 +104,7 @@ int main(int argc, char** argv) {
       if (particles > 0) o.particles = particles;
       const std::string name = std::filesystem::path(arena).stem().string();
       o.out_dir = out + "/" + name + "-seed" + std::to_string(seed);
+      o.overwrite = overwrite;
       nxtmap::app::SessionRunner runner(o);
       nxtmap::Result<nxtmap::app::RunSummary> r = runner.Run();
       if (!r.ok()) {

@@ -1,5 +1,8 @@
 #include "server/app/formats/session_log.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -46,16 +49,47 @@ Result<std::unique_ptr<SessionLogWriter>> SessionLogWriter::Open(const std::stri
   return std::unique_ptr<SessionLogWriter>(new SessionLogWriter(file, path, clock));
 }
 
+std::unique_ptr<SessionLogWriter> SessionLogWriter::Held(Clock& clock) {
+  return std::unique_ptr<SessionLogWriter>(new SessionLogWriter(nullptr, std::string(), clock));
+}
+
 SessionLogWriter::SessionLogWriter(std::FILE* file, std::string path, Clock& clock)
     : file_(file), path_(std::move(path)), clock_(clock), start_(clock.Now()) {}
 
-SessionLogWriter::~SessionLogWriter() { std::fclose(file_); }
+SessionLogWriter::~SessionLogWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+Status SessionLogWriter::Commit(const std::string& path) {
+  if (file_ != nullptr) return MakeError(ErrorCode::kInternal, path_ + ": the log is already written");
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return MakeError(ErrorCode::kIo, "cannot create " + path + ": " + std::strerror(errno));
+  std::FILE* file = ::fdopen(fd, "w");
+  if (file == nullptr) {
+    const int error = errno;
+    ::close(fd);
+    return MakeError(ErrorCode::kIo, "cannot write " + path + ": " + std::strerror(error));
+  }
+  file_ = file;
+  path_ = path;
+  const bool ok = std::fwrite(held_.data(), 1, held_.size(), file_) == held_.size() &&
+                  std::fflush(file_) == 0;
+  held_.clear();
+  held_.shrink_to_fit();
+  if (!ok) return MakeError(ErrorCode::kIo, "cannot write " + path_ + ": " + std::strerror(errno));
+  return Status::Ok();
+}
 
 std::int64_t SessionLogWriter::SinceStartNs(TimePoint at) const {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(at - start_).count();
 }
 
 void SessionLogWriter::WriteLine(const std::string& json_line) {
+  if (file_ == nullptr) {
+    held_ += json_line;
+    held_ += '\n';
+    return;
+  }
   const bool ok = std::fputs(json_line.c_str(), file_) >= 0 && std::fputc('\n', file_) != EOF &&
                   std::fflush(file_) == 0;
   if (!ok && status_.ok()) {

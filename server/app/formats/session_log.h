@@ -53,7 +53,12 @@ struct SessionEnd {
 // Writes session.log. One thread at a time (the session's); every record is flushed.
 class SessionLogWriter {
  public:
+  // Creates (or truncates) `path` and writes every record to it as it comes.
   static Result<std::unique_ptr<SessionLogWriter>> Open(const std::string& path, Clock& clock);
+  // A log held in memory until Commit: its first records (the header, the config, the
+  // handshake's frames) touch no file, so that a run that never reaches its robot leaves
+  // its output folder as it was.
+  static std::unique_ptr<SessionLogWriter> Held(Clock& clock);
   ~SessionLogWriter();
   SessionLogWriter(const SessionLogWriter&) = delete;
   SessionLogWriter& operator=(const SessionLogWriter&) = delete;
@@ -70,6 +75,11 @@ class SessionLogWriter {
   // A FrameTap for Connection::SetFrameTap that writes every frame here.
   protocol::Connection::FrameTap Tap();
 
+  // A held log: creates `path`, failing when it exists (kIo), writes the records held so
+  // far and from then on every record as it comes. Times stay relative to the log's start.
+  Status Commit(const std::string& path);
+  bool committed() const { return file_ != nullptr; }
+
   std::int64_t SinceStartNs(TimePoint at) const;
   // The first write error, if any (the session goes on; the summary reports it).
   const Status& status() const { return status_; }
@@ -78,7 +88,8 @@ class SessionLogWriter {
   SessionLogWriter(std::FILE* file, std::string path, Clock& clock);
   void WriteLine(const std::string& json_line);
 
-  std::FILE* file_;
+  std::FILE* file_;  // null while held
+  std::string held_;  // the records of a held log, each with its newline
   std::string path_;
   Clock& clock_;
   TimePoint start_;

@@ -1,6 +1,7 @@
 #include "server/app/formats/session_log.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -55,6 +56,53 @@ TEST(SessionLogTest, RoundTripsEveryRecord) {
   ASSERT_TRUE(log->end.has_value());
   EXPECT_EQ(log->end->reason, "finished");
   EXPECT_FALSE(log->truncated);
+}
+
+TEST(SessionLogTest, AHeldLogWritesNothingUntilItIsCommitted) {
+  const std::string path = TempPath("nxtmap_session_log_held_" + std::to_string(getpid()) + ".log");
+  std::filesystem::remove(path);
+  FakeClock clock;
+  std::unique_ptr<SessionLogWriter> w = SessionLogWriter::Held(clock);
+  w->WriteHeader({"p", "r", "t"});
+  w->WriteConfig(3, "a: 1\n");
+  clock.Advance(std::chrono::milliseconds(2));
+  w->WriteConnect("sim:default");
+  const std::uint8_t frame[] = {0x00, 0x01, 0x00};
+  w->WriteFrame(protocol::FrameDirection::kOutgoing, clock.Now(), frame);
+  EXPECT_FALSE(w->committed());
+  EXPECT_FALSE(std::filesystem::exists(path));
+  ASSERT_TRUE(w->Commit(path).ok());
+  EXPECT_TRUE(w->committed());
+  // Written through from now on, the times still from the log's start.
+  clock.Advance(std::chrono::milliseconds(3));
+  w->WriteEnd("finished", "done");
+  Result<SessionLog> log = ReadSessionLog(path);
+  ASSERT_TRUE(log.ok()) << log.error().ToString();
+  EXPECT_EQ(log->seed, 3u);
+  ASSERT_EQ(log->frames.size(), 1u);
+  EXPECT_EQ(log->frames[0].t_ns, 2'000'000);
+  ASSERT_TRUE(log->end.has_value());
+  EXPECT_EQ(log->end->t_ns, 5'000'000);
+  w.reset();
+  std::filesystem::remove(path);
+}
+
+TEST(SessionLogTest, AHeldLogNeverReplacesAnExistingFile) {
+  const std::string path = TempPath("nxtmap_session_log_exists_" + std::to_string(getpid()) + ".log");
+  std::ofstream(path) << "an earlier session\n";
+  FakeClock clock;
+  std::unique_ptr<SessionLogWriter> w = SessionLogWriter::Held(clock);
+  w->WriteHeader({"p", "r", "t"});
+  const Status s = w->Commit(path);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kIo);
+  EXPECT_NE(s.error().message.find("cannot create " + path + ": File exists"), std::string::npos)
+      << s.error().message;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "an earlier session");
+  std::filesystem::remove(path);
 }
 
 TEST(SessionLogTest, ACutShortLastLineIsToleratedAndFlagged) {

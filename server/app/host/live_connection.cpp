@@ -68,7 +68,7 @@ void EndWithoutSession(app::LiveRobot& link, const HostState& state, HostSink& s
       sink.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
     }
   }
-  link.log().WriteEnd("stopped", "disconnected before a session started");
+  link.EndWithoutSession("stopped", "disconnected before a session started");
   sink.OnLog("disconnected", false);
 }
 

@@ -3,6 +3,7 @@
 add_library(nxtmap_run
   app_config.cpp
   live_robot.cpp
+  output_folder.cpp
   progress_printer.cpp
   replay.cpp
   session_core.cpp
@@ -15,5 +16,7 @@ target_link_libraries(nxtmap_run
   PRIVATE nxtmap_transport)
 
 if(BUILD_TESTING)
-  nxtmap_add_test(NAME run_test SOURCES app_config_test.cpp LIBS nxtmap_run)
+  nxtmap_add_test(NAME run_test
+    SOURCES app_config_test.cpp output_folder_test.cpp session_runner_test.cpp
+    LIBS nxtmap_run)
 endif()

@@ -44,8 +44,15 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   if (!uri.ok()) return uri.error();
   Result<std::string> effective_yaml = live->FixConfig();
   if (!effective_yaml.ok()) return effective_yaml.error();
-  if (Status s = live->OpenOutputs(options, *effective_yaml); !s.ok()) return s.error();
-  if (Status s = live->ConnectLink(options, *uri, stop, hooks); !s.ok()) return s.error();
+  if (Status s = live->ClaimOutputs(options, *effective_yaml); !s.ok()) return s.error();
+  // From here on a failure leaves the folder as it was: the log is still held in memory.
+  Status s = live->ConnectLink(options, *uri, stop, hooks);
+  if (s.ok()) s = live->WriteOutputs();
+  if (!s.ok()) {
+    live->robot_.reset();
+    live->folder_.Release();
+    return s.error();
+  }
   return live;
 }
 
@@ -102,24 +109,15 @@ Result<std::string> LiveRobot::FixConfig() {
   return effective_yaml;
 }
 
-// 3. The output folder and the session log, before anything talks to the robot.
-Status LiveRobot::OpenOutputs(const RunOptions& options, const std::string& effective_yaml) {
-  const std::string out_dir = options.out_dir.empty() ? DefaultOutDir() : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec || !std::filesystem::is_directory(out_dir)) {
-    return MakeError(ErrorCode::kInvalidArgument, "--out " + out_dir +
-                                                      ": cannot create the folder" +
-                                                      (ec ? ": " + ec.message() : std::string()));
-  }
-  paths_ = OutputPaths::In(out_dir);
-  Result<std::unique_ptr<SessionLogWriter>> log_opened =
-      SessionLogWriter::Open(paths_.session_log, clock_);
-  if (!log_opened.ok()) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "--out " + out_dir + ": " + log_opened.error().message);
-  }
-  log_ = std::move(log_opened).value();
+// 3. The output folder, claimed (output_folder.h: never an earlier session's unless
+// --overwrite, a fresh one by default), and the session log, held in memory until the robot
+// has answered.
+Status LiveRobot::ClaimOutputs(const RunOptions& options, const std::string& effective_yaml) {
+  Result<OutputFolder> folder = OutputFolder::Claim(options.out_dir, options.overwrite);
+  if (!folder.ok()) return folder.error();
+  folder_ = std::move(folder).value();
+  paths_ = OutputPaths::In(folder_.dir());
+  log_ = SessionLogWriter::Held(clock_);
   log_->WriteHeader({program_, options.robot, UtcNow()});
   log_->WriteConfig(config_.session.seed, effective_yaml);
   return Status::Ok();
@@ -166,18 +164,31 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
   Result<std::unique_ptr<RobotLink>> linked =
       RobotLink::Connect(*opener, link_options, *log_, clock_, stop, hooks.info);
   if (!linked.ok()) {
-    log_->WriteEnd("failed", linked.error().ToString());
     return MakeError(linked.error().code, "cannot reach the robot at " + options.robot + ": " +
-                                              linked.error().ToString());
+                                              linked.error().ToString() + "; nothing was written");
   }
   robot_ = std::move(linked).value();
   const protocol::HelloAck& ack = robot_->hello();
-  info("connected to " + ack.name + " at " + options.robot + "; writing to " + paths_.dir);
   if (!ack.capabilities.can_move) {
-    log_->WriteEnd("failed", "the robot cannot move");
     return MakeError(ErrorCode::kUnsupported,
                      "the robot at " + options.robot +
-                         " says it cannot move (a bench rig): no session possible");
+                         " says it cannot move (a bench rig): no session possible; nothing was written");
+  }
+  info("connected to " + ack.name + " at " + options.robot + "; writing to " + paths_.dir);
+  return Status::Ok();
+}
+
+// 5. The robot answered: the earlier session's outputs go (--overwrite), the held log is
+// written to the folder (a new file: never over another's), and metrics.json starts.
+Status LiveRobot::WriteOutputs() {
+  if (Status s = folder_.ClearEarlierOutputs(); !s.ok()) return s;
+  if (Status s = log_->Commit(paths_.session_log); !s.ok()) {
+    return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
+  }
+  if (Status s = WriteJson(paths_.metrics_json,
+                           MetricsBeforeSession("running", "connected; the session has not started"));
+      !s.ok()) {
+    return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
   }
   return Status::Ok();
 }
@@ -220,7 +231,26 @@ CoreInputs LiveRobot::SessionInputs(const std::atomic<bool>* stop) {
   in.robot_time_s = [this] { return RobotTimeS(); };
   in.stop = stop;
   in.metrics_base = MetricsBase();
+  in.add_metrics = [this](nlohmann::json& metrics) { AddLinkMetrics(metrics); };
   return in;
+}
+
+void LiveRobot::AddLinkMetrics(nlohmann::json& metrics) const {
+  metrics["link"] = LinkJson(robot_->stats());
+  metrics["link"]["reconnects"] = robot_->reconnects();
+  if (robot_->battery_v()) metrics["battery_v"] = *robot_->battery_v();
+}
+
+nlohmann::json LiveRobot::MetricsBeforeSession(const std::string& end,
+                                               const std::string& message) const {
+  nlohmann::json m = MetricsBase();
+  m["end"] = end;
+  m["message"] = message;
+  m["maps"] = config_.session.mapping.map_count;
+  m["seed"] = config_.session.seed;
+  m["sweeps"] = 0;
+  AddLinkMetrics(m);
+  return m;
 }
 
 void LiveRobot::Finish(RunSummary& summary, const RobotLink::Info& info) {
@@ -229,12 +259,15 @@ void LiveRobot::Finish(RunSummary& summary, const RobotLink::Info& info) {
       if (info) info("warning: could not stop the robot: " + stopped.error().ToString());
     }
   }
-  summary.metrics["link"] = LinkJson(robot_->stats());
-  summary.metrics["link"]["reconnects"] = robot_->reconnects();
-  if (robot_->battery_v()) summary.metrics["battery_v"] = *robot_->battery_v();
+  AddLinkMetrics(summary.metrics);
   if (Status s = WriteJson(paths_.metrics_json, summary.metrics); !s.ok()) {
     if (info) info("warning: " + s.error().ToString());
   }
+}
+
+void LiveRobot::EndWithoutSession(const std::string& reason, const std::string& message) {
+  log_->WriteEnd(reason, message);
+  (void)WriteJson(paths_.metrics_json, MetricsBeforeSession(reason, message));
 }
 
 }  // namespace nxtmap::app

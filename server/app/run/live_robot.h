@@ -1,10 +1,13 @@
 #pragma once
-// A live robot, connected but with no session yet (session_runner.h steps 1-4): the config
-// (file, then the RunOptions on top, written out and read back), the endpoint and, for
-// sim:WORLD, the world and the simulated robot in process; the output folder and its
-// session.log (header, effective config); the RobotLink (robot_link.h) and its handshake.
-// The headless runner opens one and runs the session at once; the GUI opens one on Connect
-// and keeps it alive (RobotLink::Poll) until Start. Used by one thread at a time.
+// A live robot, connected but with no session yet (session_runner.h steps 1-5): the config
+// (file, then the RunOptions on top, written out and read back, the map set's memory
+// checked), the endpoint and, for sim:WORLD, the world and the simulated robot in process;
+// the output folder claimed (output_folder.h) and its session.log held in memory (header,
+// effective config); the RobotLink (robot_link.h) and its handshake; only then the log
+// written to the folder and metrics.json started. A run that fails before the robot
+// answered leaves the folder as it was. The headless runner opens one and runs the session
+// at once; the GUI opens one on Connect and keeps it alive (RobotLink::Poll) until Start.
+// Used by one thread at a time.
 
 #include <atomic>
 #include <functional>
@@ -19,6 +22,7 @@
 #include "server/app/run/app_config.h"
 #include "server/app/robot/robot_link.h"
 #include "server/app/formats/session_log.h"
+#include "server/app/run/output_folder.h"
 #include "server/app/run/session_outputs.h"
 #include "server/app/run/session_core.h"
 #include "server/app/robot/sim_host.h"
@@ -57,11 +61,16 @@ class LiveRobot {
   SweepNote NoteForSweep(int index) const;
   // The fields of metrics.json known before the session: program, robot, robot_name, world.
   nlohmann::json MetricsBase() const;
+  // Adds the link's statistics (frame counters, RTT, reconnects, battery) to `metrics`.
+  void AddLinkMetrics(nlohmann::json& metrics) const;
   // CoreInputs for a session on this robot; `stop` ends it before a robot request.
   CoreInputs SessionInputs(const std::atomic<bool>* stop);
   // After the session: stops the robot unless the link is lost (a failure goes to `info`),
   // adds the link's statistics to summary.metrics and writes metrics.json again.
   void Finish(RunSummary& summary, const RobotLink::Info& info);
+  // The link closes before a session ran (the GUI's Disconnect): the log's end record and
+  // metrics.json say so.
+  void EndWithoutSession(const std::string& reason, const std::string& message);
 
  private:
   LiveRobot() = default;
@@ -69,14 +78,18 @@ class LiveRobot {
   Status LoadConfig(const RunOptions& options);
   Result<transport::EndpointUri> ResolveRobot(const RunOptions& options);
   Result<std::string> FixConfig();
-  Status OpenOutputs(const RunOptions& options, const std::string& effective_yaml);
+  Status ClaimOutputs(const RunOptions& options, const std::string& effective_yaml);
   Result<RobotLink::Opener> MakeOpener(const RunOptions& options, const transport::EndpointUri& uri,
                                        const LiveRobotHooks& hooks);
   Status ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,
                      const std::atomic<bool>* stop, const LiveRobotHooks& hooks);
+  Status WriteOutputs();
+  // metrics.json before the session: the base, the config's maps and seed, the link.
+  nlohmann::json MetricsBeforeSession(const std::string& end, const std::string& message) const;
 
   AppConfig config_;
   std::shared_ptr<const world::World> world_;
+  OutputFolder folder_;
   OutputPaths paths_;
   std::string robot_uri_;
   std::string program_;

@@ -120,6 +120,13 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
     }
   }
 
+  // A live session's folder holds the only copy of its log's outputs: a replay would
+  // replace them. An earlier replay's outputs are the replay's to replace.
+  if (std::filesystem::exists(OutputPaths::In(out_dir).session_log)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--out " + out_dir + " holds a live session (session.log): a replay would "
+                     "replace its outputs; choose another folder");
+  }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec || !std::filesystem::is_directory(out_dir)) {

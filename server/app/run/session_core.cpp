@@ -61,12 +61,19 @@ double ThreadCpuSeconds() {
 namespace {
 
 // Runs the session step by step until it ends by itself or a stop is requested (before a
-// step, or during the before_step hook); true when a stop request ended it.
-bool StepToEnd(const CoreInputs& in, Session& session) {
+// step, or during the before_step hook); true when a stop request ended it. `after_sweep`
+// is called after every step that completed a sweep.
+bool StepToEnd(const CoreInputs& in, Session& session, const std::function<void()>& after_sweep) {
+  int sweeps = session.snapshot()->counters.sweeps;
   const auto progress = [&] {
-    if (in.observer == nullptr) return;
     const std::shared_ptr<const SessionSnapshot> s = session.snapshot();
-    in.observer->OnProgress({s->phase, s->counters, in.robot_time_s ? in.robot_time_s() : 0.0});
+    if (in.observer != nullptr) {
+      in.observer->OnProgress({s->phase, s->counters, in.robot_time_s ? in.robot_time_s() : 0.0});
+    }
+    if (s->counters.sweeps != sweeps) {
+      sweeps = s->counters.sweeps;
+      after_sweep();
+    }
   };
   const auto stop_requested = [&] { return in.stop != nullptr && in.stop->load(); };
   progress();
@@ -80,6 +87,27 @@ bool StepToEnd(const CoreInputs& in, Session& session) {
     progress();
   }
 }
+
+// The clocks of a run, from its start.
+class RunClocks {
+ public:
+  RunClocks()
+      : wall_start_(std::chrono::steady_clock::now()),
+        cpu_start_(ProcessCpuSeconds()),
+        thread_start_(ThreadCpuSeconds()) {}
+  // The wall, process and session-thread times so far into `summary`.
+  void Fill(RunSummary& summary) const {
+    summary.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    summary.cpu_time_s = ProcessCpuSeconds() - cpu_start_;
+    summary.session_cpu_time_s = ThreadCpuSeconds() - thread_start_;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point wall_start_;
+  double cpu_start_;
+  double thread_start_;
+};
 
 // How the session ended, in the summary's words.
 void Conclude(const Session& session, bool stopped_by_request, RunSummary& summary) {
@@ -100,13 +128,14 @@ void Conclude(const Session& session, bool stopped_by_request, RunSummary& summa
 }
 
 // metrics.json (server/app/README.md, "Outputs"): `base` (what was known beforehand) with
-// the run's counts, times, nodes, scores and filter diagnostics.
-nlohmann::json MetricsJson(const CoreInputs& in, const RunSummary& summary,
-                           const SessionSnapshot& last, const SessionOutputs& outputs) {
+// the run's counts, times, nodes, scores (null while running: `scores` false) and filter
+// diagnostics; `end` is ToString(summary.end), or "running" before the end.
+nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const RunSummary& summary,
+                           const SessionSnapshot& last, const SessionOutputs& outputs, bool scores) {
   nlohmann::json m = in.metrics_base.is_object() ? in.metrics_base : nlohmann::json::object();
   const SessionOptions& options = in.config.session;
   const int sweeps = summary.counters.sweeps;
-  m["end"] = ToString(summary.end);
+  m["end"] = end;
   m["message"] = summary.message;
   m["maps"] = options.mapping.map_count;
   m["seed"] = options.seed;
@@ -123,7 +152,7 @@ nlohmann::json MetricsJson(const CoreInputs& in, const RunSummary& summary,
   m["wall_time_per_sweep_s"] = sweeps > 0 ? summary.wall_time_s / sweeps : 0.0;
   m["cpu_time_per_sweep_s"] = sweeps > 0 ? summary.cpu_time_s / sweeps : 0.0;
   m["nodes"] = NodesJson(last.nodes);
-  m["scores"] = outputs.Scores();
+  m["scores"] = scores ? outputs.Scores() : nlohmann::json(nullptr);
   m["filter"] = outputs.FilterDiagnostics();
   m["outputs"] = {{"map_yaml", in.paths.map_yaml},
                   {"map_pgm", in.paths.map_pgm},
@@ -131,7 +160,26 @@ nlohmann::json MetricsJson(const CoreInputs& in, const RunSummary& summary,
                   {"odometry_map_yaml", in.paths.odometry_map_yaml},
                   {"trajectory_csv", in.paths.trajectory_csv},
                   {"session_log", in.paths.session_log}};
+  if (in.add_metrics) in.add_metrics(m);
   return m;
+}
+
+// metrics.json while the session runs: its counts and times so far. A failure is reported
+// once (the final write reports its own).
+void WriteRunningMetrics(const CoreInputs& in, const RunClocks& clocks, const Session& session,
+                         const SessionOutputs& outputs, const std::string& message, bool& warned) {
+  const std::shared_ptr<const SessionSnapshot> now = session.snapshot();
+  RunSummary so_far;
+  so_far.message = message;
+  so_far.counters = now->counters;
+  so_far.robot_time_s = in.robot_time_s ? in.robot_time_s() : outputs.last_robot_time_s();
+  clocks.Fill(so_far);
+  const Status s =
+      WriteJson(in.paths.metrics_json, MetricsJson(in, "running", so_far, *now, outputs, false));
+  if (!s.ok() && !warned && in.observer != nullptr) {
+    warned = true;
+    in.observer->OnInfo("warning: " + s.error().ToString());
+  }
 }
 
 // The end record of a live run's log, then the summary as it stands.
@@ -146,8 +194,7 @@ RunSummary Ended(const CoreInputs& in, RunSummary summary) {
 // the Session and attach its observers, step it to its end, conclude, finish the outputs,
 // time the run and write metrics.json.
 RunSummary RunSessionCore(const CoreInputs& in) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = ProcessCpuSeconds(), thread_start = ThreadCpuSeconds();
+  const RunClocks clocks;
   RunSummary summary;
   summary.out_dir = in.paths.dir;
   summary.map_yaml = in.paths.map_yaml;
@@ -183,8 +230,15 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   // The initial state, so that a session stopped before its first step saves its empty maps.
   outputs->OnSnapshot(session.snapshot());
   if (watcher) watcher->OnSnapshot(session.snapshot());
+  bool metrics_warned = false;
+  WriteRunningMetrics(in, clocks, session, *outputs, "the session started", metrics_warned);
 
-  Conclude(session, StepToEnd(in, session), summary);
+  const bool stopped = StepToEnd(in, session, [&] {
+    WriteRunningMetrics(in, clocks, session, *outputs,
+                        "sweep " + std::to_string(session.snapshot()->counters.sweeps) + " done",
+                        metrics_warned);
+  });
+  Conclude(session, stopped, summary);
   if (Status s = outputs->Finish(); !s.ok()) {
     summary.end = RunEnd::kFailed;
     summary.message = "writing the outputs failed: " + s.error().ToString();
@@ -192,12 +246,9 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   const std::shared_ptr<const SessionSnapshot> last = session.snapshot();
   summary.counters = last->counters;
   summary.robot_time_s = in.robot_time_s ? in.robot_time_s() : outputs->last_robot_time_s();
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  summary.cpu_time_s = ProcessCpuSeconds() - cpu_start;
-  summary.session_cpu_time_s = ThreadCpuSeconds() - thread_start;
+  clocks.Fill(summary);
 
-  nlohmann::json m = MetricsJson(in, summary, *last, *outputs);
+  nlohmann::json m = MetricsJson(in, ToString(summary.end), summary, *last, *outputs, true);
   if (Status s = WriteJson(in.paths.metrics_json, m); !s.ok() && summary.end != RunEnd::kFailed) {
     summary.end = RunEnd::kFailed;
     summary.message = "writing metrics.json failed: " + s.error().ToString();

@@ -3,6 +3,9 @@
 // (nxtmap-replay): given a Robot, run the Session to its end with the outputs attached,
 // then write the final outputs and metrics.json. Live and replay thus write their maps
 // through the same code, which is what makes a replay reproduce map.pgm byte for byte.
+// metrics.json is written (atomically) when the session starts and after every sweep, with
+// `end: running`, the counts and times so far and no scores, and at the end in full, so a
+// crash at any moment leaves a complete file.
 
 #include <atomic>
 #include <functional>
@@ -30,6 +33,9 @@ struct CoreInputs {
   const std::atomic<bool>* stop = nullptr;
   RunObserver* observer = nullptr;
   nlohmann::json metrics_base;  // fields of metrics.json known beforehand
+  // Optional: adds what the caller knows to every metrics.json written (a live run: the
+  // link's statistics). Called on the session's thread.
+  std::function<void(nlohmann::json& metrics)> add_metrics;
   // Optional, for a watcher that needs more than snapshots (the GUI: every map's grid and
   // the session's events). Called once the Session exists; the observer it returns is
   // attached after the outputs, is given the initial snapshot, and lives until the run ends.

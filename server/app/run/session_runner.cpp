@@ -1,7 +1,5 @@
 #include "server/app/run/session_runner.h"
 
-#include <ctime>
-
 #include "server/app/run/live_robot.h"
 #include "server/app/run/session_core.h"
 
@@ -26,22 +24,13 @@ const char* ToString(RunEnd end) {
   return "?";
 }
 
-std::string DefaultOutDir() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "out/session-%Y%m%d-%H%M%S", &tm);
-  return buf;
-}
-
 SessionRunner::SessionRunner(RunOptions options) : options_(std::move(options)) {}
 
 Result<RunSummary> SessionRunner::Run() {
   const RobotLink::Info info = [&](const std::string& line) {
     if (observer_ != nullptr) observer_->OnInfo(line);
   };
-  // 1.-4. The config, the endpoint, the output folder and its log, the link (live_robot.h).
+  // 1.-5. The config, the endpoint, the output folder and its log, the link (live_robot.h).
   Result<std::unique_ptr<LiveRobot>> opened = LiveRobot::Open(options_, kProgram, &stop_, {info, {}});
   if (!opened.ok()) return opened.error();
   LiveRobot& live = **opened;

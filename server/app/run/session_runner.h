@@ -2,8 +2,8 @@
 // A whole mapping session from options to saved outputs (docs/algorithms.md "Session flow"):
 // the headless program runs one on its main thread; the GUI runs one on a worker thread
 // and watches it through a RunObserver. Steps: load the config (--config, then --seed and
-// --particles on top), open the robot (sim:WORLD in process, or a transport endpoint),
-// handshake, run the Session until it finishes, the link is lost, the robot fails or a stop
+// --particles on top), claim the output folder, open the robot (sim:WORLD in process, or a
+// transport endpoint), handshake, write the held session log, run the Session until it finishes, the link is lost, the robot fails or a stop
 // is requested, then stop the robot and write everything (session_outputs.h).
 
 #include <atomic>
@@ -16,6 +16,7 @@
 #include "common/clock.h"
 #include "common/result.h"
 #include "server/app/robot/protocol_robot.h"
+#include "server/app/run/output_folder.h"
 #include "server/session/session.h"
 
 namespace nxtmap::app {
@@ -25,7 +26,8 @@ struct RunOptions {
   std::string config_path;            // YAML session config; empty: the defaults
   std::optional<std::uint64_t> seed;  // overrides the config's seed
   std::optional<int> particles;       // overrides mapping.particles
-  std::string out_dir;                // created if missing
+  std::string out_dir;                // created if missing; empty: a fresh out/session-... folder
+  bool overwrite = false;             // out_dir may hold an earlier session, replaced
   bool realtime_sim = false;          // sim: motions take real time
   // Overrides the config's app.connect_timeout_s (opening the link and the handshake).
   std::optional<Duration> connect_timeout_override;
@@ -96,8 +98,5 @@ class SessionRunner {
 };
 
 static_assert(std::atomic<bool>::is_always_lock_free);
-
-// "out/session-20261213-090000" (local time).
-std::string DefaultOutDir();
 
 }  // namespace nxtmap::app
