@@ -1,6 +1,8 @@
 // nxtmap-conformance: the protocol conformance suite for robot clients. Connects to a robot
 // endpoint, plays the server's part, and checks each requirement of protocol/README.md in
-// turn, one line each, then "N passed, N failed". Exit status 0 only when nothing failed.
+// turn, one line each, then "N passed, N failed". Exit codes (common/exit_codes.h,
+// docs/exit_codes.md): 0 nothing failed; 2 bad command line; 3 the robot could not be
+// reached; 5 a requirement failed.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -8,6 +10,7 @@
 #include <string>
 
 #include "common/clock.h"
+#include "common/exit_codes.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
 #include "protocol/conformance/conformance.h"
@@ -17,7 +20,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "nxtmap-conformance: checks a robot client against the nxtmap link protocol "
       "(protocol/README.md), playing the server's part. Start the robot first; the suite "
-      "needs a fresh connection."};
+      "needs a fresh connection.\n\n" +
+      exit_code::ExitCodesHelp({{"0", "every requirement passed"},
+                                {"2", "bad command line (an option, the --robot URI)"},
+                                {"3", "the robot's endpoint could not be opened"},
+                                {"5", "a requirement failed (the report says which)"},
+                                {"128+N", "killed by signal N"}})};
   std::string robot_uri;
   conformance::ConformanceOptions options;
   int timeout_ms = static_cast<int>(options.reply_timeout.count());
@@ -40,7 +48,14 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ms", watchdog_ms, "the robot's watchdog period the suite expects (ms)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-conformance: " << e.what() << "\n(see nxtmap-conformance --help)\n";
+    return exit_code::kBadInput;
+  }
   options.reply_timeout = std::chrono::milliseconds(timeout_ms);
   options.motion_timeout = std::chrono::milliseconds(motion_timeout_ms);
   options.watchdog = std::chrono::milliseconds(watchdog_ms);
@@ -48,17 +63,17 @@ int main(int argc, char** argv) {
   Result<transport::EndpointUri> uri = transport::ParseEndpointUri(robot_uri);
   if (!uri) {
     std::cerr << "nxtmap-conformance: --robot: " << uri.error().message << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   Result<std::unique_ptr<ByteStream>> stream = transport::Open(*uri, std::chrono::seconds(5));
   if (!stream) {
     std::cerr << "nxtmap-conformance: --robot " << robot_uri << ": " << stream.error().ToString()
               << "\n";
-    return 2;
+    return exit_code::kUnreachable;
   }
   std::cout << "nxtmap-conformance: robot at " << (*stream)->Describe() << std::endl;
   SteadyClock clock;
   const conformance::ConformanceReport report =
       conformance::RunConformance(**stream, clock, options, &std::cout);
-  return report.ok() ? 0 : 1;
+  return report.ok() ? exit_code::kOk : exit_code::kFailed;
 }

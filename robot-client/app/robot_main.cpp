@@ -1,7 +1,9 @@
 // nxtmap-robot: the robot client. Waits for (--listen) or opens (--connect) the server's
 // link and runs the command loop on it with a simulated robot (--driver sim) or a LEGO NXT
 // driven by direct commands (--driver nxt), one connection after another, keeping the
-// odometry across them.
+// odometry across them. Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 stopped by
+// SIGINT or SIGTERM (its normal end); 2 bad command line, config or world; 3 the server
+// (--connect) or the NXT brick could not be reached; 5 serving failed.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -14,6 +16,7 @@
 
 #include "common/clock.h"
 #include "common/config.h"
+#include "common/exit_codes.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "robot-client/app/link_sources.h"
 #include "robot-client/app/robot_config.h"
@@ -26,10 +29,12 @@ std::atomic<bool> g_stop{false};
 
 extern "C" void OnSignal(int /*signal*/) { g_stop.store(true); }
 
-int Fail(const std::string& what) {
+int FailWith(int exit_code, const std::string& what) {
   std::cerr << "nxtmap-robot: " << what << "\n";
-  return 1;
+  return exit_code;
 }
+
+int Fail(const std::string& what) { return FailWith(nxtmap::exit_code::kBadInput, what); }
 
 }  // namespace
 
@@ -37,7 +42,12 @@ int main(int argc, char** argv) {
   using namespace nxtmap;
   CLI::App app{
       "nxtmap-robot: the nxtmap robot client. Takes the server's commands over the nxtmap "
-      "link and drives a simulated robot or a LEGO NXT (stock firmware, direct commands)."};
+      "link and drives a simulated robot or a LEGO NXT (stock firmware, direct commands).\n\n" +
+      exit_code::ExitCodesHelp(
+          {{"0", "stopped by SIGINT or SIGTERM: the robot's normal end (the motors stopped)"},
+           {"2", "bad command line, config (--config) or world"},
+           {"3", "the server (--connect) or the NXT brick (--nxt) could not be reached"},
+           {"5", "serving failed (the link source broke), or the truth log could not be written"}})};
   std::string listen_uri, connect_uri, config_path;
   robot::DriverOptions driver;
   robot::HostOptions host;
@@ -128,7 +138,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--bench", bench,
                "a robot on a bench: refuse moves and sweeps (capabilities: cannot move)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return Fail(std::string(e.what()) + "\n(see nxtmap-robot --help)");
+  }
 
   if (listen_uri.empty() && connect_uri.empty()) {
     return Fail("give --listen tcp://HOST:PORT or --connect URI (see --help)");
@@ -171,7 +187,10 @@ int main(int argc, char** argv) {
   }
 
   Result<std::unique_ptr<robot::RobotDriver>> made = robot::MakeDriver(driver);
-  if (!made) return Fail(made.error().ToString());
+  if (!made) {
+    const bool unreachable = driver.driver == "nxt" && made.error().code != ErrorCode::kInvalidArgument;
+    return FailWith(unreachable ? exit_code::kUnreachable : exit_code::kBadInput, made.error().ToString());
+  }
   robot::RobotDriver& parts = **made;
   parts.Describe(host.robot.capabilities);
   if (Status valid = robot::Validate(host.robot); !valid) return Fail(valid.error().message);
@@ -196,7 +215,7 @@ int main(int argc, char** argv) {
     if (!uri) return Fail("--connect: " + uri.error().message);
     auto opener = std::make_unique<robot::OpenSource>(*uri, link_clock, host.reopen_delay);
     if (Status opened = opener->OpenFirst(std::chrono::seconds(5)); !opened) {
-      return Fail("--connect " + connect_uri + ": " + opened.error().ToString());
+      return FailWith(exit_code::kUnreachable, "--connect " + connect_uri + ": " + opened.error().ToString());
     }
     std::cout << "nxtmap-robot: connected to " << opener->Describe() << std::endl;
     source = std::move(opener);
@@ -206,7 +225,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   auto log = [](const std::string& line) { std::cout << "nxtmap-robot: " << line << std::endl; };
   Status served = robot::ServeConnections(*source, parts.hardware(), link_clock, host, g_stop, log);
-  if (Status finished = parts.Finish(); !finished) return Fail(finished.error().ToString());
-  if (!served) return Fail(served.error().ToString());
-  return 0;
+  if (Status finished = parts.Finish(); !finished) return FailWith(exit_code::kFailed, finished.error().ToString());
+  if (!served) return FailWith(exit_code::kFailed, served.error().ToString());
+  return exit_code::kOk;
 }

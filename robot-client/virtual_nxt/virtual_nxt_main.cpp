@@ -9,6 +9,9 @@
 // with the telegrams, so their cost sets the brick's pace against the client's real time,
 // and at 10 + 30 ms an eagerly polling client (nxtmap-robot) sees the brick run faster than
 // real time (the conformance suite's watchdog check then has no motion left to stop).
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 stopped by SIGINT or SIGTERM (its
+// normal end); 2 bad command line or world, or a --tcp port that cannot be bound; 5 the
+// pseudo-terminal could not be opened, or serving failed.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -21,6 +24,7 @@
 #include <utility>
 
 #include "common/clock.h"
+#include "common/exit_codes.h"
 #include "common/fake_clock.h"
 #include "common/rng.h"
 #include "common/world/arenas.h"
@@ -45,10 +49,12 @@ constexpr int kFastReplyPenaltyMs = 0;
 constexpr int kRealTelegramMs = 60;
 constexpr int kRealReplyPenaltyMs = 30;
 
-int Fail(const std::string& what) {
+int FailWith(int exit_code, const std::string& what) {
   std::cerr << "nxtmap-virtual-nxt: " << what << "\n";
-  return 1;
+  return exit_code;
 }
+
+int Fail(const std::string& what) { return FailWith(exit_code::kBadInput, what); }
 
 std::uint8_t MotorPort(const std::string& letter) {
   return static_cast<std::uint8_t>(letter[0] - 'A');
@@ -97,7 +103,11 @@ int main(int argc, char** argv) {
       "nxtmap-virtual-nxt: a virtual LEGO NXT brick answering direct commands (stock "
       "firmware behaviour) with Bluetooth framing, on a pseudo-terminal (default; prints its "
       "device path) or a TCP port (prints the port). Its motors drive a simulated robot in a "
-      "world; its ultrasonic sensor measures that world."};
+      "world; its ultrasonic sensor measures that world.\n\n" +
+      exit_code::ExitCodesHelp(
+          {{"0", "stopped by SIGINT or SIGTERM: the brick's normal end"},
+           {"2", "bad command line or world, or a --tcp port that cannot be bound"},
+           {"5", "the pseudo-terminal could not be opened, or serving it failed"}})};
   std::string world_spec = "default";
   std::uint64_t seed = 1;
   int tcp_port = -1;
@@ -174,7 +184,13 @@ int main(int argc, char** argv) {
   app.add_option("--i2c-pending-rate", options.i2c_pending_rate,
                  "probability (0-1) that an LSGETSTATUS/LSREAD answers 0x20 (pending) once more")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return Fail(std::string(e.what()) + "\n(see nxtmap-virtual-nxt --help)");
+  }
 
   options.left_port = MotorPort(left_motor);
   options.right_port = MotorPort(right_motor);
@@ -215,13 +231,13 @@ int main(int argc, char** argv) {
     served = ServeTcp(brick, **listener);
   } else {
     auto pty = nxt::PseudoTerminal::Open();
-    if (!pty) return Fail(pty.error().ToString());
+    if (!pty) return FailWith(exit_code::kFailed, pty.error().ToString());
     std::cout << (*pty)->slave_path() << std::endl;
     std::cerr << "nxtmap-virtual-nxt: world '" << world->name << "', serving on "
               << (*pty)->slave_path() << " (open it as serial://" << (*pty)->slave_path()
               << ")\n";
     served = nxt::ServeVirtualBrick(brick, (*pty)->master(), g_stop);
   }
-  if (!served) return Fail(served.error().ToString());
-  return 0;
+  if (!served) return FailWith(exit_code::kFailed, served.error().ToString());
+  return exit_code::kOk;
 }

@@ -1,9 +1,10 @@
 // nxtmap-server: the mapping server. With --headless it runs one whole mapping session
 // against a robot endpoint and saves the maps (server/app/README.md); without it, the GUI.
-// Exit codes: 0 finished; 2 bad command line or config (nothing run); 3 robot unreachable
-// or no handshake; 4 link lost for good; 5 the session failed (a robot error, an
-// output that could not be written); 128 + N stopped by signal N (SIGINT 130, SIGTERM
-// 143), everything saved. This is the program's composition root: the only file outside
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 finished; 2 bad command line,
+// config or --out (nothing run); 3 robot unreachable or no handshake; 4 link lost for good;
+// 5 the session failed (a robot error, an output that could not be written); 128 + N
+// stopped by signal N (SIGINT 130, SIGTERM 143), everything saved. This is the program's
+// composition root: the only file outside
 // gui/ and tools/ that includes gui/ (docs/layering.md), and only when built with Qt.
 
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "common/exit_codes.h"
 #include "common/world/arenas.h"
 #include "common/world/world.h"
 #include "server/app/run/app_config.h"
@@ -34,11 +36,6 @@ extern "C" void OnSignal(int signal) {
   if (g_runner != nullptr) g_runner->RequestStop();  // a lock-free atomic store
 }
 
-constexpr int kExitUsage = 2;
-constexpr int kExitUnreachable = 3;
-constexpr int kExitLinkLost = 4;
-constexpr int kExitFailed = 5;
-
 std::string ArenaList() {
   std::string list;
   for (const std::string& name : nxtmap::world::BuiltInArenaNames())
@@ -49,7 +46,6 @@ std::string ArenaList() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using nxtmap::app::RunEnd;
   nxtmap::app::RunOptions options;
   bool headless = false;
   std::uint64_t seed = 0;
@@ -60,11 +56,17 @@ int main(int argc, char** argv) {
       "nxtmap-server: maps a room with a LEGO NXT robot's sonar (a particle set of occupancy "
       "grids, breadth-first exploration). With --headless it runs one mapping session to the "
       "end and writes map.pgm/map.yaml (ROS map_server format), map.png, trajectory.csv, "
-      "session.log and metrics.json to --out.\n\n"
-      "Exit codes: 0 exploration finished; 2 bad command line, config or world; 3 robot "
-      "unreachable or no handshake; 4 link lost for good (no new link within app.reconnect_for_s); "
-      "5 session failed; "
-      "128+N stopped by signal N (Ctrl-C: 130), everything saved."};
+      "session.log and metrics.json to --out.\n\n" +
+      nxtmap::exit_code::ExitCodesHelp({
+          {"0", "exploration finished (every reachable node explored); everything saved"},
+          {"2", "bad command line, config value, world file or --out (e.g. a folder holding "
+                "an earlier session, or maps over app.memory_limit_mb); nothing ran"},
+          {"3", "the robot could not be reached, or did not complete the handshake, in time"},
+          {"4", "the link was lost for good (no new link within app.reconnect_for_s); "
+                "everything saved"},
+          {"5", "the session failed: the robot refused a command or cannot move, or an "
+                "output could not be written"},
+          {"128+N", "stopped by signal N (Ctrl-C 130, SIGTERM 143); everything saved"}})};
   app.add_flag("--headless", headless, "Run one session without a window (the GUI is the default)");
   app.add_option("--robot", options.robot,
                  "Robot endpoint: tcp://HOST:PORT, serial:///dev/ttyX?baud=N, "
@@ -119,15 +121,15 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "nxtmap-server: " << e.what() << "\n(see nxtmap-server --help)\n";
-    return kExitUsage;
+    return nxtmap::exit_code::kBadInput;
   }
   if (app.count("--seed") > 0) options.seed = seed;
   if (app.count("--particles") > 0) options.particles = particles;
   if (app.count("--memory-limit-mb") > 0) options.memory_limit_mb = memory_limit_mb;
   if (app.count("--connect-timeout") > 0) {
-    if (!(connect_timeout_s > 0.0)) {
-      std::cerr << "nxtmap-server: --connect-timeout: must be > 0\n";
-      return kExitUsage;
+    if (!(connect_timeout_s > 0.0 && connect_timeout_s <= nxtmap::app::kMaxAppSeconds)) {
+      std::cerr << "nxtmap-server: --connect-timeout: must be in (0, 86400] s\n";
+      return nxtmap::exit_code::kBadInput;
     }
     options.connect_timeout_override = nxtmap::FromSeconds(connect_timeout_s);
   }
@@ -137,7 +139,7 @@ int main(int argc, char** argv) {
 #else
     std::cerr << "nxtmap-server: this build has no GUI (NXTMAP_BUILD_GUI=OFF); run a session with "
                  "--headless (see nxtmap-server --help)\n";
-    return kExitUsage;
+    return nxtmap::exit_code::kBadInput;
 #endif
   }
 
@@ -154,23 +156,10 @@ int main(int argc, char** argv) {
   nxtmap::Result<nxtmap::app::RunSummary> result = runner.Run();
   g_runner = nullptr;
   if (!result.ok()) {
-    const nxtmap::ErrorCode code = result.error().code;
     std::cerr << "nxtmap-server: " << result.error().message << "\n";
-    return code == nxtmap::ErrorCode::kInvalidArgument || code == nxtmap::ErrorCode::kNotFound
-               ? kExitUsage
-               : kExitUnreachable;
+    return nxtmap::app::ExitCodeFor(runner.start_failure());
   }
   nxtmap::app::ProgressPrinter summary_printer(stdout, false);
   summary_printer.PrintSummary(*result);
-  switch (result->end) {
-    case RunEnd::kFinished:
-      return 0;
-    case RunEnd::kStopped:
-      return g_signal != 0 ? 128 + g_signal : 0;
-    case RunEnd::kLinkLost:
-      return kExitLinkLost;
-    case RunEnd::kFailed:
-      return kExitFailed;
-  }
-  return kExitFailed;
+  return nxtmap::app::ExitCodeFor(result->end, g_signal);
 }

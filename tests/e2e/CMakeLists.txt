@@ -15,3 +15,42 @@ if(BUILD_TESTING)
     NXTMAP_E2E_WITH_GUI=$<BOOL:$<TARGET_EXISTS:nxtmap_gui>>)
   add_dependencies(e2e_test nxtmap-server nxtmap-replay nxtmap-eval)
 endif()
+
+# Every program's exit codes (common/exit_codes.h): --help lists them, a bad flag is 2, an
+# unreachable robot or server is 3 wherever it happens.
+if(BUILD_TESTING)
+  set(programs nxtmap-server nxtmap-robot nxtmap-eval nxtmap-replay nxtmap-experiments
+               nxtmap-conformance nxtmap-virtual-nxt nxtmap-nxt-timing nxtmap-motion-harness
+               nxtmap-gui-screenshot nxtmap-gui-latency)
+  set(program_files "")
+  foreach(program IN LISTS programs)
+    if(TARGET ${program})
+      list(APPEND program_files "$<TARGET_FILE:${program}>")
+    endif()
+  endforeach()
+  list(JOIN program_files "," program_list)
+  nxtmap_add_test(NAME exit_codes_test
+    SOURCES e2e_exit_codes_test.cpp
+    LIBS nxtmap_common
+    LABELS e2e
+    TIMEOUT 60)
+  target_compile_definitions(exit_codes_test PRIVATE
+    NXTMAP_PROGRAMS="${program_list}"
+    NXTMAP_SERVER_PATH="$<TARGET_FILE:nxtmap-server>"
+    NXTMAP_REPLAY_PATH="$<TARGET_FILE:nxtmap-replay>"
+    NXTMAP_EVAL_PATH="$<TARGET_FILE:nxtmap-eval>"
+    NXTMAP_E2E_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    NXTMAP_E2E_WITH_GUI=$<BOOL:$<TARGET_EXISTS:nxtmap_gui>>)
+  foreach(program nxtmap-robot nxtmap-conformance)
+    if(TARGET ${program})
+      string(REPLACE "-" "_" define "${program}")
+      string(TOUPPER "${define}" define)
+      target_compile_definitions(exit_codes_test PRIVATE ${define}_PATH="$<TARGET_FILE:${program}>")
+    endif()
+  endforeach()
+  foreach(program IN LISTS programs)
+    if(TARGET ${program})
+      add_dependencies(exit_codes_test ${program})
+    endif()
+  endforeach()
+endif()

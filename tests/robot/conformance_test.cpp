@@ -173,7 +173,7 @@ TEST(ConformanceProgramTest, ExitsNonZeroAndNamesTheFailedRequirement) {
   const int status = conformance.WaitForExit(60s);
   stop.store(true);
   robot.join();
-  EXPECT_EQ(status, 1) << conformance.output();
+  EXPECT_EQ(status, 5) << conformance.output();  // a requirement failed (docs/exit_codes.md)
   EXPECT_NE(conformance.output().find("FAIL  duplicates"), std::string::npos)
       << conformance.output();
   EXPECT_NE(conformance.output().find("PASS  handshake"), std::string::npos);
@@ -183,7 +183,7 @@ TEST(ConformanceProgramTest, ExitsNonZeroAndNamesTheFailedRequirement) {
 
 TEST(ConformanceProgramTest, AnUnreachableRobotIsAClearError) {
   ChildProcess conformance({NXTMAP_CONFORMANCE_BIN, "--robot", "tcp://127.0.0.1:1"});
-  EXPECT_EQ(conformance.WaitForExit(10s), 2);
+  EXPECT_EQ(conformance.WaitForExit(10s), 3);  // the robot could not be reached
   EXPECT_NE(conformance.output().find("connection refused"), std::string::npos)
       << conformance.output();
 }

@@ -30,12 +30,13 @@ TEST(RobotProgramTest, BadInvocationsAreClearErrors) {
   struct Case {
     std::vector<std::string> args;
     std::string says;
+    int exit_code = 2;  // docs/exit_codes.md: 2 bad command line, 3 unreachable
   };
   const std::vector<Case> cases = {
       {{"--bogus"}, "--bogus"},
       {{}, "--listen"},
       {{"--listen", "udp://127.0.0.1:9"}, "--listen"},
-      {{"--connect", "tcp://127.0.0.1:1"}, "connection refused"},
+      {{"--connect", "tcp://127.0.0.1:1"}, "connection refused", 3},
       {{"--listen", "tcp://127.0.0.1:0", "--world", "no-such-arena"}, "no-such-arena"},
       {{"--listen", "tcp://127.0.0.1:0", "--driver", "nxt"}, "--nxt"},
       {{"--listen", "tcp://127.0.0.1:0", "--watchdog-ms", "0"}, "--watchdog-ms"},
@@ -50,7 +51,7 @@ TEST(RobotProgramTest, BadInvocationsAreClearErrors) {
     std::vector<std::string> argv = {NXTMAP_ROBOT_BIN};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
     ChildProcess robot(argv);
-    EXPECT_NE(robot.WaitForExit(10s), 0) << c.says;
+    EXPECT_EQ(robot.WaitForExit(10s), c.exit_code) << c.says;
     EXPECT_NE(robot.output().find(c.says), std::string::npos) << robot.output();
   }
 }

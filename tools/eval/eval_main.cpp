@@ -1,6 +1,8 @@
 // nxtmap-eval: scores any ROS map_server map against a simulated world (server/app/
 // map_scores.h has the definitions; --help repeats them). Prints the scores and writes
-// them as JSON. Exit codes: 0 scored; 2 bad command line or unreadable input.
+// them as JSON. Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 scored; 2 bad
+// command line or unreadable input (a map outside ros_map.h's bounds included); 5 the scores
+// could not be written.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "common/exit_codes.h"
 #include "common/world/arenas.h"
 #include "common/world/world.h"
 #include "server/app/eval/map_scores.h"
@@ -47,7 +50,13 @@ int main(int argc, char** argv) {
   CLI::App app{std::string("nxtmap-eval: scores a ROS map_server map (ours or anyone's) against "
                            "a simulated world, and the estimated and odometry paths of a "
                            "trajectory.csv against its truth.\n\n") +
-               kDefinitions + "\n\nExit codes: 0 scored; 2 bad command line or unreadable input."};
+               kDefinitions + "\n\n" +
+               nxtmap::exit_code::ExitCodesHelp(
+                   {{"0", "scored"},
+                    {"2", "bad command line, or an unreadable world, map or trajectory (a map's "
+                          "resolution outside [0.001, 100] m, an image over 20000 pixels a side "
+                          "or 100000000 in all, or larger than its file)"},
+                    {"5", "the scores could not be written"}})};
   app.add_option("--world", world_spec,
                  "The world: a built-in arena name, sim:NAME, or a world file")
       ->required();
@@ -64,28 +73,28 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "nxtmap-eval: " << e.what() << "\n(see nxtmap-eval --help)\n";
-    return 2;
+    return nxtmap::exit_code::kBadInput;
   }
   if (!(options.tolerance_m > 0) || !(options.sonar_range_m > 0)) {
     std::cerr << "nxtmap-eval: --tolerance and --range must be > 0\n";
-    return 2;
+    return nxtmap::exit_code::kBadInput;
   }
   nxtmap::Result<nxtmap::world::World> world = nxtmap::world::LoadWorld(world_spec);
   if (!world.ok()) {
     std::cerr << "nxtmap-eval: --world: " << world.error().message << "\n";
-    return 2;
+    return nxtmap::exit_code::kBadInput;
   }
   nxtmap::Result<nxtmap::app::RosMap> map = nxtmap::app::ReadRosMap(map_path);
   if (!map.ok()) {
     std::cerr << "nxtmap-eval: --map: " << map.error().message << "\n";
-    return 2;
+    return nxtmap::exit_code::kBadInput;
   }
   std::vector<nxtmap::app::TrajectoryRow> rows;
   if (!trajectory_path.empty()) {
     auto read = nxtmap::app::ReadTrajectory(trajectory_path);
     if (!read.ok()) {
       std::cerr << "nxtmap-eval: --trajectory: " << read.error().message << "\n";
-      return 2;
+      return nxtmap::exit_code::kBadInput;
     }
     rows = std::move(read).value();
   }
@@ -126,8 +135,8 @@ int main(int argc, char** argv) {
   out << j.dump(2) << "\n";
   if (!out) {
     std::cerr << "nxtmap-eval: cannot write " << json_path << "\n";
-    return 2;
+    return nxtmap::exit_code::kFailed;
   }
   std::printf("scores written to %s\n", json_path.c_str());
-  return 0;
+  return nxtmap::exit_code::kOk;
 }

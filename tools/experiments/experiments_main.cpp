@@ -3,6 +3,9 @@
 // standard deviation of the path errors (filter versus odometry alone), the map scores
 // (filter map versus odometry-only map) and the time per sweep. Every run's outputs are
 // kept in --out/ARENA-seedN/; the table goes to stdout, --out/results.md and results.json.
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 every run finished; 2 bad command
+// line or config (or an earlier run's folder without --overwrite); 3 a session's robot could
+// not be started; 5 a run did not finish, or its outputs could not be written.
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -15,6 +18,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/exit_codes.h"
 #include "common/world/arenas.h"
 #include "common/world/world.h"
 #include "server/app/run/session_runner.h"
@@ -77,7 +81,15 @@ int main(int argc, char** argv) {
   CLI::App app{
       "nxtmap-experiments: simulated sessions on the built-in arenas over several seeds; "
       "a table of the filter's path error and map scores beside odometry alone's "
-      "(mean ± sample standard deviation)."};
+      "(mean ± sample standard deviation).\n\n" +
+      nxtmap::exit_code::ExitCodesHelp(
+          {{"0", "every run finished"},
+           {"2", "bad command line or config, or a run's folder holds an earlier session "
+                 "(give --overwrite); nothing ran from there on"},
+           {"3", "a session's simulated robot could not be started"},
+           {"5", "a run did not finish (the table counts it), or a session's outputs could not "
+                 "be written"},
+           {"128+N", "killed by signal N"}})};
   app.add_option("--arenas", arenas, "Arenas (built-in names or world files)")
       ->capture_default_str();
   app.add_option("--seeds", seeds, "Seeds 1..N per arena")->capture_default_str();
@@ -88,7 +100,14 @@ int main(int argc, char** argv) {
   app.add_flag("--overwrite", overwrite,
                "Replace the sessions of an earlier run in --out (each session's folder is "
                "refused otherwise)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-experiments: " << e.what() << "\n(see nxtmap-experiments --help)\n";
+    return nxtmap::exit_code::kBadInput;
+  }
 
   std::map<std::string, std::map<std::string, Stat>> per_arena;
   std::map<std::string, Stat> overall;
@@ -110,7 +129,7 @@ int main(int argc, char** argv) {
       if (!r.ok()) {
         std::cerr << "nxtmap-experiments: " << arena << " seed " << seed << ": "
                   << r.error().message << "\n";
-        return 2;
+        return nxtmap::app::ExitCodeFor(runner.start_failure());
       }
       const nlohmann::json& m = r->metrics;
       const bool finished = r->end == nxtmap::app::RunEnd::kFinished;
@@ -181,5 +200,5 @@ int main(int argc, char** argv) {
       overall["filter path RMS m"].Format("%.4f").c_str(),
       overall["odometry path RMS m"].Format("%.4f").c_str(), runs.size(),
       overall[kDifference].Format("%.4f").c_str(), filter_better, failures);
-  return failures == 0 ? 0 : 1;
+  return failures == 0 ? nxtmap::exit_code::kOk : nxtmap::exit_code::kFailed;
 }

@@ -4,6 +4,8 @@
 // the tick interval, is the longest time the event loop could not run. The window is
 // shown and repainted as in use (snapshots at up to 30 a second), so painting the map,
 // the 1,000 pose arrows and the grid image all count.
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 measured; 2 bad command line; 3
+// the window could not connect to the robot; 5 the session did not end in time.
 
 #include <CLI/CLI.hpp>
 #include <QApplication>
@@ -16,6 +18,7 @@
 #include <iostream>
 #include <vector>
 
+#include "common/exit_codes.h"
 #include "gui/main_window.h"
 #include "gui/map_view.h"
 
@@ -59,7 +62,12 @@ int main(int argc, char** argv) {
   int tick_ms = 2;
   double timeout_s = 1800.0;
   double baseline_s = 3.0;
-  CLI::App cli{"nxtmap-gui-latency: the longest GUI-thread block while a session runs in the GUI"};
+  CLI::App cli{"nxtmap-gui-latency: the longest GUI-thread block while a session runs in the GUI\n\n" +
+               nxtmap::exit_code::ExitCodesHelp(
+                   {{"0", "measured"},
+                    {"2", "bad command line"},
+                    {"3", "the window could not connect to the robot (or refused the options)"},
+                    {"5", "the session did not end within --timeout"}})};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
   cli.add_option("--particles", particles, "Maps of the set")->default_val(1000);
   cli.add_option("--seed", seed, "Seed")->default_val(1);
@@ -68,7 +76,14 @@ int main(int argc, char** argv) {
   cli.add_option("--timeout", timeout_s, "Give up after this many seconds")->default_val(1800.0);
   cli.add_option("--baseline", baseline_s, "Seconds of probing with the link idle, before the session")
       ->default_val(3.0);
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-gui-latency: " << e.what() << "\n(see nxtmap-gui-latency --help)\n";
+    return nxtmap::exit_code::kBadInput;
+  }
   options.particles = particles;
   options.seed = seed;
 
@@ -81,7 +96,7 @@ int main(int argc, char** argv) {
                        20'000) ||
       window.phase() != HostPhase::kConnected) {
     std::cerr << "nxtmap-gui-latency: could not connect:\n" << window.log_text().toStdString() << "\n";
-    return 3;
+    return nxtmap::exit_code::kUnreachable;
   }
 
   std::vector<double> gaps_ms;
@@ -115,7 +130,7 @@ int main(int argc, char** argv) {
   if (!ended) {
     std::cerr << "nxtmap-gui-latency: the session did not end within " << timeout_s << " s\n";
     window.EmergencyStop();
-    return 4;
+    return nxtmap::exit_code::kFailed;
   }
   std::vector<double> sorted = gaps_ms;
   std::sort(sorted.begin(), sorted.end());
@@ -137,5 +152,5 @@ int main(int argc, char** argv) {
             << (idle.empty() ? 0.0 : idle[idle.size() / 2]) << " ms, longest " << (idle.empty() ? 0.0 : idle.back())
             << " ms\n"
             << "longest GUI-thread block (longest gap - tick): " << std::max(0.0, longest - tick_ms) << " ms\n";
-  return 0;
+  return nxtmap::exit_code::kOk;
 }

@@ -5,6 +5,9 @@
 // spread out after the turn).
 //
 //   nxtmap-motion-harness [--out FILE.png] [--seed N] [--samples 100]
+//
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 written; 2 bad command line; 5 the
+// picture could not be written.
 
 #include <CLI/CLI.hpp>
 #include <QByteArray>
@@ -12,9 +15,11 @@
 #include <QString>
 #include <cstdint>
 #include <cstdio>
+#include <iostream>
 #include <string>
 #include <vector>
 
+#include "common/exit_codes.h"
 #include "common/rng.h"
 #include "server/mapping/motion_model.h"
 #include "tools/motion_harness/draw_clouds.h"
@@ -26,7 +31,10 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   int samples = tools::kSeedSamples;
   int size_px = 800;
-  CLI::App cli{"Samples the nxtmap motion model and plots the end positions (seed Figure 3.4)"};
+  CLI::App cli{"Samples the nxtmap motion model and plots the end positions (seed Figure 3.4)\n\n" +
+               exit_code::ExitCodesHelp({{"0", "the picture is written"},
+                                         {"2", "bad command line"},
+                                         {"5", "the picture could not be written"}})};
   cli.add_option("--out", out, "PNG file to write")->capture_default_str();
   cli.add_option("--seed", seed, "seed of the random generator")->capture_default_str();
   cli.add_option("--samples", samples, "samples per movement")
@@ -35,7 +43,14 @@ int main(int argc, char** argv) {
   cli.add_option("--size", size_px, "picture width and height in pixels")
       ->capture_default_str()
       ->check(CLI::Range(200, 8000));
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-motion-harness: " << e.what() << "\n(see nxtmap-motion-harness --help)\n";
+    return nxtmap::exit_code::kBadInput;
+  }
 
   // QPainter's text needs a QGuiApplication; no display is needed for a QImage.
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -58,7 +73,7 @@ int main(int argc, char** argv) {
   const QImage image = tools::DrawClouds(clouds, title, size_px);
   if (!image.save(QString::fromStdString(out), "PNG")) {
     std::fprintf(stderr, "nxtmap-motion-harness: cannot write %s\n", out.c_str());
-    return 1;
+    return exit_code::kFailed;
   }
   std::printf("wrote %s (%dx%d)\n", out.c_str(), image.width(), image.height());
   return 0;

@@ -3,6 +3,8 @@
 // virtual brick in-process on one fake clock, each telegram costing --telegram-ms of brick
 // time and a reply-required one --reply-penalty-ms more (docs/nxt.md §1.8), so the figure is
 // the brick's time, the same on any machine, and the telegrams are counted by command.
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 timed; 2 bad command line or
+// world; 5 a sweep failed.
 
 #include <CLI/CLI.hpp>
 #include <array>
@@ -14,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/exit_codes.h"
 #include "common/fake_clock.h"
 #include "common/rng.h"
 #include "common/sweep_spec.h"
@@ -88,7 +91,10 @@ Result<SweepTiming> TimeSweep(const world::World& world, int telegram_ms, int pe
 int main(int argc, char** argv) {
   CLI::App app{
       "nxtmap-nxt-timing: the robot time of a sweep on the NXT driver at a link's latency, "
-      "on the virtual brick in-process (brick time, the same on any machine)"};
+      "on the virtual brick in-process (brick time, the same on any machine)\n\n" +
+      exit_code::ExitCodesHelp({{"0", "every sweep timed"},
+                                {"2", "bad command line, sonar options or world"},
+                                {"5", "a sweep failed"}})};
   std::vector<int> telegram_ms{10, 60, 150};
   int penalty_ms = 30;
   int readings = kSweepReadings;
@@ -117,22 +123,29 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--world", world_spec, "a world file or a built-in arena")->capture_default_str();
   app.add_option("--seed", seed, "seed of the body's and the sonar's noise")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-nxt-timing: " << e.what() << "\n(see nxtmap-nxt-timing --help)\n";
+    return exit_code::kBadInput;
+  }
   if (Status valid = robot::Validate(sonar); !valid) {
     std::cerr << "nxtmap-nxt-timing: " << valid.error().message << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   Result<world::World> world = world::LoadWorld(world_spec);
   if (!world) {
     std::cerr << "nxtmap-nxt-timing: " << world.error().ToString() << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   for (const int ms : telegram_ms) {
     Result<SweepTiming> t =
         TimeSweep(*world, ms, penalty_ms, readings, sonar, i2c_error_rate, seed);
     if (!t) {
       std::cerr << "nxtmap-nxt-timing: at " << ms << " ms: " << t.error().ToString() << "\n";
-      return 1;
+      return exit_code::kFailed;
     }
     char line[160];
     std::snprintf(line, sizeof line, "%.1f s robot time (%.2f s a reading)", t->robot_s,
@@ -145,5 +158,5 @@ int main(int argc, char** argv) {
     }
     std::cout << ")" << std::endl;
   }
-  return 0;
+  return exit_code::kOk;
 }

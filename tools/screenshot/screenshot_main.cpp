@@ -3,6 +3,9 @@
 // --replay, replays a session log and saves the picture with the replay paused at
 // --pause-at. Run it under Xvfb with tools/screenshot/screenshot, or with
 // QT_QPA_PLATFORM=offscreen. Its window settings go to a temporary folder, not the user's.
+// Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 saved; 2 bad command line; 3 the
+// window could not connect to the robot; 5 the session or the replay did not get there in
+// time, did not finish, or the picture could not be written.
 
 #include <CLI/CLI.hpp>
 #include <QApplication>
@@ -13,6 +16,7 @@
 #include <QTest>
 #include <iostream>
 
+#include "common/exit_codes.h"
 #include "gui/main_window.h"
 #include "gui/map_view.h"
 #include "gui/replay_bar.h"
@@ -31,12 +35,12 @@ int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, in
   const std::string out = nxtmap::app::DefaultOutDir() + "-replay";
   if (!window.ReplayLog(QString::fromStdString(log), QString::fromStdString(out))) {
     std::cerr << "nxtmap-gui-screenshot: cannot replay " << log << "\n";
-    return 3;
+    return nxtmap::exit_code::kFailed;
   }
   if (speed > 0.0) {
     if (!QTest::qWaitFor([&] { return bar.slider()->value() >= pause_at - 1; }, timeout_ms)) {
       std::cerr << "nxtmap-gui-screenshot: the replay did not reach step " << pause_at << "\n";
-      return 4;
+      return nxtmap::exit_code::kFailed;
     }
   }
   window.TogglePause();
@@ -44,7 +48,7 @@ int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, in
   if (!QTest::qWaitFor([&] { return window.host().holding() && bar.slider()->value() == pause_at; }, timeout_ms)) {
     std::cerr << "nxtmap-gui-screenshot: the replay did not pause at step " << pause_at << ":\n"
               << window.log_text().toStdString() << "\n";
-    return 4;
+    return nxtmap::exit_code::kFailed;
   }
   QTest::qWait(300);  // the last deliveries and a repaint
   const bool saved = window.grab().save(QString::fromStdString(png));
@@ -52,7 +56,7 @@ int ReplayScreenshot(nxtmap::gui::MainWindow& window, const std::string& log, in
             << "\n";
   window.EmergencyStop();
   const bool ended = QTest::qWaitFor([&] { return window.phase() == HostPhase::kIdle; }, timeout_ms);
-  return saved && ended ? 0 : 5;
+  return saved && ended ? nxtmap::exit_code::kOk : nxtmap::exit_code::kFailed;
 }
 
 }  // namespace
@@ -69,7 +73,13 @@ int main(int argc, char** argv) {
   int pause_at = 20;
   double speed = 0.0;
   CLI::App cli{"nxtmap-gui-screenshot: runs a whole simulated session in the GUI and saves a screenshot "
-               "of the main window at the end"};
+               "of the main window at the end\n\n" +
+               nxtmap::exit_code::ExitCodesHelp(
+                   {{"0", "the screenshot is saved (the session finished)"},
+                    {"2", "bad command line"},
+                    {"3", "the window could not connect to the robot (or refused the options)"},
+                    {"5", "the session or the replay did not get there within --timeout, the "
+                          "session did not finish, or the picture could not be written"}})};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
   cli.add_option("--particles", particles, "Maps of the set")->default_val(100);
   cli.add_option("--seed", seed, "Seed")->default_val(1);
@@ -82,7 +92,14 @@ int main(int argc, char** argv) {
   cli.add_option("--replay", replay_log, "Replay this session log instead of running a session");
   cli.add_option("--pause-at", pause_at, "With --replay: the step to pause the replay at")->default_val(20);
   cli.add_option("--speed", speed, "With --replay: play at this speed up to --pause-at (default: seek there)");
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-gui-screenshot: " << e.what() << "\n(see nxtmap-gui-screenshot --help)\n";
+    return nxtmap::exit_code::kBadInput;
+  }
   options.particles = particles;
   options.seed = seed;
   height = width * 10 / 16;
@@ -101,24 +118,24 @@ int main(int argc, char** argv) {
                        timeout_ms) ||
       window.phase() != HostPhase::kConnected) {
     std::cerr << "nxtmap-gui-screenshot: could not connect:\n" << window.log_text().toStdString() << "\n";
-    return 3;
+    return nxtmap::exit_code::kUnreachable;
   }
   window.StartSession();
   if (!QTest::qWaitFor([&] { return window.last_summary().has_value() && window.phase() == HostPhase::kIdle; },
                        timeout_ms)) {
     std::cerr << "nxtmap-gui-screenshot: the session did not end within " << timeout_s << " s\n";
     window.EmergencyStop();
-    return 4;
+    return nxtmap::exit_code::kFailed;
   }
   window.map_view().FitToWindow();
   QTest::qWait(200);  // the last deliveries and a repaint
   if (!window.grab().save(QString::fromStdString(png))) {
     std::cerr << "nxtmap-gui-screenshot: cannot write " << png << "\n";
-    return 5;
+    return nxtmap::exit_code::kFailed;
   }
   const nxtmap::app::RunSummary& s = *window.last_summary();
   std::cout << "session " << nxtmap::app::ToString(s.end) << ": " << s.counters.nodes_explored << "/"
             << s.counters.nodes_total << " nodes, " << s.counters.sweeps << " sweeps; outputs in " << s.out_dir
             << "\nscreenshot: " << png << "\n";
-  return s.end == nxtmap::app::RunEnd::kFinished ? 0 : 1;
+  return s.end == nxtmap::app::RunEnd::kFinished ? nxtmap::exit_code::kOk : nxtmap::exit_code::kFailed;
 }

@@ -32,27 +32,43 @@ nlohmann::json LinkJson(const protocol::LinkStats& s) {
 
 LiveRobot::~LiveRobot() = default;
 
-// The steps of Open, in order; each names what failed in its error.
+// The steps of Open, in order; each names what failed in its error, and the step says
+// which kind of failure it is (StartFailure).
 Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, std::string program,
                                                    const std::atomic<bool>* stop,
-                                                   LiveRobotHooks hooks) {
+                                                   LiveRobotHooks hooks, StartFailure* failure) {
+  const auto failed = [failure](StartFailure kind, Error error) {
+    if (failure != nullptr) *failure = kind;
+    return error;
+  };
   std::unique_ptr<LiveRobot> live(new LiveRobot());
   live->robot_uri_ = options.robot;
   live->program_ = std::move(program);
-  if (Status s = live->LoadConfig(options); !s.ok()) return s.error();
+  if (Status s = live->LoadConfig(options); !s.ok()) return failed(StartFailure::kBadInput, s.error());
   Result<transport::EndpointUri> uri = live->ResolveRobot(options);
-  if (!uri.ok()) return uri.error();
+  if (!uri.ok()) return failed(StartFailure::kBadInput, uri.error());
   Result<std::string> effective_yaml = live->FixConfig();
-  if (!effective_yaml.ok()) return effective_yaml.error();
-  if (Status s = live->ClaimOutputs(options, *effective_yaml); !s.ok()) return s.error();
+  if (!effective_yaml.ok()) return failed(StartFailure::kBadInput, effective_yaml.error());
+  if (Status s = live->ClaimOutputs(options, *effective_yaml); !s.ok()) {
+    return failed(StartFailure::kBadInput, s.error());
+  }
   // From here on a failure leaves the folder as it was: the log is still held in memory.
-  Status s = live->ConnectLink(options, *uri, stop, hooks);
-  if (s.ok()) s = live->WriteOutputs();
-  if (!s.ok()) {
+  const auto give_up = [&](StartFailure kind, Error error) {
     live->robot_.reset();
     live->folder_.Release();
-    return s.error();
+    return failed(kind, std::move(error));
+  };
+  if (Status s = live->ConnectLink(options, *uri, stop, hooks); !s.ok()) {
+    return give_up(StartFailure::kUnreachable, s.error());
   }
+  if (!live->robot_->hello().capabilities.can_move) {
+    return give_up(StartFailure::kFailed,
+                   MakeError(ErrorCode::kUnsupported,
+                             "the robot at " + options.robot +
+                                 " says it cannot move (a bench rig): no session possible; "
+                                 "nothing was written"));
+  }
+  if (Status s = live->WriteOutputs(); !s.ok()) return give_up(StartFailure::kFailed, s.error());
   return live;
 }
 
@@ -150,7 +166,7 @@ Result<RobotLink::Opener> LiveRobot::MakeOpener(const RunOptions& options,
       });
 }
 
-// 4. The link and its handshake; a robot that cannot move allows no session.
+// 4. The link and its handshake (Open then refuses a robot that cannot move).
 Status LiveRobot::ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,
                               const std::atomic<bool>* stop, const LiveRobotHooks& hooks) {
   const auto info = [&](const std::string& line) {
@@ -168,13 +184,7 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
                                               linked.error().ToString() + "; nothing was written");
   }
   robot_ = std::move(linked).value();
-  const protocol::HelloAck& ack = robot_->hello();
-  if (!ack.capabilities.can_move) {
-    return MakeError(ErrorCode::kUnsupported,
-                     "the robot at " + options.robot +
-                         " says it cannot move (a bench rig): no session possible; nothing was written");
-  }
-  info("connected to " + ack.name + " at " + options.robot + "; writing to " + paths_.dir);
+  info("connected to " + robot_->hello().name + " at " + options.robot + "; writing to " + paths_.dir);
   return Status::Ok();
 }
 

@@ -39,9 +39,11 @@ class LiveRobot {
  public:
   // `program` goes into the log's header and metrics.json; `stop` (may be null, must
   // outlive this) cuts the robot's current command short and ends a reconnect. An error
-  // names what failed (the option, the key or the endpoint).
+  // names what failed (the option, the key or the endpoint); `failure` (may be null) is
+  // set to the kind of step that failed.
   static Result<std::unique_ptr<LiveRobot>> Open(const RunOptions& options, std::string program,
-                                                 const std::atomic<bool>* stop, LiveRobotHooks hooks);
+                                                 const std::atomic<bool>* stop, LiveRobotHooks hooks,
+                                                 StartFailure* failure = nullptr);
   ~LiveRobot();
   LiveRobot(const LiveRobot&) = delete;
   LiveRobot& operator=(const LiveRobot&) = delete;

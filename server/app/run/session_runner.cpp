@@ -1,5 +1,6 @@
 #include "server/app/run/session_runner.h"
 
+#include "common/exit_codes.h"
 #include "server/app/run/live_robot.h"
 #include "server/app/run/session_core.h"
 
@@ -24,6 +25,32 @@ const char* ToString(RunEnd end) {
   return "?";
 }
 
+int ExitCodeFor(StartFailure failure) {
+  switch (failure) {
+    case StartFailure::kBadInput:
+      return exit_code::kBadInput;
+    case StartFailure::kUnreachable:
+      return exit_code::kUnreachable;
+    case StartFailure::kFailed:
+      return exit_code::kFailed;
+  }
+  return exit_code::kFailed;
+}
+
+int ExitCodeFor(RunEnd end, int signal) {
+  switch (end) {
+    case RunEnd::kFinished:
+      return exit_code::kOk;
+    case RunEnd::kStopped:
+      return signal != 0 ? exit_code::kSignalBase + signal : exit_code::kOk;
+    case RunEnd::kLinkLost:
+      return exit_code::kLinkLost;
+    case RunEnd::kFailed:
+      return exit_code::kFailed;
+  }
+  return exit_code::kFailed;
+}
+
 SessionRunner::SessionRunner(RunOptions options) : options_(std::move(options)) {}
 
 Result<RunSummary> SessionRunner::Run() {
@@ -31,7 +58,8 @@ Result<RunSummary> SessionRunner::Run() {
     if (observer_ != nullptr) observer_->OnInfo(line);
   };
   // 1.-5. The config, the endpoint, the output folder and its log, the link (live_robot.h).
-  Result<std::unique_ptr<LiveRobot>> opened = LiveRobot::Open(options_, kProgram, &stop_, {info, {}});
+  Result<std::unique_ptr<LiveRobot>> opened =
+      LiveRobot::Open(options_, kProgram, &stop_, {info, {}}, &start_failure_);
   if (!opened.ok()) return opened.error();
   LiveRobot& live = **opened;
 

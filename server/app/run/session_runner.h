@@ -35,7 +35,7 @@ struct RunOptions {
   std::optional<int> memory_limit_mb;
 };
 
-// How a session ended, and the program's exit code for it (server/app/README.md).
+// How a session ended, and the program's exit code for it (common/exit_codes.h).
 enum class RunEnd {
   kFinished,  // every reachable node explored                     exit 0
   kStopped,   // a stop request (Ctrl-C, SIGTERM, the GUI)          exit 128 + signal, or 0
@@ -43,6 +43,20 @@ enum class RunEnd {
   kFailed,    // the robot refused a command, or an output failed   exit 5
 };
 const char* ToString(RunEnd end);
+
+// Why a run could not start a session (the error of SessionRunner::Run, LiveRobot::Open),
+// and the program's exit code for it. It is the step that failed that decides, not the
+// error's code: a serial device that is not there (kNotFound) is an unreachable robot.
+enum class StartFailure {
+  kBadInput,     // an option, the config, the world, --out: nothing was touched   exit 2
+  kUnreachable,  // the robot could not be reached or did not handshake in time    exit 3
+  kFailed,       // reached, but no session: it cannot move, or the outputs failed  exit 5
+};
+
+// The exit codes (common/exit_codes.h) of a run that could not start, and of a session
+// that ended `end`; `signal` is the signal that asked for the stop (0: none).
+int ExitCodeFor(StartFailure failure);
+int ExitCodeFor(RunEnd end, int signal);
 
 struct RunSummary {
   RunEnd end = RunEnd::kFinished;
@@ -90,9 +104,12 @@ class SessionRunner {
   // a missing world, an unreachable robot): its message says what and names the key or
   // the endpoint. Otherwise the summary says how the session ended.
   Result<RunSummary> Run();
+  // After Run() returned an error: which step failed.
+  StartFailure start_failure() const { return start_failure_; }
 
  private:
   RunOptions options_;
+  StartFailure start_failure_ = StartFailure::kBadInput;
   RunObserver* observer_ = nullptr;
   std::atomic<bool> stop_{false};
 };

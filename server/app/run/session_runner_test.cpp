@@ -104,5 +104,34 @@ TEST(SessionRunnerTest, AFolderItCreatedForARobotItNeverReachedIsRemoved) {
   EXPECT_FALSE(fs::exists(root));
 }
 
+TEST(SessionRunnerTest, ExitCodesFollowTheKindOfFailure) {
+  EXPECT_EQ(ExitCodeFor(StartFailure::kBadInput), 2);
+  EXPECT_EQ(ExitCodeFor(StartFailure::kUnreachable), 3);
+  EXPECT_EQ(ExitCodeFor(StartFailure::kFailed), 5);
+  EXPECT_EQ(ExitCodeFor(RunEnd::kFinished, 0), 0);
+  EXPECT_EQ(ExitCodeFor(RunEnd::kStopped, 2), 130);
+  EXPECT_EQ(ExitCodeFor(RunEnd::kStopped, 0), 0);  // the GUI's Stop
+  EXPECT_EQ(ExitCodeFor(RunEnd::kLinkLost, 0), 4);
+  EXPECT_EQ(ExitCodeFor(RunEnd::kFailed, 0), 5);
+}
+
+TEST(SessionRunnerTest, TheStepThatFailedDecidesTheKind) {
+  const std::string root = TempDir("kinds");
+  // A device that is not there (kNotFound) is still an unreachable robot.
+  RunOptions serial = ShortSimRun(root + "/serial");
+  serial.robot = "serial:///dev/nxtmap-no-such-tty";
+  serial.connect_timeout_override = std::chrono::seconds(1);
+  SessionRunner unreachable(serial);
+  ASSERT_FALSE(unreachable.Run().ok());
+  EXPECT_EQ(unreachable.start_failure(), StartFailure::kUnreachable);
+  // A world that is not there is bad input.
+  RunOptions world = ShortSimRun(root + "/world");
+  world.robot = "sim:/nonexistent/world.yaml";
+  SessionRunner bad(world);
+  ASSERT_FALSE(bad.Run().ok());
+  EXPECT_EQ(bad.start_failure(), StartFailure::kBadInput);
+  EXPECT_FALSE(fs::exists(root));
+}
+
 }  // namespace
 }  // namespace nxtmap::app
