@@ -188,8 +188,11 @@ int main(int argc, char** argv) {
 
   Result<std::unique_ptr<robot::RobotDriver>> made = robot::MakeDriver(driver);
   if (!made) {
-    const bool unreachable = driver.driver == "nxt" && made.error().code != ErrorCode::kInvalidArgument;
-    return FailWith(unreachable ? exit_code::kUnreachable : exit_code::kBadInput, made.error().ToString());
+    // Opening the brick failed (not an option of it): the NXT could not be reached.
+    const bool unreachable =
+        driver.driver == "nxt" && made.error().code != ErrorCode::kInvalidArgument;
+    return FailWith(unreachable ? exit_code::kUnreachable : exit_code::kBadInput,
+                    made.error().ToString());
   }
   robot::RobotDriver& parts = **made;
   parts.Describe(host.robot.capabilities);
@@ -215,7 +218,8 @@ int main(int argc, char** argv) {
     if (!uri) return Fail("--connect: " + uri.error().message);
     auto opener = std::make_unique<robot::OpenSource>(*uri, link_clock, host.reopen_delay);
     if (Status opened = opener->OpenFirst(std::chrono::seconds(5)); !opened) {
-      return FailWith(exit_code::kUnreachable, "--connect " + connect_uri + ": " + opened.error().ToString());
+      return FailWith(exit_code::kUnreachable,
+                      "--connect " + connect_uri + ": " + opened.error().ToString());
     }
     std::cout << "nxtmap-robot: connected to " << opener->Describe() << std::endl;
     source = std::move(opener);
@@ -225,7 +229,9 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   auto log = [](const std::string& line) { std::cout << "nxtmap-robot: " << line << std::endl; };
   Status served = robot::ServeConnections(*source, parts.hardware(), link_clock, host, g_stop, log);
-  if (Status finished = parts.Finish(); !finished) return FailWith(exit_code::kFailed, finished.error().ToString());
+  if (Status finished = parts.Finish(); !finished) {
+    return FailWith(exit_code::kFailed, finished.error().ToString());
+  }
   if (!served) return FailWith(exit_code::kFailed, served.error().ToString());
   return exit_code::kOk;
 }

@@ -57,16 +57,19 @@ int main(int argc, char** argv) {
       "grids, breadth-first exploration). With --headless it runs one mapping session to the "
       "end and writes map.pgm/map.yaml (ROS map_server format), map.png, trajectory.csv, "
       "session.log and metrics.json to --out.\n\n" +
-      nxtmap::exit_code::ExitCodesHelp({
-          {"0", "exploration finished (every reachable node explored); everything saved"},
-          {"2", "bad command line, config value, world file or --out (e.g. a folder holding "
-                "an earlier session, or maps over app.memory_limit_mb); nothing ran"},
-          {"3", "the robot could not be reached, or did not complete the handshake, in time"},
-          {"4", "the link was lost for good (no new link within app.reconnect_for_s); "
-                "everything saved"},
-          {"5", "the session failed: the robot refused a command or cannot move, or an "
-                "output could not be written"},
-          {"128+N", "stopped by signal N (Ctrl-C 130, SIGTERM 143); everything saved"}})};
+      nxtmap::exit_code::ExitCodesHelp(
+          {{"0", "exploration finished (every reachable node explored); everything saved"},
+           {"2",
+            "bad command line, config value, world file or --out (e.g. a folder holding "
+            "an earlier session, or maps over app.memory_limit_mb); nothing ran"},
+           {"3", "the robot could not be reached, or did not complete the handshake, in time"},
+           {"4",
+            "the link was lost for good (no new link within app.reconnect_for_s); "
+            "everything saved"},
+           {"5",
+            "the session failed: the robot refused a command or cannot move, or an "
+            "output could not be written"},
+           {"128+N", "stopped by signal N (Ctrl-C 130, SIGTERM 143); everything saved"}})};
   app.add_flag("--headless", headless, "Run one session without a window (the GUI is the default)");
   app.add_option("--robot", options.robot,
                  "Robot endpoint: tcp://HOST:PORT, serial:///dev/ttyX?baud=N, "

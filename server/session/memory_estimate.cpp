@@ -26,34 +26,41 @@ constexpr std::uint64_t kPerMapBookkeepingBytes = 64;
 std::uint64_t TilesAlong(double lo_m, double hi_m, double origin_m, double cell_m, int cells) {
   const double first_cell = std::floor((lo_m - origin_m) / cell_m);
   const double last_cell = std::floor((hi_m - origin_m) / cell_m);
-  const double last_tile_in_grid = std::floor((cells - 1) / static_cast<double>(OccupancyGrid::kTileSize));
+  const double last_tile_in_grid =
+      std::floor((cells - 1) / static_cast<double>(OccupancyGrid::kTileSize));
   const double first = std::max(0.0, std::floor(first_cell / OccupancyGrid::kTileSize) - 1.0);
-  const double last = std::min(last_tile_in_grid, std::floor(last_cell / OccupancyGrid::kTileSize) + 1.0);
+  const double last =
+      std::min(last_tile_in_grid, std::floor(last_cell / OccupancyGrid::kTileSize) + 1.0);
   return last < first ? 0 : static_cast<std::uint64_t>(last - first + 1.0);
 }
 
 }  // namespace
 
 MemoryEstimate EstimateSessionMemory(const SessionOptions& options) {
-  const GridGeometry grid = GridGeometry::Centred(options.explore.area.centre, options.mapping.grid);
+  const GridGeometry grid =
+      GridGeometry::Centred(options.explore.area.centre, options.mapping.grid);
   MemoryEstimate e;
   e.maps = options.mapping.map_count;
   e.width_cells = grid.width();
   e.height_cells = grid.height();
   const auto tiles = [](int cells) {
-    return static_cast<std::uint64_t>((cells + OccupancyGrid::kTileSize - 1) / OccupancyGrid::kTileSize);
+    return static_cast<std::uint64_t>((cells + OccupancyGrid::kTileSize - 1) /
+                                      OccupancyGrid::kTileSize);
   };
   e.table_tiles = tiles(grid.width()) * tiles(grid.height());
 
   const AreaRect region = ExplorationRegion(options.explore);
   const double reach_m = options.mapping.sonar.range_m + options.mapping.sonar.error_m;
   const double res = grid.resolution_m();
-  e.reachable_tiles =
-      TilesAlong(region.MinX() - reach_m, region.MaxX() + reach_m, grid.origin().x, res, grid.width()) *
-      TilesAlong(region.MinY() - reach_m, region.MaxY() + reach_m, grid.origin().y, res, grid.height());
+  e.reachable_tiles = TilesAlong(region.MinX() - reach_m, region.MaxX() + reach_m, grid.origin().x,
+                                 res, grid.width()) *
+                      TilesAlong(region.MinY() - reach_m, region.MaxY() + reach_m, grid.origin().y,
+                                 res, grid.height());
 
-  const std::uint64_t table_bytes = e.table_tiles * sizeof(std::shared_ptr<OccupancyGrid::Tile>) + kHeapBlockBytes;
-  const std::uint64_t tile_bytes = sizeof(OccupancyGrid::Tile) + kTileControlBytes + kHeapBlockBytes;
+  const std::uint64_t table_bytes =
+      e.table_tiles * sizeof(std::shared_ptr<OccupancyGrid::Tile>) + kHeapBlockBytes;
+  const std::uint64_t tile_bytes =
+      sizeof(OccupancyGrid::Tile) + kTileControlBytes + kHeapBlockBytes;
   e.per_map_bytes = 2 * (sizeof(Particle) + table_bytes) + e.reachable_tiles * tile_bytes +
                     kPerMapBookkeepingBytes;
   e.total_bytes = static_cast<std::uint64_t>(std::max(e.maps, 0)) * e.per_map_bytes;

@@ -64,8 +64,8 @@ ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
 
   const ConfigReader grid = r.Section("grid");
   grid.RejectUnknownKeys({"cell_m", "width_m", "height_m"});
-  o.grid.resolution_m =
-      grid.Get<double>("cell_m", o.grid.resolution_m, FiniteBetween(kMinCellM, true, kMaxCellM, true));
+  o.grid.resolution_m = grid.Get<double>("cell_m", o.grid.resolution_m,
+                                         FiniteBetween(kMinCellM, true, kMaxCellM, true));
   o.grid.width_m = grid.Get<double>("width_m", o.grid.width_m, PositiveFinite());
   o.grid.height_m = grid.Get<double>("height_m", o.grid.height_m, PositiveFinite());
   if (o.grid.resolution_m > o.grid.width_m || o.grid.resolution_m > o.grid.height_m) {
@@ -159,8 +159,8 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
     s.Fail("synchronise_to", "expected best or weighted_mean, got '" + sync + "'");
   }
   o.seed = s.Get<unsigned long>("seed", o.seed);
-  o.max_back_off_attempts =
-      s.Get<int>("max_back_off_attempts", o.max_back_off_attempts, InRange<int>(1, kMaxBackOffAttempts));
+  o.max_back_off_attempts = s.Get<int>("max_back_off_attempts", o.max_back_off_attempts,
+                                       InRange<int>(1, kMaxBackOffAttempts));
   o.start_heading_rad = GetDegreesAsRadians(s, "start_heading_deg", o.start_heading_rad,
                                             FiniteBetween(-360.0, true, 360.0, true));
   const ConfigReader sweep = s.Section("sweep");

@@ -112,18 +112,27 @@ TEST(BadInputTest, AHugeMapSetIsRefusedWithItsMemoryEstimate) {
   for (const char* particles : {"1000000000", "10000000"}) {
     const fs::path out = FreshDir("huge_particles");
     ProcessRun r;
-    const double took = SecondsOf([&] { r = Shell(kServer + " --headless --particles " + particles + " --out " + out.string()); });
+    const double took = SecondsOf([&] {
+      r = Shell(kServer + " --headless --particles " + particles + " --out " + out.string());
+    });
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(std::string("mapping.maps x mapping.grid: needs about ")), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(std::string(" for ") + particles + " maps of 80 x 80 cells"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("the limit is 4.0 GiB (app.memory_limit_mb: 4096)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(std::string("mapping.maps x mapping.grid: needs about ")),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(std::string(" for ") + particles + " maps of 80 x 80 cells"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("the limit is 4.0 GiB (app.memory_limit_mb: 4096)"), std::string::npos)
+        << r.output;
     EXPECT_LT(took, 5.0);
     EXPECT_FALSE(fs::exists(out));
   }
   // The limit is the user's: the default 100 maps (3.6 MiB) are refused under 1 MiB.
-  const ProcessRun low = Shell(kServer + " --headless --memory-limit-mb 1 --out " + FreshDir("low_limit").string());
+  const ProcessRun low =
+      Shell(kServer + " --headless --memory-limit-mb 1 --out " + FreshDir("low_limit").string());
   EXPECT_EQ(low.exit_code, 2) << low.output;
-  EXPECT_NE(low.output.find("the limit is 1.0 MiB (app.memory_limit_mb: 1)"), std::string::npos) << low.output;
+  EXPECT_NE(low.output.find("the limit is 1.0 MiB (app.memory_limit_mb: 1)"), std::string::npos)
+      << low.output;
 }
 
 TEST(BadInputTest, AGridTooFineOrTooLargeIsRefusedNamingTheKey) {
@@ -142,7 +151,8 @@ TEST(BadInputTest, AGridTooFineOrTooLargeIsRefusedNamingTheKey) {
     std::ofstream(dir / "config.yaml") << c.yaml;
     ProcessRun r;
     const double took = SecondsOf([&] {
-      r = Shell(kServer + " --headless --config " + (dir / "config.yaml").string() + " --out " + (dir / "out").string());
+      r = Shell(kServer + " --headless --config " + (dir / "config.yaml").string() + " --out " +
+                (dir / "out").string());
     });
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
@@ -158,10 +168,12 @@ TEST(BadInputTest, ANodeSpacingTooSmallIsRefusedNamingTheKey) {
   std::ofstream(dir / "config.yaml") << "explore:\n  spacing_m: 0.0001\n";
   ProcessRun r;
   const double took = SecondsOf([&] {
-    r = Shell(kServer + " --headless --config " + (dir / "config.yaml").string() + " --out " + (dir / "out").string());
+    r = Shell(kServer + " --headless --config " + (dir / "config.yaml").string() + " --out " +
+              (dir / "out").string());
   });
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("explore.spacing_m: must be in [0.05, 100], got '0.0001' (line 2)"), std::string::npos)
+  EXPECT_NE(r.output.find("explore.spacing_m: must be in [0.05, 100], got '0.0001' (line 2)"),
+            std::string::npos)
       << r.output;
   EXPECT_LT(took, 5.0);
   fs::remove_all(dir);
@@ -172,18 +184,24 @@ TEST(BadInputTest, EvalRefusesAResolutionNearZeroAndAHugePgmHeader) {
   fs::create_directories(dir);
   std::ofstream(dir / "small.pgm", std::ios::binary) << "P5\n2 2\n255\n" << std::string(4, '\xfe');
   std::ofstream(dir / "tiny.yaml") << "image: small.pgm\nresolution: 1e-9\norigin: [0, 0, 0]\n";
-  std::ofstream(dir / "huge.pgm", std::ios::binary) << "P5\n100000 100000\n255\n" << std::string(100, '\0');
+  std::ofstream(dir / "huge.pgm", std::ios::binary) << "P5\n100000 100000\n255\n"
+                                                    << std::string(100, '\0');
   std::ofstream(dir / "huge.yaml") << "image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
   ProcessRun tiny, huge;
   const double took = SecondsOf([&] {
-    tiny = Shell(kEval + " --world default --map " + (dir / "tiny.yaml").string() + " --json " + (dir / "s.json").string());
-    huge = Shell(kEval + " --world default --map " + (dir / "huge.yaml").string() + " --json " + (dir / "s.json").string());
+    tiny = Shell(kEval + " --world default --map " + (dir / "tiny.yaml").string() + " --json " +
+                 (dir / "s.json").string());
+    huge = Shell(kEval + " --world default --map " + (dir / "huge.yaml").string() + " --json " +
+                 (dir / "s.json").string());
   });
   EXPECT_EQ(tiny.exit_code, 2) << tiny.output;
-  EXPECT_NE(tiny.output.find("resolution: must be in [0.001, 100], got '1e-9'"), std::string::npos) << tiny.output;
+  EXPECT_NE(tiny.output.find("resolution: must be in [0.001, 100], got '1e-9'"), std::string::npos)
+      << tiny.output;
   EXPECT_EQ(huge.exit_code, 2) << huge.output;
-  EXPECT_NE(huge.output.find("huge.pgm: an image of 100000 x 100000 pixels; a map may have 1 to 20000 a side"),
-            std::string::npos) << huge.output;
+  EXPECT_NE(huge.output.find(
+                "huge.pgm: an image of 100000 x 100000 pixels; a map may have 1 to 20000 a side"),
+            std::string::npos)
+      << huge.output;
   EXPECT_LT(took, 5.0);
   EXPECT_FALSE(fs::exists(dir / "s.json"));
   fs::remove_all(dir);

@@ -34,11 +34,14 @@ TEST(ExitCodesTest, EveryProgramListsItsExitCodesInItsHelp) {
   for (const std::string& program : programs) {
     const ProcessRun r = RunProgram(program, "--help");
     EXPECT_EQ(r.exit_code, exit_code::kOk) << program << "\n" << r.output;
-    EXPECT_NE(r.output.find("Exit codes (one per kind of failure, the same in every nxtmap program; "
-                            "docs/exit_codes.md):\n  0 "),
-              std::string::npos)
-        << program << "\n" << r.output;
-    EXPECT_NE(r.output.find("\n  2      bad command line"), std::string::npos) << program << "\n" << r.output;
+    EXPECT_NE(
+        r.output.find("Exit codes (one per kind of failure, the same in every nxtmap program; "
+                      "docs/exit_codes.md):\n  0 "),
+        std::string::npos)
+        << program << "\n"
+        << r.output;
+    EXPECT_NE(r.output.find("\n  2      bad command line"), std::string::npos) << program << "\n"
+                                                                               << r.output;
   }
 }
 
@@ -49,47 +52,59 @@ TEST(ExitCodesTest, AnUnknownFlagIsABadCommandLineInEveryProgram) {
     // The message names the flag, or first a required option that is missing.
     EXPECT_TRUE(r.output.find("--no-such-flag") != std::string::npos ||
                 r.output.find("is required") != std::string::npos)
-        << program << "\n" << r.output;
+        << program << "\n"
+        << r.output;
   }
 }
 
 // The same kind, the same code: whichever transport, and whichever program.
 TEST(ExitCodesTest, ARobotThatCannotBeReachedIsThreeEverywhere) {
-  const ProcessRun tcp = Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 1 --out " +
-                               FreshDir("exit_tcp").string());
+  const ProcessRun tcp =
+      Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 1 --out " +
+            FreshDir("exit_tcp").string());
   EXPECT_EQ(tcp.exit_code, exit_code::kUnreachable) << tcp.output;
   // A serial device that is not there was exit 2, as if the command line were wrong.
-  const ProcessRun serial = Shell(kServer + " --headless --robot serial:///dev/nxtmap-no-such-tty " +
-                                  "--connect-timeout 1 --out " + FreshDir("exit_serial").string());
+  const ProcessRun serial =
+      Shell(kServer + " --headless --robot serial:///dev/nxtmap-no-such-tty " +
+            "--connect-timeout 1 --out " + FreshDir("exit_serial").string());
   EXPECT_EQ(serial.exit_code, exit_code::kUnreachable) << serial.output;
-  EXPECT_NE(serial.output.find("cannot reach the robot at serial:///dev/nxtmap-no-such-tty"), std::string::npos)
+  EXPECT_NE(serial.output.find("cannot reach the robot at serial:///dev/nxtmap-no-such-tty"),
+            std::string::npos)
       << serial.output;
 #ifdef NXTMAP_CONFORMANCE_PATH
-  const ProcessRun conformance = Shell(std::string(NXTMAP_CONFORMANCE_PATH) + " --robot tcp://127.0.0.1:1");
+  const ProcessRun conformance =
+      Shell(std::string(NXTMAP_CONFORMANCE_PATH) + " --robot tcp://127.0.0.1:1");
   EXPECT_EQ(conformance.exit_code, exit_code::kUnreachable) << conformance.output;  // was 2
 #endif
 #ifdef NXTMAP_ROBOT_PATH
   const ProcessRun robot = Shell(std::string(NXTMAP_ROBOT_PATH) + " --connect tcp://127.0.0.1:1");
   EXPECT_EQ(robot.exit_code, exit_code::kUnreachable) << robot.output;  // was 1
-  const ProcessRun brick = Shell(std::string(NXTMAP_ROBOT_PATH) +
-                                 " --listen tcp://127.0.0.1:0 --driver nxt --nxt serial:///dev/nxtmap-no-such-tty");
+  const ProcessRun brick =
+      Shell(std::string(NXTMAP_ROBOT_PATH) +
+            " --listen tcp://127.0.0.1:0 --driver nxt --nxt serial:///dev/nxtmap-no-such-tty");
   EXPECT_EQ(brick.exit_code, exit_code::kUnreachable) << brick.output;
 #endif
 }
 
 TEST(ExitCodesTest, BadInputIsTwoEverywhere) {
-  EXPECT_EQ(Shell(kEval + " --world default --map /nonexistent/map.yaml").exit_code, exit_code::kBadInput);
-  EXPECT_EQ(Shell(kReplay + " /nonexistent/session.log --out " + FreshDir("exit_replay").string()).exit_code,
+  EXPECT_EQ(Shell(kEval + " --world default --map /nonexistent/map.yaml").exit_code,
+            exit_code::kBadInput);
+  EXPECT_EQ(Shell(kReplay + " /nonexistent/session.log --out " + FreshDir("exit_replay").string())
+                .exit_code,
             exit_code::kBadInput);
   EXPECT_EQ(Shell(kServer + " --headless --robot sim:/nonexistent/world.yaml --out " +
-                  FreshDir("exit_world").string()).exit_code,
+                  FreshDir("exit_world").string())
+                .exit_code,
             exit_code::kBadInput);
 #ifdef NXTMAP_ROBOT_PATH
-  EXPECT_EQ(Shell(std::string(NXTMAP_ROBOT_PATH) + " --listen tcp://127.0.0.1:0 --world no-such-arena").exit_code,
-            exit_code::kBadInput);
+  EXPECT_EQ(
+      Shell(std::string(NXTMAP_ROBOT_PATH) + " --listen tcp://127.0.0.1:0 --world no-such-arena")
+          .exit_code,
+      exit_code::kBadInput);
 #endif
 #ifdef NXTMAP_CONFORMANCE_PATH
-  EXPECT_EQ(Shell(std::string(NXTMAP_CONFORMANCE_PATH) + " --robot udp://x").exit_code, exit_code::kBadInput);
+  EXPECT_EQ(Shell(std::string(NXTMAP_CONFORMANCE_PATH) + " --robot udp://x").exit_code,
+            exit_code::kBadInput);
 #endif
 }
 

@@ -31,7 +31,8 @@ const std::string kSmallRun =
 std::map<std::string, std::string> Files(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    files[fs::relative(e.path(), dir).string()] = e.is_regular_file() ? test_support::ReadFile(e.path()) : "<dir>";
+    files[fs::relative(e.path(), dir).string()] =
+        e.is_regular_file() ? test_support::ReadFile(e.path()) : "<dir>";
   }
   return files;
 }
@@ -50,7 +51,8 @@ TEST(OutputsTest, AnEarlierSessionsFolderIsRefusedWithoutOverwrite) {
   ASSERT_EQ(before.count("session.log"), 1u);
   const ProcessRun r = Shell(kServer + kSmallRun + " --seed 4 --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--out " + out.string() + " holds an earlier session"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--out " + out.string() + " holds an earlier session"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("--overwrite"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("connecting"), std::string::npos) << r.output;  // refused before any work
   EXPECT_EQ(Files(out), before);
@@ -61,14 +63,16 @@ TEST(OutputsTest, AnUnreachableRobotLeavesAnEarlierSessionByteForByte) {
   const fs::path out = EarlierSession("unreached");
   const auto before = Files(out);
   for (const char* overwrite : {"", " --overwrite"}) {
-    const ProcessRun r = Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 1 --out " +
-                               out.string() + overwrite);
+    const ProcessRun r =
+        Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 1 --out " +
+              out.string() + overwrite);
     if (*overwrite == '\0') {  // refused before the robot is tried
       EXPECT_EQ(r.exit_code, 2) << r.output;
       EXPECT_NE(r.output.find("holds an earlier session"), std::string::npos) << r.output;
     } else {
       EXPECT_EQ(r.exit_code, 3) << r.output;
-      EXPECT_NE(r.output.find("cannot reach the robot at tcp://127.0.0.1:1"), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find("cannot reach the robot at tcp://127.0.0.1:1"), std::string::npos)
+          << r.output;
     }
     EXPECT_EQ(Files(out), before) << overwrite;  // every file's bytes, and no file more
   }
@@ -87,7 +91,8 @@ TEST(OutputsTest, OverwriteReplacesTheEarlierSessionOnceTheRobotAnswered) {
   // The same outputs as a run of seed 4 into a new folder.
   const fs::path fresh = FreshDir("overwrite_fresh");
   ASSERT_EQ(Shell(kServer + kSmallRun + " --seed 4 --out " + fresh.string()).exit_code, 0);
-  EXPECT_EQ(test_support::ReadFile(out / "trajectory.csv"), test_support::ReadFile(fresh / "trajectory.csv"));
+  EXPECT_EQ(test_support::ReadFile(out / "trajectory.csv"),
+            test_support::ReadFile(fresh / "trajectory.csv"));
   EXPECT_EQ(test_support::ReadFile(out / "map.pgm"), test_support::ReadFile(fresh / "map.pgm"));
   fs::remove_all(out);
   fs::remove_all(fresh);
@@ -96,7 +101,8 @@ TEST(OutputsTest, OverwriteReplacesTheEarlierSessionOnceTheRobotAnswered) {
 TEST(OutputsTest, AReplayIntoALiveSessionsFolderIsRefused) {
   const fs::path out = EarlierSession("replay_into_live");
   const auto before = Files(out);
-  const ProcessRun r = Shell(kReplay + " " + (out / "session.log").string() + " --out " + out.string());
+  const ProcessRun r =
+      Shell(kReplay + " " + (out / "session.log").string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("holds a live session (session.log)"), std::string::npos) << r.output;
   EXPECT_EQ(Files(out), before);
@@ -105,8 +111,9 @@ TEST(OutputsTest, AReplayIntoALiveSessionsFolderIsRefused) {
 
 TEST(OutputsTest, AnUnreachableRobotLeavesNoFolderBehind) {
   const fs::path root = FreshDir("no_folder");
-  const ProcessRun r = Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 1 --out " +
-                             (root / "a" / "b").string());
+  const ProcessRun r =
+      Shell(kServer + " --headless --robot tcp://127.0.0.1:1 --connect-timeout 1 --out " +
+            (root / "a" / "b").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_FALSE(fs::exists(root)) << r.output;
 }
@@ -117,25 +124,28 @@ TEST(OutputsTest, MetricsJsonIsCompleteAfterKillNine) {
   const std::string log = out.string() + ".txt";
   // Six readings a sweep: the first sweep ends about a second into the run in real time.
   const std::string config = out.string() + "_config.yaml";
-  std::ofstream(config) << test_support::ReadFile(kData + "/small_config.yaml") << "session:\n  sweep: {count: 6, step_deg: 15}\n";
+  std::ofstream(config) << test_support::ReadFile(kData + "/small_config.yaml")
+                        << "session:\n  sweep: {count: 6, step_deg: 15}\n";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     std::freopen(log.c_str(), "w", stderr);
     std::freopen("/dev/null", "w", stdout);
     const std::string world = "sim:" + kData + "/small.yaml";
-    execl(kServer.c_str(), kServer.c_str(), "--headless", "--realtime", "--robot", world.c_str(), "--config",
-          config.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    execl(kServer.c_str(), kServer.c_str(), "--headless", "--realtime", "--robot", world.c_str(),
+          "--config", config.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto sweeps_written = [&] {
-    const auto m = nlohmann::json::parse(test_support::ReadFile(out / "metrics.json"), nullptr, false);
+    const auto m =
+        nlohmann::json::parse(test_support::ReadFile(out / "metrics.json"), nullptr, false);
     return m.is_discarded() ? -1 : m.value("sweeps", -1);
   };
   bool parsed_from_the_start = true;
   for (int i = 0; i < 400 && sweeps_written() < 1; ++i) {
     // Once the log is there, so is metrics.json (written right after it): complete at every read.
-    if (fs::exists(out / "session.log") && fs::exists(out / "metrics.json") && sweeps_written() < 0) {
+    if (fs::exists(out / "session.log") && fs::exists(out / "metrics.json") &&
+        sweeps_written() < 0) {
       parsed_from_the_start = false;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(25));

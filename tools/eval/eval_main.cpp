@@ -53,9 +53,10 @@ int main(int argc, char** argv) {
                kDefinitions + "\n\n" +
                nxtmap::exit_code::ExitCodesHelp(
                    {{"0", "scored"},
-                    {"2", "bad command line, or an unreadable world, map or trajectory (a map's "
-                          "resolution outside [0.001, 100] m, an image over 20000 pixels a side "
-                          "or 100000000 in all, or larger than its file)"},
+                    {"2",
+                     "bad command line, or an unreadable world, map or trajectory (a map's "
+                     "resolution outside [0.001, 100] m, an image over 20000 pixels a side "
+                     "or 100000000 in all, or larger than its file)"},
                     {"5", "the scores could not be written"}})};
   app.add_option("--world", world_spec,
                  "The world: a built-in arena name, sim:NAME, or a world file")

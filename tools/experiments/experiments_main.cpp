@@ -84,11 +84,13 @@ int main(int argc, char** argv) {
       "(mean ± sample standard deviation).\n\n" +
       nxtmap::exit_code::ExitCodesHelp(
           {{"0", "every run finished"},
-           {"2", "bad command line or config, or a run's folder holds an earlier session "
-                 "(give --overwrite); nothing ran from there on"},
+           {"2",
+            "bad command line or config, or a run's folder holds an earlier session "
+            "(give --overwrite); nothing ran from there on"},
            {"3", "a session's simulated robot could not be started"},
-           {"5", "a run did not finish (the table counts it), or a session's outputs could not "
-                 "be written"},
+           {"5",
+            "a run did not finish (the table counts it), or a session's outputs could not "
+            "be written"},
            {"128+N", "killed by signal N"}})};
   app.add_option("--arenas", arenas, "Arenas (built-in names or world files)")
       ->capture_default_str();

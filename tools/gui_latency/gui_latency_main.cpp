@@ -62,12 +62,13 @@ int main(int argc, char** argv) {
   int tick_ms = 2;
   double timeout_s = 1800.0;
   double baseline_s = 3.0;
-  CLI::App cli{"nxtmap-gui-latency: the longest GUI-thread block while a session runs in the GUI\n\n" +
-               nxtmap::exit_code::ExitCodesHelp(
-                   {{"0", "measured"},
-                    {"2", "bad command line"},
-                    {"3", "the window could not connect to the robot (or refused the options)"},
-                    {"5", "the session did not end within --timeout"}})};
+  CLI::App cli{
+      "nxtmap-gui-latency: the longest GUI-thread block while a session runs in the GUI\n\n" +
+      nxtmap::exit_code::ExitCodesHelp(
+          {{"0", "measured"},
+           {"2", "bad command line"},
+           {"3", "the window could not connect to the robot (or refused the options)"},
+           {"5", "the session did not end within --timeout"}})};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
   cli.add_option("--particles", particles, "Maps of the set")->default_val(1000);
   cli.add_option("--seed", seed, "Seed")->default_val(1);

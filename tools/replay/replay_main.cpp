@@ -23,10 +23,12 @@ int main(int argc, char** argv) {
       "live session's.\n\n" +
       nxtmap::exit_code::ExitCodesHelp(
           {{"0", "replayed to the live session's end"},
-           {"2", "bad command line, an unreadable log (or its config over app.memory_limit_mb), "
-                 "or an unusable --out (one holding a live session's session.log)"},
-           {"5", "the replay ended unlike the live session (it diverged), or an output could "
-                 "not be written"},
+           {"2",
+            "bad command line, an unreadable log (or its config over app.memory_limit_mb), "
+            "or an unusable --out (one holding a live session's session.log)"},
+           {"5",
+            "the replay ended unlike the live session (it diverged), or an output could "
+            "not be written"},
            {"128+N", "killed by signal N"}})};
   app.add_option("session_log", log_path, "The session.log of a recorded session")->required();
   app.add_option("--out", out_dir, "Output folder, created if missing")->capture_default_str();

@@ -72,14 +72,16 @@ int main(int argc, char** argv) {
   std::string replay_log;
   int pause_at = 20;
   double speed = 0.0;
-  CLI::App cli{"nxtmap-gui-screenshot: runs a whole simulated session in the GUI and saves a screenshot "
-               "of the main window at the end\n\n" +
-               nxtmap::exit_code::ExitCodesHelp(
-                   {{"0", "the screenshot is saved (the session finished)"},
-                    {"2", "bad command line"},
-                    {"3", "the window could not connect to the robot (or refused the options)"},
-                    {"5", "the session or the replay did not get there within --timeout, the "
-                          "session did not finish, or the picture could not be written"}})};
+  CLI::App cli{
+      "nxtmap-gui-screenshot: runs a whole simulated session in the GUI and saves a screenshot "
+      "of the main window at the end\n\n" +
+      nxtmap::exit_code::ExitCodesHelp(
+          {{"0", "the screenshot is saved (the session finished)"},
+           {"2", "bad command line"},
+           {"3", "the window could not connect to the robot (or refused the options)"},
+           {"5",
+            "the session or the replay did not get there within --timeout, the "
+            "session did not finish, or the picture could not be written"}})};
   cli.add_option("--robot", options.robot, "Robot endpoint (default sim:default)");
   cli.add_option("--particles", particles, "Maps of the set")->default_val(100);
   cli.add_option("--seed", seed, "Seed")->default_val(1);
@@ -137,5 +139,6 @@ int main(int argc, char** argv) {
   std::cout << "session " << nxtmap::app::ToString(s.end) << ": " << s.counters.nodes_explored << "/"
             << s.counters.nodes_total << " nodes, " << s.counters.sweeps << " sweeps; outputs in " << s.out_dir
             << "\nscreenshot: " << png << "\n";
-  return s.end == nxtmap::app::RunEnd::kFinished ? nxtmap::exit_code::kOk : nxtmap::exit_code::kFailed;
+  return s.end == nxtmap::app::RunEnd::kFinished ? nxtmap::exit_code::kOk
+                                                 : nxtmap::exit_code::kFailed;
 }

@@ -140,14 +140,15 @@ Result<GreyImage> ReadPgm(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
   const std::streamoff header_bytes = in.tellg();
+  const std::uintmax_t header = header_bytes < 0 ? 0 : static_cast<std::uintmax_t>(header_bytes);
   const std::uintmax_t rest =
-      ec || header_bytes < 0 ? 0 : file_bytes - std::min<std::uintmax_t>(file_bytes, static_cast<std::uintmax_t>(header_bytes));
+      ec || header_bytes < 0 ? 0 : file_bytes - std::min(file_bytes, header);
   const std::uintmax_t room = magic == "P5" ? rest : (rest + 1) / 2;
   if (room < n) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     path + ": PGM data is truncated: the header says " + std::to_string(img.width) +
-                         " x " + std::to_string(img.height) + " pixels, the file holds " +
-                         std::to_string(rest) + " bytes after it");
+                     path + ": PGM data is truncated: the header says " +
+                         std::to_string(img.width) + " x " + std::to_string(img.height) +
+                         " pixels, the file holds " + std::to_string(rest) + " bytes after it");
   }
   img.pixels.resize(n);
   if (magic == "P5") {

@@ -97,16 +97,18 @@ std::string MapWithYaml(const std::string& dir, const std::string& yaml_rest) {
 TEST(RosMapTest, RefusesAResolutionNearZeroOrNotFinite) {
   const std::string dir = TempDir("resolution");
   for (const char* resolution : {"1e-9", "0", "-0.05", ".inf", ".nan", "1000"}) {
-    const Result<RosMap> map =
-        ReadRosMap(MapWithYaml(dir, std::string("resolution: ") + resolution + "\norigin: [0, 0, 0]\n"));
+    const Result<RosMap> map = ReadRosMap(
+        MapWithYaml(dir, std::string("resolution: ") + resolution + "\norigin: [0, 0, 0]\n"));
     ASSERT_FALSE(map.ok()) << resolution;
     EXPECT_EQ(map.error().code, ErrorCode::kInvalidArgument);
     EXPECT_NE(map.error().message.find("resolution: "), std::string::npos) << map.error().message;
   }
   const Result<RosMap> low = ReadRosMap(MapWithYaml(dir, "resolution: 1e-9\norigin: [0, 0, 0]\n"));
-  EXPECT_NE(low.error().message.find("resolution: must be in [0.001, 100], got '1e-9'"), std::string::npos)
+  EXPECT_NE(low.error().message.find("resolution: must be in [0.001, 100], got '1e-9'"),
+            std::string::npos)
       << low.error().message;
-  const Result<RosMap> origin = ReadRosMap(MapWithYaml(dir, "resolution: 0.05\norigin: [.inf, 0, 0]\n"));
+  const Result<RosMap> origin =
+      ReadRosMap(MapWithYaml(dir, "resolution: 0.05\norigin: [.inf, 0, 0]\n"));
   ASSERT_FALSE(origin.ok());
   EXPECT_NE(origin.error().message.find("origin: must be three finite numbers"), std::string::npos)
       << origin.error().message;
@@ -122,18 +124,23 @@ TEST(RosMapTest, RefusesAHugeOrInconsistentPgmHeaderBeforeAllocating) {
   };
   const Result<RosMap> huge = read("P5\n100000 100000\n255\n" + std::string(100, '\0'));
   ASSERT_FALSE(huge.ok());
-  EXPECT_NE(huge.error().message.find("an image of 100000 x 100000 pixels; a map may have 1 to 20000 a "
-                                      "side and at most 100000000 in all"),
-            std::string::npos) << huge.error().message;
+  EXPECT_NE(
+      huge.error().message.find("an image of 100000 x 100000 pixels; a map may have 1 to 20000 a "
+                                "side and at most 100000000 in all"),
+      std::string::npos)
+      << huge.error().message;
   // Within the bounds, but more than the file holds: refused from the file's size.
   const Result<RosMap> short_p5 = read("P5\n10000 10000\n255\n" + std::string(100, '\0'));
   ASSERT_FALSE(short_p5.ok());
-  EXPECT_NE(short_p5.error().message.find("PGM data is truncated: the header says 10000 x 10000 pixels, "
-                                          "the file holds 100 bytes after it"),
-            std::string::npos) << short_p5.error().message;
+  EXPECT_NE(
+      short_p5.error().message.find("PGM data is truncated: the header says 10000 x 10000 pixels, "
+                                    "the file holds 100 bytes after it"),
+      std::string::npos)
+      << short_p5.error().message;
   const Result<RosMap> short_p2 = read("P2\n3 1\n255\n0 1\n");
   ASSERT_FALSE(short_p2.ok());
-  EXPECT_NE(short_p2.error().message.find("truncated"), std::string::npos) << short_p2.error().message;
+  EXPECT_NE(short_p2.error().message.find("truncated"), std::string::npos)
+      << short_p2.error().message;
   EXPECT_FALSE(read("P5\n0 1\n255\n").ok());
   EXPECT_FALSE(read("P5\n-3 1\n255\nabc").ok());
   EXPECT_TRUE(read("P5\n3 1\n255\n" + std::string(3, '\xfe')).ok());

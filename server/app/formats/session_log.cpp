@@ -61,9 +61,13 @@ SessionLogWriter::~SessionLogWriter() {
 }
 
 Status SessionLogWriter::Commit(const std::string& path) {
-  if (file_ != nullptr) return MakeError(ErrorCode::kInternal, path_ + ": the log is already written");
+  if (file_ != nullptr) {
+    return MakeError(ErrorCode::kInternal, path_ + ": the log is already written");
+  }
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return MakeError(ErrorCode::kIo, "cannot create " + path + ": " + std::strerror(errno));
+  if (fd < 0) {
+    return MakeError(ErrorCode::kIo, "cannot create " + path + ": " + std::strerror(errno));
+  }
   std::FILE* file = ::fdopen(fd, "w");
   if (file == nullptr) {
     const int error = errno;
@@ -72,8 +76,8 @@ Status SessionLogWriter::Commit(const std::string& path) {
   }
   file_ = file;
   path_ = path;
-  const bool ok = std::fwrite(held_.data(), 1, held_.size(), file_) == held_.size() &&
-                  std::fflush(file_) == 0;
+  const bool ok =
+      std::fwrite(held_.data(), 1, held_.size(), file_) == held_.size() && std::fflush(file_) == 0;
   held_.clear();
   held_.shrink_to_fit();
   if (!ok) return MakeError(ErrorCode::kIo, "cannot write " + path_ + ": " + std::strerror(errno));

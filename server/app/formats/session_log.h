@@ -88,7 +88,7 @@ class SessionLogWriter {
   SessionLogWriter(std::FILE* file, std::string path, Clock& clock);
   void WriteLine(const std::string& json_line);
 
-  std::FILE* file_;  // null while held
+  std::FILE* file_;   // null while held
   std::string held_;  // the records of a held log, each with its newline
   std::string path_;
   Clock& clock_;

@@ -88,7 +88,8 @@ TEST(SessionLogTest, AHeldLogWritesNothingUntilItIsCommitted) {
 }
 
 TEST(SessionLogTest, AHeldLogNeverReplacesAnExistingFile) {
-  const std::string path = TempPath("nxtmap_session_log_exists_" + std::to_string(getpid()) + ".log");
+  const std::string path =
+      TempPath("nxtmap_session_log_exists_" + std::to_string(getpid()) + ".log");
   std::ofstream(path) << "an earlier session\n";
   FakeClock clock;
   std::unique_ptr<SessionLogWriter> w = SessionLogWriter::Held(clock);

@@ -72,8 +72,8 @@ Status CheckMemory(const AppConfig& config) {
       "mapping.maps x mapping.grid: needs about " + BytesText(e.total_bytes) + " for " +
           std::to_string(e.maps) + " maps of " + std::to_string(e.width_cells) + " x " +
           std::to_string(e.height_cells) + " cells (" + BytesText(e.per_map_bytes) +
-          " a map); the limit is " + BytesText(limit) + " (app.memory_limit_mb: " +
-          std::to_string(config.memory_limit_mb) +
+          " a map); the limit is " + BytesText(limit) +
+          " (app.memory_limit_mb: " + std::to_string(config.memory_limit_mb) +
           "). Use fewer maps (--particles, mapping.maps), a coarser or smaller grid "
           "(mapping.grid), or raise the limit (app.memory_limit_mb, --memory-limit-mb)");
 }

@@ -75,13 +75,16 @@ TEST(AppConfigTest, WrittenYamlReadsBackExactly) {
 }
 
 TEST(AppConfigTest, TimesAndTheMemoryLimitAreBounded) {
-  std::string e = ErrorOf([] { (void)ParseAppConfigText("app:\n  connect_timeout_s: 1e300\n", "c.yaml"); });
+  std::string e =
+      ErrorOf([] { (void)ParseAppConfigText("app:\n  connect_timeout_s: 1e300\n", "c.yaml"); });
   EXPECT_NE(e.find("c.yaml: app.connect_timeout_s: must be in (0, 86400], got '1e300' (line 2)"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   e = ErrorOf([] { (void)ParseAppConfigText("app:\n  reconnect_for_s: -1\n", "c.yaml"); });
   EXPECT_NE(e.find("app.reconnect_for_s: must be in [0, 86400]"), std::string::npos) << e;
   e = ErrorOf([] { (void)ParseAppConfigText("app:\n  memory_limit_mb: 0\n", "c.yaml"); });
-  EXPECT_NE(e.find("app.memory_limit_mb: must be in [1, 16777216], got '0'"), std::string::npos) << e;
+  EXPECT_NE(e.find("app.memory_limit_mb: must be in [1, 16777216], got '0'"), std::string::npos)
+      << e;
   EXPECT_EQ(ParseAppConfigText("app:\n  memory_limit_mb: 512\n", "c.yaml").memory_limit_mb, 512);
   EXPECT_EQ(AppConfig{}.memory_limit_mb, 4096);
 }

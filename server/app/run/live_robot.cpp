@@ -44,7 +44,9 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   std::unique_ptr<LiveRobot> live(new LiveRobot());
   live->robot_uri_ = options.robot;
   live->program_ = std::move(program);
-  if (Status s = live->LoadConfig(options); !s.ok()) return failed(StartFailure::kBadInput, s.error());
+  if (Status s = live->LoadConfig(options); !s.ok()) {
+    return failed(StartFailure::kBadInput, s.error());
+  }
   Result<transport::EndpointUri> uri = live->ResolveRobot(options);
   if (!uri.ok()) return failed(StartFailure::kBadInput, uri.error());
   Result<std::string> effective_yaml = live->FixConfig();
@@ -184,7 +186,8 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
                                               linked.error().ToString() + "; nothing was written");
   }
   robot_ = std::move(linked).value();
-  info("connected to " + robot_->hello().name + " at " + options.robot + "; writing to " + paths_.dir);
+  info("connected to " + robot_->hello().name + " at " + options.robot + "; writing to " +
+       paths_.dir);
   return Status::Ok();
 }
 
@@ -195,8 +198,9 @@ Status LiveRobot::WriteOutputs() {
   if (Status s = log_->Commit(paths_.session_log); !s.ok()) {
     return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
   }
-  if (Status s = WriteJson(paths_.metrics_json,
-                           MetricsBeforeSession("running", "connected; the session has not started"));
+  if (Status s =
+          WriteJson(paths_.metrics_json,
+                    MetricsBeforeSession("running", "connected; the session has not started"));
       !s.ok()) {
     return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
   }

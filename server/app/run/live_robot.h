@@ -19,13 +19,13 @@
 #include "common/clock.h"
 #include "common/world/world.h"
 #include "protocol/transport/endpoint_uri.h"
-#include "server/app/run/app_config.h"
-#include "server/app/robot/robot_link.h"
 #include "server/app/formats/session_log.h"
-#include "server/app/run/output_folder.h"
-#include "server/app/run/session_outputs.h"
-#include "server/app/run/session_core.h"
+#include "server/app/robot/robot_link.h"
 #include "server/app/robot/sim_host.h"
+#include "server/app/run/app_config.h"
+#include "server/app/run/output_folder.h"
+#include "server/app/run/session_core.h"
+#include "server/app/run/session_outputs.h"
 
 namespace nxtmap::app {
 
@@ -42,7 +42,8 @@ class LiveRobot {
   // names what failed (the option, the key or the endpoint); `failure` (may be null) is
   // set to the kind of step that failed.
   static Result<std::unique_ptr<LiveRobot>> Open(const RunOptions& options, std::string program,
-                                                 const std::atomic<bool>* stop, LiveRobotHooks hooks,
+                                                 const std::atomic<bool>* stop,
+                                                 LiveRobotHooks hooks,
                                                  StartFailure* failure = nullptr);
   ~LiveRobot();
   LiveRobot(const LiveRobot&) = delete;

@@ -14,11 +14,12 @@ namespace {
 namespace fs = std::filesystem;
 
 // The files whose presence marks an earlier session.
-constexpr const char* kSessionMarkers[] = {"session.log", "metrics.json", "map.pgm", "trajectory.csv"};
+constexpr const char* kSessionMarkers[] = {"session.log", "metrics.json", "map.pgm",
+                                           "trajectory.csv"};
 // Every file a session writes (session_outputs.h, session_log.h); replaced with --overwrite.
-constexpr const char* kOutputFiles[] = {"session.log",       "metrics.json",     "map.pgm",
-                                        "map.yaml",          "map.png",          "trajectory.csv",
-                                        "odometry_map.pgm",  "odometry_map.yaml"};
+constexpr const char* kOutputFiles[] = {"session.log",      "metrics.json",     "map.pgm",
+                                        "map.yaml",         "map.png",          "trajectory.csv",
+                                        "odometry_map.pgm", "odometry_map.yaml"};
 // Enough for every run of one second on one machine.
 constexpr int kMaxSuffix = 1000;
 
@@ -112,9 +113,11 @@ Result<OutputFolder> OutputFolder::Claim(const std::string& dir, bool overwrite)
   const fs::file_status status = fs::status(dir, ec);
   if (fs::exists(status)) {
     if (!fs::is_directory(status)) {
-      return MakeError(ErrorCode::kInvalidArgument, "--out " + dir + ": exists and is not a folder");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "--out " + dir + ": exists and is not a folder");
     }
-    if (const std::vector<std::string> earlier = EarlierSessionFiles(dir); !earlier.empty() && !overwrite) {
+    if (const std::vector<std::string> earlier = EarlierSessionFiles(dir);
+        !earlier.empty() && !overwrite) {
       return MakeError(ErrorCode::kInvalidArgument,
                        "--out " + dir + " holds an earlier session (" + Join(earlier) +
                            "); nothing was written. Choose another folder (or leave --out out "
@@ -141,7 +144,8 @@ Status OutputFolder::ClearEarlierOutputs() const {
       std::error_code ec;
       fs::remove(path, ec);
       if (ec) {
-        return MakeError(ErrorCode::kIo, "--overwrite: cannot remove " + path.string() + ": " + ec.message());
+        return MakeError(ErrorCode::kIo,
+                         "--overwrite: cannot remove " + path.string() + ": " + ec.message());
       }
     }
   }

@@ -86,15 +86,18 @@ TEST(OutputFolderTest, AnEarlierSessionIsRefusedNamingTheFolderAndTheWayOut) {
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code, ErrorCode::kInvalidArgument);
   const std::string& m = refused.error().message;
-  EXPECT_NE(m.find("--out " + dir + " holds an earlier session (session.log, map.pgm)"), std::string::npos) << m;
+  EXPECT_NE(m.find("--out " + dir + " holds an earlier session (session.log, map.pgm)"),
+            std::string::npos)
+      << m;
   EXPECT_NE(m.find("--overwrite"), std::string::npos) << m;
   EXPECT_EQ(test_support::ReadFile(fs::path(dir) / "session.log"), "earlier");
 }
 
 TEST(OutputFolderTest, OverwriteClearsOnlyTheSessionsOutputsAndOnlyWhenAsked) {
   const std::string dir = TempDir("overwrite");
-  for (const char* name : {"session.log", "metrics.json", "map.pgm", "map.yaml", "map.png", "trajectory.csv",
-                           "odometry_map.pgm", "odometry_map.yaml", "map.png.tmp", "notes.txt"}) {
+  for (const char* name :
+       {"session.log", "metrics.json", "map.pgm", "map.yaml", "map.png", "trajectory.csv",
+        "odometry_map.pgm", "odometry_map.yaml", "map.png.tmp", "notes.txt"}) {
     Touch(fs::path(dir) / name);
   }
   Result<OutputFolder> claimed = OutputFolder::Claim(dir, true);

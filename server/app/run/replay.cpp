@@ -124,8 +124,9 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   // replace them. An earlier replay's outputs are the replay's to replace.
   if (std::filesystem::exists(OutputPaths::In(out_dir).session_log)) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     "--out " + out_dir + " holds a live session (session.log): a replay would "
-                     "replace its outputs; choose another folder");
+                     "--out " + out_dir +
+                         " holds a live session (session.log): a replay would "
+                         "replace its outputs; choose another folder");
   }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);

@@ -131,7 +131,8 @@ void Conclude(const Session& session, bool stopped_by_request, RunSummary& summa
 // the run's counts, times, nodes, scores (null while running: `scores` false) and filter
 // diagnostics; `end` is ToString(summary.end), or "running" before the end.
 nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const RunSummary& summary,
-                           const SessionSnapshot& last, const SessionOutputs& outputs, bool scores) {
+                           const SessionSnapshot& last, const SessionOutputs& outputs,
+                           bool scores) {
   nlohmann::json m = in.metrics_base.is_object() ? in.metrics_base : nlohmann::json::object();
   const SessionOptions& options = in.config.session;
   const int sweeps = summary.counters.sweeps;

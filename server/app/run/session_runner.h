@@ -3,8 +3,9 @@
 // the headless program runs one on its main thread; the GUI runs one on a worker thread
 // and watches it through a RunObserver. Steps: load the config (--config, then --seed and
 // --particles on top), claim the output folder, open the robot (sim:WORLD in process, or a
-// transport endpoint), handshake, write the held session log, run the Session until it finishes, the link is lost, the robot fails or a stop
-// is requested, then stop the robot and write everything (session_outputs.h).
+// transport endpoint), handshake, write the held session log, run the Session until it
+// finishes, the link is lost, the robot fails or a stop is requested, then stop the robot
+// and write everything (session_outputs.h).
 
 #include <atomic>
 #include <cstdint>

@@ -37,7 +37,8 @@ class MetricsReader final : public RunObserver {
     const std::string text = test_support::ReadFile(path_);
     const nlohmann::json m = nlohmann::json::parse(text, nullptr, false);
     if (m.is_discarded()) {
-      bad_reads.push_back("unparseable at sweep " + std::to_string(progress.counters.sweeps) + ": '" + text + "'");
+      bad_reads.push_back("unparseable at sweep " + std::to_string(progress.counters.sweeps) +
+                          ": '" + text + "'");
       return;
     }
     ends.push_back(m.value("end", ""));
@@ -99,7 +100,8 @@ TEST(SessionRunnerTest, AFolderItCreatedForARobotItNeverReachedIsRemoved) {
   SessionRunner runner(o);
   const Result<RunSummary> r = runner.Run();
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("cannot reach the robot at tcp://127.0.0.1:1"), std::string::npos)
+  EXPECT_NE(r.error().message.find("cannot reach the robot at tcp://127.0.0.1:1"),
+            std::string::npos)
       << r.error().message;
   EXPECT_FALSE(fs::exists(root));
 }
