@@ -1,6 +1,8 @@
 // nxtmap-conformance: the protocol conformance suite for robot clients. Connects to a robot
 // endpoint, plays the server's part, and checks each requirement of protocol/README.md in
-// turn, one line each, then "N passed, N failed". Exit status 0 only when nothing failed.
+// turn, one line each, then "N passed, N failed". Exit codes (common/exit_codes.h,
+// docs/exit_codes.md): 0 nothing failed; 2 bad command line; 3 the robot could not be
+// reached; 5 a requirement failed.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -10,6 +12,7 @@
 #include <string>
 
 #include "common/clock.h"
+#include "common/exit_codes.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/transport/open.h"
 #include "protocol/conformance/conformance.h"
@@ -19,7 +22,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "nxtmap-conformance: checks a robot client against the nxtmap link protocol "
       "(protocol/README.md), playing the server's part. Start the robot first; the suite "
-      "needs a fresh connection."};
+      "needs a fresh connection.\n\n" +
+      exit_code::ExitCodesHelp({{"0", "every requirement passed"},
+                                {"2", "bad command line (an option, the --robot URI)"},
+                                {"3", "the robot's endpoint could not be opened"},
+                                {"5", "a requirement failed (the report says which)"},
+                                {"128+N", "killed by signal N"}})};
   std::string robot_uri;
   conformance::ConformanceOptions options;
   int timeout_ms = static_cast<int>(options.reply_timeout.count());
@@ -46,7 +54,14 @@ int main(int argc, char** argv) {
   app.add_option("--token-file", token_file,
                  "the shared token the robot was given (protocol/README.md section 7.4)")
       ->check(CLI::ExistingFile);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nxtmap-conformance: " << e.what() << "\n(see nxtmap-conformance --help)\n";
+    return exit_code::kBadInput;
+  }
   if (!token_file.empty()) {
     std::ifstream in(token_file, std::ios::binary);
     std::ostringstream text;
@@ -54,7 +69,7 @@ int main(int argc, char** argv) {
     options.token = text.str();
     if (options.token.find_last_not_of(" \t\r\n\v\f") == std::string::npos) {
       std::cerr << "nxtmap-conformance: --token-file " << token_file << ": the token is empty\n";
-      return 2;
+      return exit_code::kBadInput;
     }
   }
   options.reply_timeout = std::chrono::milliseconds(timeout_ms);
@@ -64,13 +79,13 @@ int main(int argc, char** argv) {
   Result<transport::EndpointUri> uri = transport::ParseEndpointUri(robot_uri);
   if (!uri) {
     std::cerr << "nxtmap-conformance: --robot: " << uri.error().message << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   Result<std::unique_ptr<ByteStream>> stream = transport::Open(*uri, std::chrono::seconds(5));
   if (!stream) {
     std::cerr << "nxtmap-conformance: --robot " << robot_uri << ": " << stream.error().ToString()
               << "\n";
-    return 2;
+    return exit_code::kUnreachable;
   }
   // A second connection for the checks of another server and of a takeover (TCP only: a
   // serial line or an RFCOMM channel has room for one).
@@ -83,5 +98,5 @@ int main(int argc, char** argv) {
   SteadyClock clock;
   const conformance::ConformanceReport report =
       conformance::RunConformance(**stream, clock, options, &std::cout);
-  return report.ok() ? 0 : 1;
+  return report.ok() ? exit_code::kOk : exit_code::kFailed;
 }

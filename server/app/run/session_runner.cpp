@@ -1,7 +1,6 @@
 #include "server/app/run/session_runner.h"
 
-#include <ctime>
-
+#include "common/exit_codes.h"
 #include "server/app/run/live_robot.h"
 #include "server/app/run/session_core.h"
 
@@ -26,13 +25,30 @@ const char* ToString(RunEnd end) {
   return "?";
 }
 
-std::string DefaultOutDir() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "out/session-%Y%m%d-%H%M%S", &tm);
-  return buf;
+int ExitCodeFor(StartFailure failure) {
+  switch (failure) {
+    case StartFailure::kBadInput:
+      return exit_code::kBadInput;
+    case StartFailure::kUnreachable:
+      return exit_code::kUnreachable;
+    case StartFailure::kFailed:
+      return exit_code::kFailed;
+  }
+  return exit_code::kFailed;
+}
+
+int ExitCodeFor(RunEnd end, int signal) {
+  switch (end) {
+    case RunEnd::kFinished:
+      return exit_code::kOk;
+    case RunEnd::kStopped:
+      return signal != 0 ? exit_code::kSignalBase + signal : exit_code::kOk;
+    case RunEnd::kLinkLost:
+      return exit_code::kLinkLost;
+    case RunEnd::kFailed:
+      return exit_code::kFailed;
+  }
+  return exit_code::kFailed;
 }
 
 SessionRunner::SessionRunner(RunOptions options) : options_(std::move(options)) {}
@@ -41,8 +57,9 @@ Result<RunSummary> SessionRunner::Run() {
   const RobotLink::Info info = [&](const std::string& line) {
     if (observer_ != nullptr) observer_->OnInfo(line);
   };
-  // 1.-4. The config, the endpoint, the output folder and its log, the link (live_robot.h).
-  Result<std::unique_ptr<LiveRobot>> opened = LiveRobot::Open(options_, kProgram, &stop_, {info, {}});
+  // 1.-5. The config, the endpoint, the output folder and its log, the link (live_robot.h).
+  Result<std::unique_ptr<LiveRobot>> opened =
+      LiveRobot::Open(options_, kProgram, &stop_, {info, {}}, &start_failure_);
   if (!opened.ok()) return opened.error();
   LiveRobot& live = **opened;
 

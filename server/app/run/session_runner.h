@@ -2,9 +2,10 @@
 // A whole mapping session from options to saved outputs (docs/algorithms.md "Session flow"):
 // the headless program runs one on its main thread; the GUI runs one on a worker thread
 // and watches it through a RunObserver. Steps: load the config (--config, then --seed and
-// --particles on top), open the robot (sim:WORLD in process, or a transport endpoint),
-// handshake, run the Session until it finishes, the link is lost, the robot fails or a stop
-// is requested, then stop the robot and write everything (session_outputs.h).
+// --particles on top), claim the output folder, open the robot (sim:WORLD in process, or a
+// transport endpoint), handshake, write the held session log, run the Session until it
+// finishes, the link is lost, the robot fails or a stop is requested, then stop the robot
+// and write everything (session_outputs.h).
 
 #include <atomic>
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include "common/clock.h"
 #include "common/result.h"
 #include "server/app/robot/protocol_robot.h"
+#include "server/app/run/output_folder.h"
 #include "server/session/session.h"
 
 namespace nxtmap::app {
@@ -25,13 +27,16 @@ struct RunOptions {
   std::string config_path;            // YAML session config; empty: the defaults
   std::optional<std::uint64_t> seed;  // overrides the config's seed
   std::optional<int> particles;       // overrides mapping.particles
-  std::string out_dir;                // created if missing
+  std::string out_dir;                // created if missing; empty: a fresh out/session-... folder
+  bool overwrite = false;             // out_dir may hold an earlier session, replaced
   bool realtime_sim = false;          // sim: motions take real time
   // Overrides the config's app.connect_timeout_s (opening the link and the handshake).
   std::optional<Duration> connect_timeout_override;
+  // Overrides the config's app.memory_limit_mb (the map set's estimated memory).
+  std::optional<int> memory_limit_mb;
 };
 
-// How a session ended, and the program's exit code for it (server/app/README.md).
+// How a session ended, and the program's exit code for it (common/exit_codes.h).
 enum class RunEnd {
   kFinished,  // every reachable node explored                     exit 0
   kStopped,   // a stop request (Ctrl-C, SIGTERM, the GUI)          exit 128 + signal, or 0
@@ -39,6 +44,20 @@ enum class RunEnd {
   kFailed,    // the robot refused a command, or an output failed   exit 5
 };
 const char* ToString(RunEnd end);
+
+// Why a run could not start a session (the error of SessionRunner::Run, LiveRobot::Open),
+// and the program's exit code for it. It is the step that failed that decides, not the
+// error's code: a serial device that is not there (kNotFound) is an unreachable robot.
+enum class StartFailure {
+  kBadInput,     // an option, the config, the world, --out: nothing was touched   exit 2
+  kUnreachable,  // the robot could not be reached or did not handshake in time    exit 3
+  kFailed,       // reached, but no session: it cannot move, or the outputs failed  exit 5
+};
+
+// The exit codes (common/exit_codes.h) of a run that could not start, and of a session
+// that ended `end`; `signal` is the signal that asked for the stop (0: none).
+int ExitCodeFor(StartFailure failure);
+int ExitCodeFor(RunEnd end, int signal);
 
 struct RunSummary {
   RunEnd end = RunEnd::kFinished;
@@ -86,16 +105,16 @@ class SessionRunner {
   // a missing world, an unreachable robot): its message says what and names the key or
   // the endpoint. Otherwise the summary says how the session ended.
   Result<RunSummary> Run();
+  // After Run() returned an error: which step failed.
+  StartFailure start_failure() const { return start_failure_; }
 
  private:
   RunOptions options_;
+  StartFailure start_failure_ = StartFailure::kBadInput;
   RunObserver* observer_ = nullptr;
   std::atomic<bool> stop_{false};
 };
 
 static_assert(std::atomic<bool>::is_always_lock_free);
-
-// "out/session-20261213-090000" (local time).
-std::string DefaultOutDir();
 
 }  // namespace nxtmap::app
