@@ -17,6 +17,7 @@ add_library(nxtmap_protocol
   connection.cpp
   request.cpp
   handshake.cpp
+  token_file.cpp
 )
 target_include_directories(nxtmap_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nxtmap_protocol PUBLIC nxtmap_common)

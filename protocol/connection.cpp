@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <deque>
 #include <string>
 #include <utility>
@@ -22,6 +23,8 @@ namespace {
 constexpr std::size_t kReadChunk = 256;
 // How long a send waits at most between two calls of SendOptions::while_waiting.
 constexpr Duration kWhileWaitingSlice = std::chrono::milliseconds(20);
+// At most one DAMAGE_SEEN report this often: a burst of noise is one report, not dozens.
+constexpr Duration kDamageReportSpacing = std::chrono::milliseconds(1);
 
 RetransmitOptions ToRetransmitOptions(const ConnectionOptions& o) {
   return {o.initial_rto, o.min_rto, o.max_rto, o.max_tries};
@@ -89,6 +92,10 @@ struct Connection::Impl {
     monitor.OnValidFrame(now);
     const FrameHeader& h = frame.header;
     peer_version = h.version;
+    if ((h.flags & kFlagDamageSeen) != 0 && sender.in_flight()) {
+      resend_now = true;
+      peer_saw_damage = true;
+    }
     // A version-1 ACK acknowledges only a frame sent in version-1 framing (a refusal).
     if (h.has_ack() && (h.version != 1 || in_flight_version == 1)) sender.OnAck(h.ack, now);
     const SeqOrder order = tracker.Observe(h.seq);
@@ -119,6 +126,10 @@ struct Connection::Impl {
     return Status::Ok();
   }
 
+  std::uint64_t Damaged() const {
+    return parser.counters().crc_errors + parser.counters().framing_errors;
+  }
+
   void SyncStats() {
     const FrameParserCounters& c = parser.counters();
     stats.crc_errors = c.crc_errors;
@@ -144,10 +155,24 @@ struct Connection::Impl {
       return Status::Ok();
     }
     Status first_error;
+    const std::uint64_t damaged_before = Damaged();
     parser.Feed({read_buffer.data(), *n});
     while (std::optional<Frame> frame = parser.Next()) {
       Status s = HandleFrame(*frame);
       if (!s.ok() && first_error.ok()) first_error = s;
+    }
+    if (Damaged() != damaged_before) {
+      // It may have been the ACK of our frame in flight: resend it; and tell the peer, whose
+      // frame it may have been (README "Flags", DAMAGE_SEEN).
+      if (sender.in_flight()) resend_now = true;
+      const TimePoint now = clock.Now();
+      if (now - last_damage_report >= kDamageReportSpacing) {
+        last_damage_report = now;
+        const auto uptime = std::chrono::duration_cast<std::chrono::milliseconds>(now - start);
+        const Status s = WriteFrame(NewHeader(MessageType::kHeartbeat, kFlagDamageSeen),
+                                    Encode(Heartbeat{static_cast<std::uint32_t>(uptime.count())}));
+        if (!s.ok() && first_error.ok()) first_error = s;
+      }
     }
     SyncStats();
     return first_error;
@@ -167,6 +192,8 @@ struct Connection::Impl {
     const std::vector<std::uint8_t> payload = PayloadFor(header, message);
     if (Status s = WriteFrame(header, payload); !s.ok()) return s;
     in_flight_version = header.version;
+    resend_now = false;
+    peer_saw_damage = false;
     sender.Start(header.seq, clock.Now());
     const auto give_up = [&](TimePoint now, const std::string& why) {
       sender.Abandon();
@@ -188,6 +215,15 @@ struct Connection::Impl {
                                 " (link lost)");
       }
       if (o.deadline && now >= *o.deadline) return give_up(now, "its time ran out");
+      if (resend_now) {
+        resend_now = false;
+        FrameHeader again = header;
+        again.flags |= kFlagRetransmit;
+        if (Status s = WriteFrame(again, payload); !s.ok()) return s;
+        ++stats.retransmits;
+        sender.OnResentEarly(now, peer_saw_damage);
+        peer_saw_damage = false;
+      }
       switch (sender.Check(now)) {
         case ReliableSender::Action::kGiveUp:
           return give_up(now, "the most tries allowed");
@@ -251,12 +287,23 @@ struct Connection::Impl {
   std::uint8_t next_seq = 0;
   std::uint8_t peer_version = kProtocolMajor;
   std::uint8_t in_flight_version = kProtocolMajor;
+  // A damaged frame came, or the peer said one did: resend the frame in flight now.
+  bool resend_now = false;
+  bool peer_saw_damage = false;
+  TimePoint last_damage_report{};
   std::deque<Message> inbox;
   LinkStats stats;
   FrameTap tap;
   std::function<void(const Message&)> status_handler;
   std::array<std::uint8_t, kReadChunk> read_buffer{};
 };
+
+std::chrono::milliseconds InitialRtoAfter(const LinkStats& last, const ConnectionOptions& options) {
+  if (!(last.smoothed_rtt_s > 0.0)) return options.initial_rto;
+  const auto rto = std::chrono::milliseconds(
+      static_cast<std::int64_t>(std::ceil(3.0 * last.smoothed_rtt_s * 1000.0)));
+  return std::clamp(rto, options.min_rto, options.max_rto);
+}
 
 Connection::Connection(ByteStream& stream, Clock& clock, ConnectionOptions options)
     : impl_(std::make_unique<Impl>(stream, clock, options)) {}

@@ -26,8 +26,8 @@
 namespace nxtmap::protocol {
 
 struct ConnectionOptions {
-  std::chrono::milliseconds initial_rto{300};  // first retransmission timeout
-  std::chrono::milliseconds min_rto{10};       // RTO = clamp(3 x smoothed RTT, min, max)
+  std::chrono::milliseconds initial_rto{100};  // first retransmission timeout, before an RTT
+  std::chrono::milliseconds min_rto{2};        // RTO = clamp(3 x smoothed RTT, min, max)
   std::chrono::milliseconds max_rto{1000};
   // Sends of one reliable frame before giving up; 0 (the default): no limit, a frame is
   // given up only when the link is lost (nothing valid from the peer for lost_after) or its
@@ -58,6 +58,11 @@ struct LinkStats {
   std::uint64_t bad_payloads = 0;     // valid frames whose payload did not decode
   double smoothed_rtt_s = 0.0;        // 0 until measured
 };
+
+// The first timeout for a new connection to the same peer (a reconnect): three times the
+// last connection's smoothed RTT, within the RTO's bounds, so that the first frames lost on
+// the new link are not waited for the 300 ms a stranger gets; the default without an RTT.
+std::chrono::milliseconds InitialRtoAfter(const LinkStats& last, const ConnectionOptions& options);
 
 enum class FrameDirection { kIncoming, kOutgoing };
 

@@ -130,7 +130,8 @@ TEST(ConnectionTest, CommandsGetThroughExactlyOnceOverALossyLink) {
 TEST(ConnectionTest, WithATryLimitADeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRto) {
   SilentStream silent;
   FakeClock clock;
-  ConnectionOptions options;  // 300 ms initial, 1 s max
+  ConnectionOptions options;  // 1 s max
+  options.initial_rto = milliseconds(300);
   options.max_tries = 5;
   Connection c(silent, clock, options);
   const TimePoint start = clock.Now();
@@ -161,6 +162,7 @@ TEST(ConnectionTest, ByDefaultASendIsGivenUpOnlyWhenTheLinkIsLost) {
   SilentStream silent;
   FakeClock clock;
   ConnectionOptions options;  // lost after 5 s
+  options.initial_rto = milliseconds(300);
   Connection c(silent, clock, options);
   const TimePoint start = clock.Now();
   Status s = c.SendReliable(MoveTo{WirePose(1000, 0, 0)});
@@ -207,6 +209,7 @@ TEST(ConnectionTest, HelloIsRetriedWithinTheConnectTime) {
   SilentStream silent;
   FakeClock clock;
   ConnectionOptions options;
+  options.initial_rto = milliseconds(300);
   options.lost_after = milliseconds(2000);  // shorter than the connect time: not used for HELLO
   Connection c(silent, clock, options);
   const TimePoint start = clock.Now();

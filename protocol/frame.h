@@ -37,6 +37,10 @@ inline constexpr std::uint8_t kFlagRetransmit = 0x02;    // a repeat of an earli
 inline constexpr std::uint8_t kFlagHasAck = 0x04;        // `ack` acknowledges a peer frame
 inline constexpr std::uint8_t kFlagReservedMask = 0x08;  // must be 0: the frame is dropped
 inline constexpr std::uint8_t kFlagCompatMask = 0xF0;    // ignored by receivers, sent as 0
+// Compatible (2.0): the sender received a damaged frame (a CRC or framing error) since its
+// last frame; a peer with a reliable frame in flight resends it at once, as that frame, or
+// its acknowledgement, may have been the damaged one (README "Flags").
+inline constexpr std::uint8_t kFlagDamageSeen = 0x10;
 
 struct FrameHeader {
   std::uint8_t version = kProtocolMajor;

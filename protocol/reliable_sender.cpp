@@ -21,6 +21,7 @@ void ReliableSender::Start(std::uint8_t seq, TimePoint now) {
   in_flight_ = true;
   seq_ = seq;
   tries_ = 1;
+  resent_ = false;
   first_sent_ = now;
   deadline_ = now + TimeoutOfTry(tries_);
 }
@@ -28,7 +29,7 @@ void ReliableSender::Start(std::uint8_t seq, TimePoint now) {
 bool ReliableSender::OnAck(std::uint8_t ack, TimePoint now) {
   if (!in_flight_ || ack != seq_) return false;
   in_flight_ = false;
-  if (tries_ == 1) {  // Karn: an ack of a resent frame says nothing about the RTT
+  if (tries_ == 1 && !resent_) {  // Karn: an ack of a resent frame says nothing about the RTT
     const Duration sample = now - first_sent_;
     srtt_ = srtt_ ? (7 * *srtt_ + sample) / 8 : sample;
   }
@@ -42,6 +43,15 @@ ReliableSender::Action ReliableSender::Check(TimePoint now) {
     return Action::kGiveUp;
   }
   return Action::kRetransmit;
+}
+
+void ReliableSender::OnResentEarly(TimePoint now, bool peer_saw_damage) {
+  if (peer_saw_damage && tries_ == 1 && !resent_) {
+    first_sent_ = now;  // the copy the peer will acknowledge
+  } else {
+    resent_ = true;
+  }
+  deadline_ = now + TimeoutOfTry(tries_);
 }
 
 void ReliableSender::OnRetransmitted(TimePoint now) {

@@ -14,8 +14,8 @@
 namespace nxtmap::protocol {
 
 struct RetransmitOptions {
-  Duration initial_rto = std::chrono::milliseconds(300);
-  Duration min_rto = std::chrono::milliseconds(10);
+  Duration initial_rto = std::chrono::milliseconds(100);
+  Duration min_rto = std::chrono::milliseconds(2);
   Duration max_rto = std::chrono::milliseconds(1000);
   int max_tries = 0;  // 0: no limit
 };
@@ -36,6 +36,11 @@ class ReliableSender {
   // which the sender is idle).
   Action Check(TimePoint now);
   void OnRetransmitted(TimePoint now);
+  // Resent before its timeout: the timeout starts again without backing off. After the
+  // peer said it saw a damaged frame (`peer_saw_damage`: most likely this one), the ACK
+  // that follows answers the resend, which is timed as a first send; after damage seen here
+  // (perhaps its ACK) no RTT is sampled from it (Karn).
+  void OnResentEarly(TimePoint now, bool peer_saw_damage);
   // The frame in flight needs no acknowledgement any more (its answer arrived, which says
   // it was received): idle, no RTT sample.
   void Abandon() { in_flight_ = false; }
@@ -55,6 +60,7 @@ class ReliableSender {
   bool in_flight_ = false;
   std::uint8_t seq_ = 0;
   int tries_ = 0;
+  bool resent_ = false;
   TimePoint first_sent_{};
   TimePoint deadline_{};
   std::optional<Duration> srtt_;

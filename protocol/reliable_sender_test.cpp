@@ -21,7 +21,8 @@ TEST(ReliableSenderTest, AckOfTheFrameInFlightCompletesIt) {
 }
 
 TEST(ReliableSenderTest, RetransmitsWithBackoffThenGivesUpWithinMaxTriesTimesMaxRto) {
-  RetransmitOptions o;  // 300 ms initial, 10..1000
+  RetransmitOptions o;
+  o.initial_rto = std::chrono::milliseconds(300);  // 300 ms initial, ..1000, 5 tries
   o.max_tries = 5;
   ReliableSender s(o);
   s.Start(1, At(0));
@@ -43,7 +44,9 @@ TEST(ReliableSenderTest, RetransmitsWithBackoffThenGivesUpWithinMaxTriesTimesMax
 }
 
 TEST(ReliableSenderTest, WithoutATryLimitKeepsResendingAtMaxRto) {
-  ReliableSender s;  // max_tries 0: the Connection decides when the link is lost
+  RetransmitOptions o;  // max_tries 0: the Connection decides when the link is lost
+  o.initial_rto = std::chrono::milliseconds(300);
+  ReliableSender s(o);
   s.Start(1, At(0));
   std::vector<int> sends = {0};
   for (int i = 0; i < 12; ++i) {
@@ -64,7 +67,8 @@ TEST(ReliableSenderTest, WithoutATryLimitKeepsResendingAtMaxRto) {
 }
 
 TEST(ReliableSenderTest, RtoIsThreeSmoothedRttsClamped) {
-  ReliableSender s;
+  ReliableSender s({std::chrono::milliseconds(300), std::chrono::milliseconds(10),
+                    std::chrono::milliseconds(1000), 0});
   EXPECT_EQ(s.rto(), milliseconds(300));
   s.Start(1, At(0));
   s.OnAck(1, At(100));

@@ -260,7 +260,16 @@ Status CommandLoop::TryHandshake() {
 }
 
 Status CommandLoop::CheckWatchdog() {
-  const Duration silent = clock_.Now() - last_heard_;
+  Duration silent = clock_.Now() - last_heard_;
+  if (!watchdog_tripped_ && !early_brake_ && silent >= options_.watchdog && connection_ != nullptr &&
+      handshaken_ && !serving_link_) {
+    // A long hardware step (an NXT brake and settle over a slow Bluetooth link) may have
+    // left the server's frames unread: silence is what the link has not brought, not what
+    // this loop has not read. Read what is there first (it stays queued for the next Step).
+    (void)connection_->Poll();
+    NoteHeard();
+    silent = clock_.Now() - last_heard_;
+  }
   if (early_brake_) {
     const EarlyBrake early = *early_brake_;
     early_brake_.reset();
@@ -491,10 +500,12 @@ Status CommandLoop::MaybeReportBattery() {
 }
 
 Status CommandLoop::ReplySweep() {
+  // Every frame is queued (and remembered) before the first is sent: a link that drops in
+  // the middle must not lose the rest.
   for (const protocol::SweepReadings& frame : protocol::SplitSweep(sweep_.readings())) {
-    if (Status s = Reply(protocol::WithCommand(frame, motion_command_)); !s) return s;
+    Queue(protocol::WithCommand(frame, motion_command_));
   }
-  return Status::Ok();
+  return Flush();
 }
 
 Status CommandLoop::ReplyPose(protocol::CommandId id) {
@@ -511,12 +522,16 @@ Status CommandLoop::ReplyError(protocol::CommandId id, ErrorKind kind, std::stri
   return Reply(error);
 }
 
-Status CommandLoop::Reply(const Message& message) {
+void CommandLoop::Queue(const Message& message) {
   if (CommandRecord* record = FindRecord(protocol::CommandOf(message)); record != nullptr) {
     record->replies.push_back(message);
     record->done = true;
   }
   outbox_.push_back(message);
+}
+
+Status CommandLoop::Reply(const Message& message) {
+  Queue(message);
   return Flush();
 }
 

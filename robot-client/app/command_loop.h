@@ -184,6 +184,8 @@ class CommandLoop {
   // Queues a reply (remembered with its command) and sends what is queued, unless the
   // server is silent (the watchdog tripped): then it waits until the server is heard.
   Status Reply(const protocol::Message& message);
+  // Queues a reply (remembered with its command) without sending it.
+  void Queue(const protocol::Message& message);
   Status Flush();
   Status CheckWatchdog();
   // Stops the motors for the watchdog and ends the motion (its reply held back).

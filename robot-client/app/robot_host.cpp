@@ -43,6 +43,7 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
   int watchdog_stops = 0;
   std::unique_ptr<ByteStream> taken_over;
   std::optional<protocol::Hello> takeover_hello;
+  std::optional<protocol::LinkStats> last_stats;  // the last connection's, for its RTT
   while (!stop.load()) {
     std::unique_ptr<ByteStream> stream = std::move(taken_over);
     if (!stream) {
@@ -58,7 +59,9 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
       }
     }
     if (log) log("connected: " + stream->Describe());
-    protocol::Connection connection(*stream, link_clock, options.connection);
+    protocol::ConnectionOptions connection_options = options.connection;
+    if (last_stats) connection_options.initial_rto = protocol::InitialRtoAfter(*last_stats, options.connection);
+    protocol::Connection connection(*stream, link_clock, connection_options);
     loop.Attach(connection, std::move(takeover_hello));
     takeover_hello.reset();
     std::list<Intruder> intruders;
@@ -127,6 +130,7 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
       if (i.stream) i.stream->Close();
     }
     loop.Detach();
+    last_stats = connection.stats();
     stream->Close();
     if (log) {
       log("link over: " + (taken_over ? std::string("taken over by a new link of the session")

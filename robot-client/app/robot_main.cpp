@@ -17,6 +17,7 @@
 #include "common/clock.h"
 #include "common/config.h"
 #include "common/exit_codes.h"
+#include "protocol/token_file.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "robot-client/app/link_sources.h"
 #include "robot-client/app/robot_config.h"
@@ -35,6 +36,28 @@ int FailWith(int exit_code, const std::string& what) {
 }
 
 int Fail(const std::string& what) { return FailWith(nxtmap::exit_code::kBadInput, what); }
+
+// --listen's forms as a tcp-listen:// URI: PORT, :PORT and tcp://:PORT listen on 127.0.0.1
+// (this machine only); tcp://HOST:PORT and tcp-listen://HOST:PORT on HOST. Unlike a
+// client's, the port may be 0.
+std::string ListenUri(const std::string& given) {
+  const std::string tcp = "tcp://", listen = "tcp-listen://";
+  std::string rest = given;
+  if (rest.rfind(tcp, 0) == 0) {
+    rest = rest.substr(tcp.size());
+  } else if (rest.rfind(listen, 0) == 0) {
+    rest = rest.substr(listen.size());
+  } else if (rest.find("://") != std::string::npos) {
+    return given;  // another scheme: the parser names it
+  }
+  if (!rest.empty() && rest.find_first_not_of("0123456789") == std::string::npos) rest = ":" + rest;
+  if (!rest.empty() && rest[0] == ':') rest = "127.0.0.1" + rest;
+  return listen + rest;
+}
+
+bool IsLoopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
 
 }  // namespace
 
@@ -56,9 +79,12 @@ int main(int argc, char** argv) {
   int handshake_ms = static_cast<int>(host.robot.handshake_deadline.count());
   bool bench = false;
 
-  auto* listen = app.add_option("--listen", listen_uri,
-                                "wait for the server on this TCP endpoint, e.g. "
-                                "tcp://0.0.0.0:4711 (port 0: any free port, printed)");
+  auto* listen = app.add_option(
+      "--listen", listen_uri,
+      "wait for the server on this TCP endpoint: PORT or tcp://:PORT listens on 127.0.0.1 "
+      "only (this machine), tcp://HOST:PORT on that address (a warning unless it is loopback: "
+      "anyone who reaches it can drive the robot; give --token-file); port 0: any free port, "
+      "printed");
   auto* connect = app.add_option("--connect", connect_uri,
                                  "open this endpoint to the server: serial:///dev/ttyX?baud=N, "
                                  "rfcomm://AA:BB:CC:DD:EE:FF/CH or tcp://HOST:PORT");
@@ -136,6 +162,10 @@ int main(int argc, char** argv) {
                  "with --driver nxt, off with sim)")
       ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
+  std::string token_file;
+  app.add_option("--token-file", token_file,
+                 "accept only a server that proves this file's token in its HELLO, and prove it "
+                 "back (protocol/README.md, \"Shared token\"); give the server the same file");
   app.add_flag("--bench", bench,
                "a robot on a bench: refuse moves and sweeps (capabilities: cannot move)");
   try {
@@ -147,7 +177,7 @@ int main(int argc, char** argv) {
   }
 
   if (listen_uri.empty() && connect_uri.empty()) {
-    return Fail("give --listen tcp://HOST:PORT or --connect URI (see --help)");
+    return Fail("give --listen PORT (or tcp://HOST:PORT) or --connect URI (see --help)");
   }
   if (!config_path.empty()) {
     try {
@@ -163,6 +193,22 @@ int main(int argc, char** argv) {
   host.robot.handshake_deadline =
       std::chrono::milliseconds(listen_uri.empty() ? 0 : handshake_ms);
   host.robot.capabilities.can_move = !bench;
+  if (!token_file.empty()) {
+    Result<protocol::TokenKey> key = protocol::ReadTokenFile(token_file);
+    if (!key) return Fail(key.error().message);
+    host.robot.check_hello =
+        [key = *key](const protocol::Hello& hello) -> std::optional<protocol::ErrorMessage> {
+      if (hello.proof == protocol::HelloProof(key, hello.nonce, hello.session_id)) {
+        return std::nullopt;
+      }
+      return protocol::ErrorMessage{protocol::ErrorKind::kNotAuthorised,
+                                    hello.proof == 0 ? "no token proof in HELLO"
+                                                     : "wrong token proof in HELLO"};
+    };
+    host.robot.ack_proof = [key = *key](const protocol::Hello& hello) {
+      return protocol::AckProof(key, hello.nonce, hello.session_id);
+    };
+  }
   // The simulator answers at once: with no link latency to make up for, predicting the
   // stop from noisy range deltas would only add false stops (move_executor.h), and a ping
   // costs nothing, so every reading takes all its pings as the seed's did.
@@ -201,13 +247,15 @@ int main(int argc, char** argv) {
   SteadyClock link_clock;
   std::unique_ptr<robot::LinkSource> source;
   if (!listen_uri.empty()) {
-    // tcp://HOST:PORT names the address to listen on; unlike a client's, its port may be 0.
-    const std::string tcp = "tcp://";
-    const std::string as_listen = listen_uri.rfind(tcp, 0) == 0
-                                      ? "tcp-listen://" + listen_uri.substr(tcp.size())
-                                      : listen_uri;
-    Result<transport::EndpointUri> uri = transport::ParseEndpointUri(as_listen);
+    Result<transport::EndpointUri> uri = transport::ParseEndpointUri(ListenUri(listen_uri));
     if (!uri) return Fail("--listen: " + uri.error().message);
+    if (!IsLoopback(uri->host)) {
+      std::cout << "nxtmap-robot: warning: listening on " << uri->host
+                << ", not loopback: anyone who can reach this port can drive the robot"
+                << (token_file.empty() ? "; give --token-file so that only your server can"
+                                       : " (a server must prove the --token-file token)")
+                << std::endl;
+    }
     Result<std::unique_ptr<robot::ListenSource>> bound = robot::ListenSource::Bind(*uri);
     if (!bound) return Fail("--listen " + listen_uri + ": " + bound.error().ToString());
     std::cout << "nxtmap-robot: listening on " << (*bound)->Describe() << " port "

@@ -103,6 +103,9 @@ int main(int argc, char** argv) {
                "Let --out name an earlier session's folder: once the robot has answered, that "
                "session's outputs are removed and replaced (other files are kept); a run that "
                "cannot reach the robot leaves them as they were");
+  app.add_option("--token-file", options.token_file,
+                 "a shared token: the HELLO proves it and the robot (nxtmap-robot --token-file "
+                 "with the same file) must prove it back (protocol/README.md, \"Shared token\")");
   app.add_flag(
       "--realtime", options.realtime_sim,
       "sim: let the simulated robot's motions take real time (default: as fast as possible)");

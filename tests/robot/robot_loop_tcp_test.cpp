@@ -7,6 +7,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <mutex>
+#include <regex>
 #include <thread>
 
 #include "common/angle.h"
@@ -36,6 +38,7 @@ class RobotOverTcpTest : public ::testing::Test {
     DriverOptions driver;
     driver.world = "default";  // 1.6 m x 1.6 m, the robot at (0.8, 0.8) facing +x
     driver.seed = 7;
+    Configure(driver);
     Result<std::unique_ptr<RobotDriver>> made = MakeSimDriver(driver);
     ASSERT_TRUE(made.ok()) << made.error().ToString();
     driver_ = std::move(made).value();
@@ -49,8 +52,18 @@ class RobotOverTcpTest : public ::testing::Test {
       host_result_ = ServeConnections(*source_, driver_->hardware(), link_clock_, host_, stop_,
                                       [this](const std::string& line) {
                                         if (line.rfind("connected", 0) == 0) ++connections_;
+                                        const std::lock_guard<std::mutex> lock(log_mutex_);
+                                        log_.push_back(line);
                                       });
     });
+  }
+
+  virtual void Configure(DriverOptions&) {}
+
+  // The host's log lines so far.
+  std::vector<std::string> Log() {
+    const std::lock_guard<std::mutex> lock(log_mutex_);
+    return log_;
   }
 
   void TearDown() override {
@@ -87,6 +100,8 @@ class RobotOverTcpTest : public ::testing::Test {
   SteadyClock server_clock_;
   std::atomic<bool> stop_{false};
   std::atomic<int> connections_{0};
+  std::mutex log_mutex_;
+  std::vector<std::string> log_;
   Status host_result_;
   std::thread host_thread_;
 };
@@ -199,6 +214,41 @@ TEST_F(RobotOverTcpTest, AReconnectingServerFindsTheOdometryWhereItWas) {
   ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
   EXPECT_EQ(AskPose(server), before);
   EXPECT_EQ(connections_.load(), 2);
+}
+
+// The robot in real time, so that a move lasts longer than the watchdog's period.
+class RealTimeRobotOverTcpTest : public RobotOverTcpTest {
+ protected:
+  void Configure(DriverOptions& driver) override { driver.realtime = true; }
+};
+
+// A server that falls silent in the middle of a move (not even a heartbeat): the robot's
+// watchdog stops the motors, confirmed stopped within 1.5 s of the server's last frame,
+// and the move's result says it was the watchdog once the server speaks again.
+TEST_F(RealTimeRobotOverTcpTest, TheWatchdogStopsTheMotorsWithin1500msOfASilentServer) {
+  std::unique_ptr<ByteStream> stream = Connect();
+  ASSERT_TRUE(stream);
+  protocol::Connection server(*stream, server_clock_);
+  ASSERT_TRUE(protocol::Handshake(server, {2, 0, "test"}, kTimeout).ok());
+  protocol::MoveTo far{MakePose(1.4, 0.8, 0.0)};  // 0.6 m: several seconds in real time
+  far.command = 1;
+  ASSERT_TRUE(server.SendReliable(far).ok());
+  std::this_thread::sleep_for(2500ms);  // silence: the Connection is not called
+  std::optional<int> confirmed_ms;
+  for (const std::string& line : Log()) {
+    std::smatch m;
+    if (std::regex_search(line, m, std::regex(R"(watchdog: .* confirmed (\d+) ms)"))) {
+      confirmed_ms = std::stoi(m[1].str());
+    }
+  }
+  ASSERT_TRUE(confirmed_ms.has_value()) << "no watchdog line in the robot's log";
+  EXPECT_GE(*confirmed_ms, 1000);
+  EXPECT_LT(*confirmed_ms, 1500);
+  Result<Message> result = protocol::NextReply(server, server.now() + kTimeout, "MOVE_RESULT");
+  ASSERT_TRUE(result.ok()) << result.error().ToString();
+  ASSERT_TRUE(std::holds_alternative<protocol::MoveResult>(*result));
+  EXPECT_EQ(std::get<protocol::MoveResult>(*result).outcome, protocol::MoveOutcome::kWatchdog);
+  EXPECT_LT(std::get<protocol::MoveResult>(*result).odom_pose.x, 1.3);
 }
 
 }  // namespace

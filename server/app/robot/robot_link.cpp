@@ -1,5 +1,7 @@
 #include "server/app/robot/robot_link.h"
 
+#include "protocol/schema.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <random>
@@ -102,11 +104,15 @@ Status RobotLink::Open() {
   if (stream_) stream_->Close();
   Result<std::unique_ptr<ByteStream>> stream = open_(options_.connect_timeout);
   if (!stream.ok()) return stream.error();
-  if (connection_) Add(past_stats_, connection_->stats());
+  protocol::ConnectionOptions connection_options;
+  if (connection_) {
+    Add(past_stats_, connection_->stats());
+    connection_options.initial_rto = protocol::InitialRtoAfter(connection_->stats(), connection_options);
+  }
   auto old_stream = std::move(stream_);
   auto old_connection = std::move(connection_);
   stream_ = std::move(stream).value();
-  connection_ = std::make_unique<protocol::Connection>(*stream_, clock_);
+  connection_ = std::make_unique<protocol::Connection>(*stream_, clock_, connection_options);
   if (robot_) robot_->Rebind(*connection_);
   old_connection.reset();
   old_stream.reset();
@@ -117,9 +123,24 @@ Status RobotLink::Open() {
   hello.name = kServerName;
   hello.session_id = session_id_;
   hello.nonce = FreshNonce();
+  if (options_.token) hello.proof = protocol::HelloProof(*options_.token, hello.nonce, session_id_);
   Result<protocol::HelloAck> ack =
       protocol::Handshake(*connection_, hello, options_.connect_timeout);
   if (!ack.ok()) return MakeError(ack.error().code, "no handshake: " + ack.error().ToString());
+  if (options_.token &&
+      ack->proof != protocol::AckProof(*options_.token, hello.nonce, session_id_)) {
+    return MakeError(ErrorCode::kProtocol,
+                     "no handshake: robot '" + ack->name + "' did not prove the shared token "
+                     "(--token-file): " + (ack->proof == 0 ? "it has none" : "it has another"));
+  }
+  if (ack->schema_hash != protocol::kSchemaHash && info_) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "warning: robot '%s' speaks %d.%d with another message set (schema hash "
+                  "%08x, this server's %08x): replies may be misread",
+                  ack->name.c_str(), ack->major, ack->minor, ack->schema_hash, protocol::kSchemaHash);
+    info_(text);
+  }
   const bool reconnect = robot_ != nullptr;
   if (reconnect && !ack->resumed && info_) {
     info_("warning: the robot did not keep this session (was it restarted?): the command "

@@ -19,6 +19,7 @@
 #include "common/byte_stream.h"
 #include "common/clock.h"
 #include "protocol/connection.h"
+#include "protocol/hello_proof.h"
 #include "server/app/robot/protocol_robot.h"
 #include "server/app/formats/session_log.h"
 
@@ -32,6 +33,9 @@ struct RobotLinkOptions {
   Duration connect_timeout = std::chrono::seconds(5);  // one open plus handshake
   Duration reconnect_for = std::chrono::seconds(30);   // 0: a lost link is lost for good
   ProtocolRobotOptions robot;
+  // The shared token (protocol/README.md "Shared token"): HELLO carries its proof, and a
+  // HELLO_ACK without the robot's proof is refused. None: proofs 0.
+  std::optional<protocol::TokenKey> token;
 };
 
 class RobotLink final : public Robot {

@@ -7,6 +7,7 @@
 #include "common/angle.h"
 #include "common/world/arenas.h"
 #include "protocol/transport/endpoint_uri.h"
+#include "protocol/token_file.h"
 #include "protocol/transport/open.h"
 
 namespace nxtmap::app {
@@ -80,6 +81,11 @@ Status LiveRobot::LoadConfig(const RunOptions& options) {
     if (!options.config_path.empty()) config_ = LoadAppConfigFile(options.config_path);
   } catch (const ConfigError& e) {
     return MakeError(ErrorCode::kInvalidArgument, e.what());
+  }
+  if (!options.token_file.empty()) {
+    Result<protocol::TokenKey> key = protocol::ReadTokenFile(options.token_file);
+    if (!key.ok()) return key.error();
+    token_ = *key;
   }
   if (options.seed) config_.session.seed = *options.seed;
   if (options.particles) {
@@ -177,7 +183,8 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
   info("connecting to " + options.robot);
   Result<RobotLink::Opener> opener = MakeOpener(options, uri, hooks);
   if (!opener.ok()) return opener.error();
-  RobotLinkOptions link_options{config_.connect_timeout, config_.reconnect_for, config_.robot};
+  RobotLinkOptions link_options{config_.connect_timeout, config_.reconnect_for, config_.robot,
+                                token_};
   if (world_) link_options.reconnect_for = Duration::zero();  // nothing to reconnect to in process
   Result<std::unique_ptr<RobotLink>> linked =
       RobotLink::Connect(*opener, link_options, *log_, clock_, stop, hooks.info);

@@ -18,6 +18,7 @@
 #include "common/byte_stream.h"
 #include "common/clock.h"
 #include "common/world/world.h"
+#include "protocol/hello_proof.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "server/app/formats/session_log.h"
 #include "server/app/robot/robot_link.h"
@@ -91,6 +92,7 @@ class LiveRobot {
   nlohmann::json MetricsBeforeSession(const std::string& end, const std::string& message) const;
 
   AppConfig config_;
+  std::optional<protocol::TokenKey> token_;
   std::shared_ptr<const world::World> world_;
   OutputFolder folder_;
   OutputPaths paths_;

@@ -34,6 +34,9 @@ struct RunOptions {
   std::optional<Duration> connect_timeout_override;
   // Overrides the config's app.memory_limit_mb (the map set's estimated memory).
   std::optional<int> memory_limit_mb;
+  // The shared token's file (protocol/README.md "Shared token"): the HELLO proves it and
+  // the robot must prove it back. Empty: none.
+  std::string token_file;
 };
 
 // How a session ended, and the program's exit code for it (common/exit_codes.h).
