@@ -283,6 +283,9 @@ Status CommandLoop::TripWatchdog(Duration silent, TimePoint silent_since,
                                  std::optional<TimePoint> braked_at) {
   // docs/protocol.md "Liveness": the robot-side safety watchdog.
   watchdog_tripped_ = true;
+  // Nothing moves: nothing to stop (on the NXT a brake would only disturb the pose the
+  // server just set).
+  if (!busy() && !braked_at) return Status::Ok();
   // The brake first: ending the motion's bookkeeping (its result's pose) can wait.
   const TimePoint stopping = clock_.Now();
   if (Status s = drive_.Stop(); !s) return s;
