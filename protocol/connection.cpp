@@ -298,6 +298,22 @@ struct Connection::Impl {
   std::array<std::uint8_t, kReadChunk> read_buffer{};
 };
 
+LinkStats& operator+=(LinkStats& sum, const LinkStats& s) {
+  sum.frames_sent += s.frames_sent;
+  sum.frames_received += s.frames_received;
+  sum.retransmits += s.retransmits;
+  sum.crc_errors += s.crc_errors;
+  sum.framing_errors += s.framing_errors;
+  sum.overlong += s.overlong;
+  sum.seq_gaps += s.seq_gaps;
+  sum.duplicates += s.duplicates;
+  sum.unknown_types += s.unknown_types;
+  sum.version_errors += s.version_errors;
+  sum.bad_payloads += s.bad_payloads;
+  if (s.smoothed_rtt_s > 0.0) sum.smoothed_rtt_s = s.smoothed_rtt_s;
+  return sum;
+}
+
 std::chrono::milliseconds InitialRtoAfter(const LinkStats& last, const ConnectionOptions& options) {
   if (!(last.smoothed_rtt_s > 0.0)) return options.initial_rto;
   const auto rto = std::chrono::milliseconds(

@@ -64,6 +64,10 @@ struct LinkStats {
 // the new link are not waited for the 300 ms a stranger gets; the default without an RTT.
 std::chrono::milliseconds InitialRtoAfter(const LinkStats& last, const ConnectionOptions& options);
 
+// The counters of two connections summed (a session's reconnects); the smoothed RTT is
+// `more`'s when it has one.
+LinkStats& operator+=(LinkStats& sum, const LinkStats& more);
+
 enum class FrameDirection { kIncoming, kOutgoing };
 
 // How one reliable send ends besides its acknowledgement.

@@ -341,5 +341,28 @@ TEST(ConnectionTest, UnencodableMessagesAreRefusedBeforeSending) {
   EXPECT_TRUE(silent.written.empty());
 }
 
+// A session's counters over its reconnects: every count summed, the RTT the newest known.
+TEST(ConnectionTest, LinkStatsOfTwoConnectionsSum) {
+  LinkStats first;
+  first.frames_sent = 10;
+  first.crc_errors = 3;
+  first.bad_payloads = 1;
+  first.smoothed_rtt_s = 0.020;
+  LinkStats second;
+  second.frames_sent = 5;
+  second.crc_errors = 4;
+  second.version_errors = 2;
+  LinkStats sum = first;
+  sum += second;
+  EXPECT_EQ(sum.frames_sent, 15u);
+  EXPECT_EQ(sum.crc_errors, 7u);
+  EXPECT_EQ(sum.bad_payloads, 1u);
+  EXPECT_EQ(sum.version_errors, 2u);
+  EXPECT_DOUBLE_EQ(sum.smoothed_rtt_s, 0.020);  // the second connection measured none
+  second.smoothed_rtt_s = 0.005;
+  sum += second;
+  EXPECT_DOUBLE_EQ(sum.smoothed_rtt_s, 0.005);
+}
+
 }  // namespace
 }  // namespace nxtmap::protocol

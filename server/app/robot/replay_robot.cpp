@@ -61,7 +61,7 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
     Result<protocol::Message> message = protocol::Decode(*type, frame->payload());
     if (!message.ok()) return bad(message.error().ToString());
     if (IsLinkHousekeeping(*message)) continue;
-    events.push_back({outgoing, std::move(message).value(), f.line, f.connection});
+    events.push_back({outgoing, std::move(message).value(), f.line});
   }
   return ReplayRobot(std::move(events));
 }

@@ -43,8 +43,7 @@ class ReplayRobot final : public Robot {
   struct Event {
     bool outgoing = false;  // server -> robot
     protocol::Message message;
-    int line = 0;        // in session.log
-    int connection = 0;  // the link it went over (session_log.h "connect")
+    int line = 0;  // in session.log
   };
 
  private:

@@ -30,20 +30,6 @@ std::uint64_t FreshNonce() {
   return (static_cast<std::uint64_t>(device()) << 32) | device();
 }
 
-void Add(protocol::LinkStats& sum, const protocol::LinkStats& s) {
-  sum.frames_sent += s.frames_sent;
-  sum.frames_received += s.frames_received;
-  sum.retransmits += s.retransmits;
-  sum.crc_errors += s.crc_errors;
-  sum.framing_errors += s.framing_errors;
-  sum.overlong += s.overlong;
-  sum.seq_gaps += s.seq_gaps;
-  sum.duplicates += s.duplicates;
-  sum.unknown_types += s.unknown_types;
-  sum.version_errors += s.version_errors;
-  sum.bad_payloads += s.bad_payloads;
-  if (s.smoothed_rtt_s > 0.0) sum.smoothed_rtt_s = s.smoothed_rtt_s;
-}
 
 bool LinkIsGone(const Error& e) {
   return e.code == ErrorCode::kDisconnected || e.code == ErrorCode::kTimeout ||
@@ -70,7 +56,7 @@ RobotLink::RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& lo
 
 protocol::LinkStats RobotLink::stats() const {
   protocol::LinkStats sum = past_stats_;
-  if (connection_) Add(sum, connection_->stats());
+  if (connection_) sum += connection_->stats();
   return sum;
 }
 
@@ -79,7 +65,21 @@ Result<std::unique_ptr<RobotLink>> RobotLink::Connect(Opener open, RobotLinkOpti
                                                       const std::atomic<bool>* stop, Info info) {
   std::unique_ptr<RobotLink> link(
       new RobotLink(std::move(open), options, log, clock, stop, std::move(info)));
-  if (Status s = link->Open(); !s.ok()) return s.error();
+  // The robot may close a link whose handshake has not succeeded in its few seconds (a
+  // HELLO lost again and again on a noisy line): the link is opened again, until the
+  // connect time runs out or the robot answers with a refusal.
+  const TimePoint deadline = clock.Now() + options.connect_timeout;
+  Duration pause = Duration::zero();
+  for (;;) {
+    Status opened = link->Open(deadline - clock.Now());
+    if (opened.ok()) break;
+    if (!LinkIsGone(opened.error()) || clock.Now() + pause >= deadline ||
+        (stop != nullptr && stop->load())) {
+      return opened.error();
+    }
+    clock.SleepFor(pause);
+    pause = std::clamp(2 * pause, kFirstReopenPause, kLastReopenPause);
+  }
   return link;
 }
 
@@ -98,15 +98,16 @@ void RobotLink::NoteStatus(const protocol::Message& message) {
   info_(text);
 }
 
-Status RobotLink::Open() {
+Status RobotLink::Open(Duration timeout) {
   // The old stream and connection stay (closed) until a new stream replaces them, so the
   // robot never refers to a connection that is gone.
   if (stream_) stream_->Close();
-  Result<std::unique_ptr<ByteStream>> stream = open_(options_.connect_timeout);
+  const TimePoint opening = clock_.Now();
+  Result<std::unique_ptr<ByteStream>> stream = open_(timeout);
   if (!stream.ok()) return stream.error();
   protocol::ConnectionOptions connection_options;
   if (connection_) {
-    Add(past_stats_, connection_->stats());
+    past_stats_ += connection_->stats();
     connection_options.initial_rto = protocol::InitialRtoAfter(connection_->stats(), connection_options);
   }
   auto old_stream = std::move(stream_);
@@ -125,7 +126,7 @@ Status RobotLink::Open() {
   hello.nonce = FreshNonce();
   if (options_.token) hello.proof = protocol::HelloProof(*options_.token, hello.nonce, session_id_);
   Result<protocol::HelloAck> ack =
-      protocol::Handshake(*connection_, hello, options_.connect_timeout);
+      protocol::Handshake(*connection_, hello, std::max(timeout - (clock_.Now() - opening), Duration::zero()));
   if (!ack.ok()) return MakeError(ack.error().code, "no handshake: " + ack.error().ToString());
   if (options_.token &&
       ack->proof != protocol::AckProof(*options_.token, hello.nonce, session_id_)) {
@@ -164,7 +165,7 @@ R RobotLink::WithReconnect(F call) {
     Duration pause = Duration::zero();
     Status opened = MakeError(ErrorCode::kCancelled, "stopped on request");
     while (clock_.Now() < deadline && !(stop_ != nullptr && stop_->load())) {
-      opened = Open();
+      opened = Open(options_.connect_timeout);
       if (opened.ok()) break;
       clock_.SleepFor(std::min(pause, deadline - clock_.Now()));
       pause = std::clamp(2 * pause, kFirstReopenPause, kLastReopenPause);

@@ -76,7 +76,8 @@ class RobotLink final : public Robot {
  private:
   RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& log, Clock& clock,
             const std::atomic<bool>* stop, Info info);
-  Status Open();
+  // Opens the endpoint and handshakes, both within `timeout`.
+  Status Open(Duration timeout);
   // Runs `call`; on a lost link reconnects and runs it again (see above).
   template <typename R, typename F>
   R WithReconnect(F call);
