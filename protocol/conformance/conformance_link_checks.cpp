@@ -235,7 +235,7 @@ Outcome BadFrames(Suite& s) {
     return Fail("the good GET_POSE after the bad frames was answered by " + Describe(*reply));
   }
   const Pose2 pose = std::get<protocol::PoseReport>(*reply).odom_pose;
-  if (!PosesMatch(pose, kBenchPose, kPoseToleranceM, kPoseToleranceRad)) {
+  if (!PosesMatch(pose, kBenchPose, kKeptPoseToleranceM, kKeptPoseToleranceRad)) {
     return Fail("a bad SET_POSE was executed: the pose is now " + Describe(pose));
   }
   for (std::uint8_t seq : dropped_seqs) {
@@ -306,7 +306,7 @@ Outcome BadPayload(Suite& s) {
   }
   const auto* report = std::get_if<protocol::PoseReport>(&*reply);
   if (!report) return Fail("the malformed SET_POSE was answered with " + Describe(*reply));
-  if (!PosesMatch(report->odom_pose, kBenchPose, kPoseToleranceM, kPoseToleranceRad)) {
+  if (!PosesMatch(report->odom_pose, kBenchPose, kKeptPoseToleranceM, kKeptPoseToleranceRad)) {
     return Fail("the malformed SET_POSE changed the pose to " + Describe(report->odom_pose));
   }
   return Pass("SET_POSE with a 3-byte payload acknowledged, not executed, not answered");
