@@ -2,6 +2,7 @@
 // One sonar reading as the mapping code sees it: SI units, no sentinels (docs/style.md rule 7).
 
 #include <optional>
+#include <vector>
 
 #include "common/pose2.h"
 
@@ -22,6 +23,9 @@ struct SonarReading {
   // (0: not known). It orders readings and times them against the robot's motion; the maps
   // do not use it.
   double robot_time_s = 0.0;
+  // The echoes after the first, ascending, each beyond range_m (the NXT's single-shot mode
+  // reports up to 8); empty when there was one echo or none.
+  std::vector<double> more_echoes_m = {};
 
   friend bool operator==(const SonarReading&, const SonarReading&) = default;
 };

@@ -10,6 +10,10 @@ add_library(nxtmap_mapping
   map_weighting.cpp
   resampling.cpp
   parallel_for.cpp
+  sweep_evidence.cpp
+  evidence_inserter.cpp
+  sweep_likelihood.cpp
+  scan_matcher.cpp
   particle_set.cpp
 )
 target_link_libraries(nxtmap_mapping PUBLIC nxtmap_common)
@@ -25,6 +29,8 @@ if(BUILD_TESTING)
             perception_model_test.cpp fast_math_test.cpp sonar_inserter_test.cpp map_weighting_test.cpp
             tile_pool_test.cpp
             resampling_test.cpp parallel_for_test.cpp particle_set_test.cpp
+            beam_model_test.cpp evidence_inserter_test.cpp sweep_likelihood_test.cpp
+            particle_set_beam_test.cpp
     LIBS nxtmap_mapping
     LABELS asan)  # also run under ASan+UBSan by tools/test
 endif()

@@ -1,10 +1,13 @@
 #include "server/mapping/particle_set.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
 #include "common/check.h"
+#include "server/mapping/evidence_inserter.h"
 #include "server/mapping/parallel_for.h"
 #include "server/mapping/sonar_inserter.h"
 
@@ -23,11 +26,15 @@ ParticleSet::ParticleSet(const GridGeometry& geometry, const Pose2& start_pose,
 void ParticleSet::ApplyMotion(const Pose2& odom_last, const Pose2& odom_current, Rng& rng) {
   std::vector<std::uint64_t> seeds(particles_.size());
   for (auto& seed : seeds) seed = rng();
+  const double turn_sigma = std::sqrt(pending_turn_variance_);
   ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
     Rng map_rng(seeds[i]);
-    particles_[i].pose =
-        SampleMotion(particles_[i].pose, odom_last, odom_current, options_.motion, map_rng);
+    Pose2 pose = particles_[i].pose;
+    // The sweep's turning happened before this motion, at the sweep's position.
+    if (turn_sigma > 0.0) pose = MakePose(pose.x, pose.y, pose.theta + turn_sigma * map_rng.Gaussian());
+    particles_[i].pose = SampleMotion(pose, odom_last, odom_current, options_.motion, map_rng);
   });
+  pending_turn_variance_ = 0.0;
   odom_reference_ = odom_current;
 }
 
@@ -44,6 +51,45 @@ Pose2 ParticleSet::ReadingSensorPose(std::size_t index, const SonarReading& read
 // docs/algorithms.md "Mapping loop": the sweep weight is the mean of the reading weights, each
 // against the grid before the sweep (this runs before ApplySweep).
 void ParticleSet::WeightSweep(std::span<const SonarReading> readings) {
+  if (options_.sonar_model == SonarModelKind::kBeam) return WeightSweepBeam(readings);
+  WeightSweepSeed(readings);
+}
+
+// docs/sensor_model.md "The sweep's likelihood": w_i <- w_i * exp(temper * log L_i), in log
+// space relative to the largest, so that no weight underflows to 0 for all maps.
+void ParticleSet::WeightSweepBeam(std::span<const SonarReading> readings) {
+  const SweepEvidence evidence(readings, odom_reference_, geometry_.resolution_m(), options_.beam);
+  const SweepScorer scorer(evidence, options_.likelihood);
+  std::vector<double> log_likelihood(particles_.size(), 0.0);
+  std::vector<int> evaluations(particles_.size(), 0);
+  ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
+    const MatchResult m = MatchSweep(scorer, particles_[i].grid, particles_[i].pose, options_.scan_match);
+    particles_[i].pose = m.pose;
+    log_likelihood[i] = m.log_likelihood;
+    evaluations[i] = m.evaluations;
+  });
+  last_match_evaluations_ = 0;
+  for (const int e : evaluations) last_match_evaluations_ += e;
+  double total = 0.0;
+  for (const Particle& p : particles_) total += p.weight;
+  const bool uniform = !(total > 0.0);
+  std::vector<double> log_w(particles_.size());
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double prior = uniform ? 1.0 : particles_[i].weight;
+    log_w[i] = prior > 0.0 ? std::log(prior) + options_.likelihood.temper * log_likelihood[i]
+                           : -std::numeric_limits<double>::infinity();
+    top = std::max(top, log_w[i]);
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    particles_[i].weight = std::exp(log_w[i] - top);
+    sum += particles_[i].weight;
+  }
+  for (Particle& p : particles_) p.weight /= sum;
+}
+
+void ParticleSet::WeightSweepSeed(std::span<const SonarReading> readings) {
   ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
     double sum = 0.0;
     int weighted = 0;
@@ -58,6 +104,24 @@ void ParticleSet::WeightSweep(std::span<const SonarReading> readings) {
 }
 
 void ParticleSet::ApplySweep(std::span<const SonarReading> readings) {
+  // The sweep's turning (readings in order; the turn before the first was a motion's).
+  if (options_.sweep_turn_noise > 0.0) {
+    double turns_squared = 0.0;
+    for (std::size_t k = 1; k < readings.size(); ++k) {
+      const double turn = AngleDiff(readings[k].odom_pose.theta, readings[k - 1].odom_pose.theta);
+      turns_squared += turn * turn;
+    }
+    const double sigma_per_rad = options_.sweep_turn_noise * options_.motion.a;
+    pending_turn_variance_ += sigma_per_rad * sigma_per_rad * turns_squared;
+  }
+  if (options_.sonar_model == SonarModelKind::kBeam) {
+    const SweepEvidence evidence(readings, odom_reference_, geometry_.resolution_m(), options_.beam);
+    if (evidence.empty()) return;
+    ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
+      InsertSweepEvidence(particles_[i].grid, particles_[i].pose, evidence);
+    });
+    return;
+  }
   ParallelFor(particles_.size(), options_.thread_count, [&](std::size_t i) {
     // All readings at once, so that a sweep turning in place shares each cell's distance
     // and bearing (InsertReadings).
@@ -87,6 +151,9 @@ ResampleResult ParticleSet::Resample(Rng& rng) {
     }
   }
   particles_ = std::move(next);
+  if (options_.sonar_model == SonarModelKind::kBeam && result.resampled) {
+    for (Particle& p : particles_) p.weight = 1.0 / static_cast<double>(particles_.size());
+  }
   return result;
 }
 

@@ -25,7 +25,10 @@
 #include "server/mapping/occupancy_grid.h"
 #include "server/mapping/perception_model.h"
 #include "server/mapping/resampling.h"
+#include "server/mapping/scan_matcher.h"
 #include "server/mapping/sonar_inserter.h"
+#include "server/mapping/sweep_evidence.h"
+#include "server/mapping/sweep_likelihood.h"
 
 namespace nxtmap {
 
@@ -38,12 +41,30 @@ struct Particle {
   double weight = 0.0;
 };
 
+// What a sweep does to the maps. kSeedCone: the seed's cone model (perception_model.h),
+// weights by map weighting (map_weighting.h), set afresh each sweep. kBeam: the long-range
+// beam and arc model (beam_model.h, evidence_inserter.h), each map's pose scan-matched
+// (scan_matcher.h) and its weight multiplied by the tempered sweep likelihood
+// (sweep_likelihood.h), carried over sweeps until the maps are resampled.
+enum class SonarModelKind { kSeedCone, kBeam };
+
+// The value-initialised options are the seed's algorithms (the `seed` preset); the config's
+// default preset (server/session/presets.h) is the beam model.
 struct ParticleSetOptions {
   int map_count = kDefaultMapCount;
   GridOptions grid;
   MotionNoise motion;
-  SonarOptions sonar;
-  WeightingOptions weighting;
+  SonarModelKind sonar_model = SonarModelKind::kSeedCone;
+  SonarOptions sonar;                // kSeedCone
+  WeightingOptions weighting;        // kSeedCone
+  BeamModelOptions beam;             // kBeam
+  LikelihoodOptions likelihood;      // kBeam
+  ScanMatchOptions scan_match;       // kBeam
+  // The sweep turns the robot in place by its step between readings, and the heading errs
+  // there as in any turn: before the next motion every map's heading is perturbed by
+  // N(0, sweep_turn_noise * A * sqrt(sum of the sweep's turns squared)). 0 (the seed's): the
+  // sweep's turning is taken as exact.
+  double sweep_turn_noise = 0.0;
   ResamplingOptions resampling;
   // Threads of the parallel loop over maps (1 = the caller's thread only). The result is
   // bit-identical for any value.
@@ -68,15 +89,19 @@ class ParticleSet {
   // ApplyMotion(odom_reference(), odom_current, rng).
   void ApplyMotion(const Pose2& odom_current, Rng& rng);
 
-  // Sets every map's weight to the mean of WeightReading over the readings that have an
-  // echo (docs/algorithms.md "Mapping loop"), each against the grid as it is now, i.e. before
-  // the sweep is applied. No-echo readings are not weighted; a sweep with no echo at all
-  // gives every map weight 0 (no evidence: nothing passes the seed threshold, so nothing is
-  // resampled, as in a newly seen area).
+  // kSeedCone: sets every map's weight to the mean of WeightReading over the readings that
+  // have an echo (docs/algorithms.md "Mapping loop"), each against the grid as it is now,
+  // i.e. before the sweep is applied. No-echo readings are not weighted; a sweep with no
+  // echo at all gives every map weight 0 (no evidence: nothing passes the seed threshold, so
+  // nothing is resampled, as in a newly seen area).
+  // kBeam: moves each map's pose to its scan match (when enabled) and multiplies its weight
+  // by exp(temper * log-likelihood), normalised so the weights sum to 1.
   void WeightSweep(std::span<const SonarReading> readings);
-  // Inserts every reading into every map's grid (seed Algorithm 4), in order.
+  // Inserts every reading into every map's grid (seed Algorithm 4, in order; or the beam
+  // model's evidence), and notes the sweep's turning for the next motion.
   void ApplySweep(std::span<const SonarReading> readings);
   // Resamples by options.resampling (seed Algorithm 5 by default); reorders and copies maps.
+  // kBeam: resampled maps start again with equal weights.
   ResampleResult Resample(Rng& rng);
 
   // The first sweep at the start node: applied to every map, no weighting, no resampling
@@ -92,6 +117,8 @@ class ParticleSet {
   // weights all 0 count as equal.
   Pose2 WeightedMeanPose() const;
   double EffectiveSampleSize() const;
+  // Scan-match evaluations of the last WeightSweep, summed over the maps (kBeam).
+  long long last_match_evaluations() const { return last_match_evaluations_; }
 
   // Every map's pose becomes `pose` (weights and grids are kept).
   void SetAllPoses(const Pose2& pose);
@@ -115,8 +142,14 @@ class ParticleSet {
  private:
   GridGeometry geometry_;
   ParticleSetOptions options_;
+  void WeightSweepSeed(std::span<const SonarReading> readings);
+  void WeightSweepBeam(std::span<const SonarReading> readings);
+
   std::vector<Particle> particles_;
   Pose2 odom_reference_;
+  // Variance (rad^2) of the heading error of the sweep turning since the last motion.
+  double pending_turn_variance_ = 0.0;
+  long long last_match_evaluations_ = 0;
 };
 
 }  // namespace nxtmap

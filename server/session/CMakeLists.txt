@@ -4,6 +4,7 @@
 add_library(nxtmap_session
   memory_estimate.cpp
   options_yaml.cpp
+  presets.cpp
   session.cpp
 )
 target_link_libraries(nxtmap_session PUBLIC nxtmap_mapping nxtmap_explore nxtmap_common)

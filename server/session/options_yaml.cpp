@@ -8,6 +8,7 @@
 #include "common/sweep_spec.h"
 #include "common/config_values.h"
 #include "server/session/option_bounds.h"
+#include "server/session/presets.h"
 
 namespace nxtmap {
 namespace {
@@ -54,11 +55,37 @@ void CheckGridCells(const ConfigReader& grid, const GridOptions& g) {
   }
 }
 
+const char* ModelName(SonarModelKind model) {
+  return model == SonarModelKind::kBeam ? "beam" : "seed_cone";
+}
+
+void ReadBeamOptions(const ConfigReader& b, BeamModelOptions& o) {
+  b.RejectUnknownKeys({"max_range_m", "reliable_range_m", "half_angle_deg", "min_range_m",
+                       "range_scale", "range_offset_m", "sigma_m", "sigma_per_m", "free_log_odds",
+                       "occupied_log_odds", "no_echo_free_fraction", "later_echo_fraction"});
+  o.max_range_m = b.Get<double>("max_range_m", o.max_range_m, PositiveFinite());
+  o.reliable_range_m = b.Get<double>("reliable_range_m", o.reliable_range_m, PositiveFinite());
+  if (o.reliable_range_m > o.max_range_m) b.Fail("reliable_range_m", "must not exceed max_range_m");
+  o.half_angle_rad = GetDegreesAsRadians(b, "half_angle_deg", o.half_angle_rad,
+                                         FiniteBetween(0.0, false, 90.0, false));
+  o.min_range_m = b.Get<double>("min_range_m", o.min_range_m, NonNegativeFinite());
+  if (o.min_range_m >= o.reliable_range_m) b.Fail("min_range_m", "must be below reliable_range_m");
+  o.range_scale = b.Get<double>("range_scale", o.range_scale, FiniteBetween(0.5, true, 2.0, true));
+  o.range_offset_m = b.Get<double>("range_offset_m", o.range_offset_m, FiniteBetween(-0.5, true, 0.5, true));
+  o.sigma_m = b.Get<double>("sigma_m", o.sigma_m, PositiveFinite());
+  o.sigma_per_m = b.Get<double>("sigma_per_m", o.sigma_per_m, NonNegativeFinite());
+  o.free_log_odds = b.Get<double>("free_log_odds", o.free_log_odds, FiniteBetween(-kLogOddsBound, true, 0.0, true));
+  o.occupied_log_odds = b.Get<double>("occupied_log_odds", o.occupied_log_odds, FiniteBetween(0.0, true, kLogOddsBound, true));
+  o.no_echo_free_fraction = b.Get<double>("no_echo_free_fraction", o.no_echo_free_fraction, FiniteBetween(0.0, true, 1.0, true));
+  o.later_echo_fraction = b.Get<double>("later_echo_fraction", o.later_echo_fraction, FiniteBetween(0.0, true, 1.0, true));
+}
+
 }  // namespace
 
-ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
-  r.RejectUnknownKeys({"maps", "threads", "grid", "motion_noise", "sonar", "weighting", "resampling"});
-  ParticleSetOptions o;
+ParticleSetOptions ReadMappingOptions(const ConfigReader& r, const ParticleSetOptions& base) {
+  r.RejectUnknownKeys({"maps", "threads", "grid", "motion_noise", "model", "sonar", "weighting",
+                       "beam", "likelihood", "scan_match", "sweep_turn_noise", "resampling"});
+  ParticleSetOptions o = base;
   o.map_count = r.Get<int>("maps", o.map_count, Positive<int>());
   o.thread_count = r.Get<int>("threads", o.thread_count, InRange<int>(1, kMaxThreads));
 
@@ -79,6 +106,36 @@ ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
   o.motion.b = noise.Get<double>("b_rad_per_m", o.motion.b, NonNegativeFinite());
   o.motion.c = noise.Get<double>("c_m_per_m", o.motion.c, NonNegativeFinite());
   o.motion.d = noise.Get<double>("d_m_per_rad", o.motion.d, NonNegativeFinite());
+
+  if (r.Has("model")) {
+    const std::string model = r.Require<std::string>("model");
+    if (model == "seed_cone") {
+      o.sonar_model = SonarModelKind::kSeedCone;
+    } else if (model == "beam") {
+      o.sonar_model = SonarModelKind::kBeam;
+    } else {
+      r.Fail("model", "must be seed_cone or beam, got '" + model + "'");
+    }
+  }
+  o.sweep_turn_noise = r.Get<double>("sweep_turn_noise", o.sweep_turn_noise, FiniteBetween(0.0, true, 10.0, true));
+  ReadBeamOptions(r.Section("beam"), o.beam);
+
+  const ConfigReader likelihood = r.Section("likelihood");
+  likelihood.RejectUnknownKeys({"arc_floor", "free_floor", "temper"});
+  o.likelihood.arc_floor = likelihood.Get<double>("arc_floor", o.likelihood.arc_floor, FiniteBetween(0.0, false, 1.0, true));
+  o.likelihood.free_floor = likelihood.Get<double>("free_floor", o.likelihood.free_floor, FiniteBetween(0.0, false, 1.0, true));
+  o.likelihood.temper = likelihood.Get<double>("temper", o.likelihood.temper, FiniteBetween(0.0, true, 10.0, true));
+
+  const ConfigReader match = r.Section("scan_match");
+  match.RejectUnknownKeys({"enabled", "step_m", "step_deg", "halvings", "max_evaluations",
+                           "max_shift_m", "max_turn_deg"});
+  o.scan_match.enabled = match.Get<bool>("enabled", o.scan_match.enabled);
+  o.scan_match.step_m = match.Get<double>("step_m", o.scan_match.step_m, FiniteBetween(0.0, false, 1.0, true));
+  o.scan_match.step_rad = GetDegreesAsRadians(match, "step_deg", o.scan_match.step_rad, FiniteBetween(0.0, false, 45.0, true));
+  o.scan_match.halvings = match.Get<int>("halvings", o.scan_match.halvings, InRange<int>(0, 10));
+  o.scan_match.max_evaluations = match.Get<int>("max_evaluations", o.scan_match.max_evaluations, InRange<int>(1, 1000));
+  o.scan_match.max_shift_m = match.Get<double>("max_shift_m", o.scan_match.max_shift_m, FiniteBetween(0.0, true, 2.0, true));
+  o.scan_match.max_turn_rad = GetDegreesAsRadians(match, "max_turn_deg", o.scan_match.max_turn_rad, FiniteBetween(0.0, true, 90.0, true));
 
   const ConfigReader sonar = r.Section("sonar");
   sonar.RejectUnknownKeys({"range_m", "half_angle_deg", "error_m", "p_max"});
@@ -144,13 +201,21 @@ ExploreOptions ReadExploreOptions(const ConfigReader& r) {
 }
 
 SessionOptions ReadSessionOptions(const ConfigReader& root) {
-  SessionOptions o;
-  o.mapping = ReadMappingOptions(root.Section(kMappingSection));
+  Preset preset = Preset::kDefault;
+  if (root.Has(kPresetKey)) {
+    const std::string name = root.Require<std::string>(kPresetKey);
+    const std::optional<Preset> parsed = ParsePreset(name);
+    if (!parsed) root.Fail(kPresetKey, "must be seed or default, got '" + name + "'");
+    preset = *parsed;
+  }
+  SessionOptions o = PresetOptions(preset);
+  o.mapping = ReadMappingOptions(root.Section(kMappingSection), o.mapping);
   o.explore = ReadExploreOptions(root.Section(kExploreSection));
 
   const ConfigReader s = root.Section(kSessionSection);
   s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts", "synchronise_to", "start_heading_deg"});
-  const std::string sync = s.Get<std::string>("synchronise_to", "best");
+  const std::string sync = s.Get<std::string>(
+      "synchronise_to", o.synchronise_to == SynchroniseTo::kWeightedMean ? "weighted_mean" : "best");
   if (sync == "best") {
     o.synchronise_to = SynchroniseTo::kBestMap;
   } else if (sync == "weighted_mean") {
@@ -185,14 +250,16 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
 
 SessionOptions LoadSessionOptions(const YAML::Node& root, const std::string& source_name) {
   const ConfigReader reader(root, "", source_name);
-  reader.RejectUnknownKeys({kMappingSection, kExploreSection, kSessionSection});
+  reader.RejectUnknownKeys({kPresetKey, kMappingSection, kExploreSection, kSessionSection});
   return ReadSessionOptions(reader);
 }
 
 std::string SessionOptionsToYaml(const SessionOptions& o) {
   std::ostringstream y;
   const ParticleSetOptions& m = o.mapping;
-  y << "mapping:\n"
+  const BeamModelOptions& b = m.beam;
+  y << kPresetKey << ": " << ToString(o.preset) << "\n"
+    << "mapping:\n"
     << "  maps: " << m.map_count << "\n"
     << "  threads: " << m.thread_count << "\n"
     << "  grid:\n"
@@ -204,6 +271,33 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "    b_rad_per_m: " << NumberText(m.motion.b) << "\n"
     << "    c_m_per_m: " << NumberText(m.motion.c) << "\n"
     << "    d_m_per_rad: " << NumberText(m.motion.d) << "\n"
+    << "  model: " << ModelName(m.sonar_model) << "\n"
+    << "  sweep_turn_noise: " << NumberText(m.sweep_turn_noise) << "\n"
+    << "  beam:\n"
+    << "    max_range_m: " << NumberText(b.max_range_m) << "\n"
+    << "    reliable_range_m: " << NumberText(b.reliable_range_m) << "\n"
+    << "    half_angle_deg: " << DegreesText(b.half_angle_rad) << "\n"
+    << "    min_range_m: " << NumberText(b.min_range_m) << "\n"
+    << "    range_scale: " << NumberText(b.range_scale) << "\n"
+    << "    range_offset_m: " << NumberText(b.range_offset_m) << "\n"
+    << "    sigma_m: " << NumberText(b.sigma_m) << "\n"
+    << "    sigma_per_m: " << NumberText(b.sigma_per_m) << "\n"
+    << "    free_log_odds: " << NumberText(b.free_log_odds) << "\n"
+    << "    occupied_log_odds: " << NumberText(b.occupied_log_odds) << "\n"
+    << "    no_echo_free_fraction: " << NumberText(b.no_echo_free_fraction) << "\n"
+    << "    later_echo_fraction: " << NumberText(b.later_echo_fraction) << "\n"
+    << "  likelihood:\n"
+    << "    arc_floor: " << NumberText(m.likelihood.arc_floor) << "\n"
+    << "    free_floor: " << NumberText(m.likelihood.free_floor) << "\n"
+    << "    temper: " << NumberText(m.likelihood.temper) << "\n"
+    << "  scan_match:\n"
+    << "    enabled: " << (m.scan_match.enabled ? "true" : "false") << "\n"
+    << "    step_m: " << NumberText(m.scan_match.step_m) << "\n"
+    << "    step_deg: " << DegreesText(m.scan_match.step_rad) << "\n"
+    << "    halvings: " << m.scan_match.halvings << "\n"
+    << "    max_evaluations: " << m.scan_match.max_evaluations << "\n"
+    << "    max_shift_m: " << NumberText(m.scan_match.max_shift_m) << "\n"
+    << "    max_turn_deg: " << DegreesText(m.scan_match.max_turn_rad) << "\n"
     << "  sonar:\n"
     << "    range_m: " << NumberText(m.sonar.range_m) << "\n"
     << "    half_angle_deg: " << DegreesText(m.sonar.half_angle_rad) << "\n"

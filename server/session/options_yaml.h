@@ -25,16 +25,18 @@ namespace nxtmap {
 
 // The root sections ReadSessionOptions reads; a program with more sections of its own
 // rejects unknown root keys itself, with these added to its list.
+inline constexpr const char* kPresetKey = "preset";
 inline constexpr const char* kMappingSection = "mapping";
 inline constexpr const char* kExploreSection = "explore";
 inline constexpr const char* kSessionSection = "session";
 
 // Each reads one section (absent keys keep the defaults) and rejects unknown keys in it.
-ParticleSetOptions ReadMappingOptions(const ConfigReader& mapping);
+ParticleSetOptions ReadMappingOptions(const ConfigReader& mapping, const ParticleSetOptions& base = {});
 ExploreOptions ReadExploreOptions(const ConfigReader& explore);
 
-// Reads the mapping, explore and session sections of `root` (other root keys are left to
-// the caller), then checks them together: the exploration region must lie inside the
+// Reads the root key `preset` (seed or default; absent: default, presets.h) and the mapping,
+// explore and session sections of `root` on top of it (other root keys are left to the
+// caller), then checks them together: the exploration region must lie inside the
 // mapping grid, which is centred on the area's centre.
 SessionOptions ReadSessionOptions(const ConfigReader& root);
 

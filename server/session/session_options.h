@@ -22,7 +22,11 @@ inline constexpr int kDefaultBackOffAttempts = 3;
 // (measured in tools/experiments/README.md).
 enum class SynchroniseTo { kBestMap, kWeightedMean };
 
+// The preset a config started from (presets.h); kSeed is what SessionOptions{} holds.
+enum class Preset { kSeed, kDefault };
+
 struct SessionOptions {
+  Preset preset = Preset::kSeed;
   ParticleSetOptions mapping;
   // The mapping grid is centred on explore.area.centre, where the robot starts.
   ExploreOptions explore;

@@ -26,7 +26,7 @@ std::string Seconds(Duration d) {
 AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) {
   const ConfigReader reader(root, "", source_name);
   reader.RejectUnknownKeys(
-      {kMappingSection, kExploreSection, kSessionSection, kAppSection, sim::kSimSection});
+      {kPresetKey, kMappingSection, kExploreSection, kSessionSection, kAppSection, sim::kSimSection});
   AppConfig c;
   c.session = ReadSessionOptions(reader);
   const ConfigReader app = reader.Section(kAppSection);
