@@ -2,6 +2,7 @@
 // One sonar reading as the mapping code sees it: SI units, no sentinels (docs/style.md rule 7).
 
 #include <optional>
+#include <vector>
 
 #include "common/pose2.h"
 
@@ -22,6 +23,10 @@ struct SonarReading {
   // (0: not known). It orders readings and times them against the robot's motion; the maps
   // do not use it.
   double robot_time_s = 0.0;
+  // The echoes of the same ping after the first, nearest first, each beyond range_m (the
+  // NXT's single-shot mode reports up to 8 echoes a ping, docs/nxt.md §1.7); empty when the
+  // ping had one echo or none, and always empty with a sensor that reports one.
+  std::vector<double> more_echoes_m = {};
 
   friend bool operator==(const SonarReading&, const SonarReading&) = default;
 };

@@ -36,10 +36,32 @@ void ReadDrive(const ConfigReader& r, SimDriveOptions& o) {
                                        FiniteBetween(0.0, false, 90.0, true));
 }
 
+// The NXT model's own keys: refused with model: seed, which has no use for them.
+constexpr const char* kNxtOnlyKeys[] = {
+    "reliable_range_m", "bias_scale", "bias_offset_m", "min_range_m", "oblique_full_deg",
+    "oblique_zero_deg", "large_target_m", "max_echoes", "min_echo_separation_m"};
+
+SonarModel ReadModel(const ConfigReader& r) {
+  const std::string model = r.Get<std::string>("model", ToString(SonarModel::kNxt));
+  if (model == "nxt") return SonarModel::kNxt;
+  if (model == "seed") return SonarModel::kSeed;
+  r.Fail("model", "expected nxt or seed, got '" + model + "'");
+}
+
 void ReadSonar(const ConfigReader& r, SimSonarOptions& o, double& ping_duration_s) {
-  r.RejectUnknownKeys({"max_range_m", "half_angle_deg", "rays", "noise_sigma_m", "max_error_m",
-                       "resolution_m", "smooth_max_incidence_deg", "soft_echo_probability",
-                       "spurious_probability", "ping_duration_s"});
+  r.RejectUnknownKeys({"model", "max_range_m", "half_angle_deg", "rays", "noise_sigma_m",
+                       "max_error_m", "resolution_m", "smooth_max_incidence_deg",
+                       "soft_echo_probability", "spurious_probability", "ping_duration_s",
+                       "reliable_range_m", "bias_scale", "bias_offset_m", "min_range_m",
+                       "oblique_full_deg", "oblique_zero_deg", "large_target_m", "max_echoes",
+                       "min_echo_separation_m"});
+  // The model first: its defaults are what the other keys override.
+  if (ReadModel(r) == SonarModel::kSeed) {
+    o = SeedSonarOptions();
+    for (const char* key : kNxtOnlyKeys) {
+      if (r.Has(key)) r.Fail(key, "applies to model nxt only (model is seed)");
+    }
+  }
   o.max_range_m = r.Get<double>("max_range_m", o.max_range_m, PositiveFinite());
   o.half_angle_rad = GetDegreesAsRadians(r, "half_angle_deg", o.half_angle_rad,
                                          FiniteBetween(0.0, false, 90.0, false));
@@ -55,6 +77,28 @@ void ReadSonar(const ConfigReader& r, SimSonarOptions& o, double& ping_duration_
   o.spurious_probability =
       r.Get<double>("spurious_probability", o.spurious_probability, Probability());
   ping_duration_s = r.Get<double>("ping_duration_s", ping_duration_s, NonNegativeFinite());
+  if (o.model == SonarModel::kSeed) return;
+  o.reliable_range_m = r.Get<double>("reliable_range_m", o.reliable_range_m, PositiveFinite());
+  o.bias_scale = r.Get<double>("bias_scale", o.bias_scale, PositiveFinite());
+  o.bias_offset_m = r.Get<double>("bias_offset_m", o.bias_offset_m, FiniteValue());
+  o.min_range_m = r.Get<double>("min_range_m", o.min_range_m, NonNegativeFinite());
+  if (o.min_range_m >= o.max_range_m) {
+    r.Fail(r.Has("min_range_m") ? "min_range_m" : "max_range_m",
+           "min_range_m must be below max_range_m (" + NumberText(o.min_range_m) + " >= " +
+               NumberText(o.max_range_m) + ")");
+  }
+  o.oblique_full_rad = GetDegreesAsRadians(r, "oblique_full_deg", o.oblique_full_rad,
+                                           FiniteBetween(0.0, true, 90.0, true));
+  o.oblique_zero_rad = GetDegreesAsRadians(r, "oblique_zero_deg", o.oblique_zero_rad,
+                                           FiniteBetween(0.0, true, 90.0, true));
+  if (o.oblique_full_rad >= o.oblique_zero_rad) {
+    r.Fail(r.Has("oblique_full_deg") ? "oblique_full_deg" : "oblique_zero_deg",
+           "oblique_full_deg must be below oblique_zero_deg");
+  }
+  o.large_target_m = r.Get<double>("large_target_m", o.large_target_m, PositiveFinite());
+  o.max_echoes = r.Get<int>("max_echoes", o.max_echoes, InRange<int>(1, 8));
+  o.min_echo_separation_m =
+      r.Get<double>("min_echo_separation_m", o.min_echo_separation_m, NonNegativeFinite());
 }
 
 }  // namespace
@@ -88,6 +132,7 @@ std::string SimOptionsToYaml(const SimOptions& o) {
     << "    max_step_m: " << NumberText(d.max_step_m) << "\n"
     << "    max_step_deg: " << DegreesText(d.max_step_rad) << "\n"
     << "  sonar:\n"
+    << "    model: " << ToString(s.model) << "\n"
     << "    max_range_m: " << NumberText(s.max_range_m) << "\n"
     << "    half_angle_deg: " << DegreesText(s.half_angle_rad) << "\n"
     << "    rays: " << s.rays << "\n"
@@ -98,6 +143,16 @@ std::string SimOptionsToYaml(const SimOptions& o) {
     << "    soft_echo_probability: " << NumberText(s.soft_echo_probability) << "\n"
     << "    spurious_probability: " << NumberText(s.spurious_probability) << "\n"
     << "    ping_duration_s: " << NumberText(o.ping_duration_s) << "\n";
+  if (s.model == SonarModel::kSeed) return y.str();
+  y << "    reliable_range_m: " << NumberText(s.reliable_range_m) << "\n"
+    << "    bias_scale: " << NumberText(s.bias_scale) << "\n"
+    << "    bias_offset_m: " << NumberText(s.bias_offset_m) << "\n"
+    << "    min_range_m: " << NumberText(s.min_range_m) << "\n"
+    << "    oblique_full_deg: " << DegreesText(s.oblique_full_rad) << "\n"
+    << "    oblique_zero_deg: " << DegreesText(s.oblique_zero_rad) << "\n"
+    << "    large_target_m: " << NumberText(s.large_target_m) << "\n"
+    << "    max_echoes: " << s.max_echoes << "\n"
+    << "    min_echo_separation_m: " << NumberText(s.min_echo_separation_m) << "\n";
   return y.str();
 }
 

@@ -19,17 +19,30 @@
 //       angular_speed_deg_per_s: 60
 //       max_step_m: 0.005                      # integration chords
 //       max_step_deg: 1
-//     sonar:
-//       max_range_m: 0.5                       # beyond it, no echo
-//       half_angle_deg: 20                     # the cone, in (0, 90)
-//       rays: 41                               # across the cone
-//       noise_sigma_m: 0.02                    # Gaussian range noise ...
-//       max_error_m: 0.05                      # ... clipped to +/- this
+//     sonar:                                   # sim_sonar_options.h
+//       model: nxt                             # nxt (the NXT as measured) or seed (seed 3.2)
+//       max_range_m: 2.54                      # beyond it, no echo (seed: 0.5)
+//       half_angle_deg: 15                     # the cone, in (0, 90) (seed: 20)
+//       rays: 31                               # across the cone (seed: 41)
+//       noise_sigma_m: 0.012                   # Gaussian range noise ... (seed: 0.02)
+//       max_error_m: 0.03                      # ... clipped to +/- this (seed: 0.05)
 //       resolution_m: 0.01                     # 0: none
 //       smooth_max_incidence_deg: 25           # smooth surfaces answer up to this, [0, 90]
-//       soft_echo_probability: 0.3             # per soft surface per ping, [0, 1]
-//       spurious_probability: 0.01             # a random range instead, [0, 1]
+//       soft_echo_probability: 0.5             # soft surfaces, [0, 1] (seed: 0.3)
+//       spurious_probability: 0.02             # a false echo, [0, 1] (seed: 0.01)
 //       ping_duration_s: 0.03                  # robot time one ping takes
+//       # model nxt only (refused with model: seed):
+//       reliable_range_m: 1.6                  # a wall answers every ping up to here
+//       bias_scale: 0.976                      # reading = scale x true + offset
+//       bias_offset_m: 0.019
+//       min_range_m: 0.07                      # nearer: no echo or an odd reading
+//       oblique_full_deg: 30                   # full echo up to this incidence ...
+//       oblique_zero_deg: 80                   # ... none from this one
+//       large_target_m: 0.3                    # smaller targets: narrower cone, less range
+//       max_echoes: 8                          # [1, 8]; 1: continuous mode
+//       min_echo_separation_m: 0.05            # nearer echoes merge
+// With model: seed every key defaults to the seed's value (SeedSonarOptions), and the
+// outputs are the simulator's from before the NXT model, draw for draw.
 
 #include <string>
 

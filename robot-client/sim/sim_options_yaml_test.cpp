@@ -79,7 +79,9 @@ TEST(SimOptionsYamlTest, AbsentKeysKeepTheCompiledInDefaults) {
   EXPECT_EQ(d.robot.radius_m, 0.08);
   EXPECT_EQ(d.robot.noise.rotation_sigma, 0.018);
   EXPECT_EQ(d.drive.angular_speed_radps, DegToRad(60.0));
-  EXPECT_EQ(d.sonar.half_angle_rad, DegToRad(20.0));
+  EXPECT_EQ(d.sonar.model, SonarModel::kNxt);
+  EXPECT_EQ(d.sonar.max_range_m, 2.54);
+  EXPECT_EQ(d.sonar.half_angle_rad, DegToRad(15.0));
   EXPECT_EQ(d.ping_duration_s, 0.03);
 }
 
@@ -139,7 +141,56 @@ TEST(SimOptionsYamlTest, WrittenYamlReadsBackExactly) {
   const std::string text = SimOptionsToYaml(SimOptions{});
   EXPECT_EQ(text.rfind("sim:\n  radius_m: 0.08\n", 0), 0u) << text;
   EXPECT_NE(text.find("    angular_speed_deg_per_s: 60\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("    half_angle_deg: 20\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("    model: nxt\n    max_range_m: 2.54\n    half_angle_deg: 15\n"),
+            std::string::npos) << text;
+}
+
+TEST(SimOptionsYamlTest, ModelSeedSelectsTheSeedsSensorAndItsDefaults) {
+  SimOptions seed;
+  seed.sonar = SeedSonarOptions();
+  EXPECT_EQ(Read("sim:\n  sonar:\n    model: seed\n"), seed);
+  EXPECT_EQ(seed.sonar.max_range_m, 0.5);
+  EXPECT_EQ(seed.sonar.half_angle_rad, DegToRad(20.0));
+  // The other keys override the seed's values, wherever they stand in the section.
+  seed.sonar.rays = 9;
+  EXPECT_EQ(Read("sim:\n  sonar:\n    rays: 9\n    model: seed\n"), seed);
+  EXPECT_EQ(Read(SimOptionsToYaml(seed)), seed);
+  EXPECT_EQ(SimOptionsToYaml(seed).find("reliable_range_m"), std::string::npos);
+  EXPECT_EQ(Read("sim:\n  sonar:\n    model: nxt\n"), SimOptions{});
+}
+
+TEST(SimOptionsYamlTest, ReadsTheNxtModelsKeys) {
+  const SimOptions o = Read(
+      "sim:\n  sonar:\n    reliable_range_m: 1.4\n    bias_scale: 1\n    bias_offset_m: -0.01\n"
+      "    min_range_m: 0.05\n    oblique_full_deg: 20\n    oblique_zero_deg: 70\n"
+      "    large_target_m: 0.5\n    max_echoes: 1\n    min_echo_separation_m: 0.1\n");
+  EXPECT_EQ(o.sonar.reliable_range_m, 1.4);
+  EXPECT_EQ(o.sonar.bias_scale, 1.0);
+  EXPECT_EQ(o.sonar.bias_offset_m, -0.01);
+  EXPECT_EQ(o.sonar.min_range_m, 0.05);
+  EXPECT_EQ(o.sonar.oblique_full_rad, DegToRad(20.0));
+  EXPECT_EQ(o.sonar.oblique_zero_rad, DegToRad(70.0));
+  EXPECT_EQ(o.sonar.large_target_m, 0.5);
+  EXPECT_EQ(o.sonar.max_echoes, 1);
+  EXPECT_EQ(o.sonar.min_echo_separation_m, 0.1);
+  EXPECT_EQ(Read(SimOptionsToYaml(o)), o);
+}
+
+TEST(SimOptionsYamlTest, BadSonarModelKeysNameTheKey) {
+  std::string e = ErrorOf([] { (void)Read("sim:\n  sonar:\n    model: lego\n"); });
+  EXPECT_NE(e.find("t.yaml: sim.sonar.model: expected nxt or seed, got 'lego'"), std::string::npos)
+      << e;
+  e = ErrorOf([] { (void)Read("sim:\n  sonar:\n    model: seed\n    max_echoes: 8\n"); });
+  EXPECT_NE(e.find("sim.sonar.max_echoes: applies to model nxt only (model is seed)"),
+            std::string::npos) << e;
+  e = ErrorOf([] { (void)Read("sim:\n  sonar:\n    max_echoes: 9\n"); });
+  EXPECT_NE(e.find("sim.sonar.max_echoes: must be in [1, 8]"), std::string::npos) << e;
+  e = ErrorOf([] { (void)Read("sim:\n  sonar:\n    min_range_m: 3\n"); });
+  EXPECT_NE(e.find("sim.sonar.min_range_m: min_range_m must be below max_range_m"),
+            std::string::npos) << e;
+  e = ErrorOf([] { (void)Read("sim:\n  sonar:\n    oblique_full_deg: 85\n"); });
+  EXPECT_NE(e.find("sim.sonar.oblique_full_deg: oblique_full_deg must be below oblique_zero_deg"),
+            std::string::npos) << e;
 }
 
 }  // namespace

@@ -1,78 +1,66 @@
-// The simulated NXT ultrasonic sensor; parameters from seed 3.2 (docs/algorithms.md,
-// "Perception model": R = 0.5 m, beta = 20 degrees, e = +/-0.05 m).
 #include "robot-client/sim/sim_sonar.h"
 
-#include <algorithm>
-#include <cmath>
-#include <map>
-#include <vector>
+#include <string>
 
 #include "common/check.h"
-#include "common/world/geometry.h"
+#include "robot-client/sim/nxt_sonar_model.h"
+#include "robot-client/sim/seed_sonar_model.h"
 
 namespace nxtmap::sim {
-namespace {
 
-// The hits of the rays across the cone that could answer, nearest first. The rays are
-// spread evenly from edge to edge, plus one toward every surface feature inside the cone
-// (geometry.h FeatureHeadings), so the nearest surface point in the cone is found exactly.
-// Smooth surfaces met at steep incidence reflect the sound away (seed 3.2) and are left
-// out here; soft ones are decided per ping by the caller.
-std::vector<world::RayHit> ConeHits(const std::vector<world::Obstacle>& surfaces, const Pose2& sensor,
-                             const SimSonarOptions& o) {
-  std::vector<double> offsets;
-  const int n = std::max(o.rays, 1);
-  for (int i = 0; i < n; ++i) {
-    offsets.push_back(n == 1 ? 0.0 : -o.half_angle_rad + 2.0 * o.half_angle_rad * i / (n - 1));
-  }
-  for (double heading : world::FeatureHeadings(surfaces, sensor.Position())) {
-    const double offset = AngleDiff(heading, sensor.theta);
-    if (std::abs(offset) <= o.half_angle_rad) offsets.push_back(offset);
-  }
-  std::vector<world::RayHit> hits;
-  for (double offset : offsets) {
-    const double heading = sensor.theta + offset;
-    const auto hit = world::CastRay(surfaces, sensor.Position(), heading, o.max_range_m);
-    if (!hit) continue;
-    if (hit->material == world::Material::kSmooth &&
-        world::IncidenceAngle(heading, *hit) > o.smooth_max_incidence_rad) {
-      continue;
-    }
-    hits.push_back(*hit);
-  }
-  std::sort(hits.begin(), hits.end(),
-            [](const world::RayHit& a, const world::RayHit& b) { return a.range_m < b.range_m; });
-  return hits;
+const char* ToString(SonarModel model) {
+  return model == SonarModel::kSeed ? "seed" : "nxt";
 }
 
-double Quantise(double range_m, double resolution_m) {
-  if (resolution_m <= 0.0) return std::max(range_m, 0.0);
-  return std::max(std::round(range_m / resolution_m) * resolution_m, resolution_m);
+SimSonarOptions SeedSonarOptions() {
+  SimSonarOptions o;
+  o.model = SonarModel::kSeed;
+  o.max_range_m = 0.5;
+  o.half_angle_rad = DegToRad(20.0);
+  o.rays = 41;
+  o.noise_sigma_m = 0.02;
+  o.max_error_m = 0.05;
+  o.resolution_m = 0.01;
+  o.smooth_max_incidence_rad = DegToRad(25.0);
+  o.soft_echo_probability = 0.3;
+  o.spurious_probability = 0.01;
+  return o;
 }
 
-}  // namespace
+std::string SimSonarOptionsError(const SimSonarOptions& o) {
+  if (!(o.max_range_m > 0.0)) return "max_range_m must be > 0";
+  if (!(o.half_angle_rad >= 0.0 && o.half_angle_rad < kPi / 2)) {
+    return "half_angle_deg must be in [0, 90)";
+  }
+  if (o.rays < 1) return "rays must be >= 1";
+  if (o.model == SonarModel::kSeed) return {};
+  if (!(o.min_range_m >= 0.0 && o.min_range_m < o.max_range_m)) {
+    return "min_range_m must be in [0, max_range_m)";
+  }
+  if (!(o.reliable_range_m > 0.0)) return "reliable_range_m must be > 0";
+  if (!(o.oblique_full_rad < o.oblique_zero_rad)) {
+    return "oblique_full_deg must be below oblique_zero_deg";
+  }
+  if (o.max_echoes < 1 || o.max_echoes > 8) return "max_echoes must be in [1, 8]";
+  return {};
+}
+
+std::vector<double> SimulateEchoes(const std::vector<world::Obstacle>& surfaces,
+                                   const Pose2& sensor_pose, const SimSonarOptions& options,
+                                   Rng& rng) {
+  if (options.model == SonarModel::kSeed) {
+    const std::optional<double> echo = SimulateSeedPing(surfaces, sensor_pose, options, rng);
+    return echo ? std::vector<double>{*echo} : std::vector<double>{};
+  }
+  return SimulateNxtPing(surfaces, sensor_pose, options, rng);
+}
 
 std::optional<double> SimulatePing(const std::vector<world::Obstacle>& surfaces,
                                    const Pose2& sensor_pose, const SimSonarOptions& options,
                                    Rng& rng) {
-  // A rare spurious reading (cross-talk, a stray echo), anywhere in range.
-  if (rng.Bernoulli(options.spurious_probability)) {
-    return Quantise(rng.Uniform(0.0, options.max_range_m), options.resolution_m);
-  }
-  std::map<std::size_t, bool> soft_answers;  // one draw per soft surface per ping
-  for (const world::RayHit& hit : ConeHits(surfaces, sensor_pose, options)) {
-    if (hit.material == world::Material::kSoft) {
-      auto it = soft_answers.find(hit.surface);
-      if (it == soft_answers.end()) {
-        it = soft_answers.emplace(hit.surface, rng.Bernoulli(options.soft_echo_probability)).first;
-      }
-      if (!it->second) continue;
-    }
-    const double error = std::clamp(rng.Gaussian(options.noise_sigma_m), -options.max_error_m,
-                                    options.max_error_m);
-    return Quantise(hit.range_m + error, options.resolution_m);
-  }
-  return std::nullopt;
+  const std::vector<double> echoes = SimulateEchoes(surfaces, sensor_pose, options, rng);
+  if (echoes.empty()) return std::nullopt;
+  return echoes.front();
 }
 
 std::optional<double> SimulatePing(const world::World& world, const Pose2& sensor_pose,
@@ -88,8 +76,7 @@ SimSonar::SimSonar(const SimRobot& robot, SimSonarOptions options, Rng& rng, Pos
       mount_(mount),
       clock_(clock),
       ping_duration_s_(ping_duration_s) {
-  NXTMAP_CHECK(options_.max_range_m > 0.0 && options_.half_angle_rad >= 0.0,
-               "SimSonarOptions: range must be > 0 and the half-angle >= 0");
+  NXTMAP_CHECK(SimSonarOptionsError(options_).empty(), "invalid SimSonarOptions");
 }
 
 Result<std::optional<double>> SimSonar::Ping() {

@@ -1,47 +1,38 @@
 #pragma once
-// The simulated NXT ultrasonic sensor (seed 3.2 parameters: 0.5 m reliable range, a
-// 20 degree half-angle cone, +/-5 cm error). SimulatePing is a pure function of the world,
-// the sensor pose, the options and the generator: rays are cast across the cone (and
-// toward every surface feature in it, so the nearest surface is found exactly), each ray
-// answers from the first surface it meets (smooth surfaces only near normal incidence,
-// soft ones only sometimes), the nearest answer wins, noise is added, and a rare spurious
-// reading replaces it. Nothing answering within range gives nullopt (the NXT's 255).
+// The simulated NXT ultrasonic sensor. SimulateEchoes is a pure function of the world, the
+// sensor pose, the options and the generator, and runs the model options.model names
+// (sim_sonar_options.h): the NXT sensor as measured (nxt_sonar_model.h, the default) or the
+// seed's (seed_sonar_model.h). SimSonar puts it on the simulated body as a RangeSensor.
 
 #include <optional>
+#include <vector>
 
 #include "common/clock.h"
 #include "common/pose2.h"
 #include "common/rng.h"
+#include "common/world/world.h"
 #include "robot-client/hardware/range_sensor.h"
 #include "robot-client/sim/sim_robot.h"
-#include "common/world/world.h"
+#include "robot-client/sim/sim_sonar_options.h"
 
 namespace nxtmap::sim {
 
-struct SimSonarOptions {
-  double max_range_m = 0.5;                       // reliable range: beyond it, no echo
-  double half_angle_rad = DegToRad(20.0);         // the cone
-  int rays = 41;                                  // rays across the cone (1 degree apart)
-  double noise_sigma_m = 0.02;                    // Gaussian range noise ...
-  double max_error_m = 0.05;                      // ... clipped to +/- this
-  double resolution_m = 0.01;                     // the NXT reports whole centimetres; 0: none
-  // A smooth surface answers a ray only when the ray's incidence is at most this (beyond,
-  // the sound is reflected away): a smooth wall at 60 degrees to the axis gives no echo.
-  double smooth_max_incidence_rad = DegToRad(25.0);
-  double soft_echo_probability = 0.3;             // per soft surface per ping
-  double spurious_probability = 0.01;             // a uniform random range in (0, max_range]
-
-  friend bool operator==(const SimSonarOptions&, const SimSonarOptions&) = default;
-};
-
-// One ping from a sensor at `sensor_pose` (position and acoustic axis) in `world`.
-// Always makes the same number of draws for a given outcome path; deterministic per seed.
+// One ping from a sensor at `sensor_pose` (position and acoustic axis) in `world`: every
+// echo in metres, nearest first, strictly ascending; empty for no echo (the NXT's 255).
+// The seed model gives at most one. Deterministic per seed.
+std::vector<double> SimulateEchoes(const std::vector<world::Obstacle>& surfaces,
+                                   const Pose2& sensor_pose, const SimSonarOptions& options,
+                                   Rng& rng);
+// The first echo of the same ping (the same draws); nullopt for none.
 std::optional<double> SimulatePing(const world::World& world, const Pose2& sensor_pose,
                                    const SimSonarOptions& options, Rng& rng);
 // The same, against precomputed Surfaces(world) (what SimSonar uses).
 std::optional<double> SimulatePing(const std::vector<world::Obstacle>& surfaces,
                                    const Pose2& sensor_pose, const SimSonarOptions& options,
                                    Rng& rng);
+
+// Empty when `options` are usable, else what is wrong ("max_range_m must be > 0").
+std::string SimSonarOptionsError(const SimSonarOptions& options);
 
 // The robot time one ping of the NXT's sensor takes.
 inline constexpr double kDefaultPingDurationS = 0.03;
@@ -51,6 +42,7 @@ inline constexpr double kDefaultPingDurationS = 0.03;
 // takes `ping_duration_s` of robot time (clock->SleepFor).
 class SimSonar final : public robot::RangeSensor {
  public:
+  // Aborts (NXTMAP_CHECK) on invalid options; validate them where they are loaded.
   SimSonar(const SimRobot& robot, SimSonarOptions options, Rng& rng, Pose2 mount = {},
            Clock* clock = nullptr, double ping_duration_s = kDefaultPingDurationS);
   Result<std::optional<double>> Ping() override;

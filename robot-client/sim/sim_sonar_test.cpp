@@ -1,4 +1,5 @@
-// The sonar model against hand-computed geometry.
+// The simulated sonar against hand-computed geometry: the seed model's exact cone (the
+// NXT model's statistics are nxt_sonar_model_test.cpp's), and SimSonar on the body.
 #include "robot-client/sim/sim_sonar.h"
 
 #include <gtest/gtest.h>
@@ -26,9 +27,9 @@ world::World With(std::vector<world::Obstacle> obstacles) {
   return w;
 }
 
-// The geometry alone: no noise, no spurious readings, no quantisation.
+// The seed model's geometry alone: no noise, no spurious readings, no quantisation.
 SimSonarOptions Exact() {
-  SimSonarOptions o;
+  SimSonarOptions o = SeedSonarOptions();
   o.noise_sigma_m = 0.0;
   o.spurious_probability = 0.0;
   o.resolution_m = 0.0;
@@ -58,7 +59,7 @@ TEST(SimSonarTest, WallStraightAheadAt30cm) {
 
 TEST(SimSonarTest, WallAheadWithNoiseStaysWithinTheErrorMargin) {
   const world::World w = With({WallAt(0.3, 0.0)});
-  SimSonarOptions o;  // defaults: sigma 2 cm clipped to 5 cm, 1 cm steps, spurious 1 %
+  SimSonarOptions o = SeedSonarOptions();  // sigma 2 cm clipped to 5 cm, 1 cm steps
   o.spurious_probability = 0.0;
   Rng rng(3);
   double sum = 0.0, sum2 = 0.0;
