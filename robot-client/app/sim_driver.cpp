@@ -34,7 +34,11 @@ RobotHardware SimDriver::hardware() {
 }
 
 void SimDriver::Describe(protocol::Capabilities& capabilities) const {
-  capabilities.sonar_range_m = sonar_options_.max_range_m;
+  // The HELLO's range is the reliable one (what the server's model trusts): the NXT model's
+  // reliable range, the seed sensor's only range.
+  capabilities.sonar_range_m = sonar_options_.model == sim::SonarModel::kNxt
+                                   ? sonar_options_.reliable_range_m
+                                   : sonar_options_.max_range_m;
   capabilities.sonar_half_angle_rad = sonar_options_.half_angle_rad;
   capabilities.sonar_error_m = sonar_options_.max_error_m;
 }

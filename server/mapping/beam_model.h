@@ -33,10 +33,22 @@ struct BeamModelOptions {
   // The range's standard deviation at range r: sigma_m + sigma_per_m * r.
   double sigma_m = 0.017;
   double sigma_per_m = 0.01;
+  // The surface band: within this many sigma of the echo's range; free space ends there.
+  double band_sigmas = 0.8;
   // Log-odds of one reading's evidence near the axis: free space nearer than the echo
   // (negative), and the surface on the arc (positive, shared by the arc model).
   double free_log_odds = -0.85;
-  double occupied_log_odds = 1.4;
+  double occupied_log_odds = 1.65;
+  // The arc model: an arc cell's share of the occupied evidence is (q / q_best)^arc_sharpness,
+  // q = P(occ) x the arc's profile there; and the prior that the echo came from angle a off
+  // the axis falls from 1 on the axis to arc_edge_weight at the cone's edge (the sensor is
+  // most sensitive on its axis).
+  double arc_sharpness = 2.0;
+  double arc_edge_weight = 1.0;
+  // Smooth surfaces answer only near normal incidence, so a reading passing a cell the map
+  // holds occupied may have missed it: free evidence there is scaled by
+  // 1 - free_damping * P(occ).
+  double free_damping = 0.0;
   // A no-echo reading's free-space evidence as a fraction of an echo's: smooth walls at
   // oblique incidence and soft targets are missed, so "nothing" is weaker evidence.
   double no_echo_free_fraction = 0.4;
@@ -79,11 +91,11 @@ inline double ConeEdgeWeight(double angle_off_axis_rad, const BeamModelOptions& 
   return (1.0 - u) / (1.0 - kInner);
 }
 
-// Where the free space of a reading of true range r ends: two sigma before the echo, so
+// Where the free space of a reading of true range r ends: band_sigmas before the echo, so
 // the surface band is never called free. A no-echo reading is free to the maximum range.
 inline double FreeEnd(const std::optional<double>& true_range_m, const BeamModelOptions& o) {
   if (!true_range_m.has_value()) return o.max_range_m;
-  return std::max(0.0, *true_range_m - 2.0 * RangeSigma(*true_range_m, o));
+  return std::max(0.0, *true_range_m - o.band_sigmas * RangeSigma(*true_range_m, o));
 }
 
 // The free-space log-odds a reading adds at (distance, angle): 0 outside the cone or past
@@ -97,12 +109,19 @@ inline double FreeLogOdds(double distance_m, double angle_off_axis_rad,
          RangeReliability(distance_m, o);
 }
 
+// The arc model's prior over where on the arc the echo came from, at angle a off the axis:
+// 1 on the axis, arc_edge_weight at the edge, quadratic between.
+inline double ArcAnglePrior(double angle_off_axis_rad, const BeamModelOptions& o) {
+  const double u = std::min(1.0, angle_off_axis_rad / o.half_angle_rad);
+  return 1.0 - (1.0 - o.arc_edge_weight) * u * u;
+}
+
 // The surface profile across the arc of an echo at true range r: exp(-(d - r)^2 / 2 s^2)
-// within two sigma of r (0 beyond), s = RangeSigma(r).
+// within band_sigmas of r (0 beyond), s = RangeSigma(r).
 inline double ArcProfile(double distance_m, double true_range_m, const BeamModelOptions& o) {
   const double s = RangeSigma(true_range_m, o);
   const double u = (distance_m - true_range_m) / s;
-  if (std::abs(u) > 2.0) return 0.0;
+  if (std::abs(u) > o.band_sigmas) return 0.0;
   return std::exp(-0.5 * u * u);
 }
 

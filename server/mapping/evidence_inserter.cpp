@@ -47,6 +47,7 @@ void InsertFreeRaster(OccupancyGrid& grid, const Pose2& map_pose, const SweepEvi
   const double inv = 1.0 / cell;
   const Vec2 step_x{c * res * inv, s * res * inv};
   const int rw = evidence.raster_width(), rh = evidence.raster_height();
+  const double damping = evidence.options().free_damping;
   constexpr int kTile = OccupancyGrid::kTileSize;
   for (int ty = cells.y0 / kTile; ty <= cells.y1 / kTile; ++ty) {
     for (int tx = cells.x0 / kTile; tx <= cells.x1 / kTile; ++tx) {
@@ -61,7 +62,12 @@ void InsertFreeRaster(OccupancyGrid& grid, const Pose2& map_pose, const SweepEvi
           const float l = evidence.FreeAt(static_cast<int>(u), static_cast<int>(v));
           if (l == 0.0f) continue;
           if (tile == nullptr) tile = &grid.MutableTile({tx, ty});
-          OccupancyGrid::AddToCell(*tile, {x, y}, static_cast<double>(l));
+          double delta = static_cast<double>(l);
+          if (damping > 0.0) {
+            const double cell_l = static_cast<double>((*tile)[static_cast<std::size_t>(OccupancyGrid::LocalIndex({x, y}))]);
+            if (cell_l > 0.0) delta *= 1.0 - damping * LogOddsToProbability(cell_l);
+          }
+          OccupancyGrid::AddToCell(*tile, {x, y}, delta);
         }
       }
     }
@@ -73,7 +79,7 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
   const GridGeometry& g = grid.geometry();
   const Pose2 sensor = Compose(map_pose, arc.sensor_pose);
   const double r = arc.true_range_m;
-  const double band = 2.0 * RangeSigma(r, options);
+  const double band = options.band_sigmas * RangeSigma(r, options);
   const CellBox cells = Clip(g, SectorBounds(sensor, std::max(0.0, r - band), r + band,
                                              options.half_angle_rad));
   if (cells.empty()) return;
@@ -89,7 +95,8 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
       const ConePoint cp = ToConePoint(sensor, g.CellCentre({x, y}));
       if (cp.angle_off_axis_rad >= options.half_angle_rad) continue;
       // No fading toward the cone's edge here: a wall at an angle answers from the edge.
-      const double profile = ArcProfile(cp.distance_m, r, options);
+      const double profile =
+          ArcProfile(cp.distance_m, r, options) * ArcAnglePrior(cp.angle_off_axis_rad, options);
       if (profile <= 0.0) continue;
       const double p = grid.Probability({x, y});
       arc_cells.push_back({{x, y}, profile, p});
@@ -99,7 +106,8 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
   if (arc_cells.empty() || !(best > 0.0)) return;
   const double scale = options.occupied_log_odds * arc.weight * RangeReliability(r, options);
   for (const Candidate& a : arc_cells) {
-    grid.AddLogOdds(a.cell, scale * (a.p_occ * a.profile / best));
+    const double share = a.p_occ * a.profile / best;
+    grid.AddLogOdds(a.cell, scale * (options.arc_sharpness == 1.0 ? share : std::pow(share, options.arc_sharpness)));
   }
 }
 

@@ -61,7 +61,7 @@ const char* ModelName(SonarModelKind model) {
 
 void ReadBeamOptions(const ConfigReader& b, BeamModelOptions& o) {
   b.RejectUnknownKeys({"max_range_m", "reliable_range_m", "half_angle_deg", "min_range_m",
-                       "range_scale", "range_offset_m", "sigma_m", "sigma_per_m", "free_log_odds",
+                       "range_scale", "range_offset_m", "sigma_m", "sigma_per_m", "band_sigmas", "arc_sharpness", "arc_edge_weight", "free_damping", "free_log_odds",
                        "occupied_log_odds", "no_echo_free_fraction", "later_echo_fraction"});
   o.max_range_m = b.Get<double>("max_range_m", o.max_range_m, PositiveFinite());
   o.reliable_range_m = b.Get<double>("reliable_range_m", o.reliable_range_m, PositiveFinite());
@@ -74,6 +74,10 @@ void ReadBeamOptions(const ConfigReader& b, BeamModelOptions& o) {
   o.range_offset_m = b.Get<double>("range_offset_m", o.range_offset_m, FiniteBetween(-0.5, true, 0.5, true));
   o.sigma_m = b.Get<double>("sigma_m", o.sigma_m, PositiveFinite());
   o.sigma_per_m = b.Get<double>("sigma_per_m", o.sigma_per_m, NonNegativeFinite());
+  o.band_sigmas = b.Get<double>("band_sigmas", o.band_sigmas, FiniteBetween(0.5, true, 5.0, true));
+  o.arc_sharpness = b.Get<double>("arc_sharpness", o.arc_sharpness, FiniteBetween(0.0, true, 10.0, true));
+  o.free_damping = b.Get<double>("free_damping", o.free_damping, FiniteBetween(0.0, true, 1.0, true));
+  o.arc_edge_weight = b.Get<double>("arc_edge_weight", o.arc_edge_weight, FiniteBetween(0.0, true, 1.0, true));
   o.free_log_odds = b.Get<double>("free_log_odds", o.free_log_odds, FiniteBetween(-kLogOddsBound, true, 0.0, true));
   o.occupied_log_odds = b.Get<double>("occupied_log_odds", o.occupied_log_odds, FiniteBetween(0.0, true, kLogOddsBound, true));
   o.no_echo_free_fraction = b.Get<double>("no_echo_free_fraction", o.no_echo_free_fraction, FiniteBetween(0.0, true, 1.0, true));
@@ -282,6 +286,10 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "    range_offset_m: " << NumberText(b.range_offset_m) << "\n"
     << "    sigma_m: " << NumberText(b.sigma_m) << "\n"
     << "    sigma_per_m: " << NumberText(b.sigma_per_m) << "\n"
+    << "    band_sigmas: " << NumberText(b.band_sigmas) << "\n"
+    << "    arc_sharpness: " << NumberText(b.arc_sharpness) << "\n"
+    << "    arc_edge_weight: " << NumberText(b.arc_edge_weight) << "\n"
+    << "    free_damping: " << NumberText(b.free_damping) << "\n"
     << "    free_log_odds: " << NumberText(b.free_log_odds) << "\n"
     << "    occupied_log_odds: " << NumberText(b.occupied_log_odds) << "\n"
     << "    no_echo_free_fraction: " << NumberText(b.no_echo_free_fraction) << "\n"

@@ -6,6 +6,7 @@ add_library(nxtmap_run
   output_folder.cpp
   progress_printer.cpp
   replay.cpp
+  robot_sensor.cpp
   session_core.cpp
   session_outputs.cpp
   session_runner.cpp
@@ -18,5 +19,6 @@ target_link_libraries(nxtmap_run
 if(BUILD_TESTING)
   nxtmap_add_test(NAME run_test
     SOURCES app_config_test.cpp output_folder_test.cpp session_runner_test.cpp
+            robot_sensor_test.cpp
     LIBS nxtmap_run)
 endif()

@@ -29,6 +29,12 @@ AppConfig ReadAppConfig(const YAML::Node& root, const std::string& source_name) 
       {kPresetKey, kMappingSection, kExploreSection, kSessionSection, kAppSection, sim::kSimSection});
   AppConfig c;
   c.session = ReadSessionOptions(reader);
+  {
+    const ConfigReader mapping = reader.Section(kMappingSection);
+    const bool beam = c.session.mapping.sonar_model == SonarModelKind::kBeam;
+    const ConfigReader sonar = mapping.Section(beam ? "beam" : "sonar");
+    c.sonar_keys = {sonar.Has(beam ? "reliable_range_m" : "range_m"), sonar.Has("half_angle_deg")};
+  }
   const ConfigReader app = reader.Section(kAppSection);
   app.RejectUnknownKeys({"connect_timeout_s", "move_timeout_s", "sweep_timeout_s",
                          "reply_timeout_s", "reconnect_for_s", "memory_limit_mb"});

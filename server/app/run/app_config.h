@@ -19,6 +19,8 @@
 #include "common/config.h"
 #include "robot-client/sim/sim_options.h"
 #include "server/app/robot/protocol_robot.h"
+#include "server/app/run/robot_sensor.h"
+#include "server/session/presets.h"
 #include "server/session/session_options.h"
 
 namespace nxtmap::app {
@@ -36,12 +38,16 @@ inline constexpr int kDefaultMemoryLimitMb = 4096;
 inline constexpr int kMaxMemoryLimitMb = 16 * 1024 * 1024;
 
 struct AppConfig {
-  SessionOptions session;
+  // Without a config file, the default preset (presets.h), as a file with no keys gives.
+  SessionOptions session = PresetOptions(Preset::kDefault);
   Duration connect_timeout = std::chrono::seconds(5);
   Duration reconnect_for = std::chrono::seconds(30);
   ProtocolRobotOptions robot;
   sim::SimOptions sim;  // the in-process simulated robot's (sim:WORLD only)
   int memory_limit_mb = kDefaultMemoryLimitMb;
+  // Which sonar keys the file set itself: the robot's description fills in the others
+  // (robot_sensor.h). Not written by AppConfigToYaml: the effective config holds the values.
+  SonarKeysSet sonar_keys;
 };
 
 // Reads a config document (null: every default).

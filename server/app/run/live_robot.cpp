@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "common/angle.h"
+#include "common/check.h"
+#include "server/session/presets.h"
 #include "common/world/arenas.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "protocol/token_file.h"
@@ -71,6 +73,7 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
                                  " says it cannot move (a bench rig): no session possible; "
                                  "nothing was written"));
   }
+  live->ApplyRobotSensorDescription(hooks.info);
   if (Status s = live->WriteOutputs(); !s.ok()) return give_up(StartFailure::kFailed, s.error());
   return live;
 }
@@ -125,12 +128,26 @@ Result<transport::EndpointUri> LiveRobot::ResolveRobot(const RunOptions& options
 // log records (a replay reads the same text); returns that text.
 Result<std::string> LiveRobot::FixConfig() {
   std::string effective_yaml = AppConfigToYaml(config_);
+  const SonarKeysSet keys = config_.sonar_keys;
   try {
     config_ = ParseAppConfigText(effective_yaml, "effective config");
   } catch (const ConfigError& e) {
     return MakeError(ErrorCode::kInvalidArgument, e.what());
   }
+  config_.sonar_keys = keys;
   return effective_yaml;
+}
+
+// 4b. The robot described its sonar: its range and cone become the model's where neither the
+// config nor the seed preset sets them; the config is fixed again, and the log's record of
+// it says where each sonar value came from.
+void LiveRobot::ApplyRobotSensorDescription(const RobotLink::Info& info) {
+  sonar_ = ApplyRobotSensor(config_.session, config_.sonar_keys, robot_->hello().capabilities);
+  Result<std::string> fixed = FixConfig();
+  // The values were read from a valid config and a checked description: this holds.
+  NXTMAP_CHECK(fixed.ok(), "the sonar description made the config invalid");
+  effective_yaml_ = *fixed + "# " + sonar_.Describe(config_.session) + "\n";
+  if (info) info(sonar_.Describe(config_.session));
 }
 
 // 3. The output folder, claimed (output_folder.h: never an earlier session's unless
@@ -143,7 +160,7 @@ Status LiveRobot::ClaimOutputs(const RunOptions& options, const std::string& eff
   paths_ = OutputPaths::In(folder_.dir());
   log_ = SessionLogWriter::Held(clock_);
   log_->WriteHeader({program_, options.robot, UtcNow()});
-  log_->WriteConfig(config_.session.seed, effective_yaml);
+  effective_yaml_ = effective_yaml;
   return Status::Ok();
 }
 
@@ -201,6 +218,7 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
 // 5. The robot answered: the earlier session's outputs go (--overwrite), the held log is
 // written to the folder (a new file: never over another's), and metrics.json starts.
 Status LiveRobot::WriteOutputs() {
+  log_->WriteConfig(config_.session.seed, effective_yaml_);
   if (Status s = folder_.ClearEarlierOutputs(); !s.ok()) return s;
   if (Status s = log_->Commit(paths_.session_log); !s.ok()) {
     return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
@@ -237,7 +255,9 @@ nlohmann::json LiveRobot::MetricsBase() const {
   return {{"program", program_},
           {"robot", robot_uri_},
           {"robot_name", robot_->hello().name},
-          {"world", world_ ? nlohmann::json(world_->name) : nlohmann::json(nullptr)}};
+          {"world", world_ ? nlohmann::json(world_->name) : nlohmann::json(nullptr)},
+          {"preset", ToString(config_.session.preset)},
+          {"sonar", sonar_.ToJson()}};
 }
 
 CoreInputs LiveRobot::SessionInputs(const std::atomic<bool>* stop) {

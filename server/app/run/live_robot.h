@@ -88,10 +88,13 @@ class LiveRobot {
   Status ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,
                      const std::atomic<bool>* stop, const LiveRobotHooks& hooks);
   Status WriteOutputs();
+  void ApplyRobotSensorDescription(const RobotLink::Info& info);
   // metrics.json before the session: the base, the config's maps and seed, the link.
   nlohmann::json MetricsBeforeSession(const std::string& end, const std::string& message) const;
 
   AppConfig config_;
+  std::string effective_yaml_;  // the session log's record of config_
+  SonarSettings sonar_;         // the sonar values in force and their sources
   std::optional<protocol::TokenKey> token_;
   std::shared_ptr<const world::World> world_;
   OutputFolder folder_;

@@ -49,6 +49,14 @@ void ProgressPrinter::PrintSummary(const RunSummary& s) {
                  s.cpu_time_s / c.sweeps);
   }
   std::fprintf(out_, "\n");
+  if (s.metrics.contains("sonar") && s.metrics["sonar"].is_object()) {
+    std::fprintf(out_, "  preset %s; sonar", s.metrics.value("preset", std::string("?")).c_str());
+    for (const auto& [key, v] : s.metrics["sonar"].items()) {
+      std::fprintf(out_, " %s %.3g (%s)", key.c_str(), v.value("value", 0.0),
+                   v.value("source", std::string()).c_str());
+    }
+    std::fprintf(out_, "\n");
+  }
   if (s.metrics.contains("scores") && s.metrics["scores"].is_object()) {
     const auto& sc = s.metrics["scores"];
     for (const char* which : {"filter", "odometry_only"}) {
