@@ -299,7 +299,8 @@ class SlowSensor final : public RangeSensor {
   // `inner` is the fixture's sonar, made by StartRobot.
   SlowSensor(const std::unique_ptr<FakeRoomSonar>& inner, std::chrono::milliseconds ping)
       : inner_(inner), ping_(ping) {}
-  Result<std::optional<double>> Ping() override {
+  Result<Echoes> PingEchoes() override { return EchoesOf(FirstEcho()); }
+  Result<std::optional<double>> FirstEcho() {
     for (auto waited = 0ms; waited < ping_; waited += 10ms) {
       std::this_thread::sleep_for(10ms);
       if (hook_) hook_();

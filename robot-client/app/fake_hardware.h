@@ -83,7 +83,8 @@ class FakeRoomSonar final : public RangeSensor {
   FakeRoomSonar(const FakeDrive& drive, double width_m, double height_m, double max_range_m = 0.5)
       : drive_(drive), width_m_(width_m), height_m_(height_m), max_range_m_(max_range_m) {}
 
-  Result<std::optional<double>> Ping() override {
+  Result<Echoes> PingEchoes() override { return EchoesOf(FirstEcho()); }
+  Result<std::optional<double>> FirstEcho() {
     ++pings_;
     const Pose2& p = drive_.pose();
     const double c = std::cos(p.theta), s = std::sin(p.theta);

@@ -43,6 +43,9 @@ double RestingRangeOnVirtualNxt(Duration telegram_duration, bool predict_stop,
   sim::SimRobot body(*world, sim::SimRobotOptions{}, body_rng);
   nxt::VirtualBrickOptions brick_options;
   brick_options.telegram_duration = telegram_duration;
+  // The stop margins were measured against the seed's sensor (0.5 m, no bias): the NXT
+  // model's bias (a reading 1.5 cm long at 15 cm) would move the resting range itself.
+  brick_options.sonar = sim::SeedSonarOptions();
   nxt::VirtualBrick virtual_brick(body, clock, sonar_rng, brick_options);
   LoopbackBrickStream stream(virtual_brick);
   nxt::NxtBrick brick(stream);

@@ -144,7 +144,8 @@ class SlowLinkRobot final : public Drive, public RangeSensor {
     x_m_ = pose.x;
     return Status::Ok();
   }
-  Result<std::optional<double>> Ping() override {
+  Result<Echoes> PingEchoes() override { return EchoesOf(FirstEcho()); }
+  Result<std::optional<double>> FirstEcho() {
     clock_.Advance(std::chrono::milliseconds(15) + round_trip_ / 2);
     const double range_m = wall_x_m_ - XAt(clock_.Now());
     clock_.Advance(round_trip_ / 2);
@@ -224,7 +225,8 @@ class OneSpuriousEchoSonar final : public RangeSensor {
  public:
   OneSpuriousEchoSonar(RangeSensor& sonar, int spurious_ping, double spurious_range_m)
       : sonar_(sonar), spurious_ping_(spurious_ping), spurious_range_m_(spurious_range_m) {}
-  Result<std::optional<double>> Ping() override {
+  Result<Echoes> PingEchoes() override { return EchoesOf(FirstEcho()); }
+  Result<std::optional<double>> FirstEcho() {
     Result<std::optional<double>> range = sonar_.Ping();
     if (++pings_ == spurious_ping_) return std::optional<double>(spurious_range_m_);
     return range;

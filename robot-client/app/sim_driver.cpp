@@ -1,6 +1,7 @@
 #include "common/world/arenas.h"
 #include "robot-client/app/sim_driver.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -34,7 +35,12 @@ RobotHardware SimDriver::hardware() {
 }
 
 void SimDriver::Describe(protocol::Capabilities& capabilities) const {
-  capabilities.sonar_range_m = sonar_options_.max_range_m;
+  // The HELLO_ACK's range is the reliable one: the NXT model's walls answer every ping to
+  // reliable_range_m and less often beyond; the seed's sensor answers to max_range_m.
+  capabilities.sonar_range_m = sonar_options_.model == sim::SonarModel::kSeed
+                                   ? sonar_options_.max_range_m
+                                   : std::min(sonar_options_.reliable_range_m,
+                                              sonar_options_.max_range_m);
   capabilities.sonar_half_angle_rad = sonar_options_.half_angle_rad;
   capabilities.sonar_error_m = sonar_options_.max_error_m;
 }

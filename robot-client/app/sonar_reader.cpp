@@ -28,14 +28,20 @@ Result<SonarReading> SonarReader::Take() {
   Result<Pose2> pose = drive_.OdometryPose();
   if (!pose) return pose.error();
   const double taken_s = clock_ != nullptr ? ToSeconds(clock_->Now() - epoch_) : 0.0;
-  Result<std::optional<double>> range = filtered_.Ping();
-  if (!range) {
+  Result<Echoes> echoes = filtered_.PingEchoes();
+  if (!echoes) {
+    const Error& range = echoes.error();
     // A brick that is gone ends the command; a sensor that failed every ping of this
     // reading (I2C errors, timeouts) gives a failed reading, and the sweep goes on.
-    if (range.error().code == ErrorCode::kDisconnected) return range.error();
-    return SonarReading{options_.bearing_rad, std::nullopt, *pose, /*failed=*/true, taken_s};
+    if (range.code == ErrorCode::kDisconnected) return range;
+    return SonarReading{options_.bearing_rad, std::nullopt, *pose, /*failed=*/true, taken_s, {}};
   }
-  return SonarReading{options_.bearing_rad, *range, *pose, /*failed=*/false, taken_s};
+  SonarReading reading{options_.bearing_rad, std::nullopt, *pose, /*failed=*/false, taken_s, {}};
+  if (!echoes->empty()) {
+    reading.range_m = echoes->front();
+    reading.more_echoes_m.assign(echoes->begin() + 1, echoes->end());
+  }
+  return reading;
 }
 
 }  // namespace nxtmap::robot

@@ -1,8 +1,8 @@
 #pragma once
 // One sonar reading as the server receives it (common/sonar_reading.h): the seed 4.1
 // filtered range (robot-client/hardware/sonar_filter.h: several pings, out-of-character
-// ones discarded), the sensor's bearing on the robot, and the odometry pose it was taken
-// from.
+// ones discarded) with the later echoes of the ping the filter chose, the sensor's bearing
+// on the robot, and the odometry pose it was taken from.
 
 #include "common/clock.h"
 #include "common/result.h"

@@ -46,5 +46,44 @@ TEST(SweepExecutorTest, AbortKeepsTheReadingsTakenAndStopsTheMotors) {
   EXPECT_EQ(sweep.readings().size(), 3u);
 }
 
+// Every ping: the room's wall, then an echo 0.5 m and 0.9 m beyond it.
+class TripleEchoSonar final : public RangeSensor {
+ public:
+  explicit TripleEchoSonar(FakeRoomSonar& room) : room_(room) {}
+  Result<Echoes> PingEchoes() override {
+    Result<std::optional<double>> first = room_.FirstEcho();
+    if (!first) return first.error();
+    if (!first->has_value()) return Echoes{};
+    return Echoes{**first, **first + 0.5, **first + 0.9};
+  }
+
+ private:
+  FakeRoomSonar& room_;
+};
+
+TEST(SweepExecutorTest, ReadingsCarryTheLaterEchoesOfTheirPing) {
+  FakeDrive drive({0.8, 0.8, 0.0});
+  FakeRoomSonar room(drive, 1.6, 1.6, /*max_range_m=*/2.0);
+  TripleEchoSonar sonar(room);
+  SonarReader reader(sonar, drive, SonarReaderOptions{});
+  SweepExecutor sweep(drive, reader);
+  ASSERT_TRUE(sweep.Start(protocol::SweepRequest{4, DegToRad(90.0)}).ok());
+  for (int i = 0; i < 10000 && sweep.active(); ++i) ASSERT_TRUE(sweep.Step().ok());
+  ASSERT_EQ(sweep.readings().size(), 4u);
+  for (const SonarReading& r : sweep.readings()) {
+    ASSERT_TRUE(r.range_m.has_value());
+    EXPECT_NEAR(*r.range_m, 0.8, 1e-9);
+    ASSERT_EQ(r.more_echoes_m.size(), 2u);
+    EXPECT_NEAR(r.more_echoes_m[0], 1.3, 1e-9);
+    EXPECT_NEAR(r.more_echoes_m[1], 1.7, 1e-9);
+  }
+  // The seed's sensor, one echo a ping: none more.
+  FakeRoomSonar one(drive, 1.6, 1.6);
+  SonarReader plain(one, drive, SonarReaderOptions{});
+  const Result<SonarReading> single = plain.Take();
+  ASSERT_TRUE(single.ok());
+  EXPECT_TRUE(single->more_echoes_m.empty());
+}
+
 }  // namespace
 }  // namespace nxtmap::robot

@@ -76,21 +76,42 @@ std::optional<std::optional<double>> EarlyReading(std::span<const std::optional<
   return std::optional<double>{mean};
 }
 
+Echoes WithLaterEchoes(const std::optional<double>& filtered, std::span<const Echoes> pings) {
+  if (!filtered) return {};
+  const Echoes* chosen = nullptr;
+  for (const Echoes& p : pings) {
+    if (p.empty()) continue;
+    if (chosen == nullptr || std::abs(p.front() - *filtered) < std::abs(chosen->front() - *filtered)) {
+      chosen = &p;
+    }
+  }
+  Echoes echoes{*filtered};
+  if (chosen == nullptr) return echoes;
+  for (std::size_t i = 1; i < chosen->size(); ++i) {
+    if ((*chosen)[i] > echoes.back()) echoes.push_back((*chosen)[i]);
+  }
+  return echoes;
+}
+
 FilteredRangeSensor::FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions options)
     : inner_(inner), options_(options) {
   NXTMAP_CHECK(ValidateSonarFilterOptions(options_).ok(), "invalid SonarFilterOptions");
 }
 
-Result<std::optional<double>> FilteredRangeSensor::Ping() {
-  std::vector<std::optional<double>> pings;
+Result<Echoes> FilteredRangeSensor::PingEchoes() {
+  std::vector<std::optional<double>> pings;  // the first echoes, what the filter works on
+  std::vector<Echoes> answered;
   pings.reserve(static_cast<std::size_t>(options_.pings));
   last_failed_pings_ = 0;
   Error last;
   for (int i = 0; i < options_.pings; ++i) {
-    auto ping = inner_.Ping();
+    auto ping = inner_.PingEchoes();
     if (ping.ok()) {
-      pings.push_back(*ping);
-      if (auto decided = EarlyReading(pings, last_failed_pings_, options_)) return *decided;
+      pings.push_back(ping->empty() ? std::nullopt : std::optional<double>(ping->front()));
+      answered.push_back(std::move(*ping));
+      if (auto decided = EarlyReading(pings, last_failed_pings_, options_)) {
+        return WithLaterEchoes(*decided, answered);
+      }
       continue;
     }
     ++last_failed_pings_;
@@ -101,7 +122,7 @@ Result<std::optional<double>> FilteredRangeSensor::Ping() {
     return MakeError(last.code, "all " + std::to_string(options_.pings) +
                                     " pings of the reading failed, the last: " + last.message);
   }
-  return FilterPings(pings, options_);
+  return WithLaterEchoes(FilterPings(pings, options_), answered);
 }
 
 }  // namespace nxtmap::robot

@@ -3,7 +3,8 @@
 // reading is calculated. Out-of-character readings (those which deviate greatly from the
 // average) are disregarded. The mean is recalculated and returned." No echo stays no echo:
 // the no-echo pings take no part in the mean, and when fewer than `min_echo_fraction` of
-// the pings answered the reading is no echo.
+// the pings answered the reading is no echo. The filter works on each ping's first echo;
+// the reading's later echoes are those of the ping it chose (WithLaterEchoes).
 
 #include <optional>
 #include <span>
@@ -38,6 +39,13 @@ std::optional<std::optional<double>> EarlyReading(std::span<const std::optional<
 std::optional<double> FilterPings(std::span<const std::optional<double>> pings,
                                   const SonarFilterOptions& options);
 
+// The echoes of a reading whose first echo is `filtered` (FilterPings or EarlyReading of the
+// pings' first echoes): `filtered`, then the later echoes of the ping it chose, the answered
+// ping whose first echo is nearest `filtered` (the first of them on a tie), those beyond
+// `filtered` and ascending. No echo: {}. The seed filters one range; the later echoes of
+// one real ping are kept whole rather than averaged across pings whose echoes need not pair.
+Echoes WithLaterEchoes(const std::optional<double>& filtered, std::span<const Echoes> pings);
+
 // A RangeSensor that pings `inner` options.pings times and filters. A ping that fails (an
 // error from `inner`, e.g. an I2C fault the NXT driver could not retry away) is left out
 // and the pings that answered are filtered as above, min_echo_fraction counting those
@@ -48,7 +56,7 @@ class FilteredRangeSensor final : public RangeSensor {
  public:
   // Aborts (NXTMAP_CHECK) on invalid options; validate them where they are loaded.
   FilteredRangeSensor(RangeSensor& inner, SonarFilterOptions options);
-  Result<std::optional<double>> Ping() override;
+  Result<Echoes> PingEchoes() override;
 
   // How many pings of the last Ping() failed (0 before the first).
   int last_failed_pings() const { return last_failed_pings_; }

@@ -134,7 +134,8 @@ class ScriptedSensor final : public RangeSensor {
  public:
   explicit ScriptedSensor(std::deque<Result<std::optional<double>>> script)
       : script_(std::move(script)) {}
-  Result<std::optional<double>> Ping() override {
+  Result<Echoes> PingEchoes() override { return EchoesOf(FirstEcho()); }
+  Result<std::optional<double>> FirstEcho() {
     ++pings;
     if (script_.empty()) return MakeError(ErrorCode::kInternal, "script exhausted");
     auto r = script_.front();
@@ -256,6 +257,54 @@ TEST(FilteredRangeSensorTest, AgreeingPingsEndTheReadingEarly) {
   ASSERT_TRUE(all->has_value());
   EXPECT_NEAR(**all, 0.5075, 1e-12);
   EXPECT_EQ(spread.pings, 5);
+}
+
+TEST(WithLaterEchoesTest, TheChosenPingsLaterEchoesBeyondTheReading) {
+  // The reading 0.31 is nearest the second ping's first echo: its later echoes come along.
+  const std::vector<Echoes> pings = {{0.30, 0.80}, {0.32, 0.90, 1.40}, {}, {0.36}};
+  EXPECT_EQ(WithLaterEchoes(0.318, pings), (Echoes{0.318, 0.90, 1.40}));
+  // A tie goes to the first; an echo not beyond the reading is dropped.
+  EXPECT_EQ(WithLaterEchoes(0.5, std::vector<Echoes>{{0.25, 0.375, 0.8}, {0.75, 0.9}}),
+            (Echoes{0.5, 0.8}));
+  EXPECT_EQ(WithLaterEchoes(std::nullopt, pings), Echoes{});
+  EXPECT_EQ(WithLaterEchoes(0.31, std::vector<Echoes>{}), Echoes{0.31});
+}
+
+// Pings of several echoes each, scripted.
+class EchoScript final : public RangeSensor {
+ public:
+  explicit EchoScript(std::deque<Echoes> script) : script_(std::move(script)) {}
+  Result<Echoes> PingEchoes() override {
+    Echoes e = script_.front();
+    script_.pop_front();
+    return e;
+  }
+
+ private:
+  std::deque<Echoes> script_;
+};
+
+TEST(FilteredRangeSensorTest, FiltersTheFirstEchoesAndKeepsTheChosenPingsLaterOnes) {
+  EchoScript inner({{0.20, 0.70}, {0.22, 0.75, 1.2}, {0.24}, {0.40, 0.9}});
+  SonarFilterOptions options;
+  options.pings = 4;
+  FilteredRangeSensor filtered(inner, options);
+  const auto r = filtered.PingEchoes();
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->size(), 3u);
+  EXPECT_NEAR((*r)[0], 0.22, 1e-12);  // as FilterPings of the first echoes
+  EXPECT_EQ((*r)[1], 0.75);
+  EXPECT_EQ((*r)[2], 1.2);
+  // Ending early, the reading takes the later echoes of the agreeing pings' chosen one.
+  EchoScript agreeing({{0.50, 1.0}, {0.51, 1.1}, {0.52}});
+  options.pings = 5;
+  options.agreeing_pings = 3;
+  FilteredRangeSensor early(agreeing, options);
+  const auto e = early.PingEchoes();
+  ASSERT_TRUE(e.ok());
+  ASSERT_EQ(e->size(), 2u);
+  EXPECT_NEAR((*e)[0], 0.51, 1e-12);
+  EXPECT_EQ((*e)[1], 1.1);
 }
 
 }  // namespace

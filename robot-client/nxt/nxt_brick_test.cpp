@@ -74,7 +74,9 @@ TEST_F(NxtBrickTest, IllegalPortsAreOutOfRangeWithPaddedReplies) {
 }
 
 TEST_F(NxtBrickTest, LowSpeedOnAPortThatIsNotSetUpIsBusy) {
-  StartBrick(testing::EmptyArena("0.8, 0.8, 0.0"));
+  VirtualBrickOptions seed_sensor;  // 0.5 m: no wall answers from the centre (255 below)
+  seed_sensor.sonar = sim::SeedSonarOptions();
+  StartBrick(testing::EmptyArena("0.8, 0.8, 0.0"), {}, seed_sensor);
   // LSWRITE answers 0xE0: not started.
   auto write = brick().LsWrite({3, {0x02, 0x42}, 1});
   ASSERT_TRUE(write.ok());

@@ -6,7 +6,6 @@
 namespace nxtmap::nxt {
 namespace {
 
-constexpr std::uint8_t kMeasurementBytes = 1;
 
 // An I2C failure (an error status, kDevice), a garbled reply or a link timeout may pass;
 // a link that went away or failed does not come back for a retry.
@@ -144,24 +143,40 @@ Status NxtUltrasonic::Drain() {
   return data.error();
 }
 
-Result<std::uint8_t> NxtUltrasonic::ReadCentimetres() {
+robot::Echoes EchoesFromMeasurementBytes(const std::vector<std::uint8_t>& cm) {
+  robot::Echoes echoes;
+  for (std::size_t i = 0; i < cm.size(); ++i) {
+    if (cm[i] == kUltrasonicNoEcho || (i > 0 && cm[i] <= cm[i - 1])) break;
+    echoes.push_back(cm[i] * units::kMetresPerCentimetre);
+  }
+  return echoes;
+}
+
+Result<std::vector<std::uint8_t>> NxtUltrasonic::ReadMeasurementBytes() {
+  std::uint8_t bytes = 1;
   if (config_.single_shot) {
     auto shot = Query(
         {kUltrasonicAddress, kUltrasonicCommandRegister, kUltrasonicCommandSingleShot}, 0);
     if (!shot) return shot.error();
     clock_.SleepFor(config_.ping_delay);
+    bytes = kUltrasonicMeasurementCount;  // one read of 0x42-0x49, one round trip as for 1
   }
-  auto data = Query({kUltrasonicAddress, kUltrasonicMeasurementRegister}, kMeasurementBytes);
+  auto data = Query({kUltrasonicAddress, kUltrasonicMeasurementRegister}, bytes);
   if (!data) return data.error();
-  // nxt-python returns the last `size` bytes of what was read (Try: at least 1).
-  return data->back();
+  // nxt-python returns the last `size` bytes of what was read (Try: at least `bytes`).
+  return std::vector<std::uint8_t>(data->end() - bytes, data->end());
 }
 
-Result<std::optional<double>> NxtUltrasonic::Ping() {
-  auto cm = ReadCentimetres();
-  if (!cm) return cm.error();
-  if (*cm == kUltrasonicNoEcho) return std::optional<double>{};
-  return std::optional<double>{*cm * units::kMetresPerCentimetre};
+Result<std::uint8_t> NxtUltrasonic::ReadCentimetres() {
+  auto bytes = ReadMeasurementBytes();
+  if (!bytes) return bytes.error();
+  return bytes->front();
+}
+
+Result<robot::Echoes> NxtUltrasonic::PingEchoes() {
+  auto bytes = ReadMeasurementBytes();
+  if (!bytes) return bytes.error();
+  return EchoesFromMeasurementBytes(*bytes);
 }
 
 }  // namespace nxtmap::nxt

@@ -12,8 +12,11 @@
 // still pending after max_polls or a link timeout is tried again, up to max_tries in all:
 // each failed try is drained with an LSREAD (nxt-python always ends a query with one, and
 // no stale byte is then taken for the next answer); a retry waits retry_delay and sends
-// its LSWRITE with a reply, so a refusal names its status. The byte is the distance in cm; 255 (no echo) becomes nullopt. In single-shot mode
-// each ping first writes 0x01 to the command register 0x41 and waits for the echoes.
+// its LSWRITE with a reply, so a refusal names its status. The byte is the distance in cm;
+// 255 (no echo) becomes no echo. In single-shot mode each ping first writes 0x01 to the
+// command register 0x41, waits for the echoes, and reads all eight measurement bytes
+// 0x42-0x49 in one query (nxt-python's `measurements`, 8 bytes from 0x42; docs/nxt.md
+// §1.7): up to 8 echoes, nearest first. Continuous mode reads the first byte only.
 
 #include <chrono>
 #include <cstdint>
@@ -36,6 +39,12 @@ inline constexpr std::uint8_t kUltrasonicCommandOff = 0x00;
 inline constexpr std::uint8_t kUltrasonicCommandSingleShot = 0x01;
 inline constexpr std::uint8_t kUltrasonicCommandContinuous = 0x02;
 inline constexpr std::uint8_t kUltrasonicNoEcho = 255;
+inline constexpr std::uint8_t kUltrasonicMeasurementCount = 8;  // bytes 0-7, 0x42-0x49
+
+// The echoes in measurement bytes `cm` (nearest first), in metres: up to the first 255,
+// and up to the first byte that is not beyond the one before (the HDK does not say what
+// the bytes after the last echo hold; a 0 or a repeat is not an echo farther away).
+robot::Echoes EchoesFromMeasurementBytes(const std::vector<std::uint8_t>& cm);
 
 struct NxtUltrasonicConfig {
   std::uint8_t port = 3;  // 0-3 for sensor ports 1-4
@@ -73,12 +82,16 @@ class NxtUltrasonic final : public robot::RangeSensor {
   static Result<std::unique_ptr<NxtUltrasonic>> Create(NxtBrick& brick, Clock& clock,
                                                        NxtUltrasonicConfig config = {});
 
-  // One reading: metres, nullopt for 255. Errors name the port: after max_tries failed
-  // tries the last try's error (kDevice naming the command and its status, e.g. "0xDD";
-  // kTimeout when the brick did not answer); the link's other errors at once.
-  Result<std::optional<double>> Ping() override;
+  // One ping: its echoes in metres (none for 255); up to 8 in single-shot mode, at most one
+  // in continuous mode. Errors name the port: after max_tries failed tries the last try's
+  // error (kDevice naming the command and its status, e.g. "0xDD"; kTimeout when the brick
+  // did not answer); the link's other errors at once.
+  Result<robot::Echoes> PingEchoes() override;
 
-  // One raw reading in cm (255: no echo).
+  // One raw ping's measurement bytes in cm (255: no echo): 8 in single-shot mode, 1 in
+  // continuous mode.
+  Result<std::vector<std::uint8_t>> ReadMeasurementBytes();
+  // The first of them.
   Result<std::uint8_t> ReadCentimetres();
 
   const NxtUltrasonicConfig& config() const { return config_; }

@@ -79,9 +79,9 @@ SimSonar::SimSonar(const SimRobot& robot, SimSonarOptions options, Rng& rng, Pos
   NXTMAP_CHECK(SimSonarOptionsError(options_).empty(), "invalid SimSonarOptions");
 }
 
-Result<std::optional<double>> SimSonar::Ping() {
+Result<robot::Echoes> SimSonar::PingEchoes() {
   if (clock_ != nullptr && ping_duration_s_ > 0.0) clock_->SleepFor(FromSeconds(ping_duration_s_));
-  return SimulatePing(robot_.surfaces(), Compose(robot_.true_pose(), mount_), options_, rng_);
+  return SimulateEchoes(robot_.surfaces(), Compose(robot_.true_pose(), mount_), options_, rng_);
 }
 
 }  // namespace nxtmap::sim

@@ -45,7 +45,7 @@ class SimSonar final : public robot::RangeSensor {
   // Aborts (NXTMAP_CHECK) on invalid options; validate them where they are loaded.
   SimSonar(const SimRobot& robot, SimSonarOptions options, Rng& rng, Pose2 mount = {},
            Clock* clock = nullptr, double ping_duration_s = kDefaultPingDurationS);
-  Result<std::optional<double>> Ping() override;
+  Result<robot::Echoes> PingEchoes() override;
 
  private:
   const SimRobot& robot_;

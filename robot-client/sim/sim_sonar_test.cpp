@@ -231,5 +231,27 @@ TEST(SimSonarTest, RangeSensorOnTheSimulatedBody) {
   EXPECT_FALSE(r->has_value());
 }
 
+TEST(SimSonarTest, TheDefaultNxtSensorAnswersEveryEchoOfAPing) {
+  // A can 0.3 m ahead and the wall 0.5 m ahead: two echoes, nearest first.
+  const world::World w = With({WallAt(0.5, 0.0), {world::Circle{{1.33, 1.0}, 0.03}, world::Material::kNormal}});
+  Rng rng(6);
+  SimRobot robot(w, {}, rng);
+  SimSonarOptions o;
+  o.spurious_probability = 0.0;
+  SimSonar sonar(robot, o, rng);
+  for (int i = 0; i < 20; ++i) {
+    auto echoes = sonar.PingEchoes();
+    ASSERT_TRUE(echoes.ok());
+    ASSERT_EQ(echoes->size(), 2u);
+    EXPECT_NEAR((*echoes)[0], 0.976 * 0.30 + 0.019, 0.036);
+    EXPECT_NEAR((*echoes)[1], 0.976 * 0.5 + 0.019, 0.036);
+  }
+  // Ping(), the first echo alone, makes the same draws.
+  Rng a(9), b(9);
+  SimRobot ra(w, {}, a), rb(w, {}, b);
+  SimSonar sa(ra, o, a), sb(rb, o, b);
+  EXPECT_EQ(*sa.Ping(), std::optional<double>(sb.PingEchoes()->front()));
+}
+
 }  // namespace
 }  // namespace nxtmap::sim

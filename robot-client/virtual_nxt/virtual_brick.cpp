@@ -243,12 +243,16 @@ void VirtualBrick::StepWorld(double dt_s) {
   for (std::size_t p = 0; p < motors_.size(); ++p) motors_[p].Advance(degrees[p]);
 }
 
-std::uint8_t VirtualBrick::MeasureCm() {
+std::vector<std::uint8_t> VirtualBrick::MeasureCm() {
   const Pose2 sensor = Compose(robot_.true_pose(), options_.sonar_mount);
-  const auto range_m = sim::SimulatePing(robot_.surfaces(), sensor, options_.sonar, rng_);
-  if (!range_m) return kUltrasonicNoEcho;
-  const long cm = std::lround(*range_m * units::kCentimetresPerMetre);
-  return static_cast<std::uint8_t>(std::clamp<long>(cm, 0, kMaxEchoCm));
+  std::vector<std::uint8_t> echoes;
+  for (double range_m : sim::SimulateEchoes(robot_.surfaces(), sensor, options_.sonar, rng_)) {
+    const long cm = std::lround(range_m * units::kCentimetresPerMetre);
+    const auto byte = static_cast<std::uint8_t>(std::clamp<long>(cm, 0, kMaxEchoCm));
+    if (!echoes.empty() && byte <= echoes.back()) continue;  // whole cm: one echo
+    echoes.push_back(byte);
+  }
+  return echoes;
 }
 
 // Nothing is drawn at a rate of 0, so the sonar's draws are those of a brick without faults.

@@ -117,7 +117,7 @@ class VirtualBrick {
                                      bool system);
   void AdvanceTo(TimePoint now);
   void StepWorld(double dt_s);
-  std::uint8_t MeasureCm();
+  std::vector<std::uint8_t> MeasureCm();
   I2cFault DrawI2cFault(std::uint8_t opcode);
 
   mutable std::mutex mutex_;

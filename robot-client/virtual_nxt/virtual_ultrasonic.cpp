@@ -47,7 +47,11 @@ void VirtualUltrasonic::Reset() {
 
 void VirtualUltrasonic::Measure(TimePoint now) {
   measurements_.fill(kUltrasonicNoEcho);
-  measurements_[0] = measure_cm_();
+  const std::vector<std::uint8_t> echoes = measure_cm_();
+  // Continuous mode keeps the first echo only; single shot (and event capture) up to 8.
+  const std::size_t kept = command_ == kUltrasonicCommandContinuous ? 1 : kMeasurementCount;
+  std::copy_n(echoes.begin(), std::min({echoes.size(), kept, kMeasurementCount}),
+              measurements_.begin());
   last_measurement_ = now;
 }
 

@@ -2,9 +2,11 @@
 // The LEGO ultrasonic sensor's I2C side as the virtual brick models it (docs/nxt.md §1.7,
 // LEGO Appendix 7): address 0x02; a read answers by start address (the text items, the
 // constants, the command register and the eight measurement bytes), an unknown start
-// address reads 0xFF; writing 0x41 sets the mode (0x01 single shot pings once, storing the
-// echo in 0x42 and 255 in 0x43-0x49; 0x02 continuous, the power-up default, pings every
-// continuous_period). Distances come from `measure_cm`: 0-254 cm, 255 no echo.
+// address reads 0xFF; writing 0x41 sets the mode (0x01 single shot pings once, storing up
+// to 8 echoes in 0x42-0x49, nearest first, 255 after the last; 0x02 continuous, the
+// power-up default, pings every continuous_period and stores its first echo in 0x42, 255
+// in 0x43-0x49). Distances come from `measure_cm`: a ping's echoes in cm (0-254), nearest
+// first; none for no echo.
 
 #include <array>
 #include <cstdint>
@@ -24,7 +26,7 @@ struct VirtualUltrasonicOptions {
 
 class VirtualUltrasonic {
  public:
-  using MeasureCm = std::function<std::uint8_t()>;
+  using MeasureCm = std::function<std::vector<std::uint8_t>()>;
   explicit VirtualUltrasonic(MeasureCm measure_cm, VirtualUltrasonicOptions options = {});
 
   // One I2C transaction at `now`: tx = address, register, data to write; then `rx_length`

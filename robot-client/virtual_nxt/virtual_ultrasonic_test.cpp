@@ -15,11 +15,14 @@ class VirtualUltrasonicTest : public ::testing::Test {
  protected:
   VirtualUltrasonic sensor_{[this] {
     ++pings_;
-    return next_cm_;
+    Bytes echoes{next_cm_};
+    echoes.insert(echoes.end(), later_cm_.begin(), later_cm_.end());
+    return echoes;
   }};
   TimePoint now_{};
   int pings_ = 0;
   std::uint8_t next_cm_ = 42;
+  Bytes later_cm_;  // the ping's echoes after the first
 };
 
 TEST_F(VirtualUltrasonicTest, IdentityRegistersAnswerByStartAddress) {
@@ -66,6 +69,26 @@ TEST_F(VirtualUltrasonicTest, SingleShotPingsOncePerCommand) {
   // Warm reset: back to continuous.
   sensor_.Transact(Bytes{0x02, 0x41, 0x04}, 0, now_);
   EXPECT_EQ(sensor_.command(), kUltrasonicCommandContinuous);
+}
+
+TEST_F(VirtualUltrasonicTest, SingleShotStoresUpToEightEchoesContinuousModeTheFirst) {
+  later_cm_ = {60, 75, 90, 100, 120, 140, 160, 180, 200};  // ten echoes: eight are kept
+  sensor_.Transact(Bytes{0x02, 0x41, 0x01}, 0, now_);
+  EXPECT_EQ(*sensor_.Transact(Bytes{0x02, 0x42}, 8, now_),
+            (Bytes{42, 60, 75, 90, 100, 120, 140, 160}));
+  EXPECT_EQ(*sensor_.Transact(Bytes{0x02, 0x45}, 1, now_), Bytes{90});  // byte 3 alone
+  later_cm_ = {60};
+  sensor_.Transact(Bytes{0x02, 0x41, 0x01}, 0, now_);
+  EXPECT_EQ(*sensor_.Transact(Bytes{0x02, 0x42}, 8, now_),
+            (Bytes{42, 60, 255, 255, 255, 255, 255, 255}));
+  // Continuous mode keeps the first echo of each ping.
+  sensor_.Transact(Bytes{0x02, 0x41, 0x02}, 0, now_);
+  EXPECT_EQ(*sensor_.Transact(Bytes{0x02, 0x42}, 8, now_ + std::chrono::seconds(1)),
+            (Bytes{42, 255, 255, 255, 255, 255, 255, 255}));
+  // No echo at all: 255 everywhere.
+  VirtualUltrasonic silent([] { return Bytes{}; });
+  silent.Transact(Bytes{0x02, 0x41, 0x01}, 0, now_);
+  EXPECT_EQ(*silent.Transact(Bytes{0x02, 0x42}, 8, now_), Bytes(8, 255));
 }
 
 }  // namespace

@@ -68,9 +68,9 @@ class LockedSensor final : public robot::RangeSensor {
  public:
   LockedSensor(robot::RangeSensor& inner, std::recursive_mutex& mutex)
       : inner_(inner), mutex_(mutex) {}
-  Result<std::optional<double>> Ping() override {
+  Result<robot::Echoes> PingEchoes() override {
     std::lock_guard lock(mutex_);
-    return inner_.Ping();
+    return inner_.PingEchoes();
   }
 
  private:
