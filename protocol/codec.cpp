@@ -43,13 +43,18 @@ std::int16_t PoseTheta(double theta_rad) {
   return ddeg == -kHalfTurnDecidegrees ? kHalfTurnDecidegrees : ddeg;
 }
 
+// An echo in whole cm, 1..254 (an echo at 2.535 m or beyond is sent as 254).
+std::uint8_t ToEchoCm(double range_m) {
+  return std::clamp(Saturate<std::uint8_t>(range_m * units::kCentimetresPerMetre),
+                    static_cast<std::uint8_t>(kFailedReadingCm + 1),
+                    static_cast<std::uint8_t>(kNoEchoCm - 1));
+}
+
 // 0 is a failed reading, so a real echo is sent as at least 1 cm.
 std::uint8_t ToRangeCm(const SonarReading& r) {
   if (r.failed) return kFailedReadingCm;
   if (!r.range_m) return kNoEchoCm;
-  return std::clamp(Saturate<std::uint8_t>(*r.range_m * units::kCentimetresPerMetre),
-                    static_cast<std::uint8_t>(kFailedReadingCm + 1),
-                    static_cast<std::uint8_t>(kNoEchoCm - 1));
+  return ToEchoCm(*r.range_m);
 }
 
 class Writer {
@@ -78,14 +83,33 @@ class Writer {
   }
   // bearing 0.1 degree (int16), range cm (uint8, 255 = no echo), odometry pose.
   // + the robot's clock in ms (uint32, wrapping): kReadingRecordSize bytes.
-  void Reading(const SonarReading& r) {
+  void Reading(const SonarReading& r, bool more_echoes) {
     I16(ToDecidegrees(r.bearing_rad));
-    U8(ToRangeCm(r));
+    const std::uint8_t range_cm = ToRangeCm(r);
+    U8(range_cm);
     Pose(r.odom_pose);
     // The clock wraps at 2^32 ms (49.7 days); a time that is not known is sent as 0.
     double ms = std::round(r.robot_time_s * kMsPerSecond);
     if (!std::isfinite(ms) || ms < 0) ms = 0;
     U32(static_cast<std::uint32_t>(std::fmod(ms, kRobotClockWrapMs)));
+    if (more_echoes) MoreEchoes(r, range_cm);
+  }
+  // 2.1: the next echoes in cm, each beyond the one before, then 255s. An echo that is not
+  // beyond the last one sent once both are whole cm (two echoes at 254) is left out.
+  void MoreEchoes(const SonarReading& r, std::uint8_t range_cm) {
+    std::size_t sent = 0;
+    if (range_cm != kFailedReadingCm && range_cm != kNoEchoCm) {
+      std::uint8_t last = range_cm;
+      for (double echo_m : r.more_echoes_m) {
+        if (sent == kMoreEchoesPerRecord) break;
+        const std::uint8_t cm = ToEchoCm(echo_m);
+        if (cm <= last) continue;
+        U8(cm);
+        last = cm;
+        ++sent;
+      }
+    }
+    for (; sent < kMoreEchoesPerRecord; ++sent) U8(kNoEchoCm);
   }
   void U64(std::uint64_t v) {
     U32(static_cast<std::uint32_t>(v & 0xFFFFFFFFu));
@@ -137,7 +161,8 @@ class Reader {
     if (theta <= -kHalfTurnDecidegrees || theta > kHalfTurnDecidegrees) failed_ = true;
     return MakePose(x, y, FromDecidegrees(theta));
   }
-  SonarReading Reading() {
+  // A reading's 2.0 fields, then with `more_echoes` its 2.1 ones.
+  SonarReading Reading(bool more_echoes) {
     SonarReading r;
     r.bearing_rad = FromDecidegrees(I16());
     const std::uint8_t cm = U8();
@@ -148,13 +173,31 @@ class Reader {
     }
     r.odom_pose = Pose();
     r.robot_time_s = U32() / kMsPerSecond;
+    if (more_echoes) MoreEchoes(cm, r);
     return r;
   }
-  // A record of `size` bytes (>= kReadingRecordSize) whose first bytes are a reading; the
-  // rest, fields of a later minor version, is skipped.
+  // README "Messages": each echo beyond the one before (and the range), 255 for none and
+  // none after a 255; a failed or no-echo reading has none. Anything else is invalid.
+  void MoreEchoes(std::uint8_t range_cm, SonarReading& r) {
+    bool ended = range_cm == kFailedReadingCm || range_cm == kNoEchoCm;
+    std::uint8_t last = range_cm;
+    for (std::size_t i = 0; i < kMoreEchoesPerRecord; ++i) {
+      const std::uint8_t cm = U8();
+      if (cm == kNoEchoCm) {
+        ended = true;
+      } else if (ended || cm <= last) {
+        Fail();
+      } else {
+        r.more_echoes_m.push_back(cm / units::kCentimetresPerMetre);
+        last = cm;
+      }
+    }
+  }
+  // A record of `size` bytes: 2.0's 17, or at least 2.1's 21 (a later minor's fields after
+  // them are skipped); in between, 2.1's fields are cut short (invalid).
   SonarReading ReadingRecord(std::size_t size) {
     const std::size_t end = pos_ + size;
-    SonarReading r = Reading();
+    SonarReading r = Reading(size >= kReadingRecordSize);
     Skip(end);
     return r;
   }
@@ -212,11 +255,12 @@ Status CheckEncodable(const Message& message) {
   return Status::Ok();
 }
 
-std::vector<std::uint8_t> Encode(const Message& message) {
+std::vector<std::uint8_t> Encode(const Message& message, std::uint8_t minor) {
   NXTMAP_CHECK(CheckEncodable(message).ok(), "Encode of a message CheckEncodable refuses");
+  const bool more_echoes = minor >= kMoreEchoesMinor;
   Writer w;
   std::visit(
-      [&w](const auto& m) {
+      [&w, more_echoes](const auto& m) {
         using T = std::decay_t<decltype(m)>;
         if constexpr (std::is_same_v<T, Hello>) {
           w.U8(m.major);
@@ -270,11 +314,11 @@ std::vector<std::uint8_t> Encode(const Message& message) {
           w.U8(static_cast<std::uint8_t>(m.first_index));
           w.U8(static_cast<std::uint8_t>(m.total));
           w.U8(static_cast<std::uint8_t>(m.readings.size()));
-          w.U8(static_cast<std::uint8_t>(kReadingRecordSize));
-          for (const SonarReading& r : m.readings) w.Reading(r);
+          w.U8(static_cast<std::uint8_t>(more_echoes ? kReadingRecordSize : kReadingRecordSizeV20));
+          for (const SonarReading& r : m.readings) w.Reading(r, more_echoes);
         } else if constexpr (std::is_same_v<T, Reading>) {
           w.U16(m.command);
-          w.Reading(m.reading);
+          w.Reading(m.reading, more_echoes);
         } else if constexpr (std::is_same_v<T, BatteryReport>) {
           w.U16(Saturate<std::uint16_t>(m.millivolts));
         } else if constexpr (std::is_same_v<T, GetPose> || std::is_same_v<T, ReadingRequest> ||
@@ -425,7 +469,10 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
       m.total = r.U8();
       const std::size_t n = r.U8();
       const std::size_t record = r.U8();
-      if (!SweepShapeValid(m.first_index, m.total, n) || record < kReadingRecordSize) r.Fail();
+      if (!SweepShapeValid(m.first_index, m.total, n) ||
+          (record != kReadingRecordSizeV20 && record < kReadingRecordSize)) {
+        r.Fail();
+      }
       for (std::size_t i = 0; i < n && i < kMaxReadingsPerFrame && r.Done(); ++i) {
         m.readings.push_back(r.ReadingRecord(record));
       }
@@ -438,7 +485,8 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
     case MessageType::kReading: {
       Reading m;
       m.command = r.U16();
-      m.reading = r.Reading();
+      // 2.0's READING ends after the record's 2.0 fields; a longer one carries 2.1's.
+      m.reading = r.Reading(payload.size() > 2 + kReadingRecordSizeV20);
       message = m;
       break;
     }

@@ -13,10 +13,15 @@
 
 namespace nxtmap::protocol {
 
-// A reading on the wire: bearing, range, pose and the robot's clock (README "Messages").
-inline constexpr std::size_t kReadingRecordSize = 17;
-// Readings per SweepReadings frame: 6 + 2 x 17 = 40 payload bytes <= 48, leaving a later
-// minor version room to lengthen the record.
+// A reading on the wire (README "Messages"): 2.0's fields (bearing, range, pose and the
+// robot's clock, 17 bytes), then 2.1's: the ping's next kMoreEchoesPerRecord echoes in cm.
+inline constexpr std::size_t kReadingRecordSizeV20 = 17;
+inline constexpr std::size_t kMoreEchoesPerRecord = 4;
+inline constexpr std::size_t kReadingRecordSize = kReadingRecordSizeV20 + kMoreEchoesPerRecord;
+// The first minor whose records carry more echoes.
+inline constexpr std::uint8_t kMoreEchoesMinor = 1;
+// Readings per SweepReadings frame: 6 + 2 x 21 = 48 payload bytes, the limit: the record
+// cannot grow again while a frame carries two.
 inline constexpr std::size_t kMaxReadingsPerFrame = 2;
 inline constexpr std::uint8_t kNoEchoCm = 255;
 // A reading whose every ping failed.
@@ -27,9 +32,12 @@ inline constexpr std::uint8_t kFailedReadingCm = 0;
 // distances and angles are saturated, names and texts truncated: those are not errors.)
 Status CheckEncodable(const Message& message);
 
-// The payload bytes of `message` (at most kMaxPayloadSize). CheckEncodable(message) must
-// hold (checked).
-std::vector<std::uint8_t> Encode(const Message& message);
+// The payload bytes of `message` (at most kMaxPayloadSize) in the layout of minor version
+// `minor` of this major (README "Growth": a sender sends what both minors know, the lower
+// of the two): below kMoreEchoesMinor, readings go without their later echoes. A reading
+// carries at most kMoreEchoesPerRecord later echoes, those that stay strictly ascending once
+// in whole cm; the rest are left out. CheckEncodable(message) must hold (checked).
+std::vector<std::uint8_t> Encode(const Message& message, std::uint8_t minor = kProtocolMinor);
 
 // The payload of `message` in major version 1's layout, for the three types whose first
 // fields every major version keeps (README "Version refusal"): HELLO (major, minor, name),

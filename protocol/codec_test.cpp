@@ -59,14 +59,19 @@ TEST(CodecTest, OffGridValuesRoundTripWithinWireResolution) {
   }
 }
 
-// README "Messages": a reading record is bearing, range, pose and the robot's clock; in a
-// READING they follow the command number.
-TEST(CodecTest, AReadingIs17BytesAfterTheCommandNumber) {
-  const SonarReading r = testing::WireReading(-150, 123, WirePose(1, -2, 3), 0x01020304);
+// README "Messages": a reading record is bearing, range, pose, the robot's clock and (2.1)
+// the next four echoes; in a READING they follow the command number.
+TEST(CodecTest, AReadingIs21BytesAfterTheCommandNumber) {
+  SonarReading r = testing::WireReading(-150, 123, WirePose(1, -2, 3), 0x01020304);
+  r.more_echoes_m = {1.5};
   const std::vector<std::uint8_t> payload = Encode(Reading{r, 0xBEEF});
   ASSERT_EQ(payload.size(), 2 + kReadingRecordSize);
   EXPECT_EQ(payload, (std::vector<std::uint8_t>{0xEF, 0xBE, 0x6A, 0xFF, 123, 1, 0, 0, 0, 0xFE,
-                                                0xFF, 0xFF, 0xFF, 3, 0, 4, 3, 2, 1}));
+                                                0xFF, 0xFF, 0xFF, 3, 0, 4, 3, 2, 1,
+                                                150, 0xFF, 0xFF, 0xFF}));
+  // To a 2.0 peer: 2.0's 17 bytes.
+  const std::vector<std::uint8_t> v20 = Encode(Reading{r, 0xBEEF}, 0);
+  EXPECT_EQ(v20, std::vector<std::uint8_t>(payload.begin(), payload.begin() + 2 + kReadingRecordSizeV20));
 }
 
 TEST(CodecTest, TheRobotClockWrapsAt2To32Ms) {

@@ -255,10 +255,12 @@ struct Connection::Impl {
     return WriteFrame(header, PayloadFor(header, message));
   }
 
-  // A refusal to a version-1 peer in the layout it can read (codec.h EncodeV1).
-  static std::vector<std::uint8_t> PayloadFor(const FrameHeader& header, const Message& message) {
-    return header.version == 1 ? EncodeV1(message) : Encode(message);
+  // A refusal to a version-1 peer in the layout it can read (codec.h EncodeV1); else the
+  // layout of the minor both sides know.
+  std::vector<std::uint8_t> PayloadFor(const FrameHeader& header, const Message& message) const {
+    return header.version == 1 ? EncodeV1(message) : Encode(message, encode_minor);
   }
+  std::uint8_t encode_minor = kProtocolMinor;
 
   Result<std::optional<Message>> Receive(Duration timeout) {
     const TimePoint deadline = clock.Now() + timeout;
@@ -358,5 +360,10 @@ void Connection::SetStatusHandler(std::function<void(const Message&)> handler) {
 }
 
 TimePoint Connection::now() const { return impl_->clock.Now(); }
+
+void Connection::set_peer_minor(std::uint8_t minor) {
+  impl_->encode_minor = std::min(minor, kProtocolMinor);
+}
+std::uint8_t Connection::encode_minor() const { return impl_->encode_minor; }
 
 }  // namespace nxtmap::protocol

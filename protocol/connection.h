@@ -124,6 +124,11 @@ class Connection {
   using FrameTap = std::function<void(FrameDirection, TimePoint, std::span<const std::uint8_t>)>;
   void SetFrameTap(FrameTap tap);
 
+  // The minor version frames are encoded for (codec.h Encode): this side's until the
+  // handshake sets the lower of the two sides' (README "Growth").
+  void set_peer_minor(std::uint8_t minor);
+  std::uint8_t encode_minor() const;
+
   // The connection's clock's time (for callers that keep deadlines across calls).
   TimePoint now() const;
 

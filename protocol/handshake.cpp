@@ -48,6 +48,7 @@ Result<HelloAck> Handshake(Connection& connection, const Hello& hello, Duration 
     return RefusedError(MessageType::kHello, *e);
   }
   const auto& ack = std::get<HelloAck>(*got);
+  connection.set_peer_minor(ack.minor);
   if (ack.major != hello.major) {
     return MakeError(ErrorCode::kProtocol, "robot '" + ack.name + "' speaks protocol version " +
                                                Version(ack.major, ack.minor) +
@@ -81,6 +82,7 @@ Result<Hello> AcceptHandshake(Connection& connection, const HelloAnswer& answer,
       if (!sent.ok()) message += " (the refusal was not acknowledged: " + sent.error().message + ")";
       return MakeError(ErrorCode::kProtocol, message);
     }
+    connection.set_peer_minor(hello->minor);
     const Message reply = answer(*hello);
     if (Status s = connection.SendReliable(reply); !s.ok()) return s.error();
     if (const auto* e = std::get_if<ErrorMessage>(&reply)) {

@@ -73,12 +73,12 @@ TEST_P(VersionRefusalTest, IsRefusedOnBothSidesInThePeersFraming) {
   EXPECT_EQ(versions_seen, std::set<int>{major});
   EXPECT_EQ(refusal->kind, ErrorKind::kVersionMismatch);
   const std::string theirs = std::to_string(major) + ".3";
-  EXPECT_NE(refusal->text.find("2.0"), std::string::npos) << refusal->text;
+  EXPECT_NE(refusal->text.find("2.1"), std::string::npos) << refusal->text;
   EXPECT_NE(refusal->text.find(theirs), std::string::npos) << refusal->text;
   ASSERT_FALSE(robot_result.ok());
   EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
   EXPECT_NE(robot_result.error().message.find(theirs), std::string::npos);
-  EXPECT_NE(robot_result.error().message.find("2.0"), std::string::npos);
+  EXPECT_NE(robot_result.error().message.find("2.1"), std::string::npos);
   EXPECT_EQ(robot_result.error().message.find("not acknowledged"), std::string::npos)
       << robot_result.error().message;
 }
@@ -101,8 +101,43 @@ TEST(ConnectionTest, ServerNamesBothVersionsWhenRefused) {
   robot_thread.join();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(r.error().message.find("2.0"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("2.1"), std::string::npos) << r.error().message;
   EXPECT_NE(r.error().message.find("3.1"), std::string::npos) << r.error().message;
+}
+
+// README "Growth": each side encodes for the lower of the two minors once the handshake is
+// done: a 2.0 server gets 2.0's 17-byte reading records from a 2.1 robot.
+TEST(ConnectionTest, EachSideEncodesForTheLowerMinor) {
+  auto [a, b] = MakeMemoryStreamPair("pipe");
+  SteadyClock clock;
+  Connection server(*a, clock, FastOptions());
+  Connection robot(*b, clock, FastOptions());
+  EXPECT_EQ(robot.encode_minor(), kProtocolMinor);  // before the handshake: its own
+  Result<Hello> robot_result = MakeError(ErrorCode::kInternal, "not run");
+  std::thread robot_thread([&] { robot_result = AcceptHandshake(robot, HelloAck{}, std::chrono::seconds(5)); });
+  Hello old;
+  old.minor = 0;  // a 2.0 server
+  Result<HelloAck> r = Handshake(server, old, std::chrono::seconds(5));
+  robot_thread.join();
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  ASSERT_TRUE(robot_result.ok());
+  EXPECT_EQ(robot.encode_minor(), 0);
+  EXPECT_EQ(server.encode_minor(), kProtocolMinor);  // the robot's 2.1, capped at its own
+  SonarReading reading;
+  reading.range_m = 0.5;
+  reading.more_echoes_m = {0.9};
+  ASSERT_TRUE(robot.SendBestEffort(SweepReadings{0, 1, {reading}, 4}).ok());
+  std::optional<SweepReadings> sweep;
+  for (int i = 0; i < 10 && !sweep; ++i) {  // heartbeats are delivered too
+    Result<std::optional<Message>> got = server.Receive(std::chrono::seconds(5));
+    ASSERT_TRUE(got.ok() && got->has_value());
+    if (const auto* s = std::get_if<SweepReadings>(&**got)) sweep = *s;
+  }
+  ASSERT_TRUE(sweep.has_value());
+  ASSERT_EQ(sweep->readings.size(), 1u);
+  EXPECT_TRUE(sweep->readings[0].more_echoes_m.empty());  // 2.0's record carries none
+  robot.set_peer_minor(9);  // a later minor: capped at this side's
+  EXPECT_EQ(robot.encode_minor(), kProtocolMinor);
 }
 
 }  // namespace

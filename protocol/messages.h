@@ -24,7 +24,8 @@
 namespace nxtmap::protocol {
 
 inline constexpr std::uint8_t kProtocolMajor = 2;
-inline constexpr std::uint8_t kProtocolMinor = 0;
+// 2.1: a reading record carries the ping's next echoes (README "What 2.1 adds").
+inline constexpr std::uint8_t kProtocolMinor = 1;
 inline constexpr std::size_t kMaxNameLength = 16;        // bytes of a robot/server name
 inline constexpr std::size_t kMaxErrorTextLength = 40;   // bytes of an Error's text
 

@@ -140,11 +140,13 @@ TEST(SpecVectorsTest, ReadmeStatesThePinnedConstants) {
   EXPECT_EQ(kCrc16Check, 0x29B1);
   EXPECT_NE(readme.find("**60 bytes**"), std::string::npos);
   EXPECT_EQ(kMaxEncodedFrameSize, 60u);
-  EXPECT_NE(readme.find("**17 bytes**"), std::string::npos);
-  EXPECT_EQ(kReadingRecordSize, 17u);
-  EXPECT_NE(readme.find("# The nxtmap link protocol, version 2.0"), std::string::npos);
+  EXPECT_NE(readme.find("**21 bytes** (2.0's were 17"), std::string::npos);
+  EXPECT_EQ(kReadingRecordSize, 21u);
+  EXPECT_EQ(kReadingRecordSizeV20, 17u);
+  EXPECT_NE(readme.find("# The nxtmap link protocol, version 2.1"), std::string::npos);
+  EXPECT_NE(readme.find("schema nxtmap 2.1\n"), std::string::npos);
   EXPECT_EQ(kProtocolMajor, 2);
-  EXPECT_EQ(kProtocolMinor, 0);
+  EXPECT_EQ(kProtocolMinor, 1);
 }
 
 }  // namespace

@@ -65,6 +65,7 @@ inline std::vector<Message> SampleMessages() {
   sweep.total = 23;
   sweep.readings = {WireReading(0, 87, WirePose(1000, -250, 900), 61234),
                     WireReading(0, std::nullopt, WirePose(1000, -250, 1050), 62015)};
+  sweep.readings[0].more_echoes_m = {Cm(142), Cm(201)};  // 2.1: two more echoes
 
   return {
       hello,
@@ -87,7 +88,7 @@ inline std::vector<Message> SampleMessages() {
 }
 
 // The version refusal of the README (section "Version refusal"): a 1.1 server's HELLO, the
-// 2.0 robot's ACK of it and its ERROR, all in version-1 framing with version-1 payloads
+// 2.1 robot's ACK of it and its ERROR, all in version-1 framing with version-1 payloads
 // (codec.h EncodeV1). As Decode gives them back.
 inline Hello SampleV1Hello() {
   Hello hello{1, 1, "nxtmap"};
@@ -95,7 +96,7 @@ inline Hello SampleV1Hello() {
   return hello;
 }
 inline ErrorMessage SampleV1Refusal() {
-  return {ErrorKind::kVersionMismatch, "robot speaks 2.0, server sent 1.1", 0};
+  return {ErrorKind::kVersionMismatch, "robot speaks 2.1, server sent 1.1", 0};
 }
 
 }  // namespace nxtmap::protocol::testing

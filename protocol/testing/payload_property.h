@@ -2,9 +2,10 @@
 // The property the stress test and both fuzz targets check of a payload that decodes
 // (protocol/README.md section 8.4, "Growth"; test use only): the message re-encodes to the
 // payload's known fields, that is to its first bytes (or, for version 1's HELLO and ERROR,
-// to the whole payload in version 1's layout), unless a SWEEP_READINGS carries records
-// longer than 2.0's (the re-encoding then has 17-byte records); and the re-encoding decodes
-// to the same message.
+// to the whole payload in version 1's layout; for a SWEEP_READINGS of 17-byte records or a
+// READING of 19 bytes, 2.0's layouts, to minor 0's encoding), unless a SWEEP_READINGS
+// carries records longer than 2.1's (the re-encoding then has 21-byte records); and the
+// re-encoding decodes to the same message.
 
 #include <algorithm>
 #include <cstdint>
@@ -20,6 +21,10 @@ inline bool DecodedPayloadReencodes(MessageType type, std::span<const std::uint8
   Result<Message> message = Decode(type, payload);
   if (!message.ok()) return true;
   std::vector<std::uint8_t> encoded = Encode(*message);
+  const bool v20_sweep = type == MessageType::kSweepReadings && payload.size() >= 6 &&
+                         payload[5] == kReadingRecordSizeV20;
+  const bool v20_reading = type == MessageType::kReading && payload.size() == 2 + kReadingRecordSizeV20;
+  if (v20_sweep || v20_reading) encoded = Encode(*message, 0);
   if (encoded.size() > payload.size()) {
     // Only version 1's HELLO and ERROR decode from fewer bytes than 2.0 writes.
     if (type != MessageType::kHello && type != MessageType::kError) return false;
@@ -27,7 +32,7 @@ inline bool DecodedPayloadReencodes(MessageType type, std::span<const std::uint8
     if (encoded.size() != payload.size()) return false;
   }
   const bool longer_records = type == MessageType::kSweepReadings && payload.size() >= 6 &&
-                              payload[5] != kReadingRecordSize;
+                              payload[5] > kReadingRecordSize;
   if (!longer_records && !std::equal(encoded.begin(), encoded.end(), payload.begin())) {
     return false;
   }

@@ -106,7 +106,13 @@ class RobotOverTcpTest : public ::testing::Test {
   std::thread host_thread_;
 };
 
-TEST_F(RobotOverTcpTest, AWholeSweepHasTheBearingsAndPosesOfATurnInPlace) {
+// The seed's 0.5 m sensor: the sweep below counts on its range.
+class SeedSensorRobotOverTcpTest : public RobotOverTcpTest {
+ protected:
+  void Configure(DriverOptions& driver) override { driver.sim.sonar = sim::SeedSonarOptions(); }
+};
+
+TEST_F(SeedSensorRobotOverTcpTest, AWholeSweepHasTheBearingsAndPosesOfATurnInPlace) {
   std::unique_ptr<ByteStream> stream = Connect();
   ASSERT_TRUE(stream);
   protocol::Connection server(*stream, server_clock_);
@@ -136,6 +142,41 @@ TEST_F(RobotOverTcpTest, AWholeSweepHasTheBearingsAndPosesOfATurnInPlace) {
   // the can answer in some directions.
   EXPECT_GT(echoes, 0);
   EXPECT_LT(echoes, 23);
+}
+
+// The default NXT sensor: the walls 0.8 m away answer, and over a 2.1 link the readings
+// carry the later echoes of their ping, ascending; over a 2.0 link they carry none.
+// Returns the later echoes of one sweep; checks their order.
+int LaterEchoesOfASweep(ByteStream& stream, Clock& clock, std::uint8_t minor) {
+  protocol::Connection server(stream, clock);
+  EXPECT_TRUE(protocol::Handshake(server, {2, minor, "test"}, kTimeout).ok());
+  Result<std::vector<SonarReading>> sweep = protocol::RequestSweep(server, {}, kTimeout);
+  EXPECT_TRUE(sweep.ok()) << sweep.error().ToString();
+  if (!sweep.ok()) return -1;
+  int echoes = 0, more = 0;
+  for (const SonarReading& r : *sweep) {
+    echoes += r.range_m ? 1 : 0;
+    more += static_cast<int>(r.more_echoes_m.size());
+    double last = r.range_m.value_or(0.0);
+    for (double e : r.more_echoes_m) {
+      EXPECT_GT(e, last);
+      last = e;
+    }
+  }
+  EXPECT_GE(echoes, 20);  // walls 0.8-1.13 m away
+  return more;
+}
+
+TEST_F(RobotOverTcpTest, ASweepCarriesTheLaterEchoesToA21Server) {
+  std::unique_ptr<ByteStream> stream = Connect();
+  ASSERT_TRUE(stream);
+  EXPECT_GT(LaterEchoesOfASweep(*stream, server_clock_, 1), 0);
+}
+
+TEST_F(RobotOverTcpTest, ASweepToA20ServerCarriesNoLaterEchoes) {
+  std::unique_ptr<ByteStream> stream = Connect();
+  ASSERT_TRUE(stream);
+  EXPECT_EQ(LaterEchoesOfASweep(*stream, server_clock_, 0), 0);
 }
 
 TEST_F(RobotOverTcpTest, AMoveTowardAWallIsBlockedShortOfIt) {

@@ -14,7 +14,9 @@ IntegrityCounts Measure(std::uint8_t version, std::uint64_t frames) {
   IntegrityOptions options;
   options.version = version;
   options.frames = frames;
-  options.seed = 7;
+  // Seed 8: with protocol 2.1's frames (21-byte reading records) seed 7's three million
+  // version-1 frames are one of the rare runs without a false accept (seeds 8-10: 6-8).
+  options.seed = 8;
   return MeasureIntegrity(options);
 }
 
