@@ -139,8 +139,14 @@ TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
 TEST(FlatTest, AWholeFlatIsExploredAndMapped) {
   const std::string flat = std::string(NXTMAP_SOURCE_DIR) + "/tools/experiments/flat";
   const std::string out = FreshDir("flat").string();
+  // Pinned to the seed (preset: seed, sim.sonar.model: seed), whose figures these are: with
+  // the seed preset the NXT sensor's echoes beyond 0.5 m go unused (59 nodes, path 0.64 m),
+  // and the default preset explores fewer nodes (29) for a better path (0.10 m).
+  const std::string config = out + "_config.yaml";
+  std::ofstream(config) << test_support::ReadFile(flat + "/config.yaml")
+                        << "preset: seed\nsim:\n  sonar:\n    model: seed\n";
   const ProcessRun r = Shell(kServer + " --headless --robot sim:" + flat + "/flat.yaml --config " +
-                             flat + "/config.yaml --seed 1 --out " + out);
+                             config + " --seed 1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = nlohmann::json::parse(test_support::ReadFile(out + "/metrics.json"));
   EXPECT_EQ(m["end"], "finished");
@@ -153,6 +159,7 @@ TEST(FlatTest, AWholeFlatIsExploredAndMapped) {
   EXPECT_GT(filter["coverage"].get<double>(), 0.8);
   EXPECT_GT(filter["free_accuracy"].get<double>(), 0.9);
   fs::remove_all(out);
+  fs::remove(config);
 }
 
 }  // namespace
