@@ -40,8 +40,10 @@ TEST_F(NxtUltrasonicTest, WallAtAKnownDistanceIsMeasured) {
 }
 
 TEST_F(NxtUltrasonicTest, NothingInRangeIs255AndNoEcho) {
-  // 0.8 m to every wall: beyond the 0.5 m reliable range.
-  StartBrick(testing::EmptyArena("0.8, 0.8, 0.0"));
+  // 0.8 m to every wall: beyond the seed sensor's 0.5 m reliable range.
+  VirtualBrickOptions seed_sensor;
+  seed_sensor.sonar = sim::SeedSonarOptions();
+  StartBrick(testing::EmptyArena("0.8, 0.8, 0.0"), {}, seed_sensor);
   auto sensor = MakeSensor();
   ASSERT_NE(sensor, nullptr);
   auto cm = sensor->ReadCentimetres();
