@@ -20,7 +20,7 @@ TEST(BeamModelTest, FreeSpaceEndsBeforeTheSurfaceBandAndInsideTheCone) {
   const BeamModelOptions o;
   const std::optional<double> r = 1.0;
   const double end = FreeEnd(r, o);
-  EXPECT_NEAR(end, 1.0 - 2.0 * (0.017 + 0.01), 1e-12);
+  EXPECT_NEAR(end, 1.0 - o.band_sigmas * (0.017 + 0.01), 1e-12);
   EXPECT_DOUBLE_EQ(FreeLogOdds(0.5, 0.0, r, o), o.free_log_odds);
   EXPECT_EQ(FreeLogOdds(end + 0.001, 0.0, r, o), 0.0);
   EXPECT_EQ(FreeLogOdds(0.5, o.half_angle_rad + 0.01, r, o), 0.0);
@@ -41,9 +41,11 @@ TEST(BeamModelTest, NoEchoIsWeakerFreeSpaceThatFadesPastTheReliableRange) {
 TEST(BeamModelTest, ArcProfilePeaksAtTheRangeAndWidensWithIt) {
   const BeamModelOptions o;
   EXPECT_DOUBLE_EQ(ArcProfile(1.0, 1.0, o), 1.0);
-  EXPECT_EQ(ArcProfile(1.0 + 2.01 * RangeSigma(1.0, o), 1.0, o), 0.0);
+  EXPECT_EQ(ArcProfile(1.0 + 1.01 * o.band_sigmas * RangeSigma(1.0, o), 1.0, o), 0.0);
   EXPECT_GT(RangeSigma(2.0, o), RangeSigma(0.5, o));
-  EXPECT_GT(ArcProfile(2.04, 2.0, o), ArcProfile(0.54, 0.5, o));
+  // 2 cm off the range is inside the band at 2 m, outside it at 0.5 m.
+  EXPECT_GT(ArcProfile(2.02, 2.0, o), 0.0);
+  EXPECT_EQ(ArcProfile(0.52, 0.5, o), 0.0);
 }
 
 }  // namespace

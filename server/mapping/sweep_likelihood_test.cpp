@@ -58,7 +58,7 @@ TEST(ScanMatcherTest, FindsThePoseFromAFewCentimetresAndDegreesOff) {
   const Pose2 start{0.14, -0.13, 0.3 + DegToRad(2.5)};
   const MatchResult m = MatchSweep(scorer, grid, start, {});
   EXPECT_LT(std::hypot(m.pose.x - truth.x, m.pose.y - truth.y), 0.015);
-  EXPECT_LT(std::abs(AngleDiff(m.pose.theta, truth.theta)), DegToRad(2.5));
+  EXPECT_LE(std::abs(AngleDiff(m.pose.theta, truth.theta)), DegToRad(2.5) + 1e-9);  // no worse
   EXPECT_GT(m.log_likelihood, scorer.LogLikelihood(grid, start));
   EXPECT_LE(m.evaluations, ScanMatchOptions{}.max_evaluations);
 

@@ -1,4 +1,7 @@
-# nxtmap session configuration: every key with its default (the seed's evaluation, seed 5).
+# nxtmap session configuration: every key with its default, the `default` preset
+# (server/session/presets.h). `preset: seed` starts instead from the seed report's algorithms
+# exactly as it describes them (its 0.5 m cone model, map weighting, threshold resampling,
+# synchronising to the best map); every key given below then applies on top of the preset.
 # Units are in the key names; angles are in degrees here and radians inside the program.
 # An absent key keeps its default; an unknown key or a bad value is refused with a message
 # naming the key. Loaded by server/session/options_yaml.h; docs/algorithms.md names the models.
@@ -7,6 +10,8 @@
 # refused with the key, the value and the range. The memory the map set needs (maps x the
 # grid's tiles within the sonar's reach) is checked against nxtmap-server's
 # app.memory_limit_mb (4096 by default: server/app/README.md).
+
+preset: default            # default or seed
 
 mapping:
   maps: 100                # map set size (seed 3.1: 50 to 100 maps); > 0, within app.memory_limit_mb
@@ -17,18 +22,52 @@ mapping:
     height_m: 1.6          # and 25000000 cells in all (100 m x 100 m at 2 cm)
   motion_noise:            # seed Algorithm 2: standard deviation per unit of motion
     a_rad_per_rad: 0.0185  # A: rotation error per radian turned (~5 deg on 90 deg, 3 sigma)
-    b_rad_per_m: 0.005     # B: heading error per metre driven
+    b_rad_per_m: 0.0175    # B: heading error per metre driven (seed: 0.005; the simulated NXT's
+                           # measured drift is about 1 degree a metre)
     c_m_per_m: 0.015       # C: distance error per metre driven
     d_m_per_rad: 0.002     # D: distance error per radian turned
-  sonar:                   # seed 3.2, the NXT ultrasonic sensor
+  model: beam              # beam (docs/sensor_model.md "The beam model") or seed_cone (seed Algorithm 4)
+  sweep_turn_noise: 1      # the sweep's turns err as any turn: heading noise of this x A per radian
+                           # turned, before the next motion (seed: 0, the turning taken as exact)
+  beam:                    # model beam: the NXT ultrasonic sensor to its 2.54 m
+    max_range_m: 2.54      # the sensor's 255 cm is "nothing"; at or beyond it: no echo
+    reliable_range_m: 1.6  # walls answer reliably to here; evidence fades beyond. The robot's
+                           # HELLO sets it (and half_angle_deg) unless this file does
+    half_angle_deg: 15     # half the cone
+    min_range_m: 0.07      # nearer readings say nothing (the sensor's ring-down)
+    range_scale: 0.976     # calibration: reading = range_scale x true + range_offset_m
+    range_offset_m: 0.019
+    sigma_m: 0.017         # range sigma at r: sigma_m + sigma_per_m x r
+    sigma_per_m: 0.01
+    band_sigmas: 0.8       # the surface band: within this many sigma of the echo
+    arc_sharpness: 2       # an arc cell's share of the echo: (q / q_best)^arc_sharpness
+    arc_edge_weight: 1     # the echo's prior at the cone's edge (1 on the axis)
+    free_damping: 0        # free evidence x (1 - free_damping x P(occ)) in cells held occupied
+    free_log_odds: -0.85   # one reading's free-space evidence near the axis
+    occupied_log_odds: 1.65  # one echo's surface evidence, on the likeliest arc cell
+    no_echo_free_fraction: 0.4  # a no-echo reading's free evidence, as a fraction
+    later_echo_fraction: 0.5    # a later echo's surface evidence, as a fraction
+  likelihood:              # model beam: the sweep's likelihood (docs/sensor_model.md)
+    arc_floor: 0.05        # a false echo's chance: an arc on free cells is unlikely, not impossible
+    free_floor: 0.1        # a missed surface's chance
+    temper: 1              # the weights use likelihood^temper
+  scan_match:              # model beam: each map's pose moved to its sweep's likeliest nearby pose
+    enabled: true
+    step_m: 0.02           # first steps; halved when no step improves
+    step_deg: 1.5
+    halvings: 3
+    max_evaluations: 40    # likelihoods per map and sweep
+    max_shift_m: 0.08      # the search stays this close to the motion model's sample
+    max_turn_deg: 6
+  sonar:                   # model seed_cone: seed 3.2, the NXT ultrasonic sensor
     range_m: 0.5           # R: reliable range; echoes at or beyond it count as no echo
     half_angle_deg: 20     # beta: half the cone angle
     error_m: 0.05          # e: error margin (+/-): the surface band around the range
     p_max: 0.98            # clamp of eq. 3.3 (< 1 keeps the log-odds finite)
-  weighting:               # seed Algorithm 3
+  weighting:               # model seed_cone: seed Algorithm 3
     sigma_m: 0.05          # sigma of g(d) = exp(-d^2 / (2 sigma^2))
   resampling:
-    method: seed_threshold # seed_threshold (seed Algorithm 5) or systematic (low variance)
+    method: systematic     # systematic (low variance, on N_eff) or seed_threshold (seed Algorithm 5)
     threshold: 0.7         # seed_threshold: maps weighing more than this survive
     min_effective_fraction: 0.5  # systematic: resample when N_eff < this * maps
 
@@ -47,5 +86,5 @@ session:                   # seed Figure 4.2
     count: 23              # 1 to 255, what a SWEEP_REQUEST carries
     step_deg: 15           # (0, 360]
   max_back_off_attempts: 3 # moves back to the previous node after a blocked move; 1 to 100
-  synchronise_to: best     # pose the robot is set to after a sweep: best (seed) or weighted_mean
+  synchronise_to: weighted_mean  # pose the robot is set to after a sweep: weighted_mean or best (seed)
   start_heading_deg: 0     # the robot's heading at the start node in the map frame (sim: the world's)

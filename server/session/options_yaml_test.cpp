@@ -1,4 +1,5 @@
 #include "server/session/options_yaml.h"
+#include "server/session/presets.h"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,12 @@ std::string LoadError(const std::string& text) {
 
 // Every field, exactly.
 void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
+  EXPECT_EQ(a.preset, b.preset);
+  EXPECT_EQ(a.mapping.sonar_model, b.mapping.sonar_model);
+  EXPECT_EQ(a.mapping.beam, b.mapping.beam);
+  EXPECT_EQ(a.mapping.likelihood, b.mapping.likelihood);
+  EXPECT_EQ(a.mapping.scan_match, b.mapping.scan_match);
+  EXPECT_EQ(a.mapping.sweep_turn_noise, b.mapping.sweep_turn_noise);
   EXPECT_EQ(a.mapping.map_count, b.mapping.map_count);
   EXPECT_EQ(a.mapping.thread_count, b.mapping.thread_count);
   EXPECT_EQ(a.mapping.grid.resolution_m, b.mapping.grid.resolution_m);
@@ -50,16 +57,47 @@ void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
 }
 
 TEST(OptionsYamlTest, EmptyDocumentGivesDefaults) {
-  ExpectSame(Load(""), SessionOptions{});
-  ExpectSame(Load("mapping: {}\nexplore:\nsession: {}\n"), SessionOptions{});
+  const SessionOptions preset = PresetOptions(Preset::kDefault);
+  ExpectSame(Load(""), preset);
+  ExpectSame(Load("mapping: {}\nexplore:\nsession: {}\n"), preset);
+  EXPECT_EQ(Load("").preset, Preset::kDefault);
+  EXPECT_EQ(Load("").mapping.sonar_model, SonarModelKind::kBeam);
+}
+
+TEST(OptionsYamlTest, TheSeedPresetIsTheSeedsAlgorithmsAndKeysApplyOnTop) {
+  const SessionOptions seed = Load("preset: seed\n");
+  ExpectSame(seed, SessionOptions{});
+  EXPECT_EQ(seed.preset, Preset::kSeed);
+  EXPECT_EQ(seed.mapping.sonar_model, SonarModelKind::kSeedCone);
+  EXPECT_EQ(seed.mapping.sweep_turn_noise, 0.0);
+  const SessionOptions tuned = Load("preset: seed\nmapping:\n  model: beam\n  beam: {band_sigmas: 1.5}\n");
+  EXPECT_EQ(tuned.mapping.sonar_model, SonarModelKind::kBeam);
+  EXPECT_EQ(tuned.mapping.beam.band_sigmas, 1.5);
+  EXPECT_EQ(tuned.synchronise_to, SynchroniseTo::kBestMap);  // still the seed's
+  // Written and read back: the same options, the preset named.
+  const SessionOptions again = Load(SessionOptionsToYaml(tuned));
+  ExpectSame(again, tuned);
+  EXPECT_EQ(again.preset, Preset::kSeed);
+  EXPECT_EQ(again.mapping.beam, tuned.mapping.beam);
+  EXPECT_EQ(again.mapping.likelihood, tuned.mapping.likelihood);
+  EXPECT_EQ(again.mapping.scan_match, tuned.mapping.scan_match);
+}
+
+TEST(OptionsYamlTest, BadPresetAndBeamValuesNameTheKey) {
+  EXPECT_NE(LoadError("preset: fancy\n").find("preset: must be seed or default, got 'fancy'"), std::string::npos);
+  EXPECT_NE(LoadError("mapping: {model: sonar}\n").find("mapping.model: must be seed_cone or beam"), std::string::npos);
+  EXPECT_NE(LoadError("mapping: {beam: {reliable_range_m: 3}}\n").find("mapping.beam.reliable_range_m: must not exceed max_range_m"), std::string::npos);
+  EXPECT_NE(LoadError("mapping: {likelihood: {temper: -1}}\n").find("mapping.likelihood.temper"), std::string::npos);
+  EXPECT_NE(LoadError("mapping: {scan_match: {enabled: maybe}}\n").find("mapping.scan_match.enabled"), std::string::npos);
 }
 
 TEST(OptionsYamlTest, DefaultConfigFileGivesTheDefaults) {
   const std::string path = std::string(NXTMAP_SESSION_SOURCE_DIR) + "/default_config.yaml";
   const YAML::Node root = LoadYamlFile(path);
-  ExpectSame(LoadSessionOptions(root, path), SessionOptions{});
+  ExpectSame(LoadSessionOptions(root, path), PresetOptions(Preset::kDefault));
+  EXPECT_EQ(LoadSessionOptions(root, path).mapping.beam, BeamModelOptions{});
   // And it names every key the writer writes: the same key set, recursively.
-  const YAML::Node written = ParseYamlText(SessionOptionsToYaml(SessionOptions{}), "written");
+  const YAML::Node written = ParseYamlText(SessionOptionsToYaml(PresetOptions(Preset::kDefault)), "written");
   std::function<void(const YAML::Node&, const YAML::Node&, const std::string&)> same_keys =
       [&](const YAML::Node& a, const YAML::Node& b, const std::string& path) {
         if (!a.IsMap()) return;

@@ -3,7 +3,7 @@
 if(BUILD_TESTING)
   nxtmap_add_test(NAME e2e_test
     SOURCES e2e_small_session_test.cpp e2e_session_test.cpp e2e_bad_input_test.cpp
-            e2e_outputs_test.cpp
+            e2e_outputs_test.cpp e2e_seed_preset_test.cpp
     LIBS nxtmap_sim nlohmann_json::nlohmann_json yaml-cpp
     LABELS e2e
     TIMEOUT 120)

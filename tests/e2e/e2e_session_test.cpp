@@ -94,7 +94,7 @@ TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
   const std::string plain = FreshDir("sim_plain").string();
   const std::string noisy = FreshDir("sim_noisy").string();
   const std::string world = " --headless --robot sim:" + kData + "/small.yaml --seed 3 --out ";
-  ProcessRun r = Shell(kServer + world + plain + " --config " + kData + "/small_config.yaml");
+  ProcessRun r = Shell(kServer + world + plain + " --config " + kData + "/small_seed_config.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = Shell(kServer + world + noisy + " --config " + kData + "/noisy_sim_config.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -49,7 +49,7 @@ TEST(AppConfigTest, BadSimValueNamesTheKeyPathAndLine) {
   EXPECT_NE(e.find("config.yaml: sim.sonar.beams: unknown key (line 3)"), std::string::npos) << e;
   e = ErrorOf([] { (void)ParseAppConfigText("simulator:\n  radius_m: 1\n", "config.yaml"); });
   EXPECT_NE(e.find("simulator: unknown key (line 1); known keys: app, explore, mapping, "
-                   "session, sim"),
+                   "preset, session, sim"),
             std::string::npos) << e;
 }
 
