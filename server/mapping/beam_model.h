@@ -38,7 +38,7 @@ struct BeamModelOptions {
   // Log-odds of one reading's evidence near the axis: free space nearer than the echo
   // (negative), and the surface on the arc (positive, shared by the arc model).
   double free_log_odds = -0.85;
-  double occupied_log_odds = 1.65;
+  double occupied_log_odds = 1.8;
   // The arc model: an arc cell's share of the occupied evidence is (q / q_best)^arc_sharpness,
   // q = P(occ) x the arc's profile there; and the prior that the echo came from angle a off
   // the axis falls from 1 on the axis to arc_edge_weight at the cone's edge (the sensor is
@@ -52,8 +52,10 @@ struct BeamModelOptions {
   // A no-echo reading's free-space evidence as a fraction of an echo's: smooth walls at
   // oblique incidence and soft targets are missed, so "nothing" is weaker evidence.
   double no_echo_free_fraction = 0.4;
-  // A later echo's surface evidence as a fraction of the first echo's.
-  double later_echo_fraction = 0.5;
+  // A later echo's surface evidence as a fraction of the first echo's. 0 by default: the
+  // likelihood counts later echoes (the echo may have come from any of them), but their arcs
+  // put phantom surfaces into the maps (measured: occupied precision 0.72 against 0.82).
+  double later_echo_fraction = 0.0;
 
   friend bool operator==(const BeamModelOptions&, const BeamModelOptions&) = default;
 };

@@ -90,13 +90,24 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
   };
   std::vector<Candidate> arc_cells;
   double best = 0.0;
+  // The cone test by the cosine of the angle off the axis, and the angle itself only when
+  // the prior needs it: no atan2 per cell.
+  const double axis_x = std::cos(sensor.theta), axis_y = std::sin(sensor.theta);
+  const double cos_half_angle = std::cos(options.half_angle_rad);
+  const double inner = std::max(0.0, r - band), outer = r + band;
   for (int y = cells.y0; y <= cells.y1; ++y) {
     for (int x = cells.x0; x <= cells.x1; ++x) {
-      const ConePoint cp = ToConePoint(sensor, g.CellCentre({x, y}));
-      if (cp.angle_off_axis_rad >= options.half_angle_rad) continue;
+      const Vec2 centre = g.CellCentre({x, y});
+      const double dx = centre.x - sensor.x, dy = centre.y - sensor.y;
+      const double along = dx * axis_x + dy * axis_y;
+      if (along <= 0.0) continue;
+      const double d = std::sqrt(dx * dx + dy * dy);
+      if (d < inner || d > outer || along <= d * cos_half_angle) continue;
       // No fading toward the cone's edge here: a wall at an angle answers from the edge.
-      const double profile =
-          ArcProfile(cp.distance_m, r, options) * ArcAnglePrior(cp.angle_off_axis_rad, options);
+      double profile = ArcProfile(d, r, options);
+      if (options.arc_edge_weight < 1.0) {
+        profile *= ArcAnglePrior(std::acos(std::min(1.0, along / d)), options);
+      }
       if (profile <= 0.0) continue;
       const double p = grid.Probability({x, y});
       arc_cells.push_back({{x, y}, profile, p});
@@ -107,7 +118,10 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
   const double scale = options.occupied_log_odds * arc.weight * RangeReliability(r, options);
   for (const Candidate& a : arc_cells) {
     const double share = a.p_occ * a.profile / best;
-    grid.AddLogOdds(a.cell, scale * (options.arc_sharpness == 1.0 ? share : std::pow(share, options.arc_sharpness)));
+    const double weight = options.arc_sharpness == 1.0   ? share
+                          : options.arc_sharpness == 2.0 ? share * share
+                                                         : std::pow(share, options.arc_sharpness);
+    grid.AddLogOdds(a.cell, scale * weight);
   }
 }
 

@@ -19,7 +19,7 @@ struct ScanMatchOptions {
   double step_m = 0.02;                   // the first steps
   double step_rad = DegToRad(1.5);
   int halvings = 3;                       // then 1 cm and 0.75 degrees, and so on
-  int max_evaluations = 40;               // likelihoods per map and sweep, the start included
+  int max_evaluations = 24;               // likelihoods per map and sweep, the start included
   double max_shift_m = 0.08;
   double max_turn_rad = DegToRad(6.0);
 

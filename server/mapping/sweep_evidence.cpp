@@ -20,7 +20,7 @@ constexpr double kArcCone = 1.0;
 constexpr int kMaxArcPoints = 15;
 constexpr double kFreeRayFraction = 0.5;  // the side rays at +/- half the half-angle
 constexpr double kNearFreeDepth_m = 0.2;
-constexpr double kNearFreeStep_m = 0.04;
+constexpr double kNearFreeStep_m = 0.05;
 constexpr double kFarFreeStep_m = 0.15;
 constexpr double kFirstFreePoint_m = 0.15;
 
@@ -70,7 +70,7 @@ SweepEvidence::SweepEvidence(std::span<const SonarReading> readings, const Pose2
       for (const double echo : reading.more_echoes_m) {
         const std::optional<double> r = TrueRange(echo, options);
         if (r.has_value() && *r > *range) {
-          arcs_.push_back({sensor, *r, options.later_echo_fraction});
+          if (options.later_echo_fraction > 0.0) arcs_.push_back({sensor, *r, options.later_echo_fraction});
           later.push_back(*r);
         }
       }

@@ -50,8 +50,8 @@ class SweepScorer {
 
   const SweepEvidence& evidence_;
   LikelihoodOptions options_;
-  std::array<double, kTableSize> p_occ_{};
   std::array<double, kTableSize> log_free_{};
+  std::array<double, kTableSize> log_arc_{};
   int unknown_index_ = 0;
 };
 

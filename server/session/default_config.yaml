@@ -44,9 +44,10 @@ mapping:
     arc_edge_weight: 1     # the echo's prior at the cone's edge (1 on the axis)
     free_damping: 0        # free evidence x (1 - free_damping x P(occ)) in cells held occupied
     free_log_odds: -0.85   # one reading's free-space evidence near the axis
-    occupied_log_odds: 1.65  # one echo's surface evidence, on the likeliest arc cell
+    occupied_log_odds: 1.8   # one echo's surface evidence, on the likeliest arc cell
     no_echo_free_fraction: 0.4  # a no-echo reading's free evidence, as a fraction
-    later_echo_fraction: 0.5    # a later echo's surface evidence, as a fraction
+    later_echo_fraction: 0      # a later echo's surface evidence, as a fraction (the likelihood
+                                # counts later echoes anyway)
   likelihood:              # model beam: the sweep's likelihood (docs/sensor_model.md)
     arc_floor: 0.05        # a false echo's chance: an arc on free cells is unlikely, not impossible
     free_floor: 0.1        # a missed surface's chance
@@ -56,7 +57,7 @@ mapping:
     step_m: 0.02           # first steps; halved when no step improves
     step_deg: 1.5
     halvings: 3
-    max_evaluations: 40    # likelihoods per map and sweep
+    max_evaluations: 24    # likelihoods per map and sweep
     max_shift_m: 0.08      # the search stays this close to the motion model's sample
     max_turn_deg: 6
   sonar:                   # model seed_cone: seed 3.2, the NXT ultrasonic sensor
