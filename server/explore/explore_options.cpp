@@ -22,6 +22,16 @@ double SearchNodeCount(const ExploreOptions& options) {
          (2.0 * NodesPerHalfSide(0.5 * region.height_m, options.spacing_m) + 1.0);
 }
 
+const char* ToString(ExploreStrategy strategy) {
+  return strategy == ExploreStrategy::kFrontier ? "frontier" : "seed_bfs";
+}
+
+const char* ToString(RouteOrder order) { return order == RouteOrder::kNearest ? "nearest" : "bfs"; }
+
+const char* ToString(SweepPolicy policy) {
+  return policy == SweepPolicy::kInformative ? "informative" : "full";
+}
+
 Status ValidateExploreOptions(const ExploreOptions& options) {
   if (!std::isfinite(options.area.centre.x) || !std::isfinite(options.area.centre.y)) {
     return InvalidArgument("area centre must be finite");
@@ -35,6 +45,16 @@ Status ValidateExploreOptions(const ExploreOptions& options) {
   }
   if (!(options.spacing_m > 0.0) || !std::isfinite(options.spacing_m)) {
     return InvalidArgument("spacing_m must be > 0");
+  }
+  if (!(options.min_reading_gain_m2 >= 0.0) || !std::isfinite(options.min_reading_gain_m2)) {
+    return InvalidArgument("min_reading_gain_m2 must be >= 0");
+  }
+  if (!(options.turn_cost_m_per_rad >= 0.0) || !std::isfinite(options.turn_cost_m_per_rad)) {
+    return InvalidArgument("turn_cost_m_per_rad must be >= 0");
+  }
+  if (options.link_tries < 1) return InvalidArgument("link_tries must be >= 1");
+  if (!(options.clearance_m >= 0.0) || !std::isfinite(options.clearance_m)) {
+    return InvalidArgument("clearance_m must be >= 0");
   }
   const AreaRect region = ExplorationRegion(options);
   if (region.width_m < 0.0 || region.height_m < 0.0) {

@@ -20,9 +20,42 @@ struct AreaRect {
   double MaxY() const { return centre.y + 0.5 * height_m; }
 };
 
+// Which nodes are targets (docs/algorithms.md "Exploration strategies"): kSeedBfs, every
+// search node in turn (seed 3.3); kFrontier, only nodes the map shows free whose sweep would
+// still see unknown space, as explore_lite goes to frontiers between known free and unknown.
+enum class ExploreStrategy { kSeedBfs, kFrontier };
+// How the next target is chosen (docs/algorithms.md "Route order"): kBfs, the fewest hops
+// (seed Algorithm 6); kNearest, the least travel and turning (nearest_route.h).
+enum class RouteOrder { kBfs, kNearest };
+// kFull sweeps every node reached in full (seed 4.3); kInformative sweeps only the readings
+// whose expected gain reaches min_reading_gain_m2, or none (docs/algorithms.md
+// "Informative sweeps").
+enum class SweepPolicy { kFull, kInformative };
+
 struct ExploreOptions {
   // The mapped area (seed 3.3: "simply defined by the width and height of a rectangle").
+  // With `auto_area` (explore.area: auto) the area is the whole mapping grid and the
+  // nodes the sensor finds free become targets (kFrontier); the loader sets `area`.
   AreaRect area;
+  bool auto_area = false;
+  ExploreStrategy strategy = ExploreStrategy::kSeedBfs;
+  RouteOrder route_order = RouteOrder::kBfs;
+  SweepPolicy sweeps = SweepPolicy::kFull;
+  // kInformative: a reading is taken when the unknown area its cone would see reaches this
+  // (m^2; a whole cone out to 0.5 m is 0.087 m^2).
+  double min_reading_gain_m2 = 0.005;
+  // kNearest: metres of driving a radian of turning costs (the NXT turns 60 deg/s and
+  // drives 0.1 m/s: 1 rad is 0.95 s, as long as 0.095 m takes).
+  double turn_cost_m_per_rad = 0.1;
+  // Except with the seed's routes: how far from a node the map must show no occupied cell
+  // for the node to be a target or a waypoint. Half the body (0.08 m): the sonar's surface
+  // band (0.05 m) puts occupied cells in front of a wall the body still clears.
+  double clearance_m = 0.04;
+  // How often a link may be found blocked before it is removed for good (docs/algorithms.md
+  // "Reaching every node"). 1 is the seed's (seed 3.3 "Route Traversal"); with more, a
+  // blocked link is set aside while the robot can reach a target without it (another
+  // neighbour of the node it led to, say) and tried again when nothing else is left.
+  int link_tries = 1;
   // Minimum distance between a search node and the edge of `area` (seed 3.3, Figure 3.7a):
   // the exploration region is `area` shrunk by this on every side (1.6 - 2 * 0.5 = 0.6 m).
   double border_m = 0.5;
@@ -43,6 +76,10 @@ AreaRect ExplorationRegion(const ExploreOptions& options);
 double NodesPerHalfSide(double half_extent_m, double spacing_m);
 // How many search nodes `options` places (SearchNodes), without placing them.
 double SearchNodeCount(const ExploreOptions& options);
+
+const char* ToString(ExploreStrategy strategy);
+const char* ToString(RouteOrder order);
+const char* ToString(SweepPolicy policy);
 
 // Ok when `options` can place nodes; otherwise kInvalidArgument saying what is wrong
 // ("spacing_m must be > 0").

@@ -88,6 +88,14 @@ bool SearchNodes::RemoveConnection(NodeId a, NodeId b) {
   return true;
 }
 
+bool SearchNodes::RestoreConnection(NodeId a, NodeId b) {
+  const int k = StepBetween(a, b);
+  if (k < 0 || Connected(a, b)) return false;
+  links_[a] |= static_cast<std::uint8_t>(1u << k);
+  links_[b] |= static_cast<std::uint8_t>(1u << StepBetween(b, a));
+  return true;
+}
+
 std::vector<std::pair<NodeId, NodeId>> SearchNodes::Connections() const {
   std::vector<std::pair<NodeId, NodeId>> out;
   for (NodeId a = 0; a < size(); ++a) {

@@ -53,6 +53,10 @@ class SearchNodes {
   // Removes the connection between neighbours `a` and `b` (seed 3.3, "Route Traversal":
   // a blocked move is never planned again). False when they were not connected.
   bool RemoveConnection(NodeId a, NodeId b);
+  // Connects neighbours `a` and `b` again (a blocked link to be tried once more,
+  // docs/algorithms.md "Reaching every node"). False when they are not neighbours or were
+  // connected already.
+  bool RestoreConnection(NodeId a, NodeId b);
   // Every remaining connection once, as (lower id, higher id), sorted.
   std::vector<std::pair<NodeId, NodeId>> Connections() const;
 

@@ -84,6 +84,19 @@ TEST(SearchNodesTest, RemovingAConnectionRemovesBothDirectionsOnce) {
   EXPECT_EQ(nodes.Connections().size(), 11u);
 }
 
+TEST(SearchNodesTest, ARemovedConnectionCanBeRestoredOnlyBetweenNeighbours) {
+  SearchNodes nodes{ExploreOptions{}};
+  const NodeId c = nodes.CentreNode();
+  const NodeId e = *nodes.Find(1, 0);
+  EXPECT_FALSE(nodes.RestoreConnection(c, e));  // connected already
+  ASSERT_TRUE(nodes.RemoveConnection(c, e));
+  EXPECT_TRUE(nodes.RestoreConnection(e, c));
+  EXPECT_TRUE(nodes.Connected(c, e));
+  EXPECT_TRUE(nodes.Connected(e, c));
+  EXPECT_FALSE(nodes.RestoreConnection(c, *nodes.Find(1, 1)));  // a diagonal
+  EXPECT_EQ(nodes.Connections().size(), 12u);
+}
+
 TEST(SearchNodesTest, ExploredFlags) {
   SearchNodes nodes{ExploreOptions{}};
   EXPECT_EQ(nodes.ExploredCount(), 0);

@@ -2,8 +2,11 @@
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
+  exploration_plan.cpp
+  informative_sweep.cpp
   memory_estimate.cpp
   options_yaml.cpp
+  robot_time.cpp
   session.cpp
 )
 target_link_libraries(nxtmap_session PUBLIC nxtmap_mapping nxtmap_explore nxtmap_common)
@@ -12,6 +15,10 @@ if(BUILD_TESTING)
   nxtmap_add_test(NAME session_test
     SOURCES session_flow_test.cpp session_sweep_test.cpp session_failure_test.cpp
             session_determinism_test.cpp scripted_robot.cpp
+    LIBS nxtmap_session)
+  nxtmap_add_test(NAME exploration_test
+    SOURCES informative_sweep_test.cpp exploration_plan_test.cpp robot_time_test.cpp
+            session_exploration_test.cpp scripted_robot.cpp
     LIBS nxtmap_session)
   nxtmap_add_test(NAME options_yaml_test
     SOURCES options_yaml_test.cpp

@@ -33,13 +33,25 @@ mapping:
     min_effective_fraction: 0.5  # systematic: resample when N_eff < this * maps
 
 explore:                   # seed 3.3: search nodes and breadth-first routes
-  area:                    # the mapped area the nodes are placed in
+  area:                    # the mapped area the nodes are placed in; or area: auto (frontier
+                           # only): the whole mapping grid, nodes targeted as the sensor finds them
     centre_m: [0, 0]       # the centre node, where the robot starts (heading 0)
     width_m: 1.6
     height_m: 1.6
   border_m: 0.5            # nodes keep this far from the area's edge (0.6 m x 0.6 m explored)
   spacing_m: 0.3           # distance between neighbouring nodes (a 3 x 3 grid); 0.05 to 100,
                            # and at most 10000 nodes (a sweep each: days of robot time)
+  strategy: seed_bfs       # seed_bfs: every node in turn (seed 3.3); frontier: nodes the map
+                           # shows free whose sweep would still see unknown space
+  route_order: bfs         # bfs: fewest hops (seed Algorithm 6); nearest: least travel and turning
+  sweeps: full             # full: every reading at every node reached (seed 4.3); informative:
+                           # only the readings that would see unknown space, none when none would
+  min_reading_gain_m2: 0.005 # informative: unknown area a reading must see (a cone is 0.087 m^2)
+  turn_cost_m_per_rad: 0.1 # nearest: driving a radian of turning costs (60 deg/s against 0.1 m/s)
+  clearance_m: 0.04        # not seed_bfs with bfs: a node with an occupied cell this near is
+                           # inside an obstacle on the map (no target, no waypoint)
+  link_tries: 1            # blocks before a link is removed for good (1: the seed's); with more,
+                           # it is set aside and tried again when nothing else is left; 1 to 10
 
 session:                   # seed Figure 4.2
   seed: 1                  # seed of the random generator: same seed, same maps; 0 to 2^64 - 1

@@ -31,6 +31,9 @@ inline constexpr double kMaxSpacingM = 100.0;
 // days, and every route is planned over all of them.
 inline constexpr int kMaxSearchNodes = 10'000;
 
+// explore.link_tries: each try of a blocked link is a blocked move and a back-off.
+inline constexpr int kMaxLinkTries = 10;
+
 // session.max_back_off_attempts: a robot blocked this often on the way back is stuck.
 inline constexpr int kMaxBackOffAttempts = 100;
 

@@ -112,19 +112,60 @@ ParticleSetOptions ReadMappingOptions(const ConfigReader& r) {
   return o;
 }
 
-ExploreOptions ReadExploreOptions(const ConfigReader& r) {
-  r.RejectUnknownKeys({"area", "border_m", "spacing_m"});
-  ExploreOptions o;
-  const ConfigReader area = r.Section("area");
-  area.RejectUnknownKeys({"centre_m", "width_m", "height_m"});
-  if (const auto centre = area.GetNumbers("centre_m", 2)) {
-    if (!std::isfinite((*centre)[0]) || !std::isfinite((*centre)[1])) {
-      area.Fail("centre_m", "must be two finite numbers [x, y]");
-    }
-    o.area.centre = {(*centre)[0], (*centre)[1]};
+// One of `names` (the enum's ToString texts, in enum order) at `key`, else `fallback`.
+template <typename E>
+E GetChoice(const ConfigReader& r, const char* key, E fallback, std::initializer_list<E> values) {
+  if (!r.Has(key)) return fallback;
+  const std::string text = r.Require<std::string>(key);
+  std::string expected;
+  for (E v : values) {
+    if (text == ToString(v)) return v;
+    expected += std::string(expected.empty() ? "" : " or ") + ToString(v);
   }
-  o.area.width_m = area.Get<double>("width_m", o.area.width_m, PositiveFinite());
-  o.area.height_m = area.Get<double>("height_m", o.area.height_m, PositiveFinite());
+  r.Fail(key, "expected " + expected + ", got '" + text + "'");
+}
+
+ExploreOptions ReadExploreOptions(const ConfigReader& r) {
+  r.RejectUnknownKeys({"area", "border_m", "spacing_m", "strategy", "route_order", "sweeps",
+                       "min_reading_gain_m2", "turn_cost_m_per_rad", "clearance_m", "link_tries"});
+  ExploreOptions o;
+  if (r.Has("area") && r.node()["area"].IsScalar()) {
+    // explore.area: auto, short for {auto: true}: the whole mapping grid (ReadSessionOptions
+    // sizes it), centred where the robot starts.
+    if (r.Require<std::string>("area") != "auto") {
+      r.Fail("area", "expected auto or a map {centre_m, width_m, height_m}");
+    }
+    o.auto_area = true;
+  } else {
+    const ConfigReader area = r.Section("area");
+    area.RejectUnknownKeys({"centre_m", "width_m", "height_m", "auto"});
+    o.auto_area = area.Get<bool>("auto", false);
+    if (o.auto_area && (area.Has("width_m") || area.Has("height_m"))) {
+      area.Fail("auto", "the area's size is the mapping grid's: give no width_m or height_m");
+    }
+    if (const auto centre = area.GetNumbers("centre_m", 2)) {
+      if (!std::isfinite((*centre)[0]) || !std::isfinite((*centre)[1])) {
+        area.Fail("centre_m", "must be two finite numbers [x, y]");
+      }
+      o.area.centre = {(*centre)[0], (*centre)[1]};
+    }
+    o.area.width_m = area.Get<double>("width_m", o.area.width_m, PositiveFinite());
+    o.area.height_m = area.Get<double>("height_m", o.area.height_m, PositiveFinite());
+  }
+  o.strategy = GetChoice(r, "strategy", o.strategy,
+                         {ExploreStrategy::kSeedBfs, ExploreStrategy::kFrontier});
+  o.route_order = GetChoice(r, "route_order", o.route_order, {RouteOrder::kBfs, RouteOrder::kNearest});
+  o.sweeps = GetChoice(r, "sweeps", o.sweeps, {SweepPolicy::kFull, SweepPolicy::kInformative});
+  o.min_reading_gain_m2 =
+      r.Get<double>("min_reading_gain_m2", o.min_reading_gain_m2, NonNegativeFinite());
+  o.turn_cost_m_per_rad =
+      r.Get<double>("turn_cost_m_per_rad", o.turn_cost_m_per_rad, NonNegativeFinite());
+  o.clearance_m = r.Get<double>("clearance_m", o.clearance_m, NonNegativeFinite());
+  o.link_tries = r.Get<int>("link_tries", o.link_tries, InRange<int>(1, kMaxLinkTries));
+  if (o.auto_area && o.strategy != ExploreStrategy::kFrontier) {
+    // Every node of the whole grid in turn would drive the robot at every wall.
+    r.Fail("area", "auto needs explore.strategy: frontier (the nodes the sensor finds free)");
+  }
   o.border_m = r.Get<double>("border_m", o.border_m, NonNegativeFinite());
   o.spacing_m = r.Get<double>("spacing_m", o.spacing_m,
                               FiniteBetween(kMinSpacingM, true, kMaxSpacingM, true));
@@ -147,6 +188,10 @@ SessionOptions ReadSessionOptions(const ConfigReader& root) {
   SessionOptions o;
   o.mapping = ReadMappingOptions(root.Section(kMappingSection));
   o.explore = ReadExploreOptions(root.Section(kExploreSection));
+  if (o.explore.auto_area) {
+    o.explore.area.width_m = o.mapping.grid.width_m;
+    o.explore.area.height_m = o.mapping.grid.height_m;
+  }
 
   const ConfigReader s = root.Section(kSessionSection);
   s.RejectUnknownKeys({"seed", "sweep", "max_back_off_attempts", "synchronise_to", "start_heading_deg"});
@@ -216,13 +261,24 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "    threshold: " << NumberText(m.resampling.threshold) << "\n"
     << "    min_effective_fraction: " << NumberText(m.resampling.min_effective_fraction) << "\n";
   const ExploreOptions& e = o.explore;
-  y << "explore:\n"
-    << "  area:\n"
-    << "    centre_m: [" << NumberText(e.area.centre.x) << ", " << NumberText(e.area.centre.y) << "]\n"
-    << "    width_m: " << NumberText(e.area.width_m) << "\n"
-    << "    height_m: " << NumberText(e.area.height_m) << "\n"
-    << "  border_m: " << NumberText(e.border_m) << "\n"
-    << "  spacing_m: " << NumberText(e.spacing_m) << "\n";
+  y << "explore:\n";
+  y << "  area:\n"
+    << "    centre_m: [" << NumberText(e.area.centre.x) << ", " << NumberText(e.area.centre.y) << "]\n";
+  if (e.auto_area) {
+    y << "    auto: true\n";
+  } else {
+    y << "    width_m: " << NumberText(e.area.width_m) << "\n"
+      << "    height_m: " << NumberText(e.area.height_m) << "\n";
+  }
+  y << "  border_m: " << NumberText(e.border_m) << "\n"
+    << "  spacing_m: " << NumberText(e.spacing_m) << "\n"
+    << "  strategy: " << ToString(e.strategy) << "\n"
+    << "  route_order: " << ToString(e.route_order) << "\n"
+    << "  sweeps: " << ToString(e.sweeps) << "\n"
+    << "  min_reading_gain_m2: " << NumberText(e.min_reading_gain_m2) << "\n"
+    << "  turn_cost_m_per_rad: " << NumberText(e.turn_cost_m_per_rad) << "\n"
+    << "  clearance_m: " << NumberText(e.clearance_m) << "\n"
+    << "  link_tries: " << e.link_tries << "\n";
   y << "session:\n"
     << "  seed: " << o.seed << "\n"
     << "  sweep:\n"

@@ -5,8 +5,9 @@
 #include <string>
 #include <utility>
 
-#include "server/explore/route_planner.h"
 #include "server/mapping/grid_geometry.h"
+#include "server/session/exploration_plan.h"
+#include "server/session/informative_sweep.h"
 
 namespace nxtmap {
 namespace {
@@ -46,6 +47,9 @@ Session::Session(const SessionOptions& options, Robot& robot, Rng& rng)
       maps_(GridGeometry::Centred(options.explore.area.centre, options.mapping.grid),
             StartPose(nodes_, options), StartPose(nodes_, options), options.mapping),
       current_node_(nodes_.CentreNode()),
+      swept_(static_cast<std::size_t>(nodes_.size()), false),
+      unknown_after_sweep_m2_(static_cast<std::size_t>(nodes_.size()), 0.0),
+      sweep_spec_(options.sweep),
       robot_odom_(StartPose(nodes_, options)),
       dead_reckoned_(StartPose(nodes_, options)) {
   NXTMAP_CHECK(options.sweep.count > 0, "a sweep needs at least one reading");
@@ -66,6 +70,7 @@ void Session::RemoveObserver(SessionObserver* observer) {
 bool Session::Step() {
   if (IsFinished() || IsFailed()) return false;
   ++counters_.requests;
+  last_request_ = RequestKind::kNone;
   switch (phase_) {
     case SessionPhase::kSetStartPose: DoSetStartPose(); break;
     case SessionPhase::kFirstSweep: DoFirstSweep(); break;
@@ -91,6 +96,7 @@ int Session::Run(int max_steps) {
 // maps and nodes were built by the constructor; here the robot learns the start pose.
 void Session::DoSetStartPose() {
   const Pose2 start = StartPose(nodes_, options_);
+  last_request_ = RequestKind::kPose;
   const Status status = robot_.SetPose(start);
   if (!status.ok()) return Fail(status.error());
   robot_odom_ = start;
@@ -112,6 +118,7 @@ std::vector<SonarReading> Session::UsableReadings(const std::vector<SonarReading
 
 // "sweep at the start node, apply to every map (no weighting)".
 void Session::DoFirstSweep() {
+  last_request_ = RequestKind::kSweep;
   Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
   if (!readings.ok()) return Fail(readings.error());
   maps_.ApplyFirstSweep(UsableReadings(*readings));
@@ -128,7 +135,11 @@ void Session::DoFirstSweep() {
 // "sweep; weight, apply, resample": weights against the grids as they were before this
 // sweep (docs/algorithms.md "Mapping loop"), then the readings are applied, then resampling.
 void Session::DoSweep() {
-  Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
+  last_request_ = swept_[static_cast<std::size_t>(current_node_)] ? RequestKind::kRevisitSweep
+                                                                  : RequestKind::kSweep;
+  if (last_request_ == RequestKind::kRevisitSweep) ++counters_.revisit_sweeps;
+  if (sweep_spec_.count < options_.sweep.count) ++counters_.partial_sweeps;
+  Result<std::vector<SonarReading>> readings = robot_.Sweep(sweep_spec_);
   if (!readings.ok()) return Fail(readings.error());
   const std::vector<SonarReading> usable = UsableReadings(*readings);
   maps_.WeightSweep(usable);
@@ -146,6 +157,7 @@ void Session::DoSweep() {
 }
 
 void Session::DoPoseAfterSweep() {
+  last_request_ = RequestKind::kPose;
   const Result<Pose2> pose = robot_.GetPose();
   if (!pose.ok()) return Fail(pose.error());
   TrackOdometry(*pose);
@@ -165,6 +177,7 @@ void Session::DoSynchronise() {
   const Pose2 set_pose = pose_after_sweep_ == reference
                              ? best
                              : Compose(best, Between(reference, pose_after_sweep_));
+  last_request_ = RequestKind::kPose;
   const Status status = robot_.SetPose(set_pose);
   if (!status.ok()) return Fail(status.error());
   maps_.ResetOdometryReference(best);
@@ -172,14 +185,30 @@ void Session::DoSynchronise() {
   estimated_path_.push_back(best);
   const SynchronisedEvent event{best_index, best, set_pose};
   for (SessionObserver* o : observers_) o->OnSynchronised(event);
+  // A frontier's target may have been seen by this sweep: choose again.
+  if (options_.explore.strategy == ExploreStrategy::kFrontier) route_broken_ = true;
   ContinueOrPlan();
 }
 
 void Session::ContinueOrPlan() {
   if (route_broken_ || route_.empty()) {
     route_broken_ = false;
-    route_ = PlanRoute(nodes_, current_node_);  // seed Algorithm 6
+    const PlanInputs plan = PlanHere();
+    route_ = NextRoute(plan);
+    if (route_.empty() && !set_aside_.empty()) {
+      // docs/algorithms.md "Reaching every node": nothing is left to reach without the
+      // links set aside, so they are tried again.
+      for (const auto& [a, b] : set_aside_) nodes_.RestoreConnection(a, b);
+      set_aside_.clear();
+      route_ = NextRoute(plan);
+    }
     if (route_.empty()) {
+      const UnexploredCounts left = CountUnexplored(plan);
+      counters_.unreachable_every_link_blocked = left.every_link_blocked;
+      counters_.unreachable_cut_off = left.cut_off;
+      counters_.unreachable_inside_obstacle = left.inside_obstacle;
+      counters_.nodes_known_unvisited = left.known_unvisited;
+      counters_.nodes_never_seen = left.never_seen;
       phase_ = SessionPhase::kFinished;
       FinishedEvent event{counters_};
       event.counters.nodes_explored = nodes_.ExploredCount();
@@ -193,6 +222,7 @@ void Session::ContinueOrPlan() {
 
 void Session::DoMoveToNode() {
   const NodeId target = route_.front();
+  last_request_ = RequestKind::kMove;
   const Result<RobotMoveResult> moved = robot_.MoveTo(TargetFor(target));
   if (!moved.ok()) return Fail(moved.error());
   ApplyMove(moved->odom_pose);
@@ -201,12 +231,15 @@ void Session::DoMoveToNode() {
     route_.erase(route_.begin());
     const NodeReachedEvent event{target, moved->odom_pose};
     for (SessionObserver* o : observers_) o->OnNodeReached(event);
-    phase_ = SessionPhase::kSweep;
+    SweepOrGoOn();
     return;
   }
+  last_request_ = RequestKind::kBlockedMove;
   // Blocked (seed 3.3 "Route Traversal"): the connection is never planned again, the
   // robot goes back to the node it set out from, and a new route is planned there.
   nodes_.RemoveConnection(current_node_, target);
+  const std::pair<NodeId, NodeId> link = std::minmax(current_node_, target);
+  if (++link_blocks_[link] < options_.explore.link_tries) set_aside_.push_back(link);
   ++counters_.blocked_moves;
   route_.clear();
   route_broken_ = true;
@@ -218,11 +251,13 @@ void Session::DoMoveToNode() {
 }
 
 void Session::DoBackOff() {
+  last_request_ = RequestKind::kBackOff;
+  ++counters_.back_offs;
   const Result<RobotMoveResult> moved = robot_.MoveTo(TargetFor(current_node_));
   if (!moved.ok()) return Fail(moved.error());
   ApplyMove(moved->odom_pose);
   if (moved->outcome == MoveOutcome::kArrived) {
-    phase_ = SessionPhase::kSweep;
+    SweepOrGoOn();
     return;
   }
   ++back_off_attempts_;
@@ -231,7 +266,41 @@ void Session::DoBackOff() {
   // Stuck between two nodes (an obstacle the sonar stop sees both ways): rather than end
   // the session, sweep where the robot stands and plan again from the node it set out
   // from; the next move starts from the robot's real odometry pose (TargetFor).
-  if (back_off_attempts_ >= options_.max_back_off_attempts) phase_ = SessionPhase::kSweep;
+  if (back_off_attempts_ >= options_.max_back_off_attempts) SweepOrGoOn();
+}
+
+PlanInputs Session::PlanHere() const {
+  return PlanInputs{nodes_,          maps_.Best().grid, current_node_,
+                    robot_odom_.theta, options_.explore, options_.mapping.sonar,
+                    options_.sweep};
+}
+
+// Seed Figure 4.2 sweeps wherever the robot arrives; informative sweeps (docs/algorithms.md
+// "Informative sweeps") take only the readings the best map says are worth their robot time,
+// from the best map's pose, and none when no reading is: the node counts as explored.
+void Session::SweepOrGoOn() {
+  sweep_spec_ = options_.sweep;
+  if (options_.explore.sweeps == SweepPolicy::kInformative) {
+    const Particle& best = maps_.Best();
+    const std::size_t i = static_cast<std::size_t>(current_node_);
+    // A node is swept again only when the map there has lost what its last sweep gave it
+    // (the best map is now another, say): more unknown around it than right after.
+    const bool unchanged =
+        swept_[i] && UnknownAround(best.grid, nodes_.node(current_node_).position, options_.sweep,
+                                   options_.mapping.sonar) <=
+                         unknown_after_sweep_m2_[i] + options_.explore.min_reading_gain_m2;
+    sweep_spec_ = unchanged ? SweepSpec{0, options_.sweep.step_rad}
+                            : InformativeSweep(best.grid, best.pose, options_.sweep,
+                                               options_.mapping.sonar,
+                                               options_.explore.min_reading_gain_m2);
+  }
+  if (sweep_spec_.count > 0) {
+    phase_ = SessionPhase::kSweep;
+    return;
+  }
+  ++counters_.skipped_sweeps;
+  nodes_.MarkExplored(current_node_);
+  ContinueOrPlan();
 }
 
 Pose2 Session::TargetFor(NodeId node) const {
@@ -259,6 +328,12 @@ void Session::RecordSweep(std::vector<SonarReading> readings) {
   last_readings_ = std::move(readings);
   ++counters_.sweeps;
   nodes_.MarkExplored(current_node_);
+  swept_[static_cast<std::size_t>(current_node_)] = true;
+  if (options_.explore.sweeps == SweepPolicy::kInformative) {
+    unknown_after_sweep_m2_[static_cast<std::size_t>(current_node_)] =
+        UnknownAround(maps_.Best().grid, nodes_.node(current_node_).position, options_.sweep,
+                      options_.mapping.sonar);
+  }
 }
 
 void Session::Fail(Error error) {
@@ -289,6 +364,7 @@ void Session::Publish() {
       .last_readings = last_readings_,
       .counters = counters,
       .error = error_,
+      .last_request = last_request_,
   });
   snapshot_ = snapshot;
   for (SessionObserver* o : observers_) o->OnSnapshot(snapshot_);

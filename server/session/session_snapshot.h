@@ -13,6 +13,7 @@
 #include "common/sonar_reading.h"
 #include "server/explore/search_nodes.h"
 #include "server/mapping/occupancy_grid.h"
+#include "server/session/robot_time.h"
 
 namespace nxtmap {
 
@@ -43,6 +44,19 @@ struct SessionCounters {
   int nodes_explored = 0;
   int nodes_total = 0;
   int failed_readings = 0;  // sweep readings the sensor gave nothing for, left out of the maps
+  int revisit_sweeps = 0;   // sweeps at a node swept before (included in sweeps)
+  int partial_sweeps = 0;   // sweeps of fewer readings than session.sweep (informative sweeps)
+  int skipped_sweeps = 0;   // nodes reached whose sweep would have added nothing
+  int back_offs = 0;        // moves back to the previous node after a blocked move
+  // At the end, why the nodes left unexplored were left (exploration_plan.h).
+  int unreachable_every_link_blocked = 0;
+  int unreachable_cut_off = 0;
+  int unreachable_inside_obstacle = 0;
+  int nodes_known_unvisited = 0;  // frontier: known from elsewhere, no visit needed
+  int nodes_never_seen = 0;       // frontier: never shown free by the sensor
+  int NodesUnreachable() const {
+    return unreachable_every_link_blocked + unreachable_cut_off + unreachable_inside_obstacle;
+  }
 };
 
 struct SessionSnapshot {
@@ -64,6 +78,8 @@ struct SessionSnapshot {
   std::vector<SonarReading> last_readings;  // the most recent sweep
   SessionCounters counters;
   std::optional<Error> error;  // set in kFailed
+  // The kind of the request the last Step() made (robot_time.h): what its robot time was for.
+  RequestKind last_request = RequestKind::kNone;
 };
 
 }  // namespace nxtmap

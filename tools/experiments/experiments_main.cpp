@@ -22,8 +22,38 @@
 #include "common/world/arenas.h"
 #include "common/world/world.h"
 #include "server/app/run/session_runner.h"
+#include "tools/experiments/reachable_nodes.h"
 
 namespace {
+
+// The simulated robot's body (sim.radius_m's default, server/app/README.md).
+constexpr double kRobotRadiusM = 0.08;
+
+// Adds to `m` how many of its search nodes a disc of `radius_m` can reach in `world` from
+// the start (reachable_nodes.h) and how many of those were explored.
+void AddReachable(const nxtmap::world::World& world, double radius_m, nlohmann::json& m) {
+  std::vector<nxtmap::Vec2> positions;
+  std::vector<bool> explored;
+  for (const auto& n : m.value("nodes", nlohmann::json::array())) {
+    positions.push_back({n.at("x").get<double>(), n.at("y").get<double>()});
+    explored.push_back(n.at("explored").get<bool>());
+  }
+  // The grid's spacing: the least distance between two nodes.
+  double spacing = 0.0;
+  for (std::size_t i = 1; i < positions.size(); ++i) {
+    const double d = nxtmap::Norm(positions[i] - positions[0]);
+    if (d > 1e-9 && (spacing == 0.0 || d < spacing)) spacing = d;
+  }
+  const std::vector<bool> reachable =
+      nxtmap::experiments::ReachableNodes(world, positions, spacing, radius_m);
+  int count = 0, both = 0;
+  for (std::size_t i = 0; i < reachable.size(); ++i) {
+    count += reachable[i] ? 1 : 0;
+    both += reachable[i] && explored[i] ? 1 : 0;
+  }
+  m["nodes_reachable"] = count;
+  m["reachable_explored"] = both;
+}
 
 struct Stat {
   std::vector<double> v;
@@ -62,9 +92,22 @@ const std::vector<std::pair<std::string, std::string>> kColumns = {
     {"odometry free accuracy", "/scores/odometry_only/free_accuracy"},
     {"filter coverage", "/scores/filter/coverage"},
     {"odometry coverage", "/scores/odometry_only/coverage"},
+    {"filter occupied cells", "/scores/filter/occupied_cells"},
+    {"filter free cells", "/scores/filter/free_cells"},
     {"nodes explored", "/nodes_explored"},
+    {"nodes reachable", "/nodes_reachable"},
+    {"reachable explored", "/reachable_explored"},
     {"sweeps", "/sweeps"},
+    {"revisit sweeps", "/revisit_sweeps"},
+    {"partial sweeps", "/partial_sweeps"},
+    {"skipped sweeps", "/skipped_sweeps"},
     {"blocked moves", "/blocked_moves"},
+    {"robot time s", "/robot_time_s"},
+    {"robot s sweeps", "/robot_time_by_kind_s/sweeps"},
+    {"robot s revisit sweeps", "/robot_time_by_kind_s/revisit_sweeps"},
+    {"robot s moves", "/robot_time_by_kind_s/moves"},
+    {"robot s blocked moves", "/robot_time_by_kind_s/blocked_moves"},
+    {"robot s back-offs", "/robot_time_by_kind_s/back_offs"},
     {"wall s / sweep", "/wall_time_per_sweep_s"},
     {"CPU s / sweep", "/cpu_time_per_sweep_s"},
 };
@@ -77,6 +120,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> arenas = nxtmap::world::BuiltInArenaNames();
   int seeds = 5;
   int particles = 0;
+  double radius = kRobotRadiusM;
   std::string config, out = "out/experiments";
   CLI::App app{
       "nxtmap-experiments: simulated sessions on the built-in arenas over several seeds; "
@@ -96,6 +140,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--seeds", seeds, "Seeds 1..N per arena")->capture_default_str();
   app.add_option("--particles", particles, "Maps per session (default: the config's, 100)");
+  app.add_option("--radius", radius,
+                 "The robot's body radius (m) for counting the reachable nodes (sim.radius_m)")
+      ->capture_default_str();
   app.add_option("--config", config, "Session config for every run (default: built-in defaults)");
   bool overwrite = false;
   app.add_option("--out", out, "Output folder")->capture_default_str();
@@ -133,13 +180,19 @@ int main(int argc, char** argv) {
                   << r.error().message << "\n";
         return nxtmap::app::ExitCodeFor(runner.start_failure());
       }
-      const nlohmann::json& m = r->metrics;
+      nlohmann::json m = r->metrics;
+      if (const nxtmap::Result<nxtmap::world::World> w = nxtmap::world::LoadWorld(arena); w.ok()) {
+        AddReachable(*w, radius, m);
+      }
       const bool finished = r->end == nxtmap::app::RunEnd::kFinished;
       failures += finished ? 0 : 1;
       std::fprintf(
-          stderr, "%-14s seed %d: %-8s nodes %d/%d sweeps %d  path RMS filter %.3f odometry %.3f\n",
+          stderr,
+          "%-14s seed %d: %-8s nodes %d/%d (reachable %d, of them explored %d) sweeps %d robot "
+          "%.0f s  path RMS filter %.3f odometry %.3f\n",
           name.c_str(), seed, nxtmap::app::ToString(r->end), r->counters.nodes_explored,
-          r->counters.nodes_total, r->counters.sweeps,
+          r->counters.nodes_total, m.value("nodes_reachable", 0), m.value("reachable_explored", 0),
+          r->counters.sweeps, r->robot_time_s,
           m.value(nlohmann::json::json_pointer("/scores/filter/path_rms_m"), 0.0),
           m.value(nlohmann::json::json_pointer("/scores/odometry_only/path_rms_m"), 0.0));
       nlohmann::json row = {

@@ -49,6 +49,13 @@ void ProgressPrinter::PrintSummary(const RunSummary& s) {
                  s.cpu_time_s / c.sweeps);
   }
   std::fprintf(out_, "\n");
+  // Where the robot's time went (docs/algorithms.md "Robot time"); the sweep counts beside.
+  const RobotTimeByKind& t = s.robot_time;
+  std::fprintf(out_,
+               "  robot time: sweeps %.1f s, revisit sweeps %.1f s, moves %.1f s, blocked moves "
+               "%.1f s, back-offs %.1f s (%d revisit, %d partial, %d skipped sweeps)\n",
+               t.sweeps_s, t.revisit_sweeps_s, t.moves_s, t.blocked_moves_s, t.back_offs_s,
+               c.revisit_sweeps, c.partial_sweeps, c.skipped_sweeps);
   if (s.metrics.contains("scores") && s.metrics["scores"].is_object()) {
     const auto& sc = s.metrics["scores"];
     for (const char* which : {"filter", "odometry_only"}) {

@@ -60,10 +60,44 @@ double ThreadCpuSeconds() {
 
 namespace {
 
+// "exploration finished: every reachable node explored", and when nodes were left, how many
+// and why (docs/algorithms.md "Reaching every node").
+std::string FinishedMessage(const SessionCounters& c) {
+  std::string m = "exploration finished: every reachable node explored";
+  const auto part = [](int n, const char* what) {
+    return n > 0 ? std::to_string(n) + " " + what : std::string();
+  };
+  if (c.NodesUnreachable() > 0) {
+    std::string why;
+    for (const std::string& p : {part(c.unreachable_every_link_blocked, "blocked on every link"),
+                                 part(c.unreachable_cut_off, "cut off by blocked links"),
+                                 part(c.unreachable_inside_obstacle, "inside an obstacle on the map")}) {
+      if (!p.empty()) why += (why.empty() ? "" : ", ") + p;
+    }
+    m += "; " + std::to_string(c.NodesUnreachable()) + " of " + std::to_string(c.nodes_total) +
+         " nodes unreachable (" + why + ")";
+  }
+  if (c.nodes_known_unvisited > 0) {
+    m += "; " + std::to_string(c.nodes_known_unvisited) + " known without a visit";
+  }
+  if (c.nodes_never_seen > 0) {
+    m += "; " + std::to_string(c.nodes_never_seen) + " never seen free (outside the room)";
+  }
+  return m;
+}
+
+nlohmann::json RobotTimeJson(const RobotTimeByKind& t) {
+  return {{"sweeps", t.sweeps_s},           {"revisit_sweeps", t.revisit_sweeps_s},
+          {"moves", t.moves_s},             {"blocked_moves", t.blocked_moves_s},
+          {"back_offs", t.back_offs_s},     {"pose_requests", t.pose_s}};
+}
+
 // Runs the session step by step until it ends by itself or a stop is requested (before a
 // step, or during the before_step hook); true when a stop request ended it. `after_sweep`
-// is called after every step that completed a sweep.
-bool StepToEnd(const CoreInputs& in, Session& session, const std::function<void()>& after_sweep) {
+// is called after every step that completed a sweep. Each step's robot time goes to the
+// kind of request it made (robot_time.h) in `robot_time`.
+bool StepToEnd(const CoreInputs& in, Session& session, const std::function<void()>& after_sweep,
+               RobotTimeByKind& robot_time) {
   int sweeps = session.snapshot()->counters.sweeps;
   const auto progress = [&] {
     const std::shared_ptr<const SessionSnapshot> s = session.snapshot();
@@ -83,7 +117,10 @@ bool StepToEnd(const CoreInputs& in, Session& session, const std::function<void(
       in.before_step();
       if (stop_requested()) return true;
     }
+    const double before_s = in.robot_time_s ? in.robot_time_s() : 0.0;
     if (!session.Step()) return false;
+    const double after_s = in.robot_time_s ? in.robot_time_s() : 0.0;
+    robot_time.Add(session.snapshot()->last_request, after_s - before_s);
     progress();
   }
 }
@@ -113,7 +150,7 @@ class RunClocks {
 void Conclude(const Session& session, bool stopped_by_request, RunSummary& summary) {
   if (session.IsFinished()) {
     summary.end = RunEnd::kFinished;
-    summary.message = "exploration finished: every reachable node explored";
+    summary.message = FinishedMessage(session.snapshot()->counters);
   } else if (stopped_by_request) {
     summary.end = RunEnd::kStopped;
     summary.message = "stopped on request";
@@ -147,6 +184,21 @@ nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const R
   m["sweeps"] = sweeps;
   m["requests"] = summary.counters.requests;
   m["robot_time_s"] = summary.robot_time_s;
+  m["robot_time_by_kind_s"] = RobotTimeJson(summary.robot_time);
+  m["revisit_sweeps"] = summary.counters.revisit_sweeps;
+  m["partial_sweeps"] = summary.counters.partial_sweeps;
+  m["skipped_sweeps"] = summary.counters.skipped_sweeps;
+  m["back_offs"] = summary.counters.back_offs;
+  m["nodes_unreachable"] = {
+      {"every_link_blocked", summary.counters.unreachable_every_link_blocked},
+      {"cut_off", summary.counters.unreachable_cut_off},
+      {"inside_obstacle", summary.counters.unreachable_inside_obstacle}};
+  m["nodes_known_unvisited"] = summary.counters.nodes_known_unvisited;
+  m["nodes_never_seen"] = summary.counters.nodes_never_seen;
+  m["explore"] = {{"strategy", ToString(options.explore.strategy)},
+                  {"route_order", ToString(options.explore.route_order)},
+                  {"sweeps", ToString(options.explore.sweeps)},
+                  {"area", options.explore.auto_area ? "auto" : "set"}};
   m["wall_time_s"] = summary.wall_time_s;
   m["cpu_time_s"] = summary.cpu_time_s;
   m["session_cpu_time_s"] = summary.session_cpu_time_s;
@@ -168,9 +220,11 @@ nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const R
 // metrics.json while the session runs: its counts and times so far. A failure is reported
 // once (the final write reports its own).
 void WriteRunningMetrics(const CoreInputs& in, const RunClocks& clocks, const Session& session,
-                         const SessionOutputs& outputs, const std::string& message, bool& warned) {
+                         const SessionOutputs& outputs, const std::string& message,
+                         const RobotTimeByKind& robot_time, bool& warned) {
   const std::shared_ptr<const SessionSnapshot> now = session.snapshot();
   RunSummary so_far;
+  so_far.robot_time = robot_time;
   so_far.message = message;
   so_far.counters = now->counters;
   so_far.robot_time_s = in.robot_time_s ? in.robot_time_s() : outputs.last_robot_time_s();
@@ -232,13 +286,19 @@ RunSummary RunSessionCore(const CoreInputs& in) {
   outputs->OnSnapshot(session.snapshot());
   if (watcher) watcher->OnSnapshot(session.snapshot());
   bool metrics_warned = false;
-  WriteRunningMetrics(in, clocks, session, *outputs, "the session started", metrics_warned);
+  RobotTimeByKind robot_time;
+  WriteRunningMetrics(in, clocks, session, *outputs, "the session started", robot_time,
+                      metrics_warned);
 
-  const bool stopped = StepToEnd(in, session, [&] {
-    WriteRunningMetrics(in, clocks, session, *outputs,
-                        "sweep " + std::to_string(session.snapshot()->counters.sweeps) + " done",
-                        metrics_warned);
-  });
+  const bool stopped = StepToEnd(
+      in, session,
+      [&] {
+        WriteRunningMetrics(in, clocks, session, *outputs,
+                            "sweep " + std::to_string(session.snapshot()->counters.sweeps) + " done",
+                            robot_time, metrics_warned);
+      },
+      robot_time);
+  summary.robot_time = robot_time;
   Conclude(session, stopped, summary);
   if (Status s = outputs->Finish(); !s.ok()) {
     summary.end = RunEnd::kFailed;

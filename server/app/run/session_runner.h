@@ -67,6 +67,7 @@ struct RunSummary {
   std::string message;  // why it ended, for people
   SessionCounters counters;
   double robot_time_s = 0.0;
+  RobotTimeByKind robot_time;  // robot_time_s by kind of request (where the robot's clock is known)
   double wall_time_s = 0.0;
   double cpu_time_s = 0.0;          // the whole process (session, link, simulator)
   double session_cpu_time_s = 0.0;  // the session's thread alone

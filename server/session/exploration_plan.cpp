@@ -1,0 +1,121 @@
+#include "server/session/exploration_plan.h"
+
+#include <cmath>
+
+#include "server/explore/nearest_route.h"
+#include "server/explore/route_planner.h"
+#include "server/session/informative_sweep.h"
+
+namespace nxtmap {
+namespace {
+
+NodeGround GroundAt(const OccupancyGrid& map, Vec2 p, double clearance_m) {
+  const GridGeometry& g = map.geometry();
+  const CellIndex centre = g.WorldToCell(p);
+  if (!g.Contains(centre)) return NodeGround::kUnknown;
+  // clearance_m 0: the map is not asked whether the node is inside an obstacle.
+  const int reach = clearance_m > 0.0 ? static_cast<int>(std::ceil(clearance_m / g.resolution_m())) : -1;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const CellIndex c{centre.x + dx, centre.y + dy};
+      if (!g.Contains(c)) continue;
+      const Vec2 q = g.CellCentre(c);
+      if (std::hypot(q.x - p.x, q.y - p.y) > clearance_m) continue;
+      if (map.LogOdds(c) > kOccupiedLogOdds) return NodeGround::kOccupied;
+    }
+  }
+  return map.LogOdds(centre) < -kKnownLogOdds ? NodeGround::kFree : NodeGround::kUnknown;
+}
+
+// Whether a full sweep at `id` would still see unknown space worth a reading.
+bool Informative(const PlanInputs& in, NodeId id) {
+  const Vec2 p = in.nodes.node(id).position;
+  return InformativeSweep(in.map, MakePose(p.x, p.y, 0.0), in.sweep, in.sonar,
+                          in.explore.min_reading_gain_m2)
+             .count > 0;
+}
+
+// Per node: a target of the strategy, and a node a route may pass through.
+struct Masks {
+  std::vector<bool> target;
+  std::vector<bool> passable;
+};
+
+Masks MasksFor(const PlanInputs& in, const std::vector<NodeGround>& ground) {
+  const std::size_t n = static_cast<std::size_t>(in.nodes.size());
+  Masks m{std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  for (NodeId id = 0; id < in.nodes.size(); ++id) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    const bool explored = in.nodes.IsExplored(id);
+    if (in.explore.strategy == ExploreStrategy::kFrontier) {
+      // Through any node the map does not show occupied: known free ground between nodes
+      // 0.4 m apart runs diagonally as often as not; a blocked link is found and removed.
+      m.passable[i] = explored || ground[i] != NodeGround::kOccupied;
+      m.target[i] = !explored && ground[i] == NodeGround::kFree && Informative(in, id);
+    } else {
+      // Every node in turn: a route may pass anywhere the links allow (a map whose pose went
+      // wrong shows walls where there are none, and would cut rooms off).
+      m.passable[i] = true;
+      m.target[i] = !explored && ground[i] != NodeGround::kOccupied;
+    }
+  }
+  return m;
+}
+
+bool SeedRoutes(const ExploreOptions& o) {
+  return o.strategy == ExploreStrategy::kSeedBfs && o.route_order == RouteOrder::kBfs;
+}
+
+}  // namespace
+
+std::vector<NodeGround> GroundAtNodes(const SearchNodes& nodes, const OccupancyGrid& map,
+                                      double clearance_m) {
+  std::vector<NodeGround> out;
+  out.reserve(static_cast<std::size_t>(nodes.size()));
+  for (const SearchNode& n : nodes.nodes()) out.push_back(GroundAt(map, n.position, clearance_m));
+  return out;
+}
+
+std::vector<NodeId> NextRoute(const PlanInputs& in) {
+  if (SeedRoutes(in.explore)) return PlanRoute(in.nodes, in.current);  // seed Algorithm 6
+  const Masks m = MasksFor(in, GroundAtNodes(in.nodes, in.map, in.explore.clearance_m));
+  RouteRequest request{in.current, in.heading_rad, 0.0, m.target, m.passable};
+  // bfs order: every step costs the same and turning nothing, so the fewest hops win.
+  if (in.explore.route_order == RouteOrder::kNearest) {
+    request.turn_cost_m_per_rad = in.explore.turn_cost_m_per_rad;
+  }
+  return PlanNearestRoute(in.nodes, request);
+}
+
+UnexploredCounts CountUnexplored(const PlanInputs& in) {
+  const std::vector<NodeGround> ground = GroundAtNodes(in.nodes, in.map, in.explore.clearance_m);
+  const bool seed = SeedRoutes(in.explore);
+  const bool frontier = in.explore.strategy == ExploreStrategy::kFrontier;
+  // The seed's routes pass through explored nodes only; the others through passable ones.
+  std::vector<bool> passable(static_cast<std::size_t>(in.nodes.size()), false);
+  if (seed) {
+    for (NodeId id = 0; id < in.nodes.size(); ++id) passable[static_cast<std::size_t>(id)] = in.nodes.IsExplored(id);
+  } else {
+    passable = MasksFor(in, ground).passable;
+  }
+  const std::vector<bool> reached = ReachableNodes(in.nodes, in.current, passable);
+  UnexploredCounts c;
+  for (NodeId id = 0; id < in.nodes.size(); ++id) {
+    if (in.nodes.IsExplored(id) || id == in.current) continue;
+    const std::size_t i = static_cast<std::size_t>(id);
+    if (!seed && ground[i] == NodeGround::kOccupied) {
+      ++c.inside_obstacle;
+    } else if (in.nodes.ConnectedNodes(id).empty()) {
+      ++c.every_link_blocked;
+    } else if (frontier && ground[i] == NodeGround::kUnknown) {
+      ++c.never_seen;
+    } else if (frontier && reached[i]) {
+      ++c.known_unvisited;
+    } else {
+      ++c.cut_off;
+    }
+  }
+  return c;
+}
+
+}  // namespace nxtmap
