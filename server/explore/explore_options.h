@@ -38,9 +38,11 @@ struct ExploreOptions {
   // nodes the sensor finds free become targets (kFrontier); the loader sets `area`.
   AreaRect area;
   bool auto_area = false;
-  ExploreStrategy strategy = ExploreStrategy::kSeedBfs;
-  RouteOrder route_order = RouteOrder::kBfs;
-  SweepPolicy sweeps = SweepPolicy::kFull;
+  // Not the seed's: measured on the built-in arenas and the flat (tools/experiments/README.md
+  // "Exploration"), half the robot time for maps as good. The seed's are kSeedBfs, kBfs, kFull.
+  ExploreStrategy strategy = ExploreStrategy::kFrontier;
+  RouteOrder route_order = RouteOrder::kNearest;
+  SweepPolicy sweeps = SweepPolicy::kInformative;
   // kInformative: a reading is taken when the unknown area its cone would see reaches this
   // (m^2; a whole cone out to 0.5 m is 0.087 m^2).
   double min_reading_gain_m2 = 0.005;
@@ -76,6 +78,16 @@ AreaRect ExplorationRegion(const ExploreOptions& options);
 double NodesPerHalfSide(double half_extent_m, double spacing_m);
 // How many search nodes `options` places (SearchNodes), without placing them.
 double SearchNodeCount(const ExploreOptions& options);
+
+// The seed's exploration (seed 3.3, Algorithm 6, 4.3): every node in breadth-first order,
+// a full sweep wherever the robot arrives, a blocked link removed at once.
+inline ExploreOptions SeedExploration(ExploreOptions o) {
+  o.strategy = ExploreStrategy::kSeedBfs;
+  o.route_order = RouteOrder::kBfs;
+  o.sweeps = SweepPolicy::kFull;
+  o.link_tries = 1;
+  return o;
+}
 
 const char* ToString(ExploreStrategy strategy);
 const char* ToString(RouteOrder order);

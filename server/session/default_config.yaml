@@ -41,10 +41,10 @@ explore:                   # seed 3.3: search nodes and breadth-first routes
   border_m: 0.5            # nodes keep this far from the area's edge (0.6 m x 0.6 m explored)
   spacing_m: 0.3           # distance between neighbouring nodes (a 3 x 3 grid); 0.05 to 100,
                            # and at most 10000 nodes (a sweep each: days of robot time)
-  strategy: seed_bfs       # seed_bfs: every node in turn (seed 3.3); frontier: nodes the map
+  strategy: frontier       # seed_bfs: every node in turn (seed 3.3); frontier: nodes the map
                            # shows free whose sweep would still see unknown space
-  route_order: bfs         # bfs: fewest hops (seed Algorithm 6); nearest: least travel and turning
-  sweeps: full             # full: every reading at every node reached (seed 4.3); informative:
+  route_order: nearest     # bfs: fewest hops (seed Algorithm 6); nearest: least travel and turning
+  sweeps: informative      # full: every reading at every node reached (seed 4.3); informative:
                            # only the readings that would see unknown space, none when none would
   min_reading_gain_m2: 0.005 # informative: unknown area a reading must see (a cone is 0.087 m^2)
   turn_cost_m_per_rad: 0.1 # nearest: driving a radian of turning costs (60 deg/s against 0.1 m/s)

@@ -8,7 +8,7 @@ namespace nxtmap {
 namespace {
 
 struct World {
-  ExploreOptions explore;
+  ExploreOptions explore = SeedExploration(ExploreOptions{});
   SearchNodes nodes{explore};
   OccupancyGrid map{GridGeometry::Centred({0.0, 0.0}, GridOptions{0.02, 1.6, 1.6})};
   SonarOptions sonar;

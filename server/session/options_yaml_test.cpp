@@ -261,5 +261,56 @@ TEST(OptionsYamlTest, UnknownKeysAreRefusedWithTheirPath) {
   EXPECT_EQ(ReadSessionOptions(root).seed, 9u);
 }
 
+// The exploration's keys (docs/algorithms.md "Exploration strategies"): what the default
+// file says, what the writer writes back, and a bad value refused naming the key.
+void ExpectSameExploration(const ExploreOptions& a, const ExploreOptions& b) {
+  EXPECT_EQ(a.auto_area, b.auto_area);
+  EXPECT_EQ(a.area.centre, b.area.centre);
+  EXPECT_EQ(a.area.width_m, b.area.width_m);
+  EXPECT_EQ(a.strategy, b.strategy);
+  EXPECT_EQ(a.route_order, b.route_order);
+  EXPECT_EQ(a.sweeps, b.sweeps);
+  EXPECT_EQ(a.min_reading_gain_m2, b.min_reading_gain_m2);
+  EXPECT_EQ(a.turn_cost_m_per_rad, b.turn_cost_m_per_rad);
+  EXPECT_EQ(a.clearance_m, b.clearance_m);
+  EXPECT_EQ(a.link_tries, b.link_tries);
+}
+
+TEST(OptionsYamlTest, ExplorationKeysLoadAndWriteBack) {
+  const std::string path = std::string(NXTMAP_SESSION_SOURCE_DIR) + "/default_config.yaml";
+  ExpectSameExploration(LoadSessionOptions(LoadYamlFile(path), path).explore, ExploreOptions{});
+  const SessionOptions seed = Load(
+      "explore: {strategy: seed_bfs, route_order: bfs, sweeps: full, link_tries: 3,\n"
+      "          min_reading_gain_m2: 0.02, turn_cost_m_per_rad: 0.3, clearance_m: 0}\n");
+  EXPECT_EQ(seed.explore.strategy, ExploreStrategy::kSeedBfs);
+  EXPECT_EQ(seed.explore.link_tries, 3);
+  ExpectSameExploration(Load(SessionOptionsToYaml(seed)).explore, seed.explore);
+  // area: auto is the mapping grid, centred where the robot starts; it survives a write.
+  SessionOptions grown = Load("mapping: {grid: {width_m: 4, height_m: 3}}\nexplore: {area: auto}\n");
+  EXPECT_TRUE(grown.explore.auto_area);
+  EXPECT_EQ(grown.explore.area.width_m, 4.0);
+  EXPECT_EQ(grown.explore.area.height_m, 3.0);
+  grown.explore.area.centre = {1.5, -2.0};  // a simulated world's start
+  ExpectSameExploration(Load(SessionOptionsToYaml(grown)).explore, grown.explore);
+}
+
+TEST(OptionsYamlTest, BadExplorationValuesNameTheKey) {
+  EXPECT_NE(LoadError("explore: {strategy: wander}\n")
+                .find("explore.strategy: expected seed_bfs or frontier, got 'wander'"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {route_order: dfs}\n").find("explore.route_order"), std::string::npos);
+  EXPECT_NE(LoadError("explore: {sweeps: some}\n").find("explore.sweeps"), std::string::npos);
+  EXPECT_NE(LoadError("explore: {link_tries: 0}\n").find("explore.link_tries"), std::string::npos);
+  EXPECT_NE(LoadError("explore: {min_reading_gain_m2: -1}\n").find("explore.min_reading_gain_m2"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {area: everywhere}\n").find("explore.area: expected auto"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {area: auto, strategy: seed_bfs}\n")
+                .find("explore.area: auto needs explore.strategy: frontier"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {area: {auto: true, width_m: 2}}\n").find("explore.area.auto"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace nxtmap

@@ -139,8 +139,10 @@ TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
 TEST(FlatTest, AWholeFlatIsExploredAndMapped) {
   const std::string flat = std::string(NXTMAP_SOURCE_DIR) + "/tools/experiments/flat";
   const std::string out = FreshDir("flat").string();
+  // The seed's exploration, as these figures were measured with (the default's are in
+  // tools/experiments/README.md "Exploration").
   const ProcessRun r = Shell(kServer + " --headless --robot sim:" + flat + "/flat.yaml --config " +
-                             flat + "/config.yaml --seed 1 --out " + out);
+                             flat + "/seed.yaml --seed 1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = nlohmann::json::parse(test_support::ReadFile(out + "/metrics.json"));
   EXPECT_EQ(m["end"], "finished");

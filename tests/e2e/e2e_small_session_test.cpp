@@ -114,7 +114,11 @@ TEST_F(SmallSessionTest, MetricsHaveEveryKeyAndEveryReachableNodeWasExplored) {
   EXPECT_EQ(m["end"], "finished");
   EXPECT_EQ(m["nodes_total"], 9);
   EXPECT_GT(m["robot_time_s"].get<double>(), 10.0);
-  EXPECT_GE(m["blocked_moves"].get<int>(), 1);
+  // The boxed node is left: driven at and blocked (the seed's exploration), or never driven
+  // at because the map showed it occupied (the default's, docs/algorithms.md "Reaching
+  // every node").
+  EXPECT_GE(m["blocked_moves"].get<int>() + m["nodes_unreachable"]["inside_obstacle"].get<int>(), 1);
+  EXPECT_TRUE(m["robot_time_by_kind_s"].contains("sweeps"));
   for (const char* which : {"filter", "odometry_only"}) {
     for (const char* key :
          {"occupied_precision", "occupied_recall", "free_accuracy", "coverage", "path_rms_m"}) {

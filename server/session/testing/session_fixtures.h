@@ -14,11 +14,14 @@
 
 namespace nxtmap::testing {
 
-// Small and fast: 20 maps at 4 cm over the seed's 1.6 m arena and its 3 x 3 nodes.
+// Small and fast: 20 maps at 4 cm over the seed's 1.6 m arena and its 3 x 3 nodes, explored
+// the seed's way (the session tests check the seed's flow, Figure 4.2; the other
+// explorations are session_exploration_test.cpp's).
 inline SessionOptions TestOptions() {
   SessionOptions o;
   o.mapping.map_count = 20;
   o.mapping.grid.resolution_m = 0.04;
+  o.explore = SeedExploration(o.explore);
   return o;
 }
 

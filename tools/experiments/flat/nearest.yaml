@@ -1,11 +1,11 @@
-# Session config for flat.yaml: the grid covers the whole flat, search nodes 0.4 m apart
-# over it (0.3 m from the outer walls): 99 nodes, some inside walls and furniture.
+# flat/config.yaml with every search node a target in the order of least travel and
+# turning, informative sweeps (tools/experiments/README.md, "Exploration").
 mapping:
   grid: {cell_m: 0.02, width_m: 5.2, height_m: 4.2}
 explore:
   area: {width_m: 5.0, height_m: 4.0}
   border_m: 0.3
   spacing_m: 0.4
-  # nearest: tools/experiments/README.md, "Exploration"
+  strategy: seed_bfs
   route_order: nearest
   sweeps: informative
