@@ -2,20 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "server/explore/testing/node_grid.h"
+
 #include "common/angle.h"
 #include "server/explore/route_planner.h"
 
 namespace nxtmap {
 namespace {
 
-ExploreOptions Grid(int cols, int rows) {
-  ExploreOptions o;
-  o.border_m = 0.5;
-  o.spacing_m = 0.3;
-  o.area.width_m = 2 * o.border_m + (cols - 1) * o.spacing_m;
-  o.area.height_m = 2 * o.border_m + (rows - 1) * o.spacing_m;
-  return o;
-}
+using testing::NodeGrid;
 
 RouteRequest Unexplored(const SearchNodes& nodes, NodeId from, double heading, double turn_cost) {
   RouteRequest r;
@@ -30,7 +25,7 @@ RouteRequest Unexplored(const SearchNodes& nodes, NodeId from, double heading, d
 }
 
 TEST(NearestRouteTest, TurningDecidesBetweenEquallyNearTargets) {
-  SearchNodes nodes{Grid(3, 3)};
+  SearchNodes nodes{NodeGrid(3, 3)};
   const NodeId c = nodes.CentreNode();
   nodes.MarkExplored(c);
   // Facing west, the west node costs no turn; the seed's BFS takes east (listed first).
@@ -43,7 +38,7 @@ TEST(NearestRouteTest, TurningDecidesBetweenEquallyNearTargets) {
 }
 
 TEST(NearestRouteTest, MatchesTheSeedsHopCountWithoutTurningCost) {
-  SearchNodes nodes{Grid(7, 5)};
+  SearchNodes nodes{NodeGrid(7, 5)};
   for (NodeId id = 0; id < nodes.size(); ++id) {
     if (id % 5 != 0) nodes.MarkExplored(id);
   }
@@ -60,7 +55,7 @@ TEST(NearestRouteTest, MatchesTheSeedsHopCountWithoutTurningCost) {
 }
 
 TEST(NearestRouteTest, KeepsToPassableNodesAndConnections) {
-  SearchNodes nodes{Grid(5, 1)};  // a corridor, columns -2..2
+  SearchNodes nodes{NodeGrid(5, 1)};  // a corridor, columns -2..2
   const NodeId from = *nodes.Find(-2, 0);
   RouteRequest r = Unexplored(nodes, from, 0.0, 0.1);
   for (std::size_t i = 0; i < r.target.size(); ++i) r.target[i] = false;
@@ -79,7 +74,7 @@ TEST(NearestRouteTest, KeepsToPassableNodesAndConnections) {
 TEST(NearestRouteTest, PrefersAStraightDetourToAZigzagOfEqualLength) {
   // From the south-west corner of a 3 x 3 grid facing east to the north-east corner: along
   // the bottom and up the right side (one turn) beats a staircase (three turns).
-  SearchNodes nodes{Grid(3, 3)};
+  SearchNodes nodes{NodeGrid(3, 3)};
   const NodeId sw = *nodes.Find(-1, -1);
   RouteRequest r = Unexplored(nodes, sw, 0.0, 0.1);
   r.target.assign(r.target.size(), false);

@@ -2,20 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "server/explore/testing/node_grid.h"
+
 #include <deque>
 
 namespace nxtmap {
 namespace {
 
-ExploreOptions Grid(int cols, int rows) {
-  // cols x rows nodes (odd counts) at 0.3 m spacing.
-  ExploreOptions o;
-  o.border_m = 0.5;
-  o.spacing_m = 0.3;
-  o.area.width_m = 2 * o.border_m + (cols - 1) * o.spacing_m;
-  o.area.height_m = 2 * o.border_m + (rows - 1) * o.spacing_m;
-  return o;
-}
+using testing::NodeGrid;
 
 void ExploreAll(SearchNodes& nodes) {
   for (NodeId id = 0; id < nodes.size(); ++id) nodes.MarkExplored(id);
@@ -48,7 +42,7 @@ void ExpectValidRoute(const SearchNodes& nodes, NodeId from, const std::vector<N
 }
 
 TEST(RoutePlannerTest, NeighbourFirstInEastNorthWestSouthOrder) {
-  SearchNodes nodes{Grid(3, 3)};
+  SearchNodes nodes{NodeGrid(3, 3)};
   const NodeId c = nodes.CentreNode();
   nodes.MarkExplored(c);
   EXPECT_EQ(PlanRoute(nodes, c), std::vector<NodeId>{*nodes.Find(1, 0)});
@@ -57,7 +51,7 @@ TEST(RoutePlannerTest, NeighbourFirstInEastNorthWestSouthOrder) {
 }
 
 TEST(RoutePlannerTest, RouteExcludesCurrentNodeAndEndsAtNearestUnexplored) {
-  SearchNodes nodes{Grid(5, 1)};  // a corridor: columns -2..2
+  SearchNodes nodes{NodeGrid(5, 1)};  // a corridor: columns -2..2
   for (int col = -2; col <= 1; ++col) nodes.MarkExplored(*nodes.Find(col, 0));
   const std::vector<NodeId> route = PlanRoute(nodes, *nodes.Find(-2, 0));
   const std::vector<NodeId> expected{*nodes.Find(-1, 0), *nodes.Find(0, 0), *nodes.Find(1, 0),
@@ -69,7 +63,7 @@ TEST(RoutePlannerTest, RoutesAreShortestInHops) {
   // Every node explored except a pattern of targets; from every start, the route's length
   // equals the hop distance to the nearest unexplored node.
   for (int seed = 0; seed < 7; ++seed) {
-    SearchNodes nodes{Grid(7, 5)};
+    SearchNodes nodes{NodeGrid(7, 5)};
     for (NodeId id = 0; id < nodes.size(); ++id) {
       if ((id * 7 + seed * 3) % 11 != 0) nodes.MarkExplored(id);
     }
@@ -102,7 +96,7 @@ TEST(RoutePlannerTest, RoutesAreShortestInHops) {
 }
 
 TEST(RoutePlannerTest, AvoidsRemovedConnections) {
-  SearchNodes fresh{Grid(3, 3)};
+  SearchNodes fresh{NodeGrid(3, 3)};
   const NodeId c = fresh.CentreNode();
   const NodeId east = *fresh.Find(1, 0);
   // Only the east node is left to explore, and the direct link to it is blocked: the
@@ -121,12 +115,12 @@ TEST(RoutePlannerTest, AvoidsRemovedConnections) {
 }
 
 TEST(RoutePlannerTest, EmptyWhenEveryReachableNodeIsExplored) {
-  SearchNodes nodes{Grid(3, 3)};
+  SearchNodes nodes{NodeGrid(3, 3)};
   ExploreAll(nodes);
   EXPECT_TRUE(PlanRoute(nodes, nodes.CentreNode()).empty());
 
   // The south-west corner is unexplored but cut off: nothing reachable remains.
-  SearchNodes cut{Grid(3, 3)};
+  SearchNodes cut{NodeGrid(3, 3)};
   const NodeId sw = *cut.Find(-1, -1);
   for (NodeId id = 0; id < cut.size(); ++id) {
     if (id != sw) cut.MarkExplored(id);
@@ -138,13 +132,13 @@ TEST(RoutePlannerTest, EmptyWhenEveryReachableNodeIsExplored) {
 }
 
 TEST(RoutePlannerTest, CurrentNodeUnexploredIsNotItsOwnTarget) {
-  SearchNodes nodes{Grid(3, 1)};
+  SearchNodes nodes{NodeGrid(3, 1)};
   // Nothing explored: the nearest other node is the target, one hop away.
   EXPECT_EQ(PlanRoute(nodes, nodes.CentreNode()), std::vector<NodeId>{*nodes.Find(1, 0)});
 }
 
 TEST(RoutePlannerTest, Deterministic) {
-  SearchNodes nodes{Grid(9, 9)};
+  SearchNodes nodes{NodeGrid(9, 9)};
   for (NodeId id = 0; id < nodes.size(); id += 2) nodes.MarkExplored(id);
   const std::vector<NodeId> first = PlanRoute(nodes, nodes.CentreNode());
   for (int i = 0; i < 5; ++i) EXPECT_EQ(PlanRoute(nodes, nodes.CentreNode()), first);

@@ -51,7 +51,12 @@ Masks MasksFor(const PlanInputs& in, const std::vector<NodeGround>& ground) {
       // Through any node the map does not show occupied: known free ground between nodes
       // 0.4 m apart runs diagonally as often as not; a blocked link is found and removed.
       m.passable[i] = explored || ground[i] != NodeGround::kOccupied;
-      m.target[i] = !explored && ground[i] == NodeGround::kFree && Informative(in, id);
+      // A node not yet seen free is a target too when it neighbours a node the robot has
+      // been at: the frontier lies between them (a doorway the sonar has not looked through).
+      bool beside_explored = false;
+      for (NodeId n : in.nodes.ConnectedNodes(id)) beside_explored |= in.nodes.IsExplored(n);
+      m.target[i] = !explored && ground[i] != NodeGround::kOccupied &&
+                    (ground[i] == NodeGround::kFree || beside_explored) && Informative(in, id);
     } else {
       // Every node in turn: a route may pass anywhere the links allow (a map whose pose went
       // wrong shows walls where there are none, and would cut rooms off).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "server/explore/route_planner.h"
+#include "server/session/testing/map_fixtures.h"
 
 namespace nxtmap {
 namespace {
@@ -16,15 +17,7 @@ struct World {
   PlanInputs In(NodeId current) const {
     return PlanInputs{nodes, map, current, 0.0, explore, sonar, sweep};
   }
-  void Set(Vec2 p, double radius_m, double log_odds) {
-    const GridGeometry& g = map.geometry();
-    for (int y = 0; y < g.height(); ++y) {
-      for (int x = 0; x < g.width(); ++x) {
-        const Vec2 c = g.CellCentre({x, y});
-        if (std::hypot(c.x - p.x, c.y - p.y) <= radius_m) map.SetLogOdds({x, y}, log_odds);
-      }
-    }
-  }
+  void Set(Vec2 p, double radius_m, double log_odds) { testing::PaintDisc(map, p, radius_m, log_odds); }
 };
 
 TEST(ExplorationPlanTest, TheSeedOptionsGiveTheSeedsRoute) {
@@ -94,6 +87,32 @@ TEST(ExplorationPlanTest, AFrontierTargetIsKnownFreeAndStillWorthASweep) {
   w.Set({0.0, 0.0}, 2.0, -2.0);
   EXPECT_TRUE(NextRoute(w.In(c)).empty());
   EXPECT_EQ(CountUnexplored(w.In(c)).known_unvisited, 8);
+}
+
+TEST(ExplorationPlanTest, AFrontierNodeNotSeenFreeIsATargetBesideANodeVisited) {
+  World w;
+  w.explore.strategy = ExploreStrategy::kFrontier;
+  w.explore.route_order = RouteOrder::kNearest;
+  const NodeId c = w.nodes.CentreNode();
+  const NodeId east = *w.nodes.Find(1, 0);
+  // Known free around the centre and the east node only; everything else explored but the
+  // north-east corner, which the map has not shown free (unknown ground, unknown beyond).
+  w.Set({0.0, 0.0}, 0.1, -2.0);
+  w.Set(w.nodes.node(east).position, 0.1, -2.0);
+  const NodeId ne = *w.nodes.Find(1, 1);
+  for (NodeId id = 0; id < w.nodes.size(); ++id) {
+    if (id != ne && id != east) w.nodes.MarkExplored(id);
+  }
+  // Beside explored nodes (north, the centre row): a target, though never seen free.
+  EXPECT_EQ(NextRoute(w.In(c)).back(), east);  // nearer, and free
+  w.nodes.MarkExplored(east);
+  const std::vector<NodeId> route = NextRoute(w.In(c));
+  ASSERT_FALSE(route.empty());
+  EXPECT_EQ(route.back(), ne);
+  // Shown occupied, it is not.
+  w.Set(w.nodes.node(ne).position, 0.03, 3.0);
+  EXPECT_TRUE(NextRoute(w.In(c)).empty());
+  EXPECT_EQ(CountUnexplored(w.In(c)).inside_obstacle, 1);
 }
 
 }  // namespace

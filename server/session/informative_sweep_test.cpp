@@ -5,22 +5,14 @@
 #include <cmath>
 
 #include "common/angle.h"
+#include "server/session/testing/map_fixtures.h"
 
 namespace nxtmap {
 namespace {
 
 GridGeometry Geometry() { return GridGeometry::Centred({0.0, 0.0}, GridOptions{0.02, 2.0, 2.0}); }
 
-// Every cell within `radius_m` of `centre` set to `log_odds`.
-void Fill(OccupancyGrid& g, Vec2 centre, double radius_m, double log_odds) {
-  const GridGeometry& geo = g.geometry();
-  for (int y = 0; y < geo.height(); ++y) {
-    for (int x = 0; x < geo.width(); ++x) {
-      const Vec2 c = geo.CellCentre({x, y});
-      if (std::hypot(c.x - centre.x, c.y - centre.y) <= radius_m) g.SetLogOdds({x, y}, log_odds);
-    }
-  }
-}
+using testing::PaintDisc;
 
 TEST(InformativeSweepTest, AnUnknownMapIsWorthAFullSweepAndAConeIsAboutItsArea) {
   const OccupancyGrid g(Geometry());
@@ -34,17 +26,17 @@ TEST(InformativeSweepTest, AnUnknownMapIsWorthAFullSweepAndAConeIsAboutItsArea) 
 
 TEST(InformativeSweepTest, AKnownNeighbourhoodIsSkipped) {
   OccupancyGrid g(Geometry());
-  Fill(g, {0.0, 0.0}, 0.6, -2.0);  // known free out past the range
+  PaintDisc(g, {0.0, 0.0}, 0.6, -2.0);  // known free out past the range
   const SweepSpec s = InformativeSweep(g, MakePose(0, 0, 0), SweepSpec{}, SonarOptions{}, 0.01);
   EXPECT_EQ(s.count, 0);
 }
 
 TEST(InformativeSweepTest, OnlyTheUnknownSideIsSwept) {
   OccupancyGrid g(Geometry());
-  Fill(g, {0.0, 0.0}, 0.6, -2.0);
+  PaintDisc(g, {0.0, 0.0}, 0.6, -2.0);
   // Unknown again to the robot's left (+y, around 90 degrees): a counter-clockwise sweep
   // reaches it within a few readings and stops there.
-  Fill(g, {0.0, 0.45}, 0.12, 0.0);
+  PaintDisc(g, {0.0, 0.45}, 0.12, 0.0);
   const SweepSpec ccw = InformativeSweep(g, MakePose(0, 0, 0), SweepSpec{}, SonarOptions{}, 0.005);
   EXPECT_GT(ccw.count, 0);
   EXPECT_LE(ccw.count, 9);  // reading 6 faces 90 degrees; the cone reaches 20 degrees on
@@ -57,7 +49,7 @@ TEST(InformativeSweepTest, OnlyTheUnknownSideIsSwept) {
 
 TEST(InformativeSweepTest, UnknownSpaceBehindAnOccupiedWallIsNotCounted) {
   OccupancyGrid g(Geometry());
-  Fill(g, {0.0, 0.0}, 0.15, -2.0);
+  PaintDisc(g, {0.0, 0.0}, 0.15, -2.0);
   // A ring of occupied cells at 0.15 m to 0.19 m all round: nothing beyond is visible.
   const GridGeometry& geo = g.geometry();
   for (int y = 0; y < geo.height(); ++y) {

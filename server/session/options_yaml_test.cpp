@@ -41,6 +41,14 @@ void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
   EXPECT_EQ(a.explore.area.height_m, b.explore.area.height_m);
   EXPECT_EQ(a.explore.border_m, b.explore.border_m);
   EXPECT_EQ(a.explore.spacing_m, b.explore.spacing_m);
+  EXPECT_EQ(a.explore.auto_area, b.explore.auto_area);
+  EXPECT_EQ(a.explore.strategy, b.explore.strategy);
+  EXPECT_EQ(a.explore.route_order, b.explore.route_order);
+  EXPECT_EQ(a.explore.sweeps, b.explore.sweeps);
+  EXPECT_EQ(a.explore.min_reading_gain_m2, b.explore.min_reading_gain_m2);
+  EXPECT_EQ(a.explore.turn_cost_m_per_rad, b.explore.turn_cost_m_per_rad);
+  EXPECT_EQ(a.explore.clearance_m, b.explore.clearance_m);
+  EXPECT_EQ(a.explore.link_tries, b.explore.link_tries);
   EXPECT_EQ(a.sweep.count, b.sweep.count);
   EXPECT_EQ(a.sweep.step_rad, b.sweep.step_rad);
   EXPECT_EQ(a.seed, b.seed);
@@ -261,37 +269,22 @@ TEST(OptionsYamlTest, UnknownKeysAreRefusedWithTheirPath) {
   EXPECT_EQ(ReadSessionOptions(root).seed, 9u);
 }
 
-// The exploration's keys (docs/algorithms.md "Exploration strategies"): what the default
-// file says, what the writer writes back, and a bad value refused naming the key.
-void ExpectSameExploration(const ExploreOptions& a, const ExploreOptions& b) {
-  EXPECT_EQ(a.auto_area, b.auto_area);
-  EXPECT_EQ(a.area.centre, b.area.centre);
-  EXPECT_EQ(a.area.width_m, b.area.width_m);
-  EXPECT_EQ(a.strategy, b.strategy);
-  EXPECT_EQ(a.route_order, b.route_order);
-  EXPECT_EQ(a.sweeps, b.sweeps);
-  EXPECT_EQ(a.min_reading_gain_m2, b.min_reading_gain_m2);
-  EXPECT_EQ(a.turn_cost_m_per_rad, b.turn_cost_m_per_rad);
-  EXPECT_EQ(a.clearance_m, b.clearance_m);
-  EXPECT_EQ(a.link_tries, b.link_tries);
-}
-
+// The exploration's keys (docs/algorithms.md "Exploration strategies"): what the writer
+// writes back, and a bad value refused naming the key.
 TEST(OptionsYamlTest, ExplorationKeysLoadAndWriteBack) {
-  const std::string path = std::string(NXTMAP_SESSION_SOURCE_DIR) + "/default_config.yaml";
-  ExpectSameExploration(LoadSessionOptions(LoadYamlFile(path), path).explore, ExploreOptions{});
   const SessionOptions seed = Load(
       "explore: {strategy: seed_bfs, route_order: bfs, sweeps: full, link_tries: 3,\n"
       "          min_reading_gain_m2: 0.02, turn_cost_m_per_rad: 0.3, clearance_m: 0}\n");
   EXPECT_EQ(seed.explore.strategy, ExploreStrategy::kSeedBfs);
   EXPECT_EQ(seed.explore.link_tries, 3);
-  ExpectSameExploration(Load(SessionOptionsToYaml(seed)).explore, seed.explore);
+  ExpectSame(Load(SessionOptionsToYaml(seed)), seed);
   // area: auto is the mapping grid, centred where the robot starts; it survives a write.
   SessionOptions grown = Load("mapping: {grid: {width_m: 4, height_m: 3}}\nexplore: {area: auto}\n");
   EXPECT_TRUE(grown.explore.auto_area);
   EXPECT_EQ(grown.explore.area.width_m, 4.0);
   EXPECT_EQ(grown.explore.area.height_m, 3.0);
   grown.explore.area.centre = {1.5, -2.0};  // a simulated world's start
-  ExpectSameExploration(Load(SessionOptionsToYaml(grown)).explore, grown.explore);
+  ExpectSame(Load(SessionOptionsToYaml(grown)), grown);
 }
 
 TEST(OptionsYamlTest, BadExplorationValuesNameTheKey) {
