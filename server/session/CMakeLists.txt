@@ -2,12 +2,14 @@
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
+  exploration_memory.cpp
   exploration_plan.cpp
   informative_sweep.cpp
   memory_estimate.cpp
   options_yaml.cpp
   robot_time.cpp
   session.cpp
+  session_snapshot.cpp
 )
 target_link_libraries(nxtmap_session PUBLIC nxtmap_mapping nxtmap_explore nxtmap_common)
 

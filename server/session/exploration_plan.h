@@ -11,6 +11,7 @@
 #include "server/explore/search_nodes.h"
 #include "server/mapping/occupancy_grid.h"
 #include "server/mapping/perception_model.h"
+#include "server/session/unexplored_counts.h"
 
 namespace nxtmap {
 
@@ -37,15 +38,6 @@ std::vector<NodeGround> GroundAtNodes(const SearchNodes& nodes, const OccupancyG
 std::vector<NodeId> NextRoute(const PlanInputs& in);
 
 // Why the unexplored nodes were left when NextRoute found nothing more.
-struct UnexploredCounts {
-  int every_link_blocked = 0;  // all its connections removed by blocked moves
-  int cut_off = 0;             // connections left, but no route to it
-  int inside_obstacle = 0;     // the map shows it occupied
-  int known_unvisited = 0;     // frontier: the map shows it free and its sweep would add nothing
-  int never_seen = 0;          // frontier: the sensor never showed it free (outside the room)
-  int Unreachable() const { return every_link_blocked + cut_off + inside_obstacle; }
-};
-
 UnexploredCounts CountUnexplored(const PlanInputs& in);
 
 }  // namespace nxtmap

@@ -7,7 +7,6 @@
 
 #include "server/mapping/grid_geometry.h"
 #include "server/session/exploration_plan.h"
-#include "server/session/informative_sweep.h"
 
 namespace nxtmap {
 namespace {
@@ -24,21 +23,6 @@ Pose2 StartPose(const SearchNodes& nodes, const SessionOptions& options) {
 
 }  // namespace
 
-const char* ToString(SessionPhase phase) {
-  switch (phase) {
-    case SessionPhase::kSetStartPose: return "set-start-pose";
-    case SessionPhase::kFirstSweep: return "first-sweep";
-    case SessionPhase::kPoseAfterSweep: return "pose-after-sweep";
-    case SessionPhase::kSynchronise: return "synchronise";
-    case SessionPhase::kMoveToNode: return "move-to-node";
-    case SessionPhase::kBackOff: return "back-off";
-    case SessionPhase::kSweep: return "sweep";
-    case SessionPhase::kFinished: return "finished";
-    case SessionPhase::kFailed: return "failed";
-  }
-  return "unknown";
-}
-
 Session::Session(const SessionOptions& options, Robot& robot, Rng& rng)
     : options_(options),
       robot_(robot),
@@ -47,8 +31,7 @@ Session::Session(const SessionOptions& options, Robot& robot, Rng& rng)
       maps_(GridGeometry::Centred(options.explore.area.centre, options.mapping.grid),
             StartPose(nodes_, options), StartPose(nodes_, options), options.mapping),
       current_node_(nodes_.CentreNode()),
-      swept_(static_cast<std::size_t>(nodes_.size()), false),
-      unknown_after_sweep_m2_(static_cast<std::size_t>(nodes_.size()), 0.0),
+      memory_(nodes_.size()),
       sweep_spec_(options.sweep),
       robot_odom_(StartPose(nodes_, options)),
       dead_reckoned_(StartPose(nodes_, options)) {
@@ -135,8 +118,7 @@ void Session::DoFirstSweep() {
 // "sweep; weight, apply, resample": weights against the grids as they were before this
 // sweep (docs/algorithms.md "Mapping loop"), then the readings are applied, then resampling.
 void Session::DoSweep() {
-  last_request_ = swept_[static_cast<std::size_t>(current_node_)] ? RequestKind::kRevisitSweep
-                                                                  : RequestKind::kSweep;
+  last_request_ = memory_.Swept(current_node_) ? RequestKind::kRevisitSweep : RequestKind::kSweep;
   if (last_request_ == RequestKind::kRevisitSweep) ++counters_.revisit_sweeps;
   if (sweep_spec_.count < options_.sweep.count) ++counters_.partial_sweeps;
   Result<std::vector<SonarReading>> readings = robot_.Sweep(sweep_spec_);
@@ -193,22 +175,11 @@ void Session::DoSynchronise() {
 void Session::ContinueOrPlan() {
   if (route_broken_ || route_.empty()) {
     route_broken_ = false;
-    const PlanInputs plan = PlanHere();
-    route_ = NextRoute(plan);
-    if (route_.empty() && !set_aside_.empty()) {
-      // docs/algorithms.md "Reaching every node": nothing is left to reach without the
-      // links set aside, so they are tried again.
-      for (const auto& [a, b] : set_aside_) nodes_.RestoreConnection(a, b);
-      set_aside_.clear();
-      route_ = NextRoute(plan);
-    }
+    const PlanInputs plan{nodes_, maps_.Best().grid, current_node_, robot_odom_.theta,
+                          options_.explore, options_.mapping.sonar, options_.sweep};
+    route_ = memory_.Route(nodes_, plan);
     if (route_.empty()) {
-      const UnexploredCounts left = CountUnexplored(plan);
-      counters_.unreachable_every_link_blocked = left.every_link_blocked;
-      counters_.unreachable_cut_off = left.cut_off;
-      counters_.unreachable_inside_obstacle = left.inside_obstacle;
-      counters_.nodes_known_unvisited = left.known_unvisited;
-      counters_.nodes_never_seen = left.never_seen;
+      counters_.unexplored = CountUnexplored(plan);
       phase_ = SessionPhase::kFinished;
       FinishedEvent event{counters_};
       event.counters.nodes_explored = nodes_.ExploredCount();
@@ -238,8 +209,7 @@ void Session::DoMoveToNode() {
   // Blocked (seed 3.3 "Route Traversal"): the connection is never planned again, the
   // robot goes back to the node it set out from, and a new route is planned there.
   nodes_.RemoveConnection(current_node_, target);
-  const std::pair<NodeId, NodeId> link = std::minmax(current_node_, target);
-  if (++link_blocks_[link] < options_.explore.link_tries) set_aside_.push_back(link);
+  memory_.NoteBlocked(current_node_, target, options_.explore.link_tries);
   ++counters_.blocked_moves;
   route_.clear();
   route_broken_ = true;
@@ -269,31 +239,13 @@ void Session::DoBackOff() {
   if (back_off_attempts_ >= options_.max_back_off_attempts) SweepOrGoOn();
 }
 
-PlanInputs Session::PlanHere() const {
-  return PlanInputs{nodes_,          maps_.Best().grid, current_node_,
-                    robot_odom_.theta, options_.explore, options_.mapping.sonar,
-                    options_.sweep};
-}
-
 // Seed Figure 4.2 sweeps wherever the robot arrives; informative sweeps (docs/algorithms.md
 // "Informative sweeps") take only the readings the best map says are worth their robot time,
 // from the best map's pose, and none when no reading is: the node counts as explored.
 void Session::SweepOrGoOn() {
-  sweep_spec_ = options_.sweep;
-  if (options_.explore.sweeps == SweepPolicy::kInformative) {
-    const Particle& best = maps_.Best();
-    const std::size_t i = static_cast<std::size_t>(current_node_);
-    // A node is swept again only when the map there has lost what its last sweep gave it
-    // (the best map is now another, say): more unknown around it than right after.
-    const bool unchanged =
-        swept_[i] && UnknownAround(best.grid, nodes_.node(current_node_).position, options_.sweep,
-                                   options_.mapping.sonar) <=
-                         unknown_after_sweep_m2_[i] + options_.explore.min_reading_gain_m2;
-    sweep_spec_ = unchanged ? SweepSpec{0, options_.sweep.step_rad}
-                            : InformativeSweep(best.grid, best.pose, options_.sweep,
-                                               options_.mapping.sonar,
-                                               options_.explore.min_reading_gain_m2);
-  }
+  const Particle& best = maps_.Best();
+  sweep_spec_ = memory_.SweepAt(current_node_, nodes_, best.grid, best.pose, options_.sweep,
+                                options_.mapping.sonar, options_.explore);
   if (sweep_spec_.count > 0) {
     phase_ = SessionPhase::kSweep;
     return;
@@ -328,12 +280,8 @@ void Session::RecordSweep(std::vector<SonarReading> readings) {
   last_readings_ = std::move(readings);
   ++counters_.sweeps;
   nodes_.MarkExplored(current_node_);
-  swept_[static_cast<std::size_t>(current_node_)] = true;
-  if (options_.explore.sweeps == SweepPolicy::kInformative) {
-    unknown_after_sweep_m2_[static_cast<std::size_t>(current_node_)] =
-        UnknownAround(maps_.Best().grid, nodes_.node(current_node_).position, options_.sweep,
-                      options_.mapping.sonar);
-  }
+  memory_.NoteSwept(current_node_, nodes_, maps_.Best().grid, options_.sweep,
+                    options_.mapping.sonar, options_.explore);
 }
 
 void Session::Fail(Error error) {

@@ -30,7 +30,6 @@
 // a new route is planned from the previous node, so a stuck robot never ends a session.
 
 #include <cstddef>
-#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -41,6 +40,7 @@
 #include "common/sonar_reading.h"
 #include "server/explore/search_nodes.h"
 #include "server/mapping/particle_set.h"
+#include "server/session/exploration_memory.h"
 #include "server/session/exploration_plan.h"
 #include "server/session/robot.h"
 #include "server/session/robot_time.h"
@@ -93,7 +93,6 @@ class Session {
   // At a node just reached (or where a stuck back-off left the robot): the sweep to take
   // there (phase kSweep), or, when none is worth taking, on to the next node.
   void SweepOrGoOn();
-  PlanInputs PlanHere() const;
   // A MoveTo target: the node's position, facing the direction of travel from the robot's
   // last known odometry pose (so the final turn of rotate-translate-rotate is zero).
   Pose2 TargetFor(NodeId node) const;
@@ -117,15 +116,9 @@ class Session {
 
   SessionPhase phase_ = SessionPhase::kSetStartPose;
   NodeId current_node_;
-  std::vector<bool> swept_;         // per node: swept at least once (a sweep again is a revisit)
-  // Informative sweeps: per swept node, UnknownAround it right after its last sweep.
-  std::vector<double> unknown_after_sweep_m2_;
+  ExplorationMemory memory_;        // what was swept and blocked
   SweepSpec sweep_spec_;            // the sweep phase kSweep takes
   RequestKind last_request_ = RequestKind::kNone;
-  // Blocked links (lower id, higher id): how often each was found blocked, and those set
-  // aside to be tried again (explore.link_tries).
-  std::map<std::pair<NodeId, NodeId>, int> link_blocks_;
-  std::vector<std::pair<NodeId, NodeId>> set_aside_;
   std::vector<NodeId> route_;       // next node first
   bool route_broken_ = false;       // a blocked move: replan after the back-off's sweep
   int back_off_attempts_ = 0;

@@ -95,10 +95,10 @@ TEST(SessionExplorationTest, ABoxedNodeIsTriedFromEveryNeighbourThenReported) {
   const Outcome seed = RunSession(TestOptions(), RoomWithBoxedCorner());
   const SessionCounters& c = seed.last->counters;
   EXPECT_EQ(c.nodes_explored, 8);
-  EXPECT_EQ(c.NodesUnreachable(), 1);
+  EXPECT_EQ(c.unexplored.Unreachable(), 1);
   // Tried from both its neighbours before it was given up.
   EXPECT_EQ(c.blocked_moves, 2);
-  EXPECT_EQ(c.unreachable_every_link_blocked, 1);
+  EXPECT_EQ(c.unexplored.every_link_blocked, 1);
   EXPECT_EQ(seed.kinds.at(nxtmap::RequestKind::kBackOff), 2);
 }
 
@@ -108,8 +108,8 @@ TEST(SessionExplorationTest, ANodeTheMapShowsInsideAnObstacleIsNotDrivenAt) {
   const Outcome run = RunSession(Informative(TestOptions()), RoomWithBoxedCorner());
   const SessionCounters& c = run.last->counters;
   EXPECT_EQ(c.nodes_explored, 8);
-  EXPECT_EQ(c.NodesUnreachable(), 1);
-  EXPECT_EQ(c.unreachable_inside_obstacle, 1);
+  EXPECT_EQ(c.unexplored.Unreachable(), 1);
+  EXPECT_EQ(c.unexplored.inside_obstacle, 1);
   EXPECT_EQ(c.blocked_moves, 0);
   EXPECT_EQ(run.kinds.count(nxtmap::RequestKind::kBackOff), 0u);
 }
@@ -131,7 +131,7 @@ TEST(SessionExplorationTest, AFrontierWithAnAutoAreaStaysInTheRoom) {
     EXPECT_LE(std::max(std::abs(n.position.x), std::abs(n.position.y)), 0.45);
   }
   EXPECT_GE(c.nodes_explored, 2);
-  EXPECT_GT(c.nodes_never_seen, 0);  // the grid beyond the walls
+  EXPECT_GT(c.unexplored.never_seen, 0);  // the grid beyond the walls
   EXPECT_EQ(c.blocked_moves, 0);     // it never drove at a wall the map showed
 }
 

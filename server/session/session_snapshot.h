@@ -14,6 +14,7 @@
 #include "server/explore/search_nodes.h"
 #include "server/mapping/occupancy_grid.h"
 #include "server/session/robot_time.h"
+#include "server/session/unexplored_counts.h"
 
 namespace nxtmap {
 
@@ -48,15 +49,7 @@ struct SessionCounters {
   int partial_sweeps = 0;   // sweeps of fewer readings than session.sweep (informative sweeps)
   int skipped_sweeps = 0;   // nodes reached whose sweep would have added nothing
   int back_offs = 0;        // moves back to the previous node after a blocked move
-  // At the end, why the nodes left unexplored were left (exploration_plan.h).
-  int unreachable_every_link_blocked = 0;
-  int unreachable_cut_off = 0;
-  int unreachable_inside_obstacle = 0;
-  int nodes_known_unvisited = 0;  // frontier: known from elsewhere, no visit needed
-  int nodes_never_seen = 0;       // frontier: never shown free by the sensor
-  int NodesUnreachable() const {
-    return unreachable_every_link_blocked + unreachable_cut_off + unreachable_inside_obstacle;
-  }
+  UnexploredCounts unexplored;  // at the end, why the nodes left unexplored were left
 };
 
 struct SessionSnapshot {

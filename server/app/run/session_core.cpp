@@ -67,21 +67,21 @@ std::string FinishedMessage(const SessionCounters& c) {
   const auto part = [](int n, const char* what) {
     return n > 0 ? std::to_string(n) + " " + what : std::string();
   };
-  if (c.NodesUnreachable() > 0) {
+  if (c.unexplored.Unreachable() > 0) {
     std::string why;
-    for (const std::string& p : {part(c.unreachable_every_link_blocked, "blocked on every link"),
-                                 part(c.unreachable_cut_off, "cut off by blocked links"),
-                                 part(c.unreachable_inside_obstacle, "inside an obstacle on the map")}) {
+    for (const std::string& p : {part(c.unexplored.every_link_blocked, "blocked on every link"),
+                                 part(c.unexplored.cut_off, "cut off by blocked links"),
+                                 part(c.unexplored.inside_obstacle, "inside an obstacle on the map")}) {
       if (!p.empty()) why += (why.empty() ? "" : ", ") + p;
     }
-    m += "; " + std::to_string(c.NodesUnreachable()) + " of " + std::to_string(c.nodes_total) +
+    m += "; " + std::to_string(c.unexplored.Unreachable()) + " of " + std::to_string(c.nodes_total) +
          " nodes unreachable (" + why + ")";
   }
-  if (c.nodes_known_unvisited > 0) {
-    m += "; " + std::to_string(c.nodes_known_unvisited) + " known without a visit";
+  if (c.unexplored.known_unvisited > 0) {
+    m += "; " + std::to_string(c.unexplored.known_unvisited) + " known without a visit";
   }
-  if (c.nodes_never_seen > 0) {
-    m += "; " + std::to_string(c.nodes_never_seen) + " never seen free (outside the room)";
+  if (c.unexplored.never_seen > 0) {
+    m += "; " + std::to_string(c.unexplored.never_seen) + " never seen free (outside the room)";
   }
   return m;
 }
@@ -190,11 +190,11 @@ nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const R
   m["skipped_sweeps"] = summary.counters.skipped_sweeps;
   m["back_offs"] = summary.counters.back_offs;
   m["nodes_unreachable"] = {
-      {"every_link_blocked", summary.counters.unreachable_every_link_blocked},
-      {"cut_off", summary.counters.unreachable_cut_off},
-      {"inside_obstacle", summary.counters.unreachable_inside_obstacle}};
-  m["nodes_known_unvisited"] = summary.counters.nodes_known_unvisited;
-  m["nodes_never_seen"] = summary.counters.nodes_never_seen;
+      {"every_link_blocked", summary.counters.unexplored.every_link_blocked},
+      {"cut_off", summary.counters.unexplored.cut_off},
+      {"inside_obstacle", summary.counters.unexplored.inside_obstacle}};
+  m["nodes_known_unvisited"] = summary.counters.unexplored.known_unvisited;
+  m["nodes_never_seen"] = summary.counters.unexplored.never_seen;
   m["explore"] = {{"strategy", ToString(options.explore.strategy)},
                   {"route_order", ToString(options.explore.route_order)},
                   {"sweeps", ToString(options.explore.sweeps)},
