@@ -19,7 +19,7 @@ if(BUILD_TESTING)
             session_determinism_test.cpp scripted_robot.cpp
     LIBS nxtmap_session)
   nxtmap_add_test(NAME exploration_test
-    SOURCES informative_sweep_test.cpp exploration_plan_test.cpp robot_time_test.cpp
+    SOURCES informative_sweep_test.cpp exploration_memory_test.cpp exploration_plan_test.cpp robot_time_test.cpp
             session_exploration_test.cpp scripted_robot.cpp
     LIBS nxtmap_session)
   nxtmap_add_test(NAME options_yaml_test

@@ -24,6 +24,12 @@
 // maps' odometry reference becomes Best().pose (particle_set.h, "Frames"). The seed's
 // synchronisation keeps the robot's odometry from drifting away from the search nodes.
 //
+// The exploration's options (docs/algorithms.md "Exploration strategies") change only which
+// node comes next and what is swept on arrival: a sweep may be partial or skipped
+// (ExplorationMemory::SweepAt; a skipped one is followed by the next move at once), and with
+// the frontier strategy a new route is planned after every sweep. The seed's exploration
+// (SeedExploration) makes exactly the requests above.
+//
 // A robot error stops the session in kFailed; the error and everything recorded so far
 // stay available. A move back to the previous node that is blocked too is retried up to
 // SessionOptions::max_back_off_attempts times; then the robot sweeps where it stands and

@@ -1,0 +1,72 @@
+#include "server/session/exploration_memory.h"
+
+#include <gtest/gtest.h>
+
+#include "server/explore/testing/node_grid.h"
+#include "server/session/testing/map_fixtures.h"
+
+namespace nxtmap {
+namespace {
+
+using testing::NodeGrid;
+
+OccupancyGrid Map() { return OccupancyGrid(GridGeometry::Centred({0.0, 0.0}, GridOptions{0.02, 1.6, 1.6})); }
+
+TEST(ExplorationMemoryTest, ABlockedLinkIsTriedAgainOnlyWhenNothingElseIsLeft) {
+  for (const int tries : {1, 2}) {
+    ExploreOptions explore = SeedExploration(NodeGrid(3, 1));  // west, centre, east
+    explore.route_order = RouteOrder::kNearest;
+    SearchNodes nodes{explore};
+    const OccupancyGrid map = Map();
+    const NodeId c = nodes.CentreNode();
+    const NodeId east = *nodes.Find(1, 0);
+    const NodeId west = *nodes.Find(-1, 0);
+    nodes.MarkExplored(c);
+    ExplorationMemory memory(nodes.size());
+    ASSERT_TRUE(nodes.RemoveConnection(c, east));
+    memory.NoteBlocked(c, east, tries);
+    const SonarOptions sonar;
+    const SweepSpec sweep;
+    const PlanInputs plan{nodes, map, c, 0.0, explore, sonar, sweep};
+    // The west node is still reachable: the blocked link stays set aside.
+    EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{west});
+    EXPECT_FALSE(nodes.Connected(c, east));
+    nodes.MarkExplored(west);
+    // Nothing else is left: with two tries the link is restored and the east node planned.
+    const std::vector<NodeId> route = memory.Route(nodes, plan);
+    if (tries == 1) {
+      EXPECT_TRUE(route.empty());
+    } else {
+      EXPECT_EQ(route, std::vector<NodeId>{east});
+      // Blocked a second time, it is gone for good.
+      ASSERT_TRUE(nodes.RemoveConnection(c, east));
+      memory.NoteBlocked(c, east, tries);
+      EXPECT_TRUE(memory.Route(nodes, plan).empty());
+    }
+  }
+}
+
+TEST(ExplorationMemoryTest, ANodeIsSweptAgainOnlyWhenTheMapThereLostWhatItsSweepGave) {
+  ExploreOptions explore = NodeGrid(3, 3);
+  explore.sweeps = SweepPolicy::kInformative;
+  const SearchNodes nodes{explore};
+  const NodeId c = nodes.CentreNode();
+  const SonarOptions sonar;
+  const SweepSpec full;
+  ExplorationMemory memory(nodes.size());
+  OccupancyGrid map = Map();
+  testing::PaintDisc(map, {0.0, 0.0}, 0.3, -2.0);  // known free near the node, unknown beyond
+  EXPECT_GT(memory.SweepAt(c, nodes, map, MakePose(0, 0, 0), full, sonar, explore).count, 0);
+  memory.NoteSwept(c, nodes, map, full, sonar, explore);
+  EXPECT_TRUE(memory.Swept(c));
+  // The same map: no second sweep, though readings would still see unknown space.
+  EXPECT_EQ(memory.SweepAt(c, nodes, map, MakePose(0, 0, 0), full, sonar, explore).count, 0);
+  // Another best map that knows less around the node: swept again.
+  const OccupancyGrid other = Map();
+  EXPECT_GT(memory.SweepAt(c, nodes, other, MakePose(0, 0, 0), full, sonar, explore).count, 0);
+  // The seed's full sweeps ask nothing of the map.
+  EXPECT_EQ(memory.SweepAt(c, nodes, map, MakePose(0, 0, 0), full, sonar, SeedExploration(explore)), full);
+}
+
+}  // namespace
+}  // namespace nxtmap
