@@ -48,8 +48,8 @@ struct Particle {
 // (sweep_likelihood.h), carried over sweeps until the maps are resampled.
 enum class SonarModelKind { kSeedCone, kBeam };
 
-// The value-initialised options are the seed's algorithms (the `seed` preset); the config's
-// default preset (server/session/presets.h) is the beam model.
+// The value-initialised options are the seed's algorithms (the `seed` preset's mapping); the
+// config's default preset (server/session/presets.h) is the beam model.
 struct ParticleSetOptions {
   int map_count = kDefaultMapCount;
   GridOptions grid;

@@ -32,7 +32,7 @@ inline constexpr const char* kSessionSection = "session";
 
 // Each reads one section (absent keys keep the defaults) and rejects unknown keys in it.
 ParticleSetOptions ReadMappingOptions(const ConfigReader& mapping, const ParticleSetOptions& base = {});
-ExploreOptions ReadExploreOptions(const ConfigReader& explore);
+ExploreOptions ReadExploreOptions(const ConfigReader& explore, const ExploreOptions& base = {});
 
 // Reads the root key `preset` (seed or default; absent: default, presets.h) and the mapping,
 // explore and session sections of `root` on top of it (other root keys are left to the

@@ -48,6 +48,14 @@ void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
   EXPECT_EQ(a.explore.area.height_m, b.explore.area.height_m);
   EXPECT_EQ(a.explore.border_m, b.explore.border_m);
   EXPECT_EQ(a.explore.spacing_m, b.explore.spacing_m);
+  EXPECT_EQ(a.explore.auto_area, b.explore.auto_area);
+  EXPECT_EQ(a.explore.strategy, b.explore.strategy);
+  EXPECT_EQ(a.explore.route_order, b.explore.route_order);
+  EXPECT_EQ(a.explore.sweeps, b.explore.sweeps);
+  EXPECT_EQ(a.explore.min_reading_gain_m2, b.explore.min_reading_gain_m2);
+  EXPECT_EQ(a.explore.turn_cost_m_per_rad, b.explore.turn_cost_m_per_rad);
+  EXPECT_EQ(a.explore.clearance_m, b.explore.clearance_m);
+  EXPECT_EQ(a.explore.link_tries, b.explore.link_tries);
   EXPECT_EQ(a.sweep.count, b.sweep.count);
   EXPECT_EQ(a.sweep.step_rad, b.sweep.step_rad);
   EXPECT_EQ(a.seed, b.seed);
@@ -66,7 +74,10 @@ TEST(OptionsYamlTest, EmptyDocumentGivesDefaults) {
 
 TEST(OptionsYamlTest, TheSeedPresetIsTheSeedsAlgorithmsAndKeysApplyOnTop) {
   const SessionOptions seed = Load("preset: seed\n");
-  ExpectSame(seed, SessionOptions{});
+  ExpectSame(seed, PresetOptions(Preset::kSeed));
+  EXPECT_EQ(seed.explore.strategy, ExploreStrategy::kSeedBfs);
+  EXPECT_EQ(seed.explore.route_order, RouteOrder::kBfs);
+  EXPECT_EQ(seed.explore.sweeps, SweepPolicy::kFull);
   EXPECT_EQ(seed.preset, Preset::kSeed);
   EXPECT_EQ(seed.mapping.sonar_model, SonarModelKind::kSeedCone);
   EXPECT_EQ(seed.mapping.sweep_turn_noise, 0.0);
@@ -297,6 +308,42 @@ TEST(OptionsYamlTest, UnknownKeysAreRefusedWithTheirPath) {
   // ReadSessionOptions leaves other root sections to the program that owns them.
   const ConfigReader root(ParseYamlText("gui: {zoom: 2}\nsession: {seed: 9}\n", "t"), "", "t");
   EXPECT_EQ(ReadSessionOptions(root).seed, 9u);
+}
+
+// The exploration's keys (docs/algorithms.md "Exploration strategies"): what the writer
+// writes back, and a bad value refused naming the key.
+TEST(OptionsYamlTest, ExplorationKeysLoadAndWriteBack) {
+  const SessionOptions seed = Load(
+      "explore: {strategy: seed_bfs, route_order: bfs, sweeps: full, link_tries: 3,\n"
+      "          min_reading_gain_m2: 0.02, turn_cost_m_per_rad: 0.3, clearance_m: 0}\n");
+  EXPECT_EQ(seed.explore.strategy, ExploreStrategy::kSeedBfs);
+  EXPECT_EQ(seed.explore.link_tries, 3);
+  ExpectSame(Load(SessionOptionsToYaml(seed)), seed);
+  // area: auto is the mapping grid, centred where the robot starts; it survives a write.
+  SessionOptions grown = Load("mapping: {grid: {width_m: 4, height_m: 3}}\nexplore: {area: auto}\n");
+  EXPECT_TRUE(grown.explore.auto_area);
+  EXPECT_EQ(grown.explore.area.width_m, 4.0);
+  EXPECT_EQ(grown.explore.area.height_m, 3.0);
+  grown.explore.area.centre = {1.5, -2.0};  // a simulated world's start
+  ExpectSame(Load(SessionOptionsToYaml(grown)), grown);
+}
+
+TEST(OptionsYamlTest, BadExplorationValuesNameTheKey) {
+  EXPECT_NE(LoadError("explore: {strategy: wander}\n")
+                .find("explore.strategy: expected seed_bfs or frontier, got 'wander'"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {route_order: dfs}\n").find("explore.route_order"), std::string::npos);
+  EXPECT_NE(LoadError("explore: {sweeps: some}\n").find("explore.sweeps"), std::string::npos);
+  EXPECT_NE(LoadError("explore: {link_tries: 0}\n").find("explore.link_tries"), std::string::npos);
+  EXPECT_NE(LoadError("explore: {min_reading_gain_m2: -1}\n").find("explore.min_reading_gain_m2"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {area: everywhere}\n").find("explore.area: expected auto"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {area: auto, strategy: seed_bfs}\n")
+                .find("explore.area: auto needs explore.strategy: frontier"),
+            std::string::npos);
+  EXPECT_NE(LoadError("explore: {area: {auto: true, width_m: 2}}\n").find("explore.area.auto"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -5,7 +5,14 @@ namespace nxtmap {
 SessionOptions PresetOptions(Preset preset) {
   SessionOptions o;
   o.preset = preset;
-  if (preset == Preset::kSeed) return o;
+  if (preset == Preset::kSeed) {
+    // The seed's exploration (seed 3.3): breadth-first nodes in BFS order, every node swept
+    // in full when reached.
+    o.explore.strategy = ExploreStrategy::kSeedBfs;
+    o.explore.route_order = RouteOrder::kBfs;
+    o.explore.sweeps = SweepPolicy::kFull;
+    return o;
+  }
   ParticleSetOptions& m = o.mapping;
   m.sonar_model = SonarModelKind::kBeam;
   // Calibrated against the simulated NXT's measured motion (tools/motion_harness): its

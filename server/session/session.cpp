@@ -5,8 +5,8 @@
 #include <string>
 #include <utility>
 
-#include "server/explore/route_planner.h"
 #include "server/mapping/grid_geometry.h"
+#include "server/session/exploration_plan.h"
 
 namespace nxtmap {
 namespace {
@@ -23,21 +23,6 @@ Pose2 StartPose(const SearchNodes& nodes, const SessionOptions& options) {
 
 }  // namespace
 
-const char* ToString(SessionPhase phase) {
-  switch (phase) {
-    case SessionPhase::kSetStartPose: return "set-start-pose";
-    case SessionPhase::kFirstSweep: return "first-sweep";
-    case SessionPhase::kPoseAfterSweep: return "pose-after-sweep";
-    case SessionPhase::kSynchronise: return "synchronise";
-    case SessionPhase::kMoveToNode: return "move-to-node";
-    case SessionPhase::kBackOff: return "back-off";
-    case SessionPhase::kSweep: return "sweep";
-    case SessionPhase::kFinished: return "finished";
-    case SessionPhase::kFailed: return "failed";
-  }
-  return "unknown";
-}
-
 Session::Session(const SessionOptions& options, Robot& robot, Rng& rng)
     : options_(options),
       robot_(robot),
@@ -46,6 +31,8 @@ Session::Session(const SessionOptions& options, Robot& robot, Rng& rng)
       maps_(GridGeometry::Centred(options.explore.area.centre, options.mapping.grid),
             StartPose(nodes_, options), StartPose(nodes_, options), options.mapping),
       current_node_(nodes_.CentreNode()),
+      memory_(nodes_.size()),
+      sweep_spec_(options.sweep),
       robot_odom_(StartPose(nodes_, options)),
       dead_reckoned_(StartPose(nodes_, options)) {
   NXTMAP_CHECK(options.sweep.count > 0, "a sweep needs at least one reading");
@@ -66,6 +53,7 @@ void Session::RemoveObserver(SessionObserver* observer) {
 bool Session::Step() {
   if (IsFinished() || IsFailed()) return false;
   ++counters_.requests;
+  last_request_ = RequestKind::kNone;
   switch (phase_) {
     case SessionPhase::kSetStartPose: DoSetStartPose(); break;
     case SessionPhase::kFirstSweep: DoFirstSweep(); break;
@@ -91,6 +79,7 @@ int Session::Run(int max_steps) {
 // maps and nodes were built by the constructor; here the robot learns the start pose.
 void Session::DoSetStartPose() {
   const Pose2 start = StartPose(nodes_, options_);
+  last_request_ = RequestKind::kPose;
   const Status status = robot_.SetPose(start);
   if (!status.ok()) return Fail(status.error());
   robot_odom_ = start;
@@ -112,6 +101,7 @@ std::vector<SonarReading> Session::UsableReadings(const std::vector<SonarReading
 
 // "sweep at the start node, apply to every map (no weighting)".
 void Session::DoFirstSweep() {
+  last_request_ = RequestKind::kSweep;
   Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
   if (!readings.ok()) return Fail(readings.error());
   maps_.ApplyFirstSweep(UsableReadings(*readings));
@@ -128,7 +118,10 @@ void Session::DoFirstSweep() {
 // "sweep; weight, apply, resample": weights against the grids as they were before this
 // sweep (docs/algorithms.md "Mapping loop"), then the readings are applied, then resampling.
 void Session::DoSweep() {
-  Result<std::vector<SonarReading>> readings = robot_.Sweep(options_.sweep);
+  last_request_ = memory_.Swept(current_node_) ? RequestKind::kRevisitSweep : RequestKind::kSweep;
+  if (last_request_ == RequestKind::kRevisitSweep) ++counters_.revisit_sweeps;
+  if (sweep_spec_.count < options_.sweep.count) ++counters_.partial_sweeps;
+  Result<std::vector<SonarReading>> readings = robot_.Sweep(sweep_spec_);
   if (!readings.ok()) return Fail(readings.error());
   const std::vector<SonarReading> usable = UsableReadings(*readings);
   maps_.WeightSweep(usable);
@@ -146,6 +139,7 @@ void Session::DoSweep() {
 }
 
 void Session::DoPoseAfterSweep() {
+  last_request_ = RequestKind::kPose;
   const Result<Pose2> pose = robot_.GetPose();
   if (!pose.ok()) return Fail(pose.error());
   TrackOdometry(*pose);
@@ -165,6 +159,7 @@ void Session::DoSynchronise() {
   const Pose2 set_pose = pose_after_sweep_ == reference
                              ? best
                              : Compose(best, Between(reference, pose_after_sweep_));
+  last_request_ = RequestKind::kPose;
   const Status status = robot_.SetPose(set_pose);
   if (!status.ok()) return Fail(status.error());
   maps_.ResetOdometryReference(best);
@@ -172,14 +167,19 @@ void Session::DoSynchronise() {
   estimated_path_.push_back(best);
   const SynchronisedEvent event{best_index, best, set_pose};
   for (SessionObserver* o : observers_) o->OnSynchronised(event);
+  // A frontier's target may have been seen by this sweep: choose again.
+  if (options_.explore.strategy == ExploreStrategy::kFrontier) route_broken_ = true;
   ContinueOrPlan();
 }
 
 void Session::ContinueOrPlan() {
   if (route_broken_ || route_.empty()) {
     route_broken_ = false;
-    route_ = PlanRoute(nodes_, current_node_);  // seed Algorithm 6
+    const PlanInputs plan{nodes_, maps_.Best().grid, current_node_, robot_odom_.theta,
+                          options_.explore, options_.mapping.sonar, options_.sweep};
+    route_ = memory_.Route(nodes_, plan);
     if (route_.empty()) {
+      counters_.unexplored = CountUnexplored(plan);
       phase_ = SessionPhase::kFinished;
       FinishedEvent event{counters_};
       event.counters.nodes_explored = nodes_.ExploredCount();
@@ -193,6 +193,7 @@ void Session::ContinueOrPlan() {
 
 void Session::DoMoveToNode() {
   const NodeId target = route_.front();
+  last_request_ = RequestKind::kMove;
   const Result<RobotMoveResult> moved = robot_.MoveTo(TargetFor(target));
   if (!moved.ok()) return Fail(moved.error());
   ApplyMove(moved->odom_pose);
@@ -201,12 +202,14 @@ void Session::DoMoveToNode() {
     route_.erase(route_.begin());
     const NodeReachedEvent event{target, moved->odom_pose};
     for (SessionObserver* o : observers_) o->OnNodeReached(event);
-    phase_ = SessionPhase::kSweep;
+    SweepOrGoOn();
     return;
   }
+  last_request_ = RequestKind::kBlockedMove;
   // Blocked (seed 3.3 "Route Traversal"): the connection is never planned again, the
   // robot goes back to the node it set out from, and a new route is planned there.
   nodes_.RemoveConnection(current_node_, target);
+  memory_.NoteBlocked(current_node_, target, options_.explore.link_tries);
   ++counters_.blocked_moves;
   route_.clear();
   route_broken_ = true;
@@ -218,11 +221,13 @@ void Session::DoMoveToNode() {
 }
 
 void Session::DoBackOff() {
+  last_request_ = RequestKind::kBackOff;
+  ++counters_.back_offs;
   const Result<RobotMoveResult> moved = robot_.MoveTo(TargetFor(current_node_));
   if (!moved.ok()) return Fail(moved.error());
   ApplyMove(moved->odom_pose);
   if (moved->outcome == MoveOutcome::kArrived) {
-    phase_ = SessionPhase::kSweep;
+    SweepOrGoOn();
     return;
   }
   ++back_off_attempts_;
@@ -231,7 +236,23 @@ void Session::DoBackOff() {
   // Stuck between two nodes (an obstacle the sonar stop sees both ways): rather than end
   // the session, sweep where the robot stands and plan again from the node it set out
   // from; the next move starts from the robot's real odometry pose (TargetFor).
-  if (back_off_attempts_ >= options_.max_back_off_attempts) phase_ = SessionPhase::kSweep;
+  if (back_off_attempts_ >= options_.max_back_off_attempts) SweepOrGoOn();
+}
+
+// Seed Figure 4.2 sweeps wherever the robot arrives; informative sweeps (docs/algorithms.md
+// "Informative sweeps") take only the readings the best map says are worth their robot time,
+// from the best map's pose, and none when no reading is: the node counts as explored.
+void Session::SweepOrGoOn() {
+  const Particle& best = maps_.Best();
+  sweep_spec_ = memory_.SweepAt(current_node_, nodes_, best.grid, best.pose, options_.sweep,
+                                options_.mapping.sonar, options_.explore);
+  if (sweep_spec_.count > 0) {
+    phase_ = SessionPhase::kSweep;
+    return;
+  }
+  ++counters_.skipped_sweeps;
+  nodes_.MarkExplored(current_node_);
+  ContinueOrPlan();
 }
 
 Pose2 Session::TargetFor(NodeId node) const {
@@ -259,6 +280,8 @@ void Session::RecordSweep(std::vector<SonarReading> readings) {
   last_readings_ = std::move(readings);
   ++counters_.sweeps;
   nodes_.MarkExplored(current_node_);
+  memory_.NoteSwept(current_node_, nodes_, maps_.Best().grid, options_.sweep,
+                    options_.mapping.sonar, options_.explore);
 }
 
 void Session::Fail(Error error) {
@@ -289,6 +312,7 @@ void Session::Publish() {
       .last_readings = last_readings_,
       .counters = counters,
       .error = error_,
+      .last_request = last_request_,
   });
   snapshot_ = snapshot;
   for (SessionObserver* o : observers_) o->OnSnapshot(snapshot_);

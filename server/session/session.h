@@ -24,6 +24,12 @@
 // maps' odometry reference becomes Best().pose (particle_set.h, "Frames"). The seed's
 // synchronisation keeps the robot's odometry from drifting away from the search nodes.
 //
+// The exploration's options (docs/algorithms.md "Exploration strategies") change only which
+// node comes next and what is swept on arrival: a sweep may be partial or skipped
+// (ExplorationMemory::SweepAt; a skipped one is followed by the next move at once), and with
+// the frontier strategy a new route is planned after every sweep. The seed's exploration
+// (SeedExploration) makes exactly the requests above.
+//
 // A robot error stops the session in kFailed; the error and everything recorded so far
 // stay available. A move back to the previous node that is blocked too is retried up to
 // SessionOptions::max_back_off_attempts times; then the robot sweeps where it stands and
@@ -40,7 +46,10 @@
 #include "common/sonar_reading.h"
 #include "server/explore/search_nodes.h"
 #include "server/mapping/particle_set.h"
+#include "server/session/exploration_memory.h"
+#include "server/session/exploration_plan.h"
 #include "server/session/robot.h"
+#include "server/session/robot_time.h"
 #include "server/session/session_events.h"
 #include "server/session/session_options.h"
 #include "server/session/session_snapshot.h"
@@ -87,6 +96,9 @@ class Session {
 
   // Plans the next route when the current one is done; kFinished when it is empty.
   void ContinueOrPlan();
+  // At a node just reached (or where a stuck back-off left the robot): the sweep to take
+  // there (phase kSweep), or, when none is worth taking, on to the next node.
+  void SweepOrGoOn();
   // A MoveTo target: the node's position, facing the direction of travel from the robot's
   // last known odometry pose (so the final turn of rotate-translate-rotate is zero).
   Pose2 TargetFor(NodeId node) const;
@@ -110,6 +122,9 @@ class Session {
 
   SessionPhase phase_ = SessionPhase::kSetStartPose;
   NodeId current_node_;
+  ExplorationMemory memory_;        // what was swept and blocked
+  SweepSpec sweep_spec_;            // the sweep phase kSweep takes
+  RequestKind last_request_ = RequestKind::kNone;
   std::vector<NodeId> route_;       // next node first
   bool route_broken_ = false;       // a blocked move: replan after the back-off's sweep
   int back_off_attempts_ = 0;

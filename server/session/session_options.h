@@ -22,7 +22,7 @@ inline constexpr int kDefaultBackOffAttempts = 3;
 // (measured in tools/experiments/README.md).
 enum class SynchroniseTo { kBestMap, kWeightedMean };
 
-// The preset a config started from (presets.h); kSeed is what SessionOptions{} holds.
+// The preset a config started from (presets.h).
 enum class Preset { kSeed, kDefault };
 
 struct SessionOptions {

@@ -139,11 +139,10 @@ TEST(SimSectionTest, NoisierConfiguredMotionDriftsFurtherAndIsLogged) {
 TEST(FlatTest, AWholeFlatIsExploredAndMapped) {
   const std::string flat = std::string(NXTMAP_SOURCE_DIR) + "/tools/experiments/flat";
   const std::string out = FreshDir("flat").string();
-  // Pinned to the seed (preset: seed, sim.sonar.model: seed), whose figures these are: with
-  // the seed preset the NXT sensor's echoes beyond 0.5 m go unused (59 nodes, path 0.64 m),
-  // and the default preset explores fewer nodes (29) for a better path (0.10 m).
+  // Pinned to the seed (preset: seed, its exploration, sim.sonar.model: seed), whose figures
+  // these are; the default's are in tools/experiments/README.md.
   const std::string config = out + "_config.yaml";
-  std::ofstream(config) << test_support::ReadFile(flat + "/config.yaml")
+  std::ofstream(config) << test_support::ReadFile(flat + "/seed.yaml")
                         << "preset: seed\nsim:\n  sonar:\n    model: seed\n";
   const ProcessRun r = Shell(kServer + " --headless --robot sim:" + flat + "/flat.yaml --config " +
                              config + " --seed 1 --out " + out);
