@@ -4,6 +4,7 @@
 // session, the summary at the end and, in a replay, where it is.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "protocol/connection.h"
@@ -18,6 +19,14 @@ struct LinkReport {
   protocol::LinkState state = protocol::LinkState::kConnecting;
   protocol::LinkStats stats;
   std::string endpoint;
+  // A lost link being reopened (app::LinkChange), with the reconnect time left when this
+  // was reported; `state` is then the old link's.
+  bool reconnecting = false;
+  double reconnect_left_s = 0.0;
+  bool lost_for_good = false;  // no new link came within the reconnect time
+  // The robot's last battery report (volts) and its wheels, once it answered the handshake.
+  std::optional<double> battery_v;
+  std::optional<protocol::Capabilities> capabilities;
 };
 
 // Where a replay is, reported before each of its steps and when a hold begins.

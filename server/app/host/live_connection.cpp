@@ -1,6 +1,8 @@
 #include "server/app/host/live_connection.h"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <functional>
 #include <string>
 
@@ -95,7 +97,19 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
   // The stream's reads report the link's state now and then, also during long commands;
   // declared before the link, which holds the stream, so that it outlives it.
   std::function<void()> report_link;
+  // The link's own changes (a reconnect and its deadline), kept for every report after.
+  std::optional<std::chrono::steady_clock::time_point> reconnect_deadline;
+  bool lost_for_good = false;
   app::LiveRobotHooks live_hooks;
+  live_hooks.link_changed = [&](const app::LinkChange& c) {
+    reconnect_deadline.reset();
+    if (c.kind == app::LinkChange::Kind::kReconnecting) {
+      reconnect_deadline = std::chrono::steady_clock::now() +
+                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(c.left);
+    }
+    lost_for_good = c.kind == app::LinkChange::Kind::kLostForGood;
+    if (report_link) report_link();
+  };
   live_hooks.info = [&](const std::string& line) { sink.OnLog(line, false); };
   live_hooks.wrap_stream = [&](std::unique_ptr<ByteStream> s) -> std::unique_ptr<ByteStream> {
     return std::make_unique<ReportingStream>(std::move(s), report_link);
@@ -109,7 +123,23 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
   }
   app::LiveRobot& link = **opened;
   app::RobotLink& robot = link.robot();
-  const auto report = [&robot] { return LinkReport{true, robot.state(), robot.stats(), robot.endpoint()}; };
+  const auto report = [&] {
+    LinkReport r;
+    r.open = true;
+    r.state = robot.state();
+    r.stats = robot.stats();
+    r.endpoint = robot.endpoint();
+    if (reconnect_deadline) {
+      r.reconnecting = true;
+      r.reconnect_left_s = std::max(
+          0.0, std::chrono::duration<double>(*reconnect_deadline - std::chrono::steady_clock::now()).count());
+    }
+    r.lost_for_good = lost_for_good;
+    if (lost_for_good) r.state = protocol::LinkState::kLost;
+    r.battery_v = robot.battery_v();
+    r.capabilities = robot.hello().capabilities;
+    return r;
+  };
   report_link = [&] { sink.OnLink(report()); };
   EnterPhase(state, sink, HostPhase::kConnected);
   report_link();

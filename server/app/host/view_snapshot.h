@@ -10,6 +10,7 @@
 
 #include "common/pose2.h"
 #include "common/world/world.h"
+#include "server/app/host/sweep_stats.h"
 #include "server/mapping/perception_model.h"
 #include "server/session/session_snapshot.h"
 
@@ -29,6 +30,12 @@ struct ViewSnapshot {
   SonarOptions sonar;
   double wall_time_s = 0.0;   // since the session started
   double robot_time_s = 0.0;  // the robot's (simulator's) clock, or wall time
+  // Every sweep's figures so far, for charts (sweep_stats.h); never null.
+  std::shared_ptr<const std::vector<SweepStat>> sweep_stats = std::make_shared<std::vector<SweepStat>>();
+  // The best map's pose after every robot request (every move's end, every sweep's turns):
+  // the estimated path through every pose the robot reported, not one vertex a sweep;
+  // never null.
+  std::shared_ptr<const std::vector<Pose2>> estimated_trail = std::make_shared<std::vector<Pose2>>();
   // Simulated runs: the world (for the saved picture's truth outline); else null.
   std::shared_ptr<const world::World> world;
 

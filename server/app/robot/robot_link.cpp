@@ -162,20 +162,26 @@ R RobotLink::WithReconnect(F call) {
     }
     const TimePoint deadline = clock_.Now() + options_.reconnect_for;
     if (info_) info_("link lost (" + error->ToString() + "); reconnecting...");
+    const auto tell = [this](LinkChange::Kind kind, Duration left) {
+      if (options_.on_change) options_.on_change({kind, left});
+    };
     Duration pause = Duration::zero();
     Status opened = MakeError(ErrorCode::kCancelled, "stopped on request");
     while (clock_.Now() < deadline && !(stop_ != nullptr && stop_->load())) {
+      tell(LinkChange::Kind::kReconnecting, deadline - clock_.Now());
       opened = Open(options_.connect_timeout);
       if (opened.ok()) break;
       clock_.SleepFor(std::min(pause, deadline - clock_.Now()));
       pause = std::clamp(2 * pause, kFirstReopenPause, kLastReopenPause);
     }
     if (!opened.ok()) {
+      tell(LinkChange::Kind::kLostForGood, Duration::zero());
       return MakeError(error->code, error->message + "; no new link within " +
                                         std::to_string(ToSeconds(options_.reconnect_for)) +
                                         " s (last attempt: " + opened.error().ToString() + ")");
     }
     ++reconnects_;
+    tell(LinkChange::Kind::kReconnected, Duration::zero());
     if (info_) {
       info_("reconnected to " + stream_->Describe() + " (session " +
             std::to_string(session_id_) + (hello_.resumed ? ", resumed" : ", not kept") +

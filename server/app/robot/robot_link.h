@@ -29,6 +29,15 @@ namespace nxtmap::app {
 // reset (LEGO's low-battery warning sits about here).
 inline constexpr double kLowBatteryV = 6.5;
 
+// What the link itself says about its connection as it changes, for a front end that must
+// show the truth at every moment: a lost link being reopened (with the time left before it
+// is given up), a new link up again, a link lost for good.
+struct LinkChange {
+  enum class Kind { kReconnecting, kReconnected, kLostForGood };
+  Kind kind = Kind::kReconnecting;
+  Duration left{};  // kReconnecting: the reconnect time still left
+};
+
 struct RobotLinkOptions {
   Duration connect_timeout = std::chrono::seconds(5);  // one open plus handshake
   Duration reconnect_for = std::chrono::seconds(30);   // 0: a lost link is lost for good
@@ -36,6 +45,8 @@ struct RobotLinkOptions {
   // The shared token (protocol/README.md "Shared token"): HELLO carries its proof, and a
   // HELLO_ACK without the robot's proof is refused. None: proofs 0.
   std::optional<protocol::TokenKey> token;
+  // Optional, called on the link's thread as the link changes (LinkChange).
+  std::function<void(const LinkChange&)> on_change;
 };
 
 class RobotLink final : public Robot {

@@ -71,6 +71,31 @@ TEST(RobotLinkTest, ReconnectsAfterADropAndSendsTheCommandAgain) {
   ASSERT_FALSE(info.empty());
 }
 
+// A front end hears of the reconnect from the link itself: reopening with the time left,
+// then up again.
+TEST(RobotLinkTest, TellsItsChangesAsTheyHappen) {
+  SteadyClock clock;
+  auto log = SessionLogWriter::Open(::testing::TempDir() + "/robot_link_test3.log", clock);
+  ASSERT_TRUE(log.ok());
+  DroppingRobots robots(1);
+  std::vector<LinkChange> changes;
+  RobotLinkOptions options;
+  options.connect_timeout = 2s;
+  options.reconnect_for = 5s;
+  options.robot.move_timeout = 2s;
+  options.on_change = [&](const LinkChange& c) { changes.push_back(c); };
+  Result<std::unique_ptr<RobotLink>> link =
+      RobotLink::Connect(robots.Opener(), options, **log, clock, nullptr, {});
+  ASSERT_TRUE(link.ok()) << link.error().ToString();
+  EXPECT_TRUE(changes.empty());
+  ASSERT_TRUE((*link)->MoveTo({0.3, 0.0, 0.0}).ok());
+  ASSERT_EQ(changes.size(), 2u);
+  EXPECT_EQ(changes[0].kind, LinkChange::Kind::kReconnecting);
+  EXPECT_GT(changes[0].left, 4s);
+  EXPECT_LE(changes[0].left, 5s);
+  EXPECT_EQ(changes[1].kind, LinkChange::Kind::kReconnected);
+}
+
 TEST(RobotLinkTest, NoReconnectTimeMeansTheLinkIsLostForGood) {
   SteadyClock clock;
   auto log = SessionLogWriter::Open(::testing::TempDir() + "/robot_link_test2.log", clock);

@@ -78,4 +78,15 @@ Status CheckMemory(const AppConfig& config) {
           "(mapping.grid), or raise the limit (app.memory_limit_mb, --memory-limit-mb)");
 }
 
+Status ApplyRunOverrides(AppConfig& config, std::optional<int> particles, std::optional<std::uint64_t> seed) {
+  if (seed) config.session.seed = *seed;
+  if (particles) {
+    if (*particles <= 0) {
+      return MakeError(ErrorCode::kInvalidArgument, "--particles: must be > 0, got " + std::to_string(*particles));
+    }
+    config.session.mapping.map_count = *particles;
+  }
+  return Status::Ok();
+}
+
 }  // namespace nxtmap::app

@@ -14,6 +14,7 @@
 // unused with a real robot).
 // A bad value or unknown key throws ConfigError naming the key path.
 
+#include <optional>
 #include <string>
 
 #include "common/config.h"
@@ -51,6 +52,10 @@ AppConfig ParseAppConfigText(const std::string& text, const std::string& source_
 
 // Every key, so that parsing it gives back the same config (the session log's record).
 std::string AppConfigToYaml(const AppConfig& config);
+
+// The command line's (or a window's) --particles and --seed on top of `config`: what the
+// session runs with. A count that is not positive is refused, naming --particles.
+Status ApplyRunOverrides(AppConfig& config, std::optional<int> particles, std::optional<std::uint64_t> seed);
 
 // Ok when the map set's estimated memory (server/session/memory_estimate.h) is within
 // memory_limit_mb; otherwise kInvalidArgument with both: "mapping.maps x mapping.grid:

@@ -87,14 +87,7 @@ Status LiveRobot::LoadConfig(const RunOptions& options) {
     if (!key.ok()) return key.error();
     token_ = *key;
   }
-  if (options.seed) config_.session.seed = *options.seed;
-  if (options.particles) {
-    if (*options.particles <= 0) {
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "--particles: must be > 0, got " + std::to_string(*options.particles));
-    }
-    config_.session.mapping.map_count = *options.particles;
-  }
+  if (Status s = ApplyRunOverrides(config_, options.particles, options.seed); !s.ok()) return s.error();
   if (options.connect_timeout_override) config_.connect_timeout = *options.connect_timeout_override;
   if (options.memory_limit_mb) config_.memory_limit_mb = *options.memory_limit_mb;
   // Before anything is allocated: the map set must fit the memory limit.
@@ -184,7 +177,7 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
   Result<RobotLink::Opener> opener = MakeOpener(options, uri, hooks);
   if (!opener.ok()) return opener.error();
   RobotLinkOptions link_options{config_.connect_timeout, config_.reconnect_for, config_.robot,
-                                token_};
+                                token_, hooks.link_changed};
   if (world_) link_options.reconnect_for = Duration::zero();  // nothing to reconnect to in process
   Result<std::unique_ptr<RobotLink>> linked =
       RobotLink::Connect(*opener, link_options, *log_, clock_, stop, hooks.info);

@@ -34,6 +34,8 @@ struct LiveRobotHooks {
   RobotLink::Info info;  // progress lines and warnings ("connected to ...")
   // Optional: wraps every stream the link opens (the GUI reports the link's state from it).
   std::function<std::unique_ptr<ByteStream>(std::unique_ptr<ByteStream>)> wrap_stream;
+  // Optional: the link's own changes (RobotLinkOptions::on_change).
+  std::function<void(const LinkChange&)> link_changed;
 };
 
 class LiveRobot {

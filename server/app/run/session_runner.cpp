@@ -59,7 +59,7 @@ Result<RunSummary> SessionRunner::Run() {
   };
   // 1.-5. The config, the endpoint, the output folder and its log, the link (live_robot.h).
   Result<std::unique_ptr<LiveRobot>> opened =
-      LiveRobot::Open(options_, kProgram, &stop_, {info, {}}, &start_failure_);
+      LiveRobot::Open(options_, kProgram, &stop_, {info, {}, {}}, &start_failure_);
   if (!opened.ok()) return opened.error();
   LiveRobot& live = **opened;
 
