@@ -44,7 +44,7 @@ if(NXTMAP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 if(NXTMAP_BUILD_GUI)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Charts Test)
 endif()
 
 # One precompiled GoogleTest header that every test executable reuses: each test source

@@ -163,12 +163,55 @@ TEST(GuiSessionTest, ABadConfigIsRefusedWithItsMessageAndParametersShowOnLoad) {
     std::ofstream(dir + "/good.yaml") << "mapping:\n  maps: 42\n";
     std::ofstream(dir + "/bad.yaml") << "mapping:\n  maps: -3\n";
   }
-  MainWindow window(SimOptions(dir + "/out"));
+  app::RunOptions o = SimOptions(dir + "/out");
+  o.particles.reset();  // the Maps box at "from the config"
+  MainWindow window(o);
   EXPECT_TRUE(window.LoadConfig(QString::fromStdString(dir + "/good.yaml")));
   EXPECT_TRUE(window.findChild<QPlainTextEdit*>("parameters")->toPlainText().contains("42"));
   EXPECT_FALSE(window.LoadConfig(QString::fromStdString(dir + "/bad.yaml")));
   EXPECT_TRUE(window.log_text().contains("maps"));
   std::filesystem::remove_all(dir);
+}
+
+// The command line's --overwrite is for its folder once: a second session in the window
+// never replaces the first one's outputs, and says why in the window's own words.
+TEST(GuiSessionTest, ASecondSessionNeverOverwritesTheFirstOnesFolder) {
+  const std::string out = TempDir("second");
+  app::RunOptions o = SimOptions(out);
+  o.overwrite = true;
+  MainWindow window(o);
+  ASSERT_TRUE(window.ConnectRobot());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
+  Click(window, "disconnect");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, kConnectTimeoutMs));
+  const std::string first_log = test_support::ReadFile(out + "/session.log");
+  ASSERT_FALSE(first_log.empty());
+  EXPECT_FALSE(window.ConnectRobot());
+  EXPECT_EQ(window.phase(), host::HostPhase::kIdle);
+  EXPECT_TRUE(window.log_text().contains("holds an earlier session")) << window.log_text().toStdString();
+  EXPECT_FALSE(window.log_text().contains("--overwrite"));
+  EXPECT_EQ(test_support::ReadFile(out + "/session.log"), first_log);
+  std::filesystem::remove_all(out);
+}
+
+// The estimated path goes through the best map's pose after every request, not one vertex
+// a sweep, so it does not cut corners through walls.
+TEST(GuiSessionTest, TheEstimatedPathHasAVertexForEveryReportedPose) {
+  const std::string out = TempDir("trail");
+  MainWindow window(SimOptions(out));
+  ASSERT_TRUE(window.ConnectRobot());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(window.StartSession());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs));
+  const auto& v = *window.map_view().snapshot();
+  const int sweeps = v.session->counters.sweeps;
+  EXPECT_GT(v.estimated_trail->size(), v.session->estimated_path.size());
+  EXPECT_GT(static_cast<int>(v.estimated_trail->size()), sweeps + v.session->counters.nodes_explored - 1);
+  // One chart point a sweep; the simulation knows the truth.
+  ASSERT_EQ(static_cast<int>(v.sweep_stats->size()), sweeps);
+  EXPECT_TRUE(v.sweep_stats->back().filter_error_m.has_value());
+  EXPECT_LT(*v.sweep_stats->back().filter_error_m, 0.5);
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace

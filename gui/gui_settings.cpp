@@ -29,6 +29,7 @@ ViewToggles ReadViewToggles(const QSettings& s) {
   t.particles = s.value("view/particles", d.particles).toBool();
   t.paths = s.value("view/paths", d.paths).toBool();
   t.follow_robot = s.value("view/follow_robot", d.follow_robot).toBool();
+  t.grid = s.value("view/grid", d.grid).toBool();
   return t;
 }
 
@@ -37,6 +38,7 @@ void WriteViewToggles(QSettings& s, const ViewToggles& t) {
   s.setValue("view/particles", t.particles);
   s.setValue("view/paths", t.paths);
   s.setValue("view/follow_robot", t.follow_robot);
+  s.setValue("view/grid", t.grid);
 }
 
 WindowLayout ReadWindowLayout(const QSettings& s) {

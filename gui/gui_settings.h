@@ -23,6 +23,7 @@ struct ViewToggles {
   bool particles = true;      // every map's pose arrow
   bool paths = true;          // the estimated and odometry paths
   bool follow_robot = false;
+  bool grid = false;          // the metric grid
 };
 ViewToggles ReadViewToggles(const QSettings& settings);
 void WriteViewToggles(QSettings& settings, const ViewToggles& toggles);

@@ -36,7 +36,7 @@ TEST(GuiSettingsTest, ANewWindowShowsWhatTheLastOneStored) {
   {
     MainWindow first(app::RunOptions{});
     first.show();
-    first.resize(900, 640);
+    first.resize(760, 580);  // inside the offscreen screen (800 x 600)
     first.findChild<QAction*>("follow_robot")->setChecked(true);
     first.findChild<QAction*>("show_particles")->setChecked(false);
     first.findChild<QAction*>("show_paths")->setChecked(false);
@@ -45,12 +45,12 @@ TEST(GuiSettingsTest, ANewWindowShowsWhatTheLastOneStored) {
     first.findChild<QDockWidget*>("log_dock")->hide();
     RememberFolder(first.settings(), FolderKind::kSessionLog, "/tmp/logs/session.log");
     QTest::qWait(20);
-    size = first.size();  // 900 wide; as high as the docks need at least
+    size = first.size();  // 760 wide; as high as the docks need at least
     first.close();  // stores the settings
   }
   MainWindow second(app::RunOptions{});
   second.show();
-  EXPECT_EQ(size.width(), 900);
+  EXPECT_EQ(size.width(), 760);
   EXPECT_EQ(second.size(), size);
   EXPECT_TRUE(second.map_view().follow_robot());
   EXPECT_FALSE(second.map_view().show_particles());

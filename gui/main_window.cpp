@@ -1,35 +1,51 @@
-// MainWindow: its docks, the session's control (connect, start, pause, stop, replay) through
-// the host, and what the window shows of the host's reports; the other parts are in
-// main_window_session_dock.cpp, main_window_menus.cpp and main_window_files.cpp.
+// MainWindow: the session's control (connect, start, pause, stop, replay) through the host,
+// the settings, and quitting; the docks, menus and bars are built in
+// main_window_menus.cpp and main_window_session_dock.cpp, the reports shown in
+// main_window_reports.cpp, the files in main_window_files.cpp.
 
 #include "gui/main_window.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
-#include <QDockWidget>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
-#include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSpinBox>
-#include <QStatusBar>
 
+#include "gui/emergency_key.h"
 #include "gui/gui_settings.h"
-#include "gui/map_set_panel.h"
 #include "gui/map_view.h"
 #include "gui/qt_text.h"
 #include "gui/replay_bar.h"
 #include "gui/robot_chooser.h"
-#include "server/app/formats/session_log.h"
+#include "gui/window_fit.h"
 #include "server/app/run/app_config.h"
+#include "server/app/run/output_folder.h"
 #include "server/app/run/session_outputs.h"
 
 namespace nxtmap::gui {
 namespace {
 
-constexpr int kMaxLogBlocks = 10000;
+// The window's size on first start: the laptop screen's room (window_fit.h).
+constexpr QSize kFirstSize = kLaptopWindowRoom;
+
+// A fresh folder for a replay's outputs under the system's temporary folder, named after
+// the log's folder: a replay never writes into the working folder.
+QString FreshReplayFolder(const QString& log_path) {
+  const QString stem = QFileInfo(log_path).absoluteDir().dirName();
+  const QString base = QDir(QDir::tempPath()).filePath(
+      "nxtmap-replays/" + stem + "-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
+  std::vector<std::string> created;
+  const Result<std::string> dir = app::CreateFreshFolder(base.toStdString(), created);
+  return dir.ok() ? Q(*dir) : base;
+}
 
 }  // namespace
 
@@ -39,30 +55,11 @@ MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
   view_ = new MapView(this);
   view_->setObjectName("map_view");
   setCentralWidget(view_);
-
-  auto* session_dock = new QDockWidget(tr("Session"), this);
-  session_dock->setObjectName("session_dock");
-  session_dock->setWidget(BuildSessionDock());
-  addDockWidget(Qt::RightDockWidgetArea, session_dock);
-
-  auto* maps_dock = new QDockWidget(tr("Map set"), this);
-  maps_dock->setObjectName("maps_dock");
-  map_set_ = new MapSetPanel(*view_, maps_dock);
-  maps_dock->setWidget(map_set_);
-  addDockWidget(Qt::RightDockWidgetArea, maps_dock);
-
-  auto* log_dock = new QDockWidget(tr("Log"), this);
-  log_dock->setObjectName("log_dock");
-  log_ = new QPlainTextEdit(log_dock);
-  log_->setObjectName("log");
-  log_->setReadOnly(true);
-  log_->setMaximumBlockCount(kMaxLogBlocks);
-  log_dock->setWidget(log_);
-  addDockWidget(Qt::BottomDockWidgetArea, log_dock);
-
+  BuildDocks();
   BuildReplayBar();
   BuildMenus();
   BuildStatusBar();
+  emergency_key_ = std::make_unique<EmergencyKey>([this] { return EmergencyStopIfRunning(); });
 
   connect(&bridge_, &SnapshotBridge::SnapshotReady, this, &MainWindow::OnSnapshot);
   connect(&bridge_, &SnapshotBridge::LinkChanged, this, &MainWindow::OnLink);
@@ -75,7 +72,8 @@ MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
   });
 
   if (!defaults.config_path.empty()) LoadConfig(Q(defaults.config_path));
-  resize(1280, 800);
+  ShowEffectiveConfig();
+  resize(kFirstSize);
   RestoreSettings();
   UpdateButtons();
 }
@@ -86,11 +84,16 @@ void MainWindow::RestoreSettings() {
   const WindowLayout layout = ReadWindowLayout(*settings_);
   if (!layout.geometry.isEmpty()) restoreGeometry(layout.geometry);
   if (!layout.state.isEmpty()) restoreState(layout.state);
+  // A geometry saved on a larger screen comes back inside this one.
+  if (const QScreen* s = screen() != nullptr ? screen() : QGuiApplication::primaryScreen(); s != nullptr) {
+    setGeometry(ClampToScreen(geometry(), s->availableGeometry(), minimumSizeHint()));
+  }
   const ViewToggles t = ReadViewToggles(*settings_);
   seed_palette_->setChecked(t.seed_palette);
   show_particles_->setChecked(t.particles);
   show_paths_->setChecked(t.paths);
   follow_robot_->setChecked(t.follow_robot);
+  show_grid_->setChecked(t.grid);
   const double speed = ReadReplaySpeed(*settings_);
   replay_bar_->SetSpeed(speed);
   host_.SetReplaySpeed(replay_bar_->speed());
@@ -99,7 +102,7 @@ void MainWindow::RestoreSettings() {
 void MainWindow::SaveSettings() {
   WriteWindowLayout(*settings_, {saveGeometry(), saveState()});
   WriteViewToggles(*settings_, {seed_palette_->isChecked(), show_particles_->isChecked(), show_paths_->isChecked(),
-                                follow_robot_->isChecked()});
+                                follow_robot_->isChecked(), show_grid_->isChecked()});
   WriteReplaySpeed(*settings_, replay_bar_->speed());
   settings_->sync();
 }
@@ -116,11 +119,6 @@ bool MainWindow::TogglePause() {
   return done;
 }
 
-void MainWindow::OnReplayProgress(const host::ReplayProgress& progress) {
-  replay_bar_->SetProgress(progress);
-  UpdateButtons();
-}
-
 app::RunOptions MainWindow::CurrentOptions() const {
   app::RunOptions o = defaults_;
   o.robot = robot_->Uri();
@@ -133,11 +131,28 @@ app::RunOptions MainWindow::CurrentOptions() const {
 }
 
 bool MainWindow::ConnectRobot() {
+  if (phase_ != host::HostPhase::kIdle) return false;
+  if (const QString problem = robot_->Problem(); !problem.isEmpty()) {
+    AppendLog(tr("cannot connect: %1").arg(problem), true);
+    return false;
+  }
   app::RunOptions o = CurrentOptions();
   if (o.out_dir.empty()) o.out_dir = app::DefaultOutDir();
+  // The command line's --overwrite was for its own folder, once: a later session in this
+  // window never replaces an earlier one's outputs.
+  if (const std::vector<std::string> earlier = app::EarlierSessionFiles(o.out_dir);
+      !earlier.empty() && !o.overwrite) {
+    AppendLog(tr("cannot connect: the output folder %1 holds an earlier session (%2); clear the Output folder box "
+                 "for a fresh folder or type another")
+                  .arg(Q(o.out_dir), Q(earlier.front())),
+              true);
+    return false;
+  }
   if (!host_.Connect(o)) return false;
+  defaults_.overwrite = false;
+  ClearSessionViews();
   last_out_dir_ = o.out_dir;
-  last_summary_.reset();
+  last_replay_.reset();
   OnPhase(host_.phase());
   return true;
 }
@@ -153,125 +168,89 @@ void MainWindow::EmergencyStop() {
   OnPhase(host_.phase());
 }
 
+bool MainWindow::EmergencyStopIfRunning() {
+  if (host_.phase() == host::HostPhase::kIdle) return false;
+  EmergencyStop();
+  return true;
+}
+
 bool MainWindow::ReplayLog(const QString& log_path, const QString& out_dir) {
-  if (!host_.Replay(log_path.toStdString(), out_dir.toStdString())) return false;
-  last_out_dir_ = out_dir.toStdString();
-  last_summary_.reset();
+  const QString out = out_dir.isEmpty() ? FreshReplayFolder(log_path) : out_dir;
+  if (!host_.Replay(log_path.toStdString(), out.toStdString())) return false;
+  ClearSessionViews();
+  last_out_dir_ = out.toStdString();
+  last_replay_ = {log_path, out};
   ShowReplayedConfig(log_path);
   OnPhase(host_.phase());
   return true;
 }
 
-// While a log replays, the Config box shows the config that session ran with (its maps,
-// grid, seed...), not the one a new session would use; OnPhase puts that back after.
-void MainWindow::ShowReplayedConfig(const QString& log_path) {
-  const Result<app::SessionLog> log = app::ReadSessionLog(log_path.toStdString());
-  if (!log.ok() || log->config_yaml.empty()) return;  // the host reports a bad log
-  if (!config_before_replay_) {
-    config_before_replay_ = {config_label_->text(), parameters_->toPlainText()};
+void MainWindow::SeekReplay(int step) {
+  if (phase_ == host::HostPhase::kReplaying) {
+    host_.SeekReplay(step);
+    return;
   }
-  config_label_->setText(tr("replaying %1: the config it ran with").arg(log_path));
-  parameters_->setPlainText(Q(log->config_yaml));
+  // After the end: the same log into the same folder (an earlier replay's outputs are the
+  // replay's to replace), paused at the step sought.
+  if (phase_ != host::HostPhase::kIdle || !last_replay_) return;
+  const auto [log, out] = *last_replay_;
+  if (!ReplayLog(log, out)) return;
+  host_.Pause();
+  host_.SeekReplay(step);
+  OnPhase(host_.phase());
 }
 
 bool MainWindow::LoadConfig(const QString& path) {
   try {
-    const app::AppConfig config = app::LoadAppConfigFile(path.toStdString());
+    (void)app::LoadAppConfigFile(path.toStdString());
     config_path_ = path.toStdString();
     config_label_->setText(path);
-    parameters_->setPlainText(Q(app::AppConfigToYaml(config)));
+    ShowEffectiveConfig();
     AppendLog(tr("config %1 loaded").arg(path), false);
     return true;
   } catch (const ConfigError& e) {
     AppendLog(Q(e.what()), true);
-    if (isVisible()) QMessageBox::warning(this, tr("Bad config"), Q(e.what()));
+    if (isVisible()) {
+      auto* box = new QMessageBox(QMessageBox::Warning, tr("Bad config"), Q(e.what()), QMessageBox::Ok, this);
+      box->setAttribute(Qt::WA_DeleteOnClose);
+      box->setWindowModality(Qt::NonModal);
+      box->show();
+    }
     return false;
   }
 }
 
 QString MainWindow::log_text() const { return log_->toPlainText(); }
 
+// Quitting while a robot is driven asks first (docs/gui.md 4.6 item 9: a long run is never
+// ended silently); the answer stops and saves the session, then closes.
 void MainWindow::closeEvent(QCloseEvent* event) {
+  const host::HostPhase p = host_.phase();
+  const bool live = p == host::HostPhase::kConnecting || p == host::HostPhase::kConnected ||
+                    p == host::HostPhase::kRunning || p == host::HostPhase::kPaused;
+  if (live && !quit_confirmed_) {
+    event->ignore();
+    if (findChild<QMessageBox*>("quit_question") != nullptr) return;
+    auto* box = new QMessageBox(QMessageBox::Question, tr("Quit nxtmap?"),
+                                tr("A session is %1. Quitting stops the robot and saves what was mapped so far. "
+                                   "Quit?")
+                                    .arg(host::ToString(p)),
+                                QMessageBox::Yes | QMessageBox::No, this);
+    box->setObjectName("quit_question");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::NonModal);
+    box->setDefaultButton(QMessageBox::No);
+    connect(box, &QMessageBox::finished, this, [this, box](int) {
+      if (box->clickedButton() != box->button(QMessageBox::Yes)) return;
+      quit_confirmed_ = true;
+      close();
+    });
+    box->show();
+    return;
+  }
   host_.EmergencyStop();
   SaveSettings();
   event->accept();
-}
-
-void MainWindow::OnSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot) {
-  const SessionCounters& c = snapshot->session->counters;
-  nodes_label_->setText(tr("nodes %1/%2").arg(c.nodes_explored).arg(c.nodes_total));
-  sweeps_label_->setText(tr("sweeps %1").arg(c.sweeps));
-  per_sweep_label_->setText(c.sweeps > 0 ? tr("%1 s/sweep").arg(snapshot->wall_time_s / c.sweeps, 0, 'f', 2)
-                                         : tr("- s/sweep"));
-  view_->SetSnapshot(std::move(snapshot));
-  map_set_->Refresh();
-}
-
-void MainWindow::OnLink(const host::LinkReport& r) {
-  if (!r.open) {
-    link_label_->setText(tr("link: none"));
-  } else {
-    link_label_->setText(tr("link: %1").arg(protocol::ToString(r.state)));
-  }
-  const QString colour = !r.open ? "gray"
-                         : r.state == protocol::LinkState::kConnected ? "green"
-                         : r.state == protocol::LinkState::kStale ? "darkorange"
-                                                                   : "red";
-  link_label_->setStyleSheet("QLabel { color: " + colour + "; font-weight: bold; }");
-  rtt_label_->setText(r.stats.smoothed_rtt_s > 0 ? tr("RTT %1 ms").arg(r.stats.smoothed_rtt_s * 1000.0, 0, 'f', 2)
-                                                 : tr("RTT -"));
-  lost_label_->setText(tr("lost %1, retx %2").arg(r.stats.seq_gaps).arg(r.stats.retransmits));
-  crc_label_->setText(tr("CRC errors %1").arg(r.stats.crc_errors));
-}
-
-void MainWindow::OnPhase(host::HostPhase phase) {
-  phase_ = phase;
-  if (phase != host::HostPhase::kReplaying && config_before_replay_) {
-    config_label_->setText(config_before_replay_->first);
-    parameters_->setPlainText(config_before_replay_->second);
-    config_before_replay_.reset();
-  }
-  replay_bar_->SetActive(phase == host::HostPhase::kReplaying);
-  UpdateButtons();
-}
-
-void MainWindow::UpdateButtons() {
-  const host::HostPhase p = phase_;
-  connect_->setEnabled(p == host::HostPhase::kIdle);
-  disconnect_->setEnabled(p == host::HostPhase::kConnected || p == host::HostPhase::kConnecting);
-  start_->setEnabled(p == host::HostPhase::kConnected);
-  const bool replay_paused = p == host::HostPhase::kReplaying && host_.replay_paused();
-  pause_->setEnabled(p == host::HostPhase::kRunning || (p == host::HostPhase::kReplaying && !replay_paused));
-  resume_->setEnabled(p == host::HostPhase::kPaused || replay_paused);
-  pause_resume_->setEnabled(pause_->isEnabled() || resume_->isEnabled());
-  pause_resume_->setText(resume_->isEnabled() ? tr("Resume") : tr("Pause"));
-  phase_label_->setText(replay_paused ? tr("session: replaying (paused)") : tr("session: %1").arg(ToString(p)));
-  stop_->setEnabled(p == host::HostPhase::kRunning || p == host::HostPhase::kPaused || p == host::HostPhase::kReplaying);
-  estop_->setEnabled(true);  // always
-  const bool editable = p == host::HostPhase::kIdle;
-  robot_->setEnabled(editable);
-  particles_->setEnabled(editable);
-  seed_->setEnabled(editable);
-  out_dir_->setEnabled(editable);
-  realtime_->setEnabled(editable);
-  load_config_->setEnabled(editable);
-}
-
-void MainWindow::OnLogLines(const std::vector<LogLine>& lines) {
-  for (const LogLine& l : lines) AppendLog(l.text, l.error);
-}
-
-void MainWindow::AppendLog(const QString& text, bool error) {
-  if (error) {
-    log_->appendHtml("<span style=\"color:#c0141e\">" + text.toHtmlEscaped() + "</span>");
-  } else {
-    log_->appendPlainText(text);
-  }
-}
-
-void MainWindow::OnEnded(const app::RunSummary& summary) {
-  last_summary_ = summary;
-  statusBar()->showMessage(tr("session %1; map: %2").arg(app::ToString(summary.end)).arg(Q(summary.map_yaml)));
 }
 
 }  // namespace nxtmap::gui

@@ -1,10 +1,13 @@
 // MainWindow's file actions: opening a session log to replay, and saving the shown map (ROS
-// map or picture) and the session log, each through a dialog that never overwrites
-// silently. The files are written by the host's writers (server/app/host/map_files.h).
+// map, or the picture as the view shows it) and the session log. Every dialog is non-modal
+// (docs/gui.md 4.6 item 7: nothing may stand between the user and the emergency stop) and
+// never overwrites silently. The ROS map and the log are written by the host's writers
+// (server/app/host/map_files.h).
 
 #include <QDir>
 #include <QFileDialog>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <filesystem>
 
@@ -26,61 +29,92 @@ QString SaveDialogStart(const QSettings& settings, const QString& name) {
 
 }  // namespace
 
-bool MainWindow::MayWrite(const std::vector<std::string>& paths) {
+void MainWindow::AskForFile(bool save, const QString& title, const QString& start, const QString& filter,
+                            std::function<void(const QString&)> then) {
+  auto* dialog = new QFileDialog(this, title, start, filter);
+  dialog->setObjectName("file_dialog");
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setWindowModality(Qt::NonModal);
+  dialog->setAcceptMode(save ? QFileDialog::AcceptSave : QFileDialog::AcceptOpen);
+  dialog->setFileMode(save ? QFileDialog::AnyFile : QFileDialog::ExistingFile);
+  // Replacing is asked by AskToReplace, for every file a save writes.
+  dialog->setOption(QFileDialog::DontConfirmOverwrite);
+  // A platform's native dialog may run its own modal loop.
+  dialog->setOption(QFileDialog::DontUseNativeDialog);
+  if (!save) dialog->setDirectory(start);
+  connect(dialog, &QFileDialog::fileSelected, this, [then = std::move(then)](const QString& path) {
+    if (!path.isEmpty()) then(path);
+  });
+  dialog->show();
+}
+
+void MainWindow::AskToReplace(const std::vector<std::string>& paths, std::function<void()> then) {
   const std::vector<std::string> existing = host::ExistingFiles(paths);
-  if (existing.empty()) return true;
+  if (existing.empty()) return then();
   QString list;
   for (const std::string& p : existing) list += "\n" + Q(p);
-  return QMessageBox::question(this, tr("Replace files?"), tr("These files exist already:%1\nReplace them?").arg(list),
-                               QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
+  auto* box = new QMessageBox(QMessageBox::Question, tr("Replace files?"),
+                              tr("These files exist already:%1\nReplace them?").arg(list),
+                              QMessageBox::Yes | QMessageBox::No, this);
+  box->setObjectName("replace_question");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(Qt::NonModal);
+  box->setDefaultButton(QMessageBox::No);
+  connect(box, &QMessageBox::finished, this, [box, then = std::move(then)](int) {
+    if (box->clickedButton() == box->button(QMessageBox::Yes)) then();
+  });
+  box->show();
 }
 
 void MainWindow::SaveMapAs() {
   if (!view_->snapshot()) return AppendLog(tr("no map to save yet"), true);
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save map as"), SaveDialogStart(*settings_, "map.yaml"),
-                                                    tr("ROS map (*.yaml)"), nullptr, QFileDialog::DontConfirmOverwrite);
-  if (path.isEmpty()) return;
-  RememberFolder(*settings_, FolderKind::kSave, path);
-  const std::string stem = host::RosMapStem(path.toStdString());
-  if (!MayWrite(host::RosMapFiles(stem))) return;
-  const Status s = host::SaveRosMap(*view_->snapshot(), view_->shown_map(), stem);
-  AppendLog(s.ok() ? tr("map saved: %1.pgm, %1.yaml").arg(Q(stem)) : Q(s.error().ToString()), !s.ok());
+  AskForFile(true, tr("Save map as"), SaveDialogStart(*settings_, "map.yaml"), tr("ROS map (*.yaml)"),
+             [this](const QString& path) {
+               RememberFolder(*settings_, FolderKind::kSave, path);
+               const std::string stem = host::RosMapStem(path.toStdString());
+               AskToReplace(host::RosMapFiles(stem), [this, stem] {
+                 if (!view_->snapshot()) return;
+                 const Status s = host::SaveRosMap(*view_->snapshot(), view_->shown_map(), stem);
+                 AppendLog(s.ok() ? tr("map saved: %1.pgm, %1.yaml").arg(Q(stem)) : Q(s.error().ToString()), !s.ok());
+               });
+             });
 }
 
+// The picture is what the view shows (palette, zoom, paths, poses, grid), as its name says;
+// map.png in the session's folder is the session's own picture.
 void MainWindow::SaveMapPictureAs() {
   if (!view_->snapshot()) return AppendLog(tr("no map to save yet"), true);
-  QString path = QFileDialog::getSaveFileName(this, tr("Save map picture as"), SaveDialogStart(*settings_, "map.png"),
-                                              tr("PNG (*.png)"), nullptr, QFileDialog::DontConfirmOverwrite);
-  if (path.isEmpty()) return;
-  RememberFolder(*settings_, FolderKind::kSave, path);
-  if (!path.endsWith(".png")) path += ".png";
-  if (!MayWrite({path.toStdString()})) return;
-  const Status s = host::SaveMapPicture(*view_->snapshot(), view_->shown_map(), path.toStdString());
-  AppendLog(s.ok() ? tr("picture saved: %1").arg(path) : Q(s.error().ToString()), !s.ok());
+  AskForFile(true, tr("Save map picture as"), SaveDialogStart(*settings_, "map-view.png"), tr("PNG (*.png)"),
+             [this](QString path) {
+               RememberFolder(*settings_, FolderKind::kSave, path);
+               if (!path.endsWith(".png")) path += ".png";
+               AskToReplace({path.toStdString()}, [this, path] {
+                 const bool saved = view_->grab().save(path, "PNG");
+                 AppendLog(saved ? tr("picture saved: %1").arg(path) : tr("cannot write the picture %1").arg(path),
+                           !saved);
+               });
+             });
 }
 
 void MainWindow::SaveSessionLogAs() {
   const std::string from = app::OutputPaths::In(last_out_dir_).session_log;
   if (last_out_dir_.empty() || !std::filesystem::exists(from)) return AppendLog(tr("no session log yet"), true);
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Save session log as"), SaveDialogStart(*settings_, "session.log"),
-                                   tr("Session logs (*.log);;All files (*)"), nullptr, QFileDialog::DontConfirmOverwrite);
-  if (path.isEmpty()) return;
-  RememberFolder(*settings_, FolderKind::kSave, path);
-  if (!MayWrite({path.toStdString()})) return;
-  const Status s = host::CopyWholeFile(from, path.toStdString());
-  AppendLog(s.ok() ? tr("session log saved: %1").arg(path) : Q(s.error().ToString()), !s.ok());
+  AskForFile(true, tr("Save session log as"), SaveDialogStart(*settings_, "session.log"),
+             tr("Session logs (*.log);;All files (*)"), [this, from](const QString& path) {
+               RememberFolder(*settings_, FolderKind::kSave, path);
+               AskToReplace({path.toStdString()}, [this, from, path] {
+                 const Status s = host::CopyWholeFile(from, path.toStdString());
+                 AppendLog(s.ok() ? tr("session log saved: %1").arg(path) : Q(s.error().ToString()), !s.ok());
+               });
+             });
 }
 
 void MainWindow::OpenSessionLog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open session log"),
-                                                    LastFolder(*settings_, FolderKind::kSessionLog),
-                                                    tr("Session logs (*.log);;All files (*)"));
-  if (path.isEmpty()) return;
-  RememberFolder(*settings_, FolderKind::kSessionLog, path);
-  if (!ReplayLog(path, Q(app::DefaultOutDir() + "-replay"))) {
-    AppendLog(tr("a session is running: stop it before replaying"), true);
-  }
+  AskForFile(false, tr("Open session log"), LastFolder(*settings_, FolderKind::kSessionLog),
+             tr("Session logs (*.log);;All files (*)"), [this](const QString& path) {
+               RememberFolder(*settings_, FolderKind::kSessionLog, path);
+               if (!ReplayLog(path)) AppendLog(tr("a session is running: stop it before replaying"), true);
+             });
 }
 
 }  // namespace nxtmap::gui

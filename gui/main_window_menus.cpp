@@ -1,37 +1,118 @@
-// MainWindow's menus and actions (File, Session, View and their keys), the replay tool bar
-// wired to the host's replay controls, and the status bar's labels.
+// MainWindow's docks (each scrolls, so the window fits a laptop's screen with all of them
+// shown: window_fit.h), its menus and actions (File, Session, View and their keys), the
+// replay tool bar wired to the host's replay controls, and the status bar's labels.
 
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QStatusBar>
 
+#include "gui/filter_charts.h"
+#include "gui/link_label.h"
 #include "gui/main_window.h"
+#include "gui/map_set_panel.h"
 #include "gui/map_view.h"
 #include "gui/replay_bar.h"
+#include "gui/robot_panel.h"
 
 namespace nxtmap::gui {
+namespace {
+
+constexpr int kMaxLogBlocks = 10000;
+constexpr int kRightDockWidth = 360;
+constexpr int kBottomDockHeight = 190;
+// The charts get twice the log's width: their curves need it more than the log's lines.
+constexpr int kLogWidth = 330;
+constexpr int kChartsWidth = 660;
+
+}  // namespace
+
+QDockWidget* MainWindow::AddDock(const QString& title, const char* name, QWidget* content,
+                                 Qt::DockWidgetArea area, bool scroll) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);
+  if (scroll) {
+    auto* area_widget = new QScrollArea(dock);
+    area_widget->setWidgetResizable(true);
+    area_widget->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    area_widget->setFrameShape(QFrame::NoFrame);
+    area_widget->setWidget(content);
+    dock->setWidget(area_widget);
+  } else {
+    dock->setWidget(content);
+  }
+  addDockWidget(area, dock);
+  return dock;
+}
+
+void MainWindow::BuildDocks() {
+  // The right column runs the window's whole height beside the log and the charts, so the
+  // window's minimum height is the taller of the two, not their sum.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+  QDockWidget* session =
+      AddDock(tr("Session"), "session_dock", BuildSessionDock(), Qt::RightDockWidgetArea, false);  // scrolls inside
+  robot_panel_ = new RobotPanel(this);
+  QDockWidget* robot = AddDock(tr("Robot"), "robot_dock", robot_panel_, Qt::RightDockWidgetArea, true);
+  map_set_ = new MapSetPanel(*view_, this);
+  QDockWidget* maps = AddDock(tr("Map set"), "maps_dock", map_set_, Qt::RightDockWidgetArea, true);
+  log_ = new QPlainTextEdit(this);
+  log_->setObjectName("log");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(kMaxLogBlocks);
+  QDockWidget* log_dock = AddDock(tr("Log"), "log_dock", log_, Qt::BottomDockWidgetArea, false);  // scrolls itself
+  charts_ = new FilterCharts(this);
+  QDockWidget* charts = AddDock(tr("Charts"), "charts_dock", charts_, Qt::BottomDockWidgetArea, false);
+  splitDockWidget(log_dock, charts, Qt::Horizontal);
+  resizeDocks({session, robot, maps}, {kRightDockWidth, kRightDockWidth, kRightDockWidth}, Qt::Horizontal);
+  resizeDocks({log_dock, charts}, {kBottomDockHeight, kBottomDockHeight}, Qt::Vertical);
+  resizeDocks({log_dock, charts}, {kLogWidth, kChartsWidth}, Qt::Horizontal);
+}
 
 void MainWindow::BuildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("Load &config..."), this, [this] { load_config_->click(); });
-  file->addAction(tr("&Open session log (replay)..."), this, &MainWindow::OpenSessionLog, QKeySequence::Open);
+  file->addAction(tr("&Open session log (replay)..."), this, &MainWindow::OpenSessionLog, QKeySequence::Open)
+      ->setObjectName("open_session_log");
   file->addSeparator();
-  file->addAction(tr("&Save map as (PGM + YAML)..."), this, &MainWindow::SaveMapAs, QKeySequence::SaveAs);
-  file->addAction(tr("Save map &picture as (PNG)..."), this, &MainWindow::SaveMapPictureAs);
-  file->addAction(tr("Save session &log as..."), this, &MainWindow::SaveSessionLogAs);
+  file->addAction(tr("&Save map as (PGM + YAML)..."), this, &MainWindow::SaveMapAs, QKeySequence::SaveAs)
+      ->setObjectName("save_map_as");
+  file->addAction(tr("Save map &picture as (PNG, as shown)..."), this, &MainWindow::SaveMapPictureAs)
+      ->setObjectName("save_map_picture");
+  file->addAction(tr("Save session &log as..."), this, &MainWindow::SaveSessionLogAs)
+      ->setObjectName("save_session_log");
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+  BuildSessionMenu();
+  BuildViewMenu();
+}
 
+// Every session button, as a menu action that mirrors it (UpdateButtons).
+void MainWindow::BuildSessionMenu() {
   QMenu* session = menuBar()->addMenu(tr("&Session"));
+  const auto mirror = [&](QPushButton* button, const QString& text, const char* name) {
+    QAction* a = session->addAction(text, button, &QPushButton::click);
+    a->setObjectName(name);
+    session_actions_.emplace_back(a, button);
+  };
+  mirror(connect_, tr("&Connect"), "session_connect");
+  mirror(disconnect_, tr("&Disconnect"), "session_disconnect");
+  session->addSeparator();
+  mirror(start_, tr("&Start"), "session_start");
+  mirror(pause_, tr("&Pause"), "session_pause");
+  mirror(resume_, tr("&Resume"), "session_resume");
+  mirror(stop_, tr("S&top"), "session_stop");
+  // No shortcut: Esc is caught for the whole application (emergency_key.h).
+  mirror(estop_, tr("&EMERGENCY STOP (Esc)"), "session_emergency_stop");
+  session->addSeparator();
   session->addAction(pause_resume_);
   session->addAction(replay_bar_->step_action());
   session->addAction(replay_bar_->slower_action());
   session->addAction(replay_bar_->faster_action());
-
-  BuildViewMenu();
 }
 
 void MainWindow::BuildViewMenu() {
@@ -60,6 +141,8 @@ void MainWindow::BuildViewMenu() {
   connect(show_particles_, &QAction::toggled, view_, &MapView::SetShowParticles);
   show_paths_ = toggle(tr("Show the pa&ths"), "show_paths", Qt::Key_T, view_->show_paths());
   connect(show_paths_, &QAction::toggled, view_, &MapView::SetShowPaths);
+  show_grid_ = toggle(tr("Metric &grid"), "show_grid", Qt::Key_G, view_->show_grid());
+  connect(show_grid_, &QAction::toggled, view_, &MapView::SetShowGrid);
   seed_palette_ = toggle(tr("Seed &palette (orange/white)"), "seed_palette", Qt::Key_unknown, false);
   connect(seed_palette_, &QAction::toggled, this, [this](bool on) {
     view_->SetPalette(on ? CellPalette::kSeed : CellPalette::kRvizMap);
@@ -75,13 +158,17 @@ void MainWindow::BuildReplayBar() {
   pause_resume_->setShortcut(QKeySequence(Qt::Key_Space));
   pause_resume_->setToolTip(tr("Pause or resume the session or the replay (Space)"));
   connect(pause_resume_, &QAction::triggered, this, &MainWindow::TogglePause);
-  replay_bar_ = new ReplayBar(pause_resume_, this);
+  replay_bar_ = new ReplayBar(this);
   addToolBar(Qt::BottomToolBarArea, replay_bar_);
+  // The bar's Pause is the replay's alone.
+  connect(replay_bar_, &ReplayBar::PauseRequested, this, [this] {
+    if (phase_ == host::HostPhase::kReplaying) TogglePause();
+  });
   connect(replay_bar_, &ReplayBar::StepRequested, this, [this] {
     if (host_.StepReplay()) UpdateButtons();
   });
   connect(replay_bar_, &ReplayBar::SpeedChanged, this, [this](double speed) { host_.SetReplaySpeed(speed); });
-  connect(replay_bar_, &ReplayBar::SeekRequested, this, [this](int step) { host_.SeekReplay(step); });
+  connect(replay_bar_, &ReplayBar::SeekRequested, this, &MainWindow::SeekReplay);
 }
 
 void MainWindow::BuildStatusBar() {
@@ -92,7 +179,8 @@ void MainWindow::BuildStatusBar() {
     return l;
   };
   phase_label_ = label("status_phase");
-  link_label_ = label("status_link");
+  link_label_ = new LinkLabel(this);
+  statusBar()->addPermanentWidget(link_label_);
   rtt_label_ = label("status_rtt");
   lost_label_ = label("status_lost");
   crc_label_ = label("status_crc");

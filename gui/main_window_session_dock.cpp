@@ -2,7 +2,6 @@
 // parameters, and the control buttons with the emergency stop, wired to the host.
 
 #include <QCheckBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -10,6 +9,7 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -24,11 +24,17 @@ namespace {
 
 constexpr int kMaxParticles = 100000;
 constexpr int kMaxSeed = 1'000'000'000;
+constexpr int kParametersMinHeight = 120;
 
 }  // namespace
 
+// The robot, the options and the config scroll; the control buttons with the emergency stop
+// stay in sight under them, however small the window.
 QWidget* MainWindow::BuildSessionDock() {
-  auto* panel = new QWidget(this);
+  auto* dock = new QWidget(this);
+  auto* outer = new QVBoxLayout(dock);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* panel = new QWidget(dock);
   auto* layout = new QVBoxLayout(panel);
   auto* robot_box = new QGroupBox(tr("Robot"), panel);
   auto* robot_layout = new QVBoxLayout(robot_box);
@@ -38,8 +44,14 @@ QWidget* MainWindow::BuildSessionDock() {
   layout->addWidget(robot_box);
   layout->addWidget(BuildOptionsBox(panel));
   layout->addWidget(BuildConfigBox(panel), 1);
-  layout->addWidget(BuildControlBox(panel));
-  return panel;
+  auto* scroll = new QScrollArea(dock);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(panel);
+  outer->addWidget(scroll, 1);
+  outer->addWidget(BuildControlBox(dock));
+  return dock;
 }
 
 QWidget* MainWindow::BuildOptionsBox(QWidget* parent) {
@@ -60,6 +72,8 @@ QWidget* MainWindow::BuildOptionsBox(QWidget* parent) {
   out_dir_->setPlaceholderText("out/session-YYYYmmdd-HHMMSS");
   realtime_ = new QCheckBox(tr("simulated motions take real time"), options_box);
   realtime_->setChecked(defaults_.realtime_sim);
+  connect(particles_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { ShowEffectiveConfig(); });
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { ShowEffectiveConfig(); });
   form->addRow(tr("Maps"), particles_);
   form->addRow(tr("Seed"), seed_);
   form->addRow(tr("Output folder"), out_dir_);
@@ -76,19 +90,37 @@ QWidget* MainWindow::BuildConfigBox(QWidget* parent) {
   parameters_ = new QPlainTextEdit(config_box);
   parameters_->setObjectName("parameters");
   parameters_->setReadOnly(true);
-  parameters_->setPlainText(Q(app::AppConfigToYaml(app::AppConfig{})));
+  parameters_->setMinimumHeight(kParametersMinHeight);
   config_layout->addWidget(config_label_);
   config_layout->addWidget(load_config_);
   config_layout->addWidget(parameters_, 1);
   connect(load_config_, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Load config"), LastFolder(*settings_, FolderKind::kConfig),
-                                     tr("YAML (*.yaml *.yml);;All files (*)"));
-    if (path.isEmpty()) return;
-    RememberFolder(*settings_, FolderKind::kConfig, path);
-    LoadConfig(path);
+    AskForFile(false, tr("Load config"), LastFolder(*settings_, FolderKind::kConfig),
+               tr("YAML (*.yaml *.yml);;All files (*)"), [this](const QString& path) {
+                 RememberFolder(*settings_, FolderKind::kConfig, path);
+                 LoadConfig(path);
+               });
   });
   return config_box;
+}
+
+// What the Config box shows is what the session will run with: the Maps and Seed boxes
+// override the file, as they do when the session starts (app::ApplyRunOverrides).
+void MainWindow::ShowEffectiveConfig() {
+  if (config_before_replay_) return;  // a replay shows its own log's config
+  app::AppConfig config;
+  try {
+    if (!config_path_.empty()) config = app::LoadAppConfigFile(config_path_);
+  } catch (const ConfigError& e) {
+    parameters_->setPlainText(Q(e.what()));
+    return;
+  }
+  const app::RunOptions o = CurrentOptions();
+  if (Status s = app::ApplyRunOverrides(config, o.particles, o.seed); !s.ok()) {
+    parameters_->setPlainText(Q(s.error().message));
+    return;
+  }
+  parameters_->setPlainText(Q(app::AppConfigToYaml(config)));
 }
 
 QWidget* MainWindow::BuildControlBox(QWidget* parent) {
@@ -112,7 +144,8 @@ QWidget* MainWindow::BuildControlBox(QWidget* parent) {
   estop_ = new QPushButton(tr("EMERGENCY STOP"), buttons);
   estop_->setObjectName("emergency_stop");
   estop_->setStyleSheet("QPushButton { background: #c0141e; color: white; font-weight: bold; padding: 8px; }");
-  estop_->setShortcut(QKeySequence(Qt::Key_Escape));
+  // Esc is caught for the whole application (emergency_key.h), not as this button's
+  // shortcut: a shortcut would wait out the button's click animation and not reach dialogs.
   estop_->setToolTip(tr("Always available (Esc): cuts the robot's command short, stops it, saves everything"));
   grid->addWidget(estop_, 3, 0, 1, 2);
 

@@ -66,11 +66,37 @@ TEST_F(MainWindowReplayTest, TheReplayBarShowsAPausedReplayAndSteps) {
   bar.SetSpeed(4.0);
   EXPECT_DOUBLE_EQ(window.host().replay_speed(), 4.0);
   bar.Faster();
+  EXPECT_DOUBLE_EQ(window.host().replay_speed(), 8.0);
+  bar.Faster();
   EXPECT_DOUBLE_EQ(window.host().replay_speed(), 16.0);
   window.EmergencyStop();
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, 30'000));
-  EXPECT_FALSE(bar.slider()->isEnabled());
+  EXPECT_FALSE(bar.step_action()->isEnabled());
+  EXPECT_TRUE(bar.slider()->isEnabled());  // a seek replays it again
   EXPECT_EQ(parameters->toPlainText(), own_config);  // back to what a new session would use
+  std::filesystem::remove_all(out);
+}
+
+// After the end the slider still seeks: the log is replayed again, paused at that step.
+TEST_F(MainWindowReplayTest, ASeekAfterTheEndReplaysToThatStep) {
+  MainWindow window(app::RunOptions{});
+  window.show();
+  ReplayBar& bar = window.replay_bar();
+  ASSERT_TRUE(window.ReplayLog(QString::fromStdString(log_path())));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, 60'000));
+  ASSERT_TRUE(window.last_summary().has_value());
+  const int steps = bar.slider()->maximum();
+  ASSERT_GT(steps, 4);
+  EXPECT_TRUE(bar.slider()->isEnabled());
+  EXPECT_TRUE(bar.position_label()->text().contains("replay ended")) << bar.position_label()->text().toStdString();
+  const std::string out = window.out_dir();
+  emit bar.SeekRequested(3);
+  EXPECT_EQ(window.phase(), host::HostPhase::kReplaying);
+  EXPECT_EQ(window.out_dir(), out);  // the same folder, not a new one a seek
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.host().holding() && bar.slider()->value() == 3; }, 60'000))
+      << bar.position_label()->text().toStdString();
+  window.EmergencyStop();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, 60'000));
   std::filesystem::remove_all(out);
 }
 
@@ -86,7 +112,6 @@ TEST(MainWindowShortcutTest, TheCommonActionsHaveTheirKeys) {
   EXPECT_EQ(keys("pause_resume"), QList<QKeySequence>{QKeySequence(Qt::Key_Space)});
   EXPECT_EQ(keys("replay_step"), QList<QKeySequence>{QKeySequence(Qt::Key_Period)});
   EXPECT_EQ(keys("follow_robot"), QList<QKeySequence>{QKeySequence(Qt::Key_R)});
-  EXPECT_EQ(window.findChild<QPushButton*>("emergency_stop")->shortcut(), QKeySequence(Qt::Key_Escape));
   // Triggering them acts on the view.
   const double scale = window.map_view().scale();
   window.findChild<QAction*>("zoom_in")->trigger();

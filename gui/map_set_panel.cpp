@@ -62,6 +62,12 @@ void MapSetPanel::Refresh() {
   const std::size_t i = view_.shown_map();
   const bool is_best = i == v->session->best_index;
   index_->setText(tr("Map %1 of %2%3").arg(i + 1).arg(v->map_count()).arg(is_best ? tr(" (best)") : QString()));
+  // Before the first weighted sweep every map weighs the same; "0" would read as a collapse.
+  if (v->effective_sample_size <= 0.0) {
+    weight_->setText(tr("Weight: even (not weighted yet)"));
+    n_eff_->setText(tr("N_eff: - (no weighted sweep yet)"));
+    return;
+  }
   weight_->setText(tr("Weight: %1").arg(v->session->maps[i].weight, 0, 'g', 4));
   n_eff_->setText(tr("N_eff: %1 of %2").arg(v->effective_sample_size, 0, 'f', 1).arg(v->map_count()));
 }

@@ -71,5 +71,16 @@ TEST(MapSetPanelTest, AMapChosenByHandStaysShownThroughNewSnapshots) {
   EXPECT_EQ(p.view.shown_map(), 0u);  // following the best map
 }
 
+// Before the first weighted sweep "Weight 0 / N_eff 0.0" would read as a collapsed set.
+TEST(MapSetPanelTest, BeforeTheFirstWeightingItSaysSo) {
+  Panel p;
+  auto v = std::make_shared<host::ViewSnapshot>(*p.view.snapshot());
+  v->effective_sample_size = 0.0;
+  p.view.SetSnapshot(v);
+  p.panel.Refresh();
+  EXPECT_EQ(p.Text("map_weight"), "Weight: even (not weighted yet)");
+  EXPECT_EQ(p.Text("map_n_eff"), "N_eff: - (no weighted sweep yet)");
+}
+
 }  // namespace
 }  // namespace nxtmap::gui

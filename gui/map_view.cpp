@@ -1,5 +1,7 @@
 #include "gui/map_view.h"
 
+#include "gui/map_decorations.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -26,6 +28,7 @@ const QColor kUnexplored(255, 150, 30);
 const QColor kTarget(230, 30, 200);
 const QColor kEstimatedPath(40, 110, 255);
 const QColor kOdometryPath(230, 40, 40);
+constexpr int kPathAlpha = 190;
 const QColor kPoseArrow(0, 200, 220, 160);
 const QColor kRobotFill(30, 60, 160, 200);
 const QColor kRobotHeading(255, 230, 60);
@@ -76,6 +79,11 @@ void MapView::CentreRobot() {
 
 void MapView::SetShowParticles(bool on) {
   show_particles_ = on;
+  update();
+}
+
+void MapView::SetShowGrid(bool on) {
+  show_grid_ = on;
   update();
 }
 
@@ -166,7 +174,15 @@ void MapView::paintEvent(QPaintEvent*) {
     painter.drawImage(QRectF(top_left, bottom_right), image_);
   }
   painter.setRenderHint(QPainter::Antialiasing, true);
+  if (show_grid_) {
+    const QPointF a = ScreenToWorld({0.0, double(height())}), b = ScreenToWorld({double(width()), 0.0});
+    DrawMetricGrid(painter, QRectF(a, b).normalized(), scale_px_per_m_, [this](QPointF w) { return WorldToScreen(w); });
+  }
   DrawOverlays(painter);
+  DrawScaleBar(painter, rect(), scale_px_per_m_);
+  if (show_paths_) {
+    DrawLegend(painter, rect(), {{tr("estimate (best map, every pose)"), kEstimatedPath}, {tr("odometry alone"), kOdometryPath}});
+  }
 }
 
 void MapView::DrawOverlays(QPainter& p) const {
@@ -193,17 +209,19 @@ void MapView::DrawOverlays(QPainter& p) const {
   }
 
   // Paths.
-  const auto draw_path = [&](const std::vector<Pose2>& path, const QColor& colour) {
+  // Thin and a little transparent: 180 sweeps of both paths must not hide the map.
+  const auto draw_path = [&](const std::vector<Pose2>& path, QColor colour) {
     if (path.size() < 2) return;
     QPolygonF line;
     for (const Pose2& q : path) line << WorldToScreen({q.x, q.y});
-    p.setPen(QPen(colour, 2.0));
+    colour.setAlpha(kPathAlpha);
+    p.setPen(QPen(colour, 1.5));
     p.setBrush(Qt::NoBrush);
     p.drawPolyline(line);
   };
   if (show_paths_) {
     draw_path(s.odometry_path, kOdometryPath);
-    draw_path(s.estimated_path, kEstimatedPath);
+    draw_path(*v.estimated_trail, kEstimatedPath);
   }
 
   // Every map's pose, as one batch of lines (a thousand maps paint in a few milliseconds).

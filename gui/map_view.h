@@ -3,7 +3,9 @@
 // QImage of the grid (no OpenGL, so it paints offscreen too), with the search nodes and
 // their remaining connections, the estimated and odometry paths, every map's pose as a
 // small arrow, the robot (the shown map's pose) as a disc with a heading sector, and the
-// last sonar reading as its cone and endpoint. The wheel zooms around the cursor, dragging
+// last sonar reading as its cone and endpoint; a scale bar, a legend of the paths and an
+// optional metric grid (map_decorations.h). The estimated path goes through the best map's
+// pose after every robot request (host::ViewSnapshot::estimated_trail). The wheel zooms around the cursor, dragging
 // pans, FitToWindow shows the whole grid; the cursor's world position is announced in
 // metres. World y points up on screen. Following the robot keeps the robot (the shown map's
 // pose) at the centre through later snapshots; a manual pan or a fit turns it off. The
@@ -58,6 +60,9 @@ class MapView : public QWidget {
   bool show_particles() const { return show_particles_; }
   void SetShowPaths(bool on);
   bool show_paths() const { return show_paths_; }
+  // The metric grid under the overlays (the scale bar is always drawn).
+  void SetShowGrid(bool on);
+  bool show_grid() const { return show_grid_; }
 
  signals:
   void CursorMoved(QPointF world_m);
@@ -90,6 +95,7 @@ class MapView : public QWidget {
   bool follow_robot_ = false;
   bool show_particles_ = true;
   bool show_paths_ = true;
+  bool show_grid_ = false;
   bool dragging_ = false;
   QPointF drag_last_;
 };

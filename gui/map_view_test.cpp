@@ -197,7 +197,8 @@ TEST(MapViewTest, HiddenPosesAndPathsAreNotPainted) {
   auto session = std::make_shared<SessionSnapshot>(*snapshot->session);
   // A path across the free cell, far from the robot; it paints over the cell's white.
   const Vec2 free = session->best_grid.geometry().CellCentre(kFreeCell);
-  session->estimated_path = {Pose2{free.x - 0.2, free.y, 0.0}, Pose2{free.x + 0.2, free.y, 0.0}};
+  snapshot->estimated_trail = std::make_shared<const std::vector<Pose2>>(
+      std::vector<Pose2>{Pose2{free.x - 0.2, free.y, 0.0}, Pose2{free.x + 0.2, free.y, 0.0}});
   const QRgb free_colour = PixelAtCell(v.view, kFreeCell);  // no path yet
   snapshot->session = session;
   v.view.SetSnapshot(snapshot);

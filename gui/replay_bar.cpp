@@ -14,7 +14,7 @@ struct SpeedChoice {
   double speed;
 };
 constexpr SpeedChoice kSpeeds[] = {{"0.25x", 0.25}, {"0.5x", 0.5}, {"1x", 1.0},   {"2x", 2.0},
-                                   {"4x", 4.0},     {"16x", 16.0}, {"as fast as possible", host::kAsFastAsPossible}};
+                                   {"4x", 4.0},     {"8x", 8.0}, {"16x", 16.0}, {"as fast as possible", host::kAsFastAsPossible}};
 
 QString Clock(double s) {
   const int total = static_cast<int>(std::floor(std::max(0.0, s)));
@@ -23,10 +23,13 @@ QString Clock(double s) {
 
 }  // namespace
 
-ReplayBar::ReplayBar(QAction* pause_resume, QWidget* parent) : QToolBar(tr("Replay"), parent) {
+ReplayBar::ReplayBar(QWidget* parent) : QToolBar(tr("Replay"), parent) {
   setObjectName("replay_toolbar");
   addWidget(new QLabel(tr(" Replay: "), this));
-  addAction(pause_resume);
+  pause_ = addAction(tr("Pause"));
+  pause_->setObjectName("replay_pause");
+  pause_->setToolTip(tr("Pause or resume the replay (a live session has the Session menu's Pause)"));
+  connect(pause_, &QAction::triggered, this, &ReplayBar::PauseRequested);
 
   step_ = addAction(tr("Step"));
   step_->setObjectName("replay_step");
@@ -75,12 +78,21 @@ ReplayBar::ReplayBar(QAction* pause_resume, QWidget* parent) : QToolBar(tr("Repl
   SetActive(false);
 }
 
-void ReplayBar::SetActive(bool active) {
+void ReplayBar::SetActive(bool active, bool seekable_after_end) {
   active_ = active;
+  seekable_after_end_ = !active && seekable_after_end;
+  pause_->setEnabled(active);
   step_->setEnabled(active);
-  slider_->setEnabled(active);
-  if (!active) position_->setText(tr("no replay (File > Open session log)"));
+  slider_->setEnabled(active || seekable_after_end_);
+  if (active) return;
+  SetPaused(false);
+  position_->setText(seekable_after_end_ ? tr("replay ended at step %1 of %2: seek to replay it again")
+                                               .arg(slider_->value())
+                                               .arg(slider_->maximum())
+                                         : tr("no replay (File > Open session log)"));
 }
+
+void ReplayBar::SetPaused(bool paused) { pause_->setText(paused ? tr("Resume") : tr("Pause")); }
 
 void ReplayBar::SetProgress(const host::ReplayProgress& p) {
   if (!active_) return;

@@ -4,7 +4,9 @@
 // Dragging or clicking the slider asks to seek there; the host runs forward to it, or
 // replays from the log's start when it is behind (host::SessionHost::SeekReplay).
 // Everything is disabled while no replay runs, except the speed, which the next replay
-// takes.
+// takes, and the slider after a replay ended: a seek then replays the log again up to
+// there. Its Pause pauses the replay only, never a live session (the window's Space does
+// whichever runs).
 
 #include <QToolBar>
 
@@ -22,11 +24,13 @@ class ReplayBar : public QToolBar {
   Q_OBJECT
 
  public:
-  // `pause_resume` is the window's Pause/Resume action (it pauses sessions too).
-  ReplayBar(QAction* pause_resume, QWidget* parent = nullptr);
+  explicit ReplayBar(QWidget* parent = nullptr);
 
-  // A replay is running (true) or not.
-  void SetActive(bool active);
+  // A replay is running (true) or not; `seekable_after_end`: one ended and can be replayed
+  // again to a seek's step.
+  void SetActive(bool active, bool seekable_after_end = false);
+  // The replay is paused: the Pause action says Resume.
+  void SetPaused(bool paused);
   void SetProgress(const host::ReplayProgress& progress);
 
   // A multiple of the live pace, or host::kAsFastAsPossible; SetSpeed picks the nearest
@@ -37,6 +41,7 @@ class ReplayBar : public QToolBar {
   void Slower();
   void Faster();
 
+  QAction* pause_action() const { return pause_; }
   QAction* step_action() const { return step_; }
   QAction* slower_action() const { return slower_; }
   QAction* faster_action() const { return faster_; }
@@ -44,11 +49,13 @@ class ReplayBar : public QToolBar {
   QLabel* position_label() const { return position_; }
 
  signals:
+  void PauseRequested();  // pause or resume the replay
   void StepRequested();
   void SpeedChanged(double speed);
   void SeekRequested(int step);
 
  private:
+  QAction* pause_ = nullptr;
   QAction* step_ = nullptr;
   QAction* slower_ = nullptr;
   QAction* faster_ = nullptr;
@@ -56,6 +63,7 @@ class ReplayBar : public QToolBar {
   QSlider* slider_ = nullptr;
   QLabel* position_ = nullptr;
   bool active_ = false;
+  bool seekable_after_end_ = false;
 };
 
 }  // namespace nxtmap::gui

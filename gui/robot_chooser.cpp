@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 
 #include "common/world/world.h"
@@ -41,6 +42,9 @@ RobotChooser::RobotChooser(QWidget* parent) : QWidget(parent) {
 
   const auto update = [this] {
     const int k = kind_->currentIndex();
+    texts_[shown_kind_] = text_->text();
+    text_->setText(texts_[k]);
+    shown_kind_ = k;
     arena_->setVisible(k == kArena);
     text_->setVisible(k != kArena);
     browse_->setVisible(k == kWorldFile || k == kSerial);
@@ -57,6 +61,30 @@ RobotChooser::RobotChooser(QWidget* parent) : QWidget(parent) {
     if (!path.isEmpty()) text_->setText(path);
   });
   update();
+}
+
+QString RobotChooser::Problem() const {
+  const QString t = text_->text().trimmed();
+  switch (kind_->currentIndex()) {
+    case kArena: return {};
+    case kWorldFile: return t.isEmpty() ? tr("choose a world file for the simulated robot") : QString();
+    case kTcp: {
+      const QString rest = t.startsWith("tcp://") ? t.mid(6) : t;
+      static const QRegularExpression kHostPort("^[^:\\s]+:[0-9]{1,5}$");
+      return kHostPort.match(rest).hasMatch() ? QString()
+                                              : tr("TCP endpoint '%1' is not host:port, e.g. 127.0.0.1:4711").arg(rest);
+    }
+    case kSerial: return t.isEmpty() ? tr("type the serial device, e.g. /dev/ttyUSB0") : QString();
+    case kBluetooth: {
+      const QString rest = t.startsWith("rfcomm://") ? t.mid(9) : t;
+      static const QRegularExpression kAddress("^([0-9A-Fa-f]{2}:){5}[0-9A-Fa-f]{2}(/[0-9]{1,2})?$");
+      return kAddress.match(rest).hasMatch()
+                 ? QString()
+                 : tr("Bluetooth address '%1' is not six hex pairs and an optional channel, e.g. 00:16:53:01:02:03/1")
+                       .arg(rest);
+    }
+  }
+  return {};
 }
 
 std::string RobotChooser::Uri() const {

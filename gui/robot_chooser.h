@@ -24,6 +24,9 @@ class RobotChooser : public QWidget {
   std::string Uri() const;
   // Shows `uri` (any of the forms above; anything else goes to the TCP field as typed).
   void SetUri(const std::string& uri);
+  // Empty when the chosen robot can be tried, else what is wrong with it, for the user
+  // (a Bluetooth address must be six hex pairs, a TCP endpoint a host and a port, ...).
+  QString Problem() const;
 
  private:
   enum Kind { kArena, kWorldFile, kTcp, kSerial, kBluetooth };
@@ -31,6 +34,9 @@ class RobotChooser : public QWidget {
   QComboBox* kind_;
   QComboBox* arena_;
   QLineEdit* text_;
+  // Each kind keeps its own text: choosing Serial after TCP must not carry "host:port".
+  QString texts_[5];
+  int shown_kind_ = 0;
   QPushButton* browse_;
 };
 

@@ -1,0 +1,52 @@
+#pragma once
+// The robot's health at a glance (docs/gui.md 4.6 item 6, after leJOS's panels of the last
+// move and the last readings): the battery from the robot's own BATTERY_REPORT, the last
+// sonar range, how far each wheel has turned, and the link's round-trip time. Fed by the
+// host's link reports and the view's snapshots.
+
+#include <QWidget>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "server/app/host/host_sink.h"
+#include "server/app/host/view_snapshot.h"
+
+class QLabel;
+
+namespace nxtmap::gui {
+
+// How far each wheel has turned, in degrees, along `odometry_path` driven as
+// rotate-translate-rotate between its poses with the robot's wheels (`capabilities`).
+// The robot reports poses, not tacho counts: these are the counts that path implies.
+struct WheelTurns {
+  double left_deg = 0.0;
+  double right_deg = 0.0;
+};
+WheelTurns WheelTurnsAlong(const std::vector<Pose2>& odometry_path, const protocol::Capabilities& capabilities);
+
+class RobotPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RobotPanel(QWidget* parent = nullptr);
+
+  void SetLink(const host::LinkReport& report);
+  void SetSnapshot(const std::shared_ptr<const host::ViewSnapshot>& snapshot);
+  // Back to "-" everywhere (a new connection or replay).
+  void Clear();
+
+  QLabel* battery_label() const { return battery_; }
+  QLabel* range_label() const { return range_; }
+  QLabel* wheels_label() const { return wheels_; }
+  QLabel* rtt_label() const { return rtt_; }
+
+ private:
+  QLabel* battery_ = nullptr;
+  QLabel* range_ = nullptr;
+  QLabel* wheels_ = nullptr;
+  QLabel* rtt_ = nullptr;
+  protocol::Capabilities capabilities_;
+};
+
+}  // namespace nxtmap::gui

@@ -1,0 +1,62 @@
+#include "gui/robot_panel.h"
+
+#include <gtest/gtest.h>
+
+#include <QLabel>
+#include <numbers>
+
+#include "gui/gui_test_support.h"
+
+namespace nxtmap::gui {
+namespace {
+
+TEST(WheelTurnsTest, AStraightMoveTurnsBothWheelsAlikeAndATurnOppositeWays) {
+  protocol::Capabilities caps;
+  caps.wheel_diameter_m = 0.056;
+  caps.track_width_m = 0.12;
+  const double deg_per_m = 360.0 / (std::numbers::pi * 0.056);
+  const WheelTurns straight = WheelTurnsAlong({{0, 0, 0}, {0.1, 0, 0}}, caps);
+  EXPECT_NEAR(straight.left_deg, 0.1 * deg_per_m, 1e-9);
+  EXPECT_NEAR(straight.right_deg, 0.1 * deg_per_m, 1e-9);
+  const WheelTurns turn = WheelTurnsAlong({{0, 0, 0}, {0, 0, std::numbers::pi / 2}}, caps);
+  EXPECT_NEAR(turn.right_deg, std::numbers::pi / 2 * 0.06 * deg_per_m, 1e-9);
+  EXPECT_NEAR(turn.left_deg, -turn.right_deg, 1e-9);
+  EXPECT_EQ(WheelTurnsAlong({}, caps).left_deg, 0.0);
+}
+
+TEST(RobotPanelTest, ShowsTheBatteryFromTheRobotsReportAndWarnsWhenLow) {
+  RobotPanel panel;
+  EXPECT_EQ(panel.battery_label()->text(), "-");
+  host::LinkReport r;
+  r.open = true;
+  r.battery_v = 7.84;
+  r.stats.smoothed_rtt_s = 0.0123;
+  panel.SetLink(r);
+  EXPECT_EQ(panel.battery_label()->text(), "7.84 V");
+  EXPECT_EQ(panel.rtt_label()->text(), "12.30 ms");
+  r.battery_v = 6.21;
+  panel.SetLink(r);
+  EXPECT_EQ(panel.battery_label()->text(), "6.21 V (low)");
+  panel.Clear();
+  EXPECT_EQ(panel.battery_label()->text(), "-");
+  EXPECT_EQ(panel.rtt_label()->text(), "-");
+}
+
+TEST(RobotPanelTest, ShowsTheLastSonarRangeAndTheWheels) {
+  RobotPanel panel;
+  auto v = std::make_shared<host::ViewSnapshot>(*testing::MakeTestSnapshot());
+  auto session = std::make_shared<SessionSnapshot>(*v->session);
+  session->last_readings = {SonarReading{0.0, 0.42, Pose2{}}};
+  session->odometry_path = {{0, 0, 0}, {0.1, 0, 0}};
+  v->session = session;
+  v->last_range_m = 0.42;
+  panel.SetSnapshot(v);
+  EXPECT_EQ(panel.range_label()->text(), "0.420 m");
+  EXPECT_EQ(panel.wheels_label()->text(), "L 205 deg, R 205 deg");
+  v->last_range_m.reset();
+  panel.SetSnapshot(v);
+  EXPECT_EQ(panel.range_label()->text(), "no echo");
+}
+
+}  // namespace
+}  // namespace nxtmap::gui
