@@ -7,6 +7,7 @@
 #include <string>
 
 #include "server/app/host/reporting_stream.h"
+#include "server/app/host/stop_at_once.h"
 #include "server/app/host/view_session_core.h"
 #include "server/app/run/live_robot.h"
 
@@ -79,6 +80,12 @@ void EndWithoutSession(app::LiveRobot& link, const HostState& state, HostSink& s
 app::RunSummary RunSession(app::LiveRobot& link, HostState& state, HostSink& sink,
                            const std::function<void()>& keep_alive, const std::function<void()>& report_link) {
   app::CoreInputs in = link.SessionInputs(&state.end_requested);
+  StopAtOnce stop_at_once(*in.robot, state.emergency, [&] {
+    if (Result<Pose2> stopped = link.robot().Stop(); !stopped.ok()) {
+      sink.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
+    }
+  });
+  in.robot = &stop_at_once;
   ViewHooks hooks;
   hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink.OnSnapshot(std::move(v)); };
   hooks.log = [&](const std::string& line, bool error) { sink.OnLog(line, error); };
