@@ -25,6 +25,7 @@
 #include "gui/qt_text.h"
 #include "gui/replay_bar.h"
 #include "gui/robot_chooser.h"
+#include "gui/robot_panel.h"
 #include "gui/window_fit.h"
 #include "server/app/run/app_config.h"
 #include "server/app/run/output_folder.h"
@@ -67,6 +68,16 @@ MainWindow::MainWindow(const app::RunOptions& defaults, QWidget* parent)
   connect(&bridge_, &SnapshotBridge::LogLines, this, &MainWindow::OnLogLines);
   connect(&bridge_, &SnapshotBridge::SessionEnded, this, &MainWindow::OnEnded);
   connect(&bridge_, &SnapshotBridge::ReplayProgressChanged, this, &MainWindow::OnReplayProgress);
+  connect(&bridge_, &SnapshotBridge::CheckDone, this, [this](const host::CheckResult& r) {
+    checking_ = false;
+    robot_panel_->SetCheckResult(r);
+    UpdateButtons();
+  });
+  connect(robot_panel_, &RobotPanel::CheckRequested, this, [this](host::RobotCheck c) {
+    checking_ = host_.CheckRobot(c);
+    if (!checking_) AppendLog(tr("the robot can be checked while connected, before Start"), true);
+    UpdateButtons();
+  });
   connect(view_, &MapView::CursorMoved, this, [this](QPointF w) {
     cursor_label_->setText(tr("x %1 m, y %2 m").arg(w.x(), 0, 'f', 3).arg(w.y(), 0, 'f', 3));
   });

@@ -153,6 +153,7 @@ class MainWindow : public QMainWindow {
   app::RunOptions defaults_;
   std::unique_ptr<QSettings> settings_;
   bool quit_confirmed_ = false;
+  bool checking_ = false;  // a robot check asked for has not reported yet
 
   MapView* view_ = nullptr;
   MapSetPanel* map_set_ = nullptr;

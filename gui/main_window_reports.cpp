@@ -130,6 +130,9 @@ void MainWindow::UpdateButtons() {
   realtime_->setEnabled(editable);
   load_config_->setEnabled(editable);
   for (const auto& [action, button] : session_actions_) action->setEnabled(button->isEnabled());
+  // Checking the robot is for before mapping, one check at a time.
+  if (p != host::HostPhase::kConnected) checking_ = false;
+  robot_panel_->SetChecksEnabled(p == host::HostPhase::kConnected && !checking_);
 }
 
 void MainWindow::OnLogLines(const std::vector<LogLine>& lines) {

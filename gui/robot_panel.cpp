@@ -1,6 +1,8 @@
 #include "gui/robot_panel.h"
 
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QPushButton>
 #include <QLabel>
 #include <cmath>
 #include <numbers>
@@ -34,6 +36,7 @@ WheelTurns WheelTurnsAlong(const std::vector<Pose2>& path, const protocol::Capab
 }
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
+  qRegisterMetaType<host::RobotCheck>();
   setObjectName("robot_panel");
   auto* form = new QFormLayout(this);
   const auto make = [&](const QString& title, const char* name, const QString& tip) {
@@ -48,7 +51,41 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
   wheels_ = make(tr("Wheels"), "robot_wheels",
                  tr("Degrees each wheel turned, as the robot's reported poses imply (left, right)"));
   rtt_ = make(tr("Link RTT"), "robot_rtt", tr("The link's smoothed round-trip time"));
+  auto* buttons = new QHBoxLayout;
+  const auto button = [&](const QString& text, const char* name, host::RobotCheck check, const QString& tip) {
+    auto* b = new QPushButton(text, this);
+    b->setObjectName(name);
+    b->setToolTip(tip + tr(" (while connected, before Start)"));
+    connect(b, &QPushButton::clicked, this, [this, check] { emit CheckRequested(check); });
+    buttons->addWidget(b);
+    return b;
+  };
+  ping_ = button(tr("Ping sonar"), "check_ping", host::RobotCheck::kPingSonar, tr("One sonar reading"));
+  turn_ = button(tr("Turn 90"), "check_turn", host::RobotCheck::kTurn90, tr("Turn 90 degrees on the spot"));
+  drive_ = button(tr("Drive 0.1 m"), "check_drive", host::RobotCheck::kDrive10cm, tr("Drive 0.1 m straight ahead"));
+  form->addRow(tr("Check"), buttons);
+  check_ = make(tr("Last check"), "robot_check", tr("What the last check found"));
+  check_->setWordWrap(true);
+  SetChecksEnabled(false);
   Clear();
+}
+
+QPushButton* RobotPanel::check_button(host::RobotCheck check) const {
+  switch (check) {
+    case host::RobotCheck::kPingSonar: return ping_;
+    case host::RobotCheck::kTurn90: return turn_;
+    case host::RobotCheck::kDrive10cm: return drive_;
+  }
+  return nullptr;
+}
+
+void RobotPanel::SetChecksEnabled(bool enabled) {
+  for (QPushButton* b : {ping_, turn_, drive_}) b->setEnabled(enabled);
+}
+
+void RobotPanel::SetCheckResult(const host::CheckResult& r) {
+  check_->setText(QString::fromStdString(r.text));
+  if (r.check == host::RobotCheck::kPingSonar && r.range_m) range_->setText(tr("%1 m").arg(*r.range_m, 0, 'f', 3));
 }
 
 void RobotPanel::Clear() {
@@ -57,6 +94,7 @@ void RobotPanel::Clear() {
   range_->setText(tr("-"));
   wheels_->setText(tr("-"));
   rtt_->setText(tr("-"));
+  check_->setText(tr("-"));
   capabilities_ = {};
 }
 

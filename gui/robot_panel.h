@@ -1,8 +1,10 @@
 #pragma once
 // The robot's health at a glance (docs/gui.md 4.6 item 6, after leJOS's panels of the last
 // move and the last readings): the battery from the robot's own BATTERY_REPORT, the last
-// sonar range, how far each wheel has turned, and the link's round-trip time. Fed by the
-// host's link reports and the view's snapshots.
+// sonar range, how far each wheel has turned, and the link's round-trip time; and buttons
+// to check the robot before mapping (ping the sonar once, turn 90 degrees, drive 0.1 m;
+// server/app/host/robot_check.h), enabled only while connected with no session. Fed by
+// the host's link reports, the view's snapshots and the checks' results.
 
 #include <QWidget>
 #include <memory>
@@ -13,6 +15,7 @@
 #include "server/app/host/view_snapshot.h"
 
 class QLabel;
+class QPushButton;
 
 namespace nxtmap::gui {
 
@@ -35,18 +38,31 @@ class RobotPanel : public QWidget {
   void SetSnapshot(const std::shared_ptr<const host::ViewSnapshot>& snapshot);
   // Back to "-" everywhere (a new connection or replay).
   void Clear();
+  // A check's result: its text, and the range of a sonar ping.
+  void SetCheckResult(const host::CheckResult& result);
+  // The check buttons (the window enables them while connected, before Start).
+  void SetChecksEnabled(bool enabled);
 
   QLabel* battery_label() const { return battery_; }
   QLabel* range_label() const { return range_; }
   QLabel* wheels_label() const { return wheels_; }
   QLabel* rtt_label() const { return rtt_; }
+  QLabel* check_label() const { return check_; }
+  QPushButton* check_button(host::RobotCheck check) const;
+
+ signals:
+  void CheckRequested(nxtmap::host::RobotCheck check);
 
  private:
   QLabel* battery_ = nullptr;
   QLabel* range_ = nullptr;
   QLabel* wheels_ = nullptr;
   QLabel* rtt_ = nullptr;
+  QLabel* check_ = nullptr;
+  QPushButton *ping_ = nullptr, *turn_ = nullptr, *drive_ = nullptr;
   protocol::Capabilities capabilities_;
 };
 
 }  // namespace nxtmap::gui
+
+Q_DECLARE_METATYPE(nxtmap::host::RobotCheck)

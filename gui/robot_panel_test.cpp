@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTest>
 #include <numbers>
 
 #include "gui/gui_test_support.h"
@@ -56,6 +59,19 @@ TEST(RobotPanelTest, ShowsTheLastSonarRangeAndTheWheels) {
   v->last_range_m.reset();
   panel.SetSnapshot(v);
   EXPECT_EQ(panel.range_label()->text(), "no echo");
+}
+
+TEST(RobotPanelTest, TheCheckButtonsAskForTheirCheckAndShowWhatItFound) {
+  RobotPanel panel;
+  QSignalSpy asked(&panel, &RobotPanel::CheckRequested);
+  EXPECT_FALSE(panel.check_button(host::RobotCheck::kPingSonar)->isEnabled());  // until connected
+  panel.SetChecksEnabled(true);
+  QTest::mouseClick(panel.check_button(host::RobotCheck::kTurn90), Qt::LeftButton);
+  ASSERT_EQ(asked.count(), 1);
+  EXPECT_EQ(asked.front().front().value<host::RobotCheck>(), host::RobotCheck::kTurn90);
+  panel.SetCheckResult({host::RobotCheck::kPingSonar, "ping the sonar: 0.310 m", 0.31, std::nullopt});
+  EXPECT_EQ(panel.check_label()->text(), "ping the sonar: 0.310 m");
+  EXPECT_EQ(panel.range_label()->text(), "0.310 m");
 }
 
 }  // namespace

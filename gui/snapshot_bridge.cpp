@@ -13,6 +13,7 @@ SnapshotBridge::SnapshotBridge(QObject* parent) : QObject(parent) {
   qRegisterMetaType<host::LinkReport>();
   qRegisterMetaType<host::HostPhase>();
   qRegisterMetaType<host::ReplayProgress>();
+  qRegisterMetaType<host::CheckResult>();
   timer_.setSingleShot(true);
   connect(&timer_, &QTimer::timeout, this, &SnapshotBridge::Deliver);
 }
@@ -76,6 +77,12 @@ void SnapshotBridge::OnReplayProgress(const host::ReplayProgress& progress) {
   Schedule();
 }
 
+void SnapshotBridge::OnCheck(const host::CheckResult& result) {
+  std::lock_guard lock(mu_);
+  checks_.push_back(result);
+  Schedule();
+}
+
 void SnapshotBridge::Deliver() {
   std::shared_ptr<const host::ViewSnapshot> snapshot;
   std::optional<host::LinkReport> link;
@@ -83,6 +90,7 @@ void SnapshotBridge::Deliver() {
   std::optional<host::ReplayProgress> progress;
   std::vector<LogLine> lines;
   std::vector<app::RunSummary> summaries;
+  std::vector<host::CheckResult> checks;
   {
     std::lock_guard lock(mu_);
     queued_ = false;
@@ -98,6 +106,7 @@ void SnapshotBridge::Deliver() {
     lines.insert(lines.end(), lines_.begin(), lines_.end());
     lines_.clear();
     summaries.swap(summaries_);
+    checks.swap(checks_);
   }
   last_delivery_ms_ = QDateTime::currentMSecsSinceEpoch();
   ++deliveries_;
@@ -106,6 +115,7 @@ void SnapshotBridge::Deliver() {
   if (link) emit LinkChanged(*link);
   if (progress) emit ReplayProgressChanged(*progress);
   if (phase) emit PhaseChanged(*phase);
+  for (const host::CheckResult& c : checks) emit CheckDone(c);
   for (const app::RunSummary& s : summaries) emit SessionEnded(s);
 }
 

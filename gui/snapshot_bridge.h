@@ -39,6 +39,7 @@ class SnapshotBridge : public QObject, public host::HostSink {
   void OnSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot) override;
   void OnSummary(const app::RunSummary& summary) override;
   void OnReplayProgress(const host::ReplayProgress& progress) override;
+  void OnCheck(const host::CheckResult& result) override;
 
   // Deliveries so far (tests and the latency tool).
   int deliveries() const { return deliveries_; }
@@ -50,6 +51,7 @@ class SnapshotBridge : public QObject, public host::HostSink {
   void LogLines(const std::vector<nxtmap::gui::LogLine>& lines);
   void SessionEnded(const nxtmap::app::RunSummary& summary);
   void ReplayProgressChanged(const nxtmap::host::ReplayProgress& progress);
+  void CheckDone(const nxtmap::host::CheckResult& result);
 
  private:
   // Host side: makes sure one delivery is queued.
@@ -66,6 +68,7 @@ class SnapshotBridge : public QObject, public host::HostSink {
   std::deque<LogLine> lines_;
   std::size_t dropped_lines_ = 0;
   std::vector<app::RunSummary> summaries_;
+  std::vector<host::CheckResult> checks_;
 
   QTimer timer_;                   // GUI thread: spaces deliveries out
   qint64 last_delivery_ms_ = -1'000'000;
@@ -78,3 +81,4 @@ Q_DECLARE_METATYPE(std::shared_ptr<const nxtmap::host::ViewSnapshot>)
 Q_DECLARE_METATYPE(nxtmap::host::LinkReport)
 Q_DECLARE_METATYPE(nxtmap::host::HostPhase)
 Q_DECLARE_METATYPE(nxtmap::host::ReplayProgress)
+Q_DECLARE_METATYPE(nxtmap::host::CheckResult)

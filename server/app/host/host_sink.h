@@ -9,6 +9,7 @@
 
 #include "protocol/connection.h"
 #include "server/app/host/host_phase.h"
+#include "server/app/host/robot_check.h"
 #include "server/app/host/view_snapshot.h"
 #include "server/app/run/session_runner.h"
 
@@ -54,6 +55,8 @@ class HostSink {
   // A session or a replay ended (its outputs are written).
   virtual void OnSummary(const app::RunSummary& summary) = 0;
   virtual void OnReplayProgress(const ReplayProgress& progress) { (void)progress; }
+  // A robot check ended (robot_check.h); its text is logged as well.
+  virtual void OnCheck(const CheckResult& result) { (void)result; }
 };
 
 }  // namespace nxtmap::host

@@ -9,9 +9,11 @@
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 
 #include "server/app/host/host_phase.h"
 #include "server/app/host/host_sink.h"
+#include "server/app/host/robot_check.h"
 
 namespace nxtmap::host {
 
@@ -25,6 +27,8 @@ struct HostState {
   bool start_requested = false;
   bool disconnect_requested = false;
   bool paused = false;                     // Pause (or StepReplay) until Resume or a stop
+  std::optional<RobotCheck> check_requested;  // CheckRobot, taken by the connection's wait
+  bool checking = false;                   // a check is running
   std::atomic<bool> end_requested{false};  // Stop or EmergencyStop: no further request
   std::atomic<bool> emergency{false};      // EmergencyStop: also cut the current one short
   std::atomic<bool> holding{false};        // held by a pause between two robot requests

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <utility>
 #include <functional>
 #include <string>
 
@@ -19,16 +20,35 @@ constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
 // How often the link is kept alive (and reported) while waiting for Start or a Resume.
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);
 
+// A robot check asked for while connected, run off the session log (robot_check.h).
+void RunCheck(app::RobotLink& robot, RobotCheck check, HostSink& sink) {
+  robot.SetLogging(false);
+  Result<CheckResult> r = RunRobotCheck(robot, check);
+  robot.SetLogging(true);
+  if (!r.ok()) {
+    sink.OnLog(r.error().ToString(), true);
+    sink.OnCheck(CheckResult{check, r.error().ToString(), std::nullopt, std::nullopt});
+    return;
+  }
+  sink.OnLog("check " + r->text, false);
+  sink.OnCheck(*r);
+}
+
 // Waits in kConnected until Start (true), Disconnect or a stop (false), calling
-// `keep_alive` now and then.
-bool WaitForStart(HostState& state, const std::function<void()>& keep_alive) {
+// `keep_alive` now and then and running the robot checks asked for.
+bool WaitForStart(HostState& state, const std::function<void()>& keep_alive,
+                  const std::function<void(RobotCheck)>& check) {
   HostLock lock(state.mu);
   const auto asked = [&] { return state.start_requested || state.disconnect_requested || state.end_requested.load(); };
   while (!asked()) {
     state.cv.wait_for(lock, kIdlePoll);
+    const std::optional<RobotCheck> wanted = std::exchange(state.check_requested, std::nullopt);
+    state.checking = wanted.has_value();
     lock.unlock();
+    if (wanted) check(*wanted);
     keep_alive();
     lock.lock();
+    state.checking = false;
   }
   return state.start_requested && !state.disconnect_requested && !state.end_requested.load();
 }
@@ -155,7 +175,7 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
     report_link();
   };
 
-  if (!WaitForStart(state, keep_alive)) {
+  if (!WaitForStart(state, keep_alive, [&](RobotCheck c) { RunCheck(robot, c, sink); })) {
     EndWithoutSession(link, state, sink);
     report_link = nullptr;
     sink.OnLink({});

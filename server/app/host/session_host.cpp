@@ -21,7 +21,8 @@ bool SessionHost::BeginThread(HostPhase phase) {
   // The previous thread has entered kIdle as its very last step: joining it is immediate.
   if (thread_.joinable()) thread_.join();
   state_.phase = phase;
-  state_.start_requested = state_.disconnect_requested = state_.paused = false;
+  state_.start_requested = state_.disconnect_requested = state_.paused = state_.checking = false;
+  state_.check_requested.reset();
   state_.end_requested.store(false);
   state_.emergency.store(false);
   gate_.Reset(lock);
@@ -61,6 +62,17 @@ bool SessionHost::Start() {
   std::lock_guard lock(state_.mu);
   if (state_.phase != HostPhase::kConnected) return false;
   state_.start_requested = true;
+  state_.cv.notify_all();
+  return true;
+}
+
+bool SessionHost::CheckRobot(RobotCheck check) {
+  std::lock_guard lock(state_.mu);
+  if (state_.phase != HostPhase::kConnected || state_.start_requested || state_.checking ||
+      state_.check_requested) {
+    return false;
+  }
+  state_.check_requested = check;
   state_.cv.notify_all();
   return true;
 }

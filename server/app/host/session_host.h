@@ -36,6 +36,9 @@ class SessionHost {
   bool Stop();        // kRunning/kPaused/kReplaying: ends after the robot's current command
   bool Disconnect();  // kConnected (or kConnecting: gives up after the handshake's timeout)
   bool Replay(std::string log_path, std::string out_dir);  // kIdle
+  // kConnected before Start, no check running: runs `check` on the robot (robot_check.h),
+  // reported through HostSink::OnCheck and a log line.
+  bool CheckRobot(RobotCheck check);
   // The replay's controls (ReplayGate::Step, Seek, SetSpeed).
   bool StepReplay() { return gate_.Step(); }
   bool SeekReplay(int step) { return gate_.Seek(step); }

@@ -15,6 +15,7 @@
 #include "server/app/formats/session_log.h"
 #include "server/app/host/map_files.h"
 #include "server/app/host/testing/recording_sink.h"
+#include "server/app/run/replay.h"
 
 namespace nxtmap::host {
 namespace {
@@ -247,6 +248,39 @@ TEST(SessionHostTest, AnUnreachableRobotIsReportedAndTheHostIsIdleAgain) {
   ASSERT_TRUE(host.Disconnect());
   ASSERT_TRUE(WaitForPhase(host, HostPhase::kIdle));
   std::filesystem::remove_all(out);
+}
+
+// Checks before mapping move the robot and read its sonar, stay out of the session log, and
+// the session afterwards replays to the same map; while it maps they are refused.
+TEST(SessionHostTest, RobotChecksRunWhileConnectedAndStayOutOfTheSessionLog) {
+  const std::string out = TempDir("checks");
+  const std::string replayed = TempDir("checks_replay");
+  RecordingSink sink;
+  SessionHost host(sink);
+  ASSERT_TRUE(ConnectAndWait(host, SimOptions(out))) << sink.log();
+  ASSERT_TRUE(host.CheckRobot(RobotCheck::kPingSonar));
+  EXPECT_FALSE(host.CheckRobot(RobotCheck::kTurn90));  // one at a time
+  ASSERT_TRUE(sink.WaitForChecks(1)) << sink.log();
+  ASSERT_TRUE(host.CheckRobot(RobotCheck::kTurn90));
+  ASSERT_TRUE(sink.WaitForChecks(2)) << sink.log();
+  ASSERT_TRUE(host.CheckRobot(RobotCheck::kDrive10cm));
+  ASSERT_TRUE(sink.WaitForChecks(3)) << sink.log();
+  const std::vector<CheckResult> checks = sink.checks();
+  EXPECT_TRUE(Contains(checks[0].text, "ping the sonar")) << checks[0].text;
+  ASSERT_TRUE(checks[1].pose && checks[2].pose) << checks[1].text << "\n" << checks[2].text;
+  EXPECT_NEAR(checks[1].pose->theta, kCheckTurnRad, 0.1) << checks[1].text;  // from heading 0
+  EXPECT_TRUE(Contains(checks[2].text, "drive 0.1 m")) << checks[2].text;
+  ASSERT_TRUE(host.Start());
+  EXPECT_FALSE(host.CheckRobot(RobotCheck::kPingSonar));  // not while mapping
+  ASSERT_TRUE(sink.WaitForSummary()) << sink.log();
+  ASSERT_TRUE(WaitForPhase(host, HostPhase::kIdle));
+  EXPECT_EQ(sink.summary()->end, app::RunEnd::kFinished) << sink.summary()->message;
+  const Result<app::RunSummary> replay = app::ReplaySessionLog(out + "/session.log", replayed);
+  ASSERT_TRUE(replay.ok()) << replay.error().ToString();
+  EXPECT_EQ(replay->end, app::RunEnd::kFinished) << replay->message;
+  EXPECT_TRUE(test_support::ReadFile(out + "/map.pgm") == test_support::ReadFile(replayed + "/map.pgm"));
+  std::filesystem::remove_all(out);
+  std::filesystem::remove_all(replayed);
 }
 
 }  // namespace

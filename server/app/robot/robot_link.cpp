@@ -117,7 +117,7 @@ Status RobotLink::Open(Duration timeout) {
   if (robot_) robot_->Rebind(*connection_);
   old_connection.reset();
   old_stream.reset();
-  connection_->SetFrameTap(log_.Tap());
+  if (logging_) connection_->SetFrameTap(log_.Tap());
   connection_->SetStatusHandler([this](const protocol::Message& m) { NoteStatus(m); });
   log_.WriteConnect(stream_->Describe());
   protocol::Hello hello;
@@ -150,6 +150,11 @@ Status RobotLink::Open(Duration timeout) {
   hello_ = *ack;
   if (!robot_) robot_ = std::make_unique<ProtocolRobot>(*connection_, options_.robot, stop_);
   return {};
+}
+
+void RobotLink::SetLogging(bool on) {
+  logging_ = on;
+  if (connection_) connection_->SetFrameTap(on ? log_.Tap() : protocol::Connection::FrameTap{});
 }
 
 template <typename R, typename F>

@@ -83,6 +83,10 @@ class RobotLink final : public Robot {
     return connection_ ? connection_->state() : protocol::LinkState::kLost;
   }
   std::string endpoint() const { return stream_ ? stream_->Describe() : std::string(); }
+  // While off, no frame goes into the session log: a check of the robot before its session
+  // (a front end's "ping the sonar") is not one of the session's commands, which a replay
+  // must meet exactly as logged. On by default.
+  void SetLogging(bool on);
 
  private:
   RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& log, Clock& clock,
@@ -108,6 +112,7 @@ class RobotLink final : public Robot {
   std::uint32_t session_id_ = 0;
   int reconnects_ = 0;
   std::optional<double> battery_v_;
+  bool logging_ = true;
   // A status report from the robot: the battery, logged, with a warning when it is low.
   void NoteStatus(const protocol::Message& message);
 };

@@ -39,6 +39,14 @@ class RecordingSink final : public HostSink {
   }
   void OnSummary(const app::RunSummary& summary) override { Record([&] { summary_ = summary; }); }
   void OnReplayProgress(const ReplayProgress& p) override { Record([&] { progress_.push_back(p); }); }
+  void OnCheck(const CheckResult& r) override { Record([&] { checks_.push_back(r); }); }
+
+  // Waits until `n` robot checks have ended.
+  bool WaitForChecks(std::size_t n) {
+    std::unique_lock lock(mu_);
+    return cv_.wait_for(lock, kTimeout, [&] { return checks_.size() >= n; });
+  }
+  std::vector<CheckResult> checks() { return Read([&] { return checks_; }); }
 
   // Waits for a replay's hold at a step >= `min_step` not seen yet; its step, or -1.
   int WaitForHold(int min_step = 0) {
@@ -100,6 +108,7 @@ class RecordingSink final : public HostSink {
   std::shared_ptr<const ViewSnapshot> snapshot_;
   std::string log_;
   std::optional<app::RunSummary> summary_;
+  std::vector<CheckResult> checks_;
 };
 
 // Polls `done` until it holds; false after kTimeout.
