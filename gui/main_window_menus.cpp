@@ -24,6 +24,11 @@ namespace {
 
 constexpr int kMaxLogBlocks = 10000;
 constexpr int kRightDockWidth = 360;
+// The right column's heights on a 768-pixel screen: the session's controls, the robot panel
+// with its check buttons, the map set.
+constexpr int kSessionDockHeight = 390;
+constexpr int kRobotDockHeight = 180;
+constexpr int kMapsDockHeight = 120;
 constexpr int kBottomDockHeight = 190;
 // The charts get twice the log's width: their curves need it more than the log's lines.
 constexpr int kLogWidth = 330;
@@ -69,6 +74,7 @@ void MainWindow::BuildDocks() {
   QDockWidget* charts = AddDock(tr("Charts"), "charts_dock", charts_, Qt::BottomDockWidgetArea, false);
   splitDockWidget(log_dock, charts, Qt::Horizontal);
   resizeDocks({session, robot, maps}, {kRightDockWidth, kRightDockWidth, kRightDockWidth}, Qt::Horizontal);
+  resizeDocks({session, robot, maps}, {kSessionDockHeight, kRobotDockHeight, kMapsDockHeight}, Qt::Vertical);
   resizeDocks({log_dock, charts}, {kBottomDockHeight, kBottomDockHeight}, Qt::Vertical);
   resizeDocks({log_dock, charts}, {kLogWidth, kChartsWidth}, Qt::Horizontal);
 }

@@ -63,7 +63,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
   ping_ = button(tr("Ping sonar"), "check_ping", host::RobotCheck::kPingSonar, tr("One sonar reading"));
   turn_ = button(tr("Turn 90"), "check_turn", host::RobotCheck::kTurn90, tr("Turn 90 degrees on the spot"));
   drive_ = button(tr("Drive 0.1 m"), "check_drive", host::RobotCheck::kDrive10cm, tr("Drive 0.1 m straight ahead"));
-  form->addRow(tr("Check"), buttons);
+  form->addRow(buttons);  // the whole width: three buttons do not fit beside a label
   check_ = make(tr("Last check"), "robot_check", tr("What the last check found"));
   check_->setWordWrap(true);
   SetChecksEnabled(false);
