@@ -16,26 +16,17 @@
 
 #include "gui/main_window.h"
 #include "gui/map_view.h"
+#include "gui/testing/window_session.h"
 #include "common/testing/temp_files.h"
 
 namespace nxtmap::gui {
 namespace {
 
-constexpr int kConnectTimeoutMs = 20'000;
-constexpr int kSessionTimeoutMs = 90'000;
-
-std::string TempDir(const std::string& name) {
-  return test_support::FreshTempDir("nxtmap_gui_test", name).string();
-}
-
-app::RunOptions SimOptions(const std::string& out_dir) {
-  app::RunOptions o;
-  o.robot = "sim:default";
-  o.particles = 10;
-  o.seed = 7;
-  o.out_dir = out_dir;
-  return o;
-}
+using testing::kConnectTimeoutMs;
+using testing::kSessionTimeoutMs;
+using testing::Requests;
+using testing::SimOptions;
+using testing::TempDir;
 
 void Click(MainWindow& w, const char* name) {
   QPushButton* b = w.findChild<QPushButton*>(name);
@@ -88,21 +79,9 @@ TEST(GuiSessionTest, ASimulatedSessionRunsToTheEndFromTheWindowAndReplaysIntoThe
   std::filesystem::remove_all(replay_out);
 }
 
-int Requests(MainWindow& w) {
-  return w.map_view().snapshot() ? w.map_view().snapshot()->session->counters.requests : 0;
-}
-
-// The simulated robot's motions take real time here, so the session is surely mid-way when
-// the test acts.
-app::RunOptions RealtimeSimOptions(const std::string& out_dir) {
-  app::RunOptions o = SimOptions(out_dir);
-  o.realtime_sim = true;
-  return o;
-}
-
 TEST(GuiSessionTest, EmergencyStopCutsARunningSessionShortAndSavesIt) {
   const std::string out = TempDir("estop");
-  MainWindow window(RealtimeSimOptions(out));
+  MainWindow window(SimOptions(out, /*realtime=*/true));
   ASSERT_TRUE(window.ConnectRobot());
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
   ASSERT_TRUE(window.StartSession());
@@ -180,8 +159,7 @@ TEST(GuiSessionTest, ASecondSessionNeverOverwritesTheFirstOnesFolder) {
   app::RunOptions o = SimOptions(out);
   o.overwrite = true;
   MainWindow window(o);
-  ASSERT_TRUE(window.ConnectRobot());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(testing::Connect(window)) << window.log_text().toStdString();
   Click(window, "disconnect");
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kIdle; }, kConnectTimeoutMs));
   const std::string first_log = test_support::ReadFile(out + "/session.log");
@@ -199,8 +177,7 @@ TEST(GuiSessionTest, ASecondSessionNeverOverwritesTheFirstOnesFolder) {
 TEST(GuiSessionTest, TheEstimatedPathHasAVertexForEveryReportedPose) {
   const std::string out = TempDir("trail");
   MainWindow window(SimOptions(out));
-  ASSERT_TRUE(window.ConnectRobot());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.phase() == host::HostPhase::kConnected; }, kConnectTimeoutMs));
+  ASSERT_TRUE(testing::Connect(window)) << window.log_text().toStdString();
   ASSERT_TRUE(window.StartSession());
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.last_summary().has_value(); }, kSessionTimeoutMs));
   const auto& v = *window.map_view().snapshot();

@@ -1,18 +1,12 @@
 #include "server/app/host/robot_check.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "common/angle.h"
+#include "server/app/host/printf_text.h"
 
 namespace nxtmap::host {
 namespace {
-
-std::string Format(const char* format, auto... args) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 Error Failed(RobotCheck check, const Error& e) {
   return MakeError(e.code, std::string("check '") + ToString(check) + "': " + e.ToString());
@@ -29,7 +23,7 @@ Result<CheckResult> Move(Robot& robot, RobotCheck check, double turn_rad, double
   const Pose2& p = moved->odom_pose;
   const double travelled_m = std::hypot(p.x - at->x, p.y - at->y);
   const double turned_deg = RadToDeg(NormaliseAngle(p.theta - at->theta));
-  r.text = Format("%s: %s; moved %.3f m, turned %.1f degrees by odometry", ToString(check),
+  r.text = PrintfText("%s: %s; moved %.3f m, turned %.1f degrees by odometry", ToString(check),
                   moved->outcome == MoveOutcome::kArrived ? "arrived" : "blocked by an obstacle", travelled_m,
                   turned_deg);
   return r;
@@ -53,7 +47,7 @@ Result<CheckResult> RunRobotCheck(Robot& robot, RobotCheck check) {
       if (!readings.ok()) return Failed(check, readings.error());
       if (readings->empty()) return MakeError(ErrorCode::kDevice, "check 'ping the sonar': the robot sent no reading");
       CheckResult r{check, {}, readings->front().range_m, std::nullopt};
-      r.text = r.range_m ? Format("ping the sonar: %.3f m", *r.range_m) : std::string("ping the sonar: no echo");
+      r.text = r.range_m ? PrintfText("ping the sonar: %.3f m", *r.range_m) : std::string("ping the sonar: no echo");
       return r;
     }
     case RobotCheck::kTurn90: return Move(robot, check, kCheckTurnRad, 0.0);

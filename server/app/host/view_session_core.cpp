@@ -1,18 +1,12 @@
 #include "server/app/host/view_session_core.h"
 
 #include <chrono>
-#include <cstdio>
 
+#include "server/app/host/printf_text.h"
 #include "server/session/session.h"
 
 namespace nxtmap::host {
 namespace {
-
-std::string Format(const char* format, auto... args) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 // Turns the session's events into log lines and its snapshots into ViewSnapshots.
 class ViewPublisher final : public SessionObserver {
@@ -24,24 +18,24 @@ class ViewPublisher final : public SessionObserver {
 
   void OnNodeReached(const NodeReachedEvent& e) override {
     const SearchNode& n = session_.nodes().node(e.node);
-    Log(Format("reached node %d at (%.2f, %.2f) m", e.node, n.position.x, n.position.y));
+    Log(PrintfText("reached node %d at (%.2f, %.2f) m", e.node, n.position.x, n.position.y));
   }
   void OnBlocked(const BlockedEvent& e) override {
-    Log(Format("blocked %s from node %d to node %d at (%.2f, %.2f) m", e.backing_off ? "backing off" : "moving",
+    Log(PrintfText("blocked %s from node %d to node %d at (%.2f, %.2f) m", e.backing_off ? "backing off" : "moving",
                e.from, e.to, e.odom_pose.x, e.odom_pose.y));
   }
   void OnSweepDone(const SweepDoneEvent& e) override {
     swept_ = true;
     if (e.weighted) n_eff_ = e.effective_sample_size;
     last_sweep_ = e;
-    Log(e.weighted ? Format("sweep at node %d: N_eff %.1f of %zu maps", e.node, e.effective_sample_size, e.weights.size())
-                   : Format("first sweep at node %d (not weighted)", e.node));
+    Log(e.weighted ? PrintfText("sweep at node %d: N_eff %.1f of %zu maps", e.node, e.effective_sample_size, e.weights.size())
+                   : PrintfText("first sweep at node %d (not weighted)", e.node));
   }
   void OnResampled(const ResampledEvent& e) override {
     if (e.result.resampled) Log("maps resampled");
   }
   void OnFinished(const FinishedEvent& e) override {
-    Log(Format("exploration finished: %d of %d nodes explored, %d sweeps, %d blocked moves",
+    Log(PrintfText("exploration finished: %d of %d nodes explored, %d sweeps, %d blocked moves",
                e.counters.nodes_explored, e.counters.nodes_total, e.counters.sweeps, e.counters.blocked_moves));
   }
   // A command cut short on request (Stop, an emergency stop) is the user's doing, not the
