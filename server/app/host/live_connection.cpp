@@ -20,24 +20,25 @@ constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
 // How often the link is kept alive (and reported) while waiting for Start or a Resume.
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);
 
-// A robot check asked for while connected, run off the session log (robot_check.h).
-void RunCheck(app::RobotLink& robot, RobotCheck check, HostSink& sink) {
+// A robot check asked for while connected, run off the session log (robot_check.h); its
+// line is logged, its result returned for HostSink::OnCheck.
+CheckResult RunCheck(app::RobotLink& robot, RobotCheck check, HostSink& sink) {
   robot.SetLogging(false);
   Result<CheckResult> r = RunRobotCheck(robot, check);
   robot.SetLogging(true);
   if (!r.ok()) {
     sink.OnLog(r.error().ToString(), true);
-    sink.OnCheck(CheckResult{check, r.error().ToString(), std::nullopt, std::nullopt});
-    return;
+    return CheckResult{check, r.error().ToString(), std::nullopt, std::nullopt};
   }
   sink.OnLog("check " + r->text, false);
-  sink.OnCheck(*r);
+  return *r;
 }
 
 // Waits in kConnected until Start (true), Disconnect or a stop (false), calling
-// `keep_alive` now and then and running the robot checks asked for.
-bool WaitForStart(HostState& state, const std::function<void()>& keep_alive,
-                  const std::function<void(RobotCheck)>& check) {
+// `keep_alive` now and then and running the robot checks asked for. A check's result is
+// reported once the host takes the next one (SessionHost::CheckRobot).
+bool WaitForStart(HostState& state, HostSink& sink, const std::function<void()>& keep_alive,
+                  const std::function<CheckResult(RobotCheck)>& check) {
   HostLock lock(state.mu);
   const auto asked = [&] { return state.start_requested || state.disconnect_requested || state.end_requested.load(); };
   while (!asked()) {
@@ -45,10 +46,16 @@ bool WaitForStart(HostState& state, const std::function<void()>& keep_alive,
     const std::optional<RobotCheck> wanted = std::exchange(state.check_requested, std::nullopt);
     state.checking = wanted.has_value();
     lock.unlock();
-    if (wanted) check(*wanted);
+    std::optional<CheckResult> result;
+    if (wanted) result = check(*wanted);
     keep_alive();
     lock.lock();
     state.checking = false;
+    if (result) {
+      lock.unlock();
+      sink.OnCheck(*result);
+      lock.lock();
+    }
   }
   return state.start_requested && !state.disconnect_requested && !state.end_requested.load();
 }
@@ -175,7 +182,7 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
     report_link();
   };
 
-  if (!WaitForStart(state, keep_alive, [&](RobotCheck c) { RunCheck(robot, c, sink); })) {
+  if (!WaitForStart(state, sink, keep_alive, [&](RobotCheck c) { return RunCheck(robot, c, sink); })) {
     EndWithoutSession(link, state, sink);
     report_link = nullptr;
     sink.OnLink({});

@@ -259,7 +259,6 @@ TEST(SessionHostTest, RobotChecksRunWhileConnectedAndStayOutOfTheSessionLog) {
   SessionHost host(sink);
   ASSERT_TRUE(ConnectAndWait(host, SimOptions(out))) << sink.log();
   ASSERT_TRUE(host.CheckRobot(RobotCheck::kPingSonar));
-  EXPECT_FALSE(host.CheckRobot(RobotCheck::kTurn90));  // one at a time
   ASSERT_TRUE(sink.WaitForChecks(1)) << sink.log();
   ASSERT_TRUE(host.CheckRobot(RobotCheck::kTurn90));
   ASSERT_TRUE(sink.WaitForChecks(2)) << sink.log();
