@@ -1,5 +1,8 @@
 #include "server/app/host/session_host.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <exception>
 #include <utility>
 
@@ -7,6 +10,12 @@
 #include "server/app/host/replay_run.h"
 
 namespace nxtmap::host {
+namespace {
+
+// How much lower than the front end's thread the host's thread runs (nice steps).
+constexpr int kWorkerNice = 5;
+
+}  // namespace
 
 SessionHost::SessionHost(HostSink& sink) : sink_(sink), gate_(state_, sink) {}
 
@@ -32,6 +41,11 @@ bool SessionHost::BeginThread(HostPhase phase) {
 template <typename Body>
 void SessionHost::StartThread(Body body) {
   thread_ = std::thread([this, body = std::move(body)]() mutable {
+    // The front end's thread goes first when the two share a busy CPU (docs/gui.md 3.2
+    // "Flooding": the window must never wait for the session). Linux keeps a nice value a
+    // thread, inherited by the threads this one starts (the simulated robot's); raising it
+    // needs no privilege, and a refusal only leaves the priority as it was.
+    (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kWorkerNice);
     try {
       body();
     } catch (const std::exception& e) {
