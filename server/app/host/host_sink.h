@@ -4,10 +4,12 @@
 // session, the summary at the end and, in a replay, where it is.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "protocol/connection.h"
 #include "server/app/host/host_phase.h"
+#include "server/app/host/robot_check.h"
 #include "server/app/host/view_snapshot.h"
 #include "server/app/run/session_runner.h"
 
@@ -18,6 +20,14 @@ struct LinkReport {
   protocol::LinkState state = protocol::LinkState::kConnecting;
   protocol::LinkStats stats;
   std::string endpoint;
+  // A lost link being reopened (app::LinkChange), with the reconnect time left when this
+  // was reported; `state` is then the old link's.
+  bool reconnecting = false;
+  double reconnect_left_s = 0.0;
+  bool lost_for_good = false;  // no new link came within the reconnect time
+  // The robot's last battery report (volts) and its wheels, once it answered the handshake.
+  std::optional<double> battery_v;
+  std::optional<protocol::Capabilities> capabilities;
 };
 
 // Where a replay is, reported before each of its steps and when a hold begins.
@@ -45,6 +55,8 @@ class HostSink {
   // A session or a replay ended (its outputs are written).
   virtual void OnSummary(const app::RunSummary& summary) = 0;
   virtual void OnReplayProgress(const ReplayProgress& progress) { (void)progress; }
+  // A robot check ended (robot_check.h); its text is logged as well.
+  virtual void OnCheck(const CheckResult& result) { (void)result; }
 };
 
 }  // namespace nxtmap::host

@@ -1,10 +1,14 @@
 #include "server/app/host/live_connection.h"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
+#include <utility>
 #include <functional>
 #include <string>
 
 #include "server/app/host/reporting_stream.h"
+#include "server/app/host/stop_at_once.h"
 #include "server/app/host/view_session_core.h"
 #include "server/app/run/live_robot.h"
 
@@ -16,16 +20,42 @@ constexpr const char* kProgram = "nxtmap-server 0.1.0 (GUI)";
 // How often the link is kept alive (and reported) while waiting for Start or a Resume.
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);
 
+// A robot check asked for while connected, run off the session log (robot_check.h); its
+// line is logged, its result returned for HostSink::OnCheck.
+CheckResult RunCheck(app::RobotLink& robot, RobotCheck check, HostSink& sink) {
+  robot.SetLogging(false);
+  Result<CheckResult> r = RunRobotCheck(robot, check);
+  robot.SetLogging(true);
+  if (!r.ok()) {
+    sink.OnLog(r.error().ToString(), true);
+    return CheckResult{check, r.error().ToString(), std::nullopt, std::nullopt};
+  }
+  sink.OnLog("check " + r->text, false);
+  return *r;
+}
+
 // Waits in kConnected until Start (true), Disconnect or a stop (false), calling
-// `keep_alive` now and then.
-bool WaitForStart(HostState& state, const std::function<void()>& keep_alive) {
+// `keep_alive` now and then and running the robot checks asked for. A check's result is
+// reported once the host takes the next one (SessionHost::CheckRobot).
+bool WaitForStart(HostState& state, HostSink& sink, const std::function<void()>& keep_alive,
+                  const std::function<CheckResult(RobotCheck)>& check) {
   HostLock lock(state.mu);
   const auto asked = [&] { return state.start_requested || state.disconnect_requested || state.end_requested.load(); };
   while (!asked()) {
     state.cv.wait_for(lock, kIdlePoll);
+    const std::optional<RobotCheck> wanted = std::exchange(state.check_requested, std::nullopt);
+    state.checking = wanted.has_value();
     lock.unlock();
+    std::optional<CheckResult> result;
+    if (wanted) result = check(*wanted);
     keep_alive();
     lock.lock();
+    state.checking = false;
+    if (result) {
+      lock.unlock();
+      sink.OnCheck(*result);
+      lock.lock();
+    }
   }
   return state.start_requested && !state.disconnect_requested && !state.end_requested.load();
 }
@@ -77,6 +107,12 @@ void EndWithoutSession(app::LiveRobot& link, const HostState& state, HostSink& s
 app::RunSummary RunSession(app::LiveRobot& link, HostState& state, HostSink& sink,
                            const std::function<void()>& keep_alive, const std::function<void()>& report_link) {
   app::CoreInputs in = link.SessionInputs(&state.end_requested);
+  StopAtOnce stop_at_once(*in.robot, state.emergency, [&] {
+    if (Result<Pose2> stopped = link.robot().Stop(); !stopped.ok()) {
+      sink.OnLog("could not stop the robot: " + stopped.error().ToString(), true);
+    }
+  });
+  in.robot = &stop_at_once;
   ViewHooks hooks;
   hooks.publish = [&](std::shared_ptr<const ViewSnapshot> v) { sink.OnSnapshot(std::move(v)); };
   hooks.log = [&](const std::string& line, bool error) { sink.OnLog(line, error); };
@@ -95,7 +131,19 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
   // The stream's reads report the link's state now and then, also during long commands;
   // declared before the link, which holds the stream, so that it outlives it.
   std::function<void()> report_link;
+  // The link's own changes (a reconnect and its deadline), kept for every report after.
+  std::optional<std::chrono::steady_clock::time_point> reconnect_deadline;
+  bool lost_for_good = false;
   app::LiveRobotHooks live_hooks;
+  live_hooks.link_changed = [&](const app::LinkChange& c) {
+    reconnect_deadline.reset();
+    if (c.kind == app::LinkChange::Kind::kReconnecting) {
+      reconnect_deadline = std::chrono::steady_clock::now() +
+                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(c.left);
+    }
+    lost_for_good = c.kind == app::LinkChange::Kind::kLostForGood;
+    if (report_link) report_link();
+  };
   live_hooks.info = [&](const std::string& line) { sink.OnLog(line, false); };
   live_hooks.wrap_stream = [&](std::unique_ptr<ByteStream> s) -> std::unique_ptr<ByteStream> {
     return std::make_unique<ReportingStream>(std::move(s), report_link);
@@ -109,7 +157,23 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
   }
   app::LiveRobot& link = **opened;
   app::RobotLink& robot = link.robot();
-  const auto report = [&robot] { return LinkReport{true, robot.state(), robot.stats(), robot.endpoint()}; };
+  const auto report = [&] {
+    LinkReport r;
+    r.open = true;
+    r.state = robot.state();
+    r.stats = robot.stats();
+    r.endpoint = robot.endpoint();
+    if (reconnect_deadline) {
+      r.reconnecting = true;
+      r.reconnect_left_s = std::max(
+          0.0, std::chrono::duration<double>(*reconnect_deadline - std::chrono::steady_clock::now()).count());
+    }
+    r.lost_for_good = lost_for_good;
+    if (lost_for_good) r.state = protocol::LinkState::kLost;
+    r.battery_v = robot.battery_v();
+    r.capabilities = robot.hello().capabilities;
+    return r;
+  };
   report_link = [&] { sink.OnLink(report()); };
   EnterPhase(state, sink, HostPhase::kConnected);
   report_link();
@@ -118,7 +182,7 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
     report_link();
   };
 
-  if (!WaitForStart(state, keep_alive)) {
+  if (!WaitForStart(state, sink, keep_alive, [&](RobotCheck c) { return RunCheck(robot, c, sink); })) {
     EndWithoutSession(link, state, sink);
     report_link = nullptr;
     sink.OnLink({});

@@ -1,5 +1,8 @@
 #include "server/app/host/session_host.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <exception>
 #include <utility>
 
@@ -7,6 +10,12 @@
 #include "server/app/host/replay_run.h"
 
 namespace nxtmap::host {
+namespace {
+
+// How much lower than the front end's thread the host's thread runs (nice steps).
+constexpr int kWorkerNice = 5;
+
+}  // namespace
 
 SessionHost::SessionHost(HostSink& sink) : sink_(sink), gate_(state_, sink) {}
 
@@ -21,7 +30,8 @@ bool SessionHost::BeginThread(HostPhase phase) {
   // The previous thread has entered kIdle as its very last step: joining it is immediate.
   if (thread_.joinable()) thread_.join();
   state_.phase = phase;
-  state_.start_requested = state_.disconnect_requested = state_.paused = false;
+  state_.start_requested = state_.disconnect_requested = state_.paused = state_.checking = false;
+  state_.check_requested.reset();
   state_.end_requested.store(false);
   state_.emergency.store(false);
   gate_.Reset(lock);
@@ -31,6 +41,11 @@ bool SessionHost::BeginThread(HostPhase phase) {
 template <typename Body>
 void SessionHost::StartThread(Body body) {
   thread_ = std::thread([this, body = std::move(body)]() mutable {
+    // The front end's thread goes first when the two share a busy CPU (docs/gui.md 3.2
+    // "Flooding": the window must never wait for the session). Linux keeps a nice value a
+    // thread, inherited by the threads this one starts (the simulated robot's); raising it
+    // needs no privilege, and a refusal only leaves the priority as it was.
+    (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kWorkerNice);
     try {
       body();
     } catch (const std::exception& e) {
@@ -61,6 +76,17 @@ bool SessionHost::Start() {
   std::lock_guard lock(state_.mu);
   if (state_.phase != HostPhase::kConnected) return false;
   state_.start_requested = true;
+  state_.cv.notify_all();
+  return true;
+}
+
+bool SessionHost::CheckRobot(RobotCheck check) {
+  std::lock_guard lock(state_.mu);
+  if (state_.phase != HostPhase::kConnected || state_.start_requested || state_.checking ||
+      state_.check_requested) {
+    return false;
+  }
+  state_.check_requested = check;
   state_.cv.notify_all();
   return true;
 }

@@ -29,6 +29,15 @@ namespace nxtmap::app {
 // reset (LEGO's low-battery warning sits about here).
 inline constexpr double kLowBatteryV = 6.5;
 
+// What the link itself says about its connection as it changes, for a front end that must
+// show the truth at every moment: a lost link being reopened (with the time left before it
+// is given up), a new link up again, a link lost for good.
+struct LinkChange {
+  enum class Kind { kReconnecting, kReconnected, kLostForGood };
+  Kind kind = Kind::kReconnecting;
+  Duration left{};  // kReconnecting: the reconnect time still left
+};
+
 struct RobotLinkOptions {
   Duration connect_timeout = std::chrono::seconds(5);  // one open plus handshake
   Duration reconnect_for = std::chrono::seconds(30);   // 0: a lost link is lost for good
@@ -36,6 +45,8 @@ struct RobotLinkOptions {
   // The shared token (protocol/README.md "Shared token"): HELLO carries its proof, and a
   // HELLO_ACK without the robot's proof is refused. None: proofs 0.
   std::optional<protocol::TokenKey> token;
+  // Optional, called on the link's thread as the link changes (LinkChange).
+  std::function<void(const LinkChange&)> on_change;
 };
 
 class RobotLink final : public Robot {
@@ -72,6 +83,10 @@ class RobotLink final : public Robot {
     return connection_ ? connection_->state() : protocol::LinkState::kLost;
   }
   std::string endpoint() const { return stream_ ? stream_->Describe() : std::string(); }
+  // While off, no frame goes into the session log: a check of the robot before its session
+  // (a front end's "ping the sonar") is not one of the session's commands, which a replay
+  // must meet exactly as logged. On by default.
+  void SetLogging(bool on);
 
  private:
   RobotLink(Opener open, RobotLinkOptions options, SessionLogWriter& log, Clock& clock,
@@ -97,6 +112,7 @@ class RobotLink final : public Robot {
   std::uint32_t session_id_ = 0;
   int reconnects_ = 0;
   std::optional<double> battery_v_;
+  bool logging_ = true;
   // A status report from the robot: the battery, logged, with a warning when it is low.
   void NoteStatus(const protocol::Message& message);
 };
