@@ -37,9 +37,15 @@ struct Scenario {
   std::vector<SonarReading> readings;
 };
 
-Scenario MakeScenario(int maps, double side_m, SimdLevel simd = SimdLevel::kBest) {
+Scenario MakeScenario(int maps, double side_m, SimdLevel simd = SimdLevel::kBest,
+                      SonarModelKind model = SonarModelKind::kSeedCone) {
   ParticleSetOptions options;
   options.map_count = maps;
+  options.sonar_model = model;
+  if (model == SonarModelKind::kBeam) {
+    options.resampling.method = ResamplingMethod::kSystematic;
+    options.sweep_turn_noise = 1.0;
+  }
   options.simd_level = simd;
   options.grid.width_m = side_m;
   options.grid.height_m = side_m;
@@ -52,12 +58,12 @@ Scenario MakeScenario(int maps, double side_m, SimdLevel simd = SimdLevel::kBest
 }
 
 void FastSweep(benchmark::State& state, int maps, double side_m,
-               SimdLevel simd = SimdLevel::kBest) {
+               SimdLevel simd = SimdLevel::kBest, SonarModelKind model = SonarModelKind::kSeedCone) {
   if (!CpuRuns(simd)) {
     state.SkipWithError("this CPU (or build) does not run that SimdLevel");
     return;
   }
-  const Scenario base = MakeScenario(maps, side_m, simd);
+  const Scenario base = MakeScenario(maps, side_m, simd, model);
   ParticleSet set = base.set;
   Rng rng(2);
   // One sweep untimed, as a running session has had: its clones and the resampling give the
@@ -115,6 +121,17 @@ void ReferenceSweep(benchmark::State& state, int maps, double side_m) {
 void BM_ArenaSweep100_Fast(benchmark::State& state) { FastSweep(state, 100, 1.6); }
 void BM_ArenaSweep100_Reference(benchmark::State& state) { ReferenceSweep(state, 100, 1.6); }
 void BM_FlatSweep1000_Fast(benchmark::State& state) { FastSweep(state, 1000, 10.0); }
+// The default preset's beam model (docs/sensor_model.md): scan matching, the sweep's
+// likelihood, the free raster and the arcs, on the same readings.
+void BM_ArenaSweep100_Beam(benchmark::State& state) {
+  FastSweep(state, 100, 1.6, SimdLevel::kBest, SonarModelKind::kBeam);
+}
+void BM_ArenaSweep1000_Beam(benchmark::State& state) {
+  FastSweep(state, 1000, 1.6, SimdLevel::kBest, SonarModelKind::kBeam);
+}
+void BM_FlatSweep1000_Beam(benchmark::State& state) {
+  FastSweep(state, 1000, 10.0, SimdLevel::kBest, SonarModelKind::kBeam);
+}
 // The same sweep with each of the inserter's inner loops (the maps are the same).
 void BM_FlatSweep1000_Scalar(benchmark::State& state) {
   FastSweep(state, 1000, 10.0, SimdLevel::kScalar);
@@ -127,6 +144,9 @@ void BM_FlatSweep1000_Avx512(benchmark::State& state) {
 BENCHMARK(BM_ArenaSweep100_Fast)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArenaSweep100_Reference)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FlatSweep1000_Fast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArenaSweep100_Beam)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArenaSweep1000_Beam)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlatSweep1000_Beam)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlatSweep1000_Scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlatSweep1000_Avx2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlatSweep1000_Avx512)->Unit(benchmark::kMillisecond);
