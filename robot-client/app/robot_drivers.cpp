@@ -3,6 +3,7 @@
 #include <string>
 #include <utility>
 
+#include "common/angle.h"
 #include "common/clock.h"
 #include "common/world/arenas.h"
 #include "protocol/transport/endpoint_uri.h"
@@ -63,6 +64,9 @@ class NxtDriver final : public RobotDriver {
   void Describe(protocol::Capabilities& capabilities) const override {
     capabilities.wheel_diameter_m = wheel_diameter_m_;
     capabilities.track_width_m = track_width_m_;
+    capabilities.sonar_range_m = nxt::kUltrasonicReliableRangeM;
+    capabilities.sonar_half_angle_rad = DegToRad(nxt::kUltrasonicHalfAngleDeg);
+    capabilities.sonar_error_m = nxt::kUltrasonicErrorM;
   }
 
   Status Finish() override { return drive_->Stop(); }

@@ -41,6 +41,14 @@ inline constexpr std::uint8_t kUltrasonicCommandContinuous = 0x02;
 inline constexpr std::uint8_t kUltrasonicNoEcho = 255;
 inline constexpr std::uint8_t kUltrasonicMeasurementCount = 8;  // bytes 0-7, 0x42-0x49
 
+// What the robot tells the server of this sensor at the handshake (HELLO_ACK's
+// capabilities; the server's beam model takes them as its defaults): walls answer every
+// ping to about 1.6 m, the beam is about 15 degrees either side of the axis, readings err by
+// about +/- 3 cm (robot-client/sim/README.md lists the sources).
+inline constexpr double kUltrasonicReliableRangeM = 1.6;
+inline constexpr double kUltrasonicHalfAngleDeg = 15.0;
+inline constexpr double kUltrasonicErrorM = 0.03;
+
 // The echoes in measurement bytes `cm` (nearest first), in metres: up to the first 255,
 // and up to the first byte that is not beyond the one before (the HDK does not say what
 // the bytes after the last echo hold; a 0 or a repeat is not an echo farther away).
