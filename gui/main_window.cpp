@@ -185,9 +185,9 @@ bool MainWindow::EmergencyStopIfRunning() {
   return true;
 }
 
-bool MainWindow::ReplayLog(const QString& log_path, const QString& out_dir) {
+bool MainWindow::ReplayLog(const QString& log_path, const QString& out_dir, std::optional<int> paused_at) {
   const QString out = out_dir.isEmpty() ? FreshReplayFolder(log_path) : out_dir;
-  if (!host_.Replay(log_path.toStdString(), out.toStdString())) return false;
+  if (!host_.Replay(log_path.toStdString(), out.toStdString(), paused_at)) return false;
   ClearSessionViews();
   last_out_dir_ = out.toStdString();
   last_replay_ = {log_path, out};
@@ -205,9 +205,7 @@ void MainWindow::SeekReplay(int step) {
   // replay's to replace), paused at the step sought.
   if (phase_ != host::HostPhase::kIdle || !last_replay_) return;
   const auto [log, out] = *last_replay_;
-  if (!ReplayLog(log, out)) return;
-  host_.Pause();
-  host_.SeekReplay(step);
+  if (!ReplayLog(log, out, step)) return;
   OnPhase(host_.phase());
 }
 

@@ -65,7 +65,8 @@ class MainWindow : public QMainWindow {
   void EmergencyStop();
   // Replays `log_path` into `out_dir`, or when that is empty into a fresh folder under the
   // system's temporary folder (never the working folder).
-  bool ReplayLog(const QString& log_path, const QString& out_dir = QString());
+  // With `paused_at`, the replay starts paused and seeking that step.
+  bool ReplayLog(const QString& log_path, const QString& out_dir = QString(), std::optional<int> paused_at = std::nullopt);
   // Space: pauses or resumes the running session or replay; false when there is none.
   bool TogglePause();
   // Loads a config file and shows its parameters; false (and a message) when it is bad.

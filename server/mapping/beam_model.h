@@ -38,13 +38,18 @@ struct BeamModelOptions {
   // Log-odds of one reading's evidence near the axis: free space nearer than the echo
   // (negative), and the surface on the arc (positive, shared by the arc model).
   double free_log_odds = -0.85;
-  double occupied_log_odds = 1.8;
+  double occupied_log_odds = 3.0;
   // The arc model: an arc cell's share of the occupied evidence is (q / q_best)^arc_sharpness,
   // q = P(occ) x the arc's profile there; and the prior that the echo came from angle a off
   // the axis falls from 1 on the axis to arc_edge_weight at the cone's edge (the sensor is
   // most sensitive on its axis).
-  double arc_sharpness = 2.0;
+  double arc_sharpness = 1.0;
   double arc_edge_weight = 1.0;
+  // How many equally likely cells an arc may spread its evidence over undiluted: with n of
+  // them (the sum of q / q_best), each gets min(1, arc_spread_cells / n) of it, since "one of
+  // n unknown cells is occupied" says little of each (Bayes: P = p / (1 - (1 - p)^n)). 0: no
+  // dilution.
+  double arc_spread_cells = 8.0;
   // Smooth surfaces answer only near normal incidence, so a reading passing a cell the map
   // holds occupied may have missed it: free evidence there is scaled by
   // 1 - free_damping * P(occ).

@@ -115,7 +115,12 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
     }
   }
   if (arc_cells.empty() || !(best > 0.0)) return;
-  const double scale = options.occupied_log_odds * arc.weight * RangeReliability(r, options);
+  double scale = options.occupied_log_odds * arc.weight * RangeReliability(r, options);
+  if (options.arc_spread_cells > 0.0) {
+    double equally_likely = 0.0;
+    for (const Candidate& a : arc_cells) equally_likely += a.p_occ * a.profile / best;
+    scale *= std::min(1.0, options.arc_spread_cells / equally_likely);
+  }
   for (const Candidate& a : arc_cells) {
     const double share = a.p_occ * a.profile / best;
     const double weight = options.arc_sharpness == 1.0   ? share

@@ -63,8 +63,16 @@ bool SessionHost::Connect(app::RunOptions options) {
   return true;
 }
 
-bool SessionHost::Replay(std::string log_path, std::string out_dir) {
+bool SessionHost::Replay(std::string log_path, std::string out_dir, std::optional<int> paused_at) {
   if (!BeginThread(HostPhase::kReplaying)) return false;
+  if (paused_at) {
+    // Before the thread starts: asked after it, the replay could already be past the step.
+    {
+      std::lock_guard lock(state_.mu);
+      state_.paused = true;
+    }
+    gate_.Seek(*paused_at);
+  }
   sink_.OnPhase(HostPhase::kReplaying);
   StartThread([this, log_path = std::move(log_path), out_dir = std::move(out_dir)] {
     RunReplay(log_path, out_dir, gate_, sink_);

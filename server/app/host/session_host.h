@@ -6,6 +6,7 @@
 // the live connection is live_connection.h, the replay replay_run.h with its controls in a
 // ReplayGate (replay_gate.h); this class is the phase machine between them (host_phase.h).
 
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -35,7 +36,8 @@ class SessionHost {
   bool Resume();      // kPaused, or kReplaying paused
   bool Stop();        // kRunning/kPaused/kReplaying: ends after the robot's current command
   bool Disconnect();  // kConnected (or kConnecting: gives up after the handshake's timeout)
-  bool Replay(std::string log_path, std::string out_dir);  // kIdle
+  // kIdle. With `paused_at`, the replay starts paused and seeking that step.
+  bool Replay(std::string log_path, std::string out_dir, std::optional<int> paused_at = std::nullopt);
   // kConnected before Start, no check running: runs `check` on the robot (robot_check.h),
   // reported through HostSink::OnCheck and a log line.
   bool CheckRobot(RobotCheck check);
