@@ -122,13 +122,6 @@ void SweepEvidence::RasteriseFree(
   }
 }
 
-float SweepEvidence::FreeAtPoint(Vec2 p) const {
-  const double fi = std::floor((p.x - raster_origin_.x) / cell_m_);
-  const double fj = std::floor((p.y - raster_origin_.y) / cell_m_);
-  if (!(fi >= 0.0 && fj >= 0.0 && fi < raster_width_ && fj < raster_height_)) return 0.0f;
-  return FreeAt(static_cast<int>(fi), static_cast<int>(fj));
-}
-
 void SweepEvidence::AddPoints(const Pose2& sensor, const std::optional<double>& true_range_m,
                               std::span<const double> later_true_ranges_m) {
   ReadingPoints rp;

@@ -70,8 +70,6 @@ class SweepEvidence {
     return free_[static_cast<std::size_t>(j) * static_cast<std::size_t>(raster_width_) +
                  static_cast<std::size_t>(i)];
   }
-  // The free log-odds at a sweep-frame point (0 outside the raster).
-  float FreeAtPoint(Vec2 p) const;
 
   const std::vector<EvidenceArc>& arcs() const { return arcs_; }
   const std::vector<LikelihoodPoint>& points() const { return points_; }
