@@ -50,10 +50,6 @@ struct BeamModelOptions {
   // n unknown cells is occupied" says little of each (Bayes: P = p / (1 - (1 - p)^n)). 0: no
   // dilution.
   double arc_spread_cells = 8.0;
-  // Smooth surfaces answer only near normal incidence, so a reading passing a cell the map
-  // holds occupied may have missed it: free evidence there is scaled by
-  // 1 - free_damping * P(occ).
-  double free_damping = 0.0;
   // A no-echo reading's free-space evidence as a fraction of an echo's: smooth walls at
   // oblique incidence and soft targets are missed, so "nothing" is weaker evidence.
   double no_echo_free_fraction = 0.4;

@@ -47,7 +47,6 @@ void InsertFreeRaster(OccupancyGrid& grid, const Pose2& map_pose, const SweepEvi
   const double inv = 1.0 / cell;
   const Vec2 step_x{c * res * inv, s * res * inv};
   const int rw = evidence.raster_width(), rh = evidence.raster_height();
-  const double damping = evidence.options().free_damping;
   constexpr int kTile = OccupancyGrid::kTileSize;
   for (int ty = cells.y0 / kTile; ty <= cells.y1 / kTile; ++ty) {
     for (int tx = cells.x0 / kTile; tx <= cells.x1 / kTile; ++tx) {
@@ -62,12 +61,7 @@ void InsertFreeRaster(OccupancyGrid& grid, const Pose2& map_pose, const SweepEvi
           const float l = evidence.FreeAt(static_cast<int>(u), static_cast<int>(v));
           if (l == 0.0f) continue;
           if (tile == nullptr) tile = &grid.MutableTile({tx, ty});
-          double delta = static_cast<double>(l);
-          if (damping > 0.0) {
-            const double cell_l = static_cast<double>((*tile)[static_cast<std::size_t>(OccupancyGrid::LocalIndex({x, y}))]);
-            if (cell_l > 0.0) delta *= 1.0 - damping * LogOddsToProbability(cell_l);
-          }
-          OccupancyGrid::AddToCell(*tile, {x, y}, delta);
+          OccupancyGrid::AddToCell(*tile, {x, y}, static_cast<double>(l));
         }
       }
     }
@@ -123,9 +117,7 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
   }
   for (const Candidate& a : arc_cells) {
     const double share = a.p_occ * a.profile / best;
-    const double weight = options.arc_sharpness == 1.0   ? share
-                          : options.arc_sharpness == 2.0 ? share * share
-                                                         : std::pow(share, options.arc_sharpness);
+    const double weight = options.arc_sharpness == 1.0 ? share : std::pow(share, options.arc_sharpness);
     grid.AddLogOdds(a.cell, scale * weight);
   }
 }

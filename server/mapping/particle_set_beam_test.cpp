@@ -74,22 +74,28 @@ TEST(ParticleSetBeamTest, WeightsDiscriminateBetweenPoses) {
   EXPECT_LT(weighted, 0.8 * plain);
 }
 
+// Below the N_eff threshold (fraction 1: any spread at all) the maps are resampled and start
+// again with equal weights; above it (fraction near 0) each keeps its weight for the next sweep.
 TEST(ParticleSetBeamTest, WeightsAreCarriedUntilResampledThenEqual) {
   const Pose2 start{0, 0, 0};
-  ParticleSet set(Room(), start, start, BeamSet(50));
-  Rng rng(3);
-  set.ApplyFirstSweep(RoomSweep(start, start, kHalfSide));
-  set.ApplyMotion({0.1, 0.0, 0.0}, rng);
-  const auto readings = RoomSweep({0.1, 0, 0}, {0.1, 0, 0}, kHalfSide);
-  set.WeightSweep(readings);
-  std::vector<double> first;
-  for (const Particle& p : set.particles()) first.push_back(p.weight);
-  set.ApplySweep(readings);
-  const ResampleResult r = set.Resample(rng);
-  if (r.resampled) {
-    for (const Particle& p : set.particles()) EXPECT_DOUBLE_EQ(p.weight, 1.0 / 50);
-  } else {
-    for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(set[i].weight, first[i]);
+  for (const bool resample : {true, false}) {
+    ParticleSetOptions o = BeamSet(50);
+    o.resampling.min_effective_fraction = resample ? 1.0 : 1e-9;
+    ParticleSet set(Room(), start, start, o);
+    Rng rng(3);
+    set.ApplyFirstSweep(RoomSweep(start, start, kHalfSide));
+    set.ApplyMotion({0.1, 0.0, 0.0}, rng);
+    const auto readings = RoomSweep({0.1, 0, 0}, {0.1, 0, 0}, kHalfSide);
+    set.WeightSweep(readings);
+    std::vector<double> weighed;
+    for (const Particle& p : set.particles()) weighed.push_back(p.weight);
+    ASSERT_LT(set.EffectiveSampleSize(), 50.0);  // the weights differ
+    set.ApplySweep(readings);
+    const ResampleResult r = set.Resample(rng);
+    EXPECT_EQ(r.resampled, resample);
+    for (std::size_t i = 0; i < weighed.size(); ++i) {
+      EXPECT_DOUBLE_EQ(set[i].weight, resample ? 1.0 / 50 : weighed[i]) << i;
+    }
   }
 }
 

@@ -43,7 +43,6 @@ mapping:
     arc_sharpness: 1       # an arc cell's share of the echo: (q / q_best)^arc_sharpness
     arc_spread_cells: 8    # with n equally likely arc cells, each gets min(1, this / n) of it
     arc_edge_weight: 1     # the echo's prior at the cone's edge (1 on the axis)
-    free_damping: 0        # free evidence x (1 - free_damping x P(occ)) in cells held occupied
     free_log_odds: -0.85   # one reading's free-space evidence near the axis
     occupied_log_odds: 3     # one echo's surface evidence, on the likeliest arc cell
     no_echo_free_fraction: 0.4  # a no-echo reading's free evidence, as a fraction

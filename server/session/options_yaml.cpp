@@ -61,7 +61,7 @@ const char* ModelName(SonarModelKind model) {
 
 void ReadBeamOptions(const ConfigReader& b, BeamModelOptions& o) {
   b.RejectUnknownKeys({"max_range_m", "reliable_range_m", "half_angle_deg", "min_range_m",
-                       "range_scale", "range_offset_m", "sigma_m", "sigma_per_m", "band_sigmas", "arc_sharpness", "arc_edge_weight", "arc_spread_cells", "free_damping", "free_log_odds",
+                       "range_scale", "range_offset_m", "sigma_m", "sigma_per_m", "band_sigmas", "arc_sharpness", "arc_edge_weight", "arc_spread_cells", "free_log_odds",
                        "occupied_log_odds", "no_echo_free_fraction", "later_echo_fraction"});
   o.max_range_m = b.Get<double>("max_range_m", o.max_range_m, PositiveFinite());
   o.reliable_range_m = b.Get<double>("reliable_range_m", o.reliable_range_m, PositiveFinite());
@@ -77,7 +77,6 @@ void ReadBeamOptions(const ConfigReader& b, BeamModelOptions& o) {
   o.band_sigmas = b.Get<double>("band_sigmas", o.band_sigmas, FiniteBetween(0.5, true, 5.0, true));
   o.arc_sharpness = b.Get<double>("arc_sharpness", o.arc_sharpness, FiniteBetween(0.0, true, 10.0, true));
   o.arc_spread_cells = b.Get<double>("arc_spread_cells", o.arc_spread_cells, FiniteBetween(0.0, true, 10000.0, true));
-  o.free_damping = b.Get<double>("free_damping", o.free_damping, FiniteBetween(0.0, true, 1.0, true));
   o.arc_edge_weight = b.Get<double>("arc_edge_weight", o.arc_edge_weight, FiniteBetween(0.0, true, 1.0, true));
   o.free_log_odds = b.Get<double>("free_log_odds", o.free_log_odds, FiniteBetween(-kLogOddsBound, true, 0.0, true));
   o.occupied_log_odds = b.Get<double>("occupied_log_odds", o.occupied_log_odds, FiniteBetween(0.0, true, kLogOddsBound, true));
@@ -336,7 +335,6 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "    arc_sharpness: " << NumberText(b.arc_sharpness) << "\n"
     << "    arc_edge_weight: " << NumberText(b.arc_edge_weight) << "\n"
     << "    arc_spread_cells: " << NumberText(b.arc_spread_cells) << "\n"
-    << "    free_damping: " << NumberText(b.free_damping) << "\n"
     << "    free_log_odds: " << NumberText(b.free_log_odds) << "\n"
     << "    occupied_log_odds: " << NumberText(b.occupied_log_odds) << "\n"
     << "    no_echo_free_fraction: " << NumberText(b.no_echo_free_fraction) << "\n"

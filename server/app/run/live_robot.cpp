@@ -52,9 +52,12 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   }
   Result<transport::EndpointUri> uri = live->ResolveRobot(options);
   if (!uri.ok()) return failed(StartFailure::kBadInput, uri.error());
-  Result<std::string> effective_yaml = live->FixConfig();
-  if (!effective_yaml.ok()) return failed(StartFailure::kBadInput, effective_yaml.error());
-  if (Status s = live->ClaimOutputs(options, *effective_yaml); !s.ok()) {
+  // Fixed now so that a bad config is refused before anything is claimed or connected; fixed
+  // again once the robot has described its sonar (ApplyRobotSensorDescription).
+  if (Result<std::string> fixed = live->FixConfig(); !fixed.ok()) {
+    return failed(StartFailure::kBadInput, fixed.error());
+  }
+  if (Status s = live->ClaimOutputs(options); !s.ok()) {
     return failed(StartFailure::kBadInput, s.error());
   }
   // From here on a failure leaves the folder as it was: the log is still held in memory.
@@ -146,14 +149,13 @@ void LiveRobot::ApplyRobotSensorDescription(const RobotLink::Info& info) {
 // 3. The output folder, claimed (output_folder.h: never an earlier session's unless
 // --overwrite, a fresh one by default), and the session log, held in memory until the robot
 // has answered.
-Status LiveRobot::ClaimOutputs(const RunOptions& options, const std::string& effective_yaml) {
+Status LiveRobot::ClaimOutputs(const RunOptions& options) {
   Result<OutputFolder> folder = OutputFolder::Claim(options.out_dir, options.overwrite);
   if (!folder.ok()) return folder.error();
   folder_ = std::move(folder).value();
   paths_ = OutputPaths::In(folder_.dir());
   log_ = SessionLogWriter::Held(clock_);
   log_->WriteHeader({program_, options.robot, UtcNow()});
-  effective_yaml_ = effective_yaml;
   return Status::Ok();
 }
 

@@ -84,7 +84,7 @@ class LiveRobot {
   Status LoadConfig(const RunOptions& options);
   Result<transport::EndpointUri> ResolveRobot(const RunOptions& options);
   Result<std::string> FixConfig();
-  Status ClaimOutputs(const RunOptions& options, const std::string& effective_yaml);
+  Status ClaimOutputs(const RunOptions& options);
   Result<RobotLink::Opener> MakeOpener(const RunOptions& options, const transport::EndpointUri& uri,
                                        const LiveRobotHooks& hooks);
   Status ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,

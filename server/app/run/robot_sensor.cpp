@@ -31,7 +31,10 @@ SonarSettings ApplyRobotSensor(SessionOptions& options, const SonarKeysSet& set,
   const bool beam = options.mapping.sonar_model == SonarModelKind::kBeam;
   double& range = beam ? options.mapping.beam.reliable_range_m : options.mapping.sonar.range_m;
   double& half_angle = beam ? options.mapping.beam.half_angle_rad : options.mapping.sonar.half_angle_rad;
-  const bool described = robot.sonar_range_m > 0.0 && std::isfinite(robot.sonar_range_m) &&
+  // A description the model's own bounds refuse (options_yaml.h) is ignored, never applied:
+  // it comes from the robot, and must not make the config invalid.
+  const double least_range_m = beam ? options.mapping.beam.min_range_m : 0.0;
+  const bool described = robot.sonar_range_m > least_range_m && std::isfinite(robot.sonar_range_m) &&
                          robot.sonar_half_angle_rad > 0.0 &&
                          robot.sonar_half_angle_rad < std::numbers::pi / 2;
   const auto source_of = [&](bool in_config) {
@@ -46,7 +49,7 @@ SonarSettings ApplyRobotSensor(SessionOptions& options, const SonarKeysSet& set,
   }
   if (angle_source == SettingSource::kRobot) half_angle = robot.sonar_half_angle_rad;
   const auto [range_key, angle_key] = SonarKeys(options);
-  return {{{range_key, range, range_source}, {angle_key, half_angle, angle_source}}};
+  return {{range_key, range, range_source}, {angle_key, RadToDeg(half_angle), angle_source}};
 }
 
 std::string SonarSettings::Describe(const SessionOptions& options) const {
@@ -54,23 +57,16 @@ std::string SonarSettings::Describe(const SessionOptions& options) const {
                          ? "sonar (beam model, preset "
                          : "sonar (seed cone model, preset ";
   text += options.preset == Preset::kSeed ? "seed):" : "default):";
-  for (std::size_t i = 0; i < settings.size(); ++i) {
-    const SonarSetting& s = settings[i];
-    const bool angle = s.key.ends_with("_deg");
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "%s %s %.3g %s (%s)", i == 0 ? "" : ",",
-                  angle ? "half-angle" : "range", angle ? RadToDeg(s.value) : s.value,
-                  angle ? "deg" : "m", ToString(s.source));
-    text += buf;
-  }
-  return text;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " range %.3g m (%s), half-angle %.3g deg (%s)", range.value,
+                ToString(range.source), half_angle.value, ToString(half_angle.source));
+  return text + buf;
 }
 
 nlohmann::json SonarSettings::ToJson() const {
   nlohmann::json j = nlohmann::json::object();
-  for (const SonarSetting& s : settings) {
-    const bool angle = s.key.ends_with("_deg");
-    j[s.key] = {{"value", angle ? RadToDeg(s.value) : s.value}, {"source", ToString(s.source)}};
+  for (const SonarSetting* s : {&range, &half_angle}) {
+    j[s->key] = {{"value", s->value}, {"source", ToString(s->source)}};
   }
   return j;
 }

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
-#include <vector>
+#include <utility>
 
 #include "protocol/messages.h"
 #include "server/session/session_options.h"
@@ -28,12 +28,13 @@ const char* ToString(SettingSource source);  // "model default", "preset seed", 
 
 struct SonarSetting {
   std::string key;     // the config key, "mapping.beam.reliable_range_m"
-  double value = 0.0;  // SI: metres or radians
+  double value = 0.0;  // in the key's unit: metres, or degrees for a _deg key
   SettingSource source = SettingSource::kModel;
 };
 
 struct SonarSettings {
-  std::vector<SonarSetting> settings;
+  SonarSetting range;
+  SonarSetting half_angle;
   // "sonar (beam model): reliable range 1.6 m (robot), half-angle 15 deg (config)"
   std::string Describe(const SessionOptions& options) const;
   nlohmann::json ToJson() const;
@@ -44,7 +45,8 @@ std::pair<std::string, std::string> SonarKeys(const SessionOptions& options);
 
 // Applies `robot`'s sonar description to `options` where neither the config nor the seed
 // preset sets it. A reported range above the beam model's maximum range is capped there; a
-// description that is not a positive range and a half-angle in (0, 90) degrees is ignored.
+// description that is not a range above the model's minimum range and a half-angle in (0, 90)
+// degrees is ignored.
 SonarSettings ApplyRobotSensor(SessionOptions& options, const SonarKeysSet& set,
                                const protocol::Capabilities& robot);
 
