@@ -53,6 +53,7 @@ Status ValidateExploreOptions(const ExploreOptions& options) {
     return InvalidArgument("turn_cost_m_per_rad must be >= 0");
   }
   if (options.link_tries < 1) return InvalidArgument("link_tries must be >= 1");
+  if (options.retry_min_nodes < 0) return InvalidArgument("retry_min_nodes must be >= 0");
   if (!(options.clearance_m >= 0.0) || !std::isfinite(options.clearance_m)) {
     return InvalidArgument("clearance_m must be >= 0");
   }

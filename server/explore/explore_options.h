@@ -50,14 +50,21 @@ struct ExploreOptions {
   // drives 0.1 m/s: 1 rad is 0.95 s, as long as 0.095 m takes).
   double turn_cost_m_per_rad = 0.1;
   // Except with the seed's routes: how far from a node the map must show no occupied cell
-  // for the node to be a target or a waypoint. Half the body (0.08 m): the sonar's surface
-  // band (0.05 m) puts occupied cells in front of a wall the body still clears.
-  double clearance_m = 0.04;
+  // for the node to be a target or a waypoint. Less than the body (0.08 m), as the sonar's
+  // surface band puts occupied cells in front of a wall the body still clears; more than
+  // 0.04 m, which let the flat's sessions drive at nodes 0.075 m from a wall and be blocked
+  // (tools/experiments/README.md "Exploration").
+  double clearance_m = 0.06;
   // How often a link may be found blocked before it is removed for good (docs/algorithms.md
   // "Reaching every node"). 1 is the seed's (seed 3.3 "Route Traversal"); with more, a
   // blocked link is set aside while the robot can reach a target without it (another
-  // neighbour of the node it led to, say) and tried again when nothing else is left.
-  int link_tries = 1;
+  // neighbour of the node it led to, say) and tried again when nothing else is left: a
+  // doorway the robot grazed on its way back out of a room does not end the session there.
+  int link_tries = 2;
+  // With link_tries above 1: the links set aside are tried again only when they lead on to
+  // at least this many unexplored nodes a route could not reach without them (a room behind
+  // a doorway, not a node in a corner).
+  int retry_min_nodes = 3;
   // Minimum distance between a search node and the edge of `area` (seed 3.3, Figure 3.7a):
   // the exploration region is `area` shrunk by this on every side (1.6 - 2 * 0.5 = 0.6 m).
   double border_m = 0.5;

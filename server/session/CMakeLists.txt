@@ -11,6 +11,7 @@ add_library(nxtmap_session
   robot_time.cpp
   session.cpp
   session_snapshot.cpp
+  unexplored_counts.cpp
 )
 target_link_libraries(nxtmap_session PUBLIC nxtmap_mapping nxtmap_explore nxtmap_common)
 

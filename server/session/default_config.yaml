@@ -88,10 +88,12 @@ explore:                   # seed 3.3: search nodes and breadth-first routes
                            # only the readings that would see unknown space, none when none would
   min_reading_gain_m2: 0.005 # informative: unknown area a reading must see (a cone is 0.087 m^2)
   turn_cost_m_per_rad: 0.1 # nearest: driving a radian of turning costs (60 deg/s against 0.1 m/s)
-  clearance_m: 0.04        # not seed_bfs with bfs: a node with an occupied cell this near is
+  clearance_m: 0.06        # not seed_bfs with bfs: a node with an occupied cell this near is
                            # inside an obstacle on the map (no target, no waypoint)
-  link_tries: 1            # blocks before a link is removed for good (1: the seed's); with more,
+  link_tries: 2            # blocks before a link is removed for good (1: the seed's); with more,
                            # it is set aside and tried again when nothing else is left; 1 to 10
+  retry_min_nodes: 3       # link_tries above 1: links set aside are tried again only when they
+                           # lead on to this many unexplored nodes (a room, not a corner)
 
 session:                   # seed Figure 4.2
   seed: 1                  # seed of the random generator: same seed, same maps; 0 to 2^64 - 1

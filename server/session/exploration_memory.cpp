@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "server/explore/nearest_route.h"
 #include "server/session/informative_sweep.h"
 
 namespace nxtmap {
@@ -40,15 +41,52 @@ void ExplorationMemory::NoteBlocked(NodeId a, NodeId b, int link_tries) {
   if (++link_blocks_[link] < link_tries) set_aside_.push_back(link);
 }
 
+namespace {
+
+// How many unexplored nodes the map does not show occupied a route could reach from `from`.
+int OpenUnexplored(const SearchNodes& nodes, const PlanInputs& plan,
+                   const std::vector<NodeGround>& ground) {
+  std::vector<bool> passable(static_cast<std::size_t>(nodes.size()));
+  for (NodeId id = 0; id < nodes.size(); ++id) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    passable[i] = nodes.IsExplored(id) || ground[i] != NodeGround::kOccupied;
+  }
+  const std::vector<bool> reached = ReachableNodes(nodes, plan.current, passable);
+  int count = 0;
+  for (NodeId id = 0; id < nodes.size(); ++id) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    count += reached[i] && passable[i] && !nodes.IsExplored(id) ? 1 : 0;
+  }
+  return count;
+}
+
+}  // namespace
+
 std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInputs& plan) {
   std::vector<NodeId> route = NextRoute(plan);
-  if (route.empty() && !set_aside_.empty()) {
-    // docs/algorithms.md "Reaching every node": nothing is left to reach without the links
-    // set aside, so they are tried again.
-    for (const auto& [a, b] : set_aside_) nodes.RestoreConnection(a, b);
-    set_aside_.clear();
-    route = NextRoute(plan);
+  if (!route.empty() || set_aside_.empty()) return route;
+  // docs/algorithms.md "Reaching every node": nothing is left to reach without the links set
+  // aside, so they are tried again when they lead on to a part of the area (a room behind a
+  // doorway), not to a node or two in a corner; and only those the new route drives, so
+  // that a retry costs one trip, not a tour of every link blocked.
+  const std::vector<NodeGround> ground = GroundAtNodes(nodes, plan.map, plan.explore.clearance_m);
+  const int before = OpenUnexplored(nodes, plan, ground);
+  for (const auto& [a, b] : set_aside_) nodes.RestoreConnection(a, b);
+  const bool worth_it = OpenUnexplored(nodes, plan, ground) - before >= plan.explore.retry_min_nodes;
+  if (worth_it) route = NextRoute(plan);
+  std::vector<std::pair<NodeId, NodeId>> driven;
+  NodeId from = plan.current;
+  for (NodeId to : route) {
+    driven.push_back(std::minmax(from, to));
+    from = to;
   }
+  std::vector<std::pair<NodeId, NodeId>> still_aside;
+  for (const auto& link : set_aside_) {
+    if (std::find(driven.begin(), driven.end(), link) != driven.end()) continue;
+    nodes.RemoveConnection(link.first, link.second);
+    still_aside.push_back(link);
+  }
+  set_aside_ = std::move(still_aside);
   return route;
 }
 

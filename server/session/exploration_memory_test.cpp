@@ -16,6 +16,7 @@ TEST(ExplorationMemoryTest, ABlockedLinkIsTriedAgainOnlyWhenNothingElseIsLeft) {
   for (const int tries : {1, 2}) {
     ExploreOptions explore = SeedExploration(NodeGrid(3, 1));  // west, centre, east
     explore.route_order = RouteOrder::kNearest;
+    explore.retry_min_nodes = 1;  // the one node behind the link is worth a retry
     SearchNodes nodes{explore};
     const OccupancyGrid map = Map();
     const NodeId c = nodes.CentreNode();
@@ -44,6 +45,44 @@ TEST(ExplorationMemoryTest, ABlockedLinkIsTriedAgainOnlyWhenNothingElseIsLeft) {
       EXPECT_TRUE(memory.Route(nodes, plan).empty());
     }
   }
+}
+
+// Links set aside are tried again only when they open enough of the area, and then only the
+// ones the new route drives.
+TEST(ExplorationMemoryTest, ARetryDrivesOnlyTheLinksToARoomNotEveryLinkOrACorner) {
+  ExploreOptions explore = SeedExploration(NodeGrid(7, 1));  // w3 w2 w1 c e1 e2 e3
+  explore.route_order = RouteOrder::kNearest;
+  explore.link_tries = 2;
+  explore.retry_min_nodes = 3;
+  SearchNodes nodes{explore};
+  const OccupancyGrid map = Map();
+  const NodeId c = nodes.CentreNode();
+  const NodeId e1 = *nodes.Find(1, 0);
+  const NodeId w1 = *nodes.Find(-1, 0);
+  const NodeId w2 = *nodes.Find(-2, 0);
+  nodes.MarkExplored(c);
+  nodes.MarkExplored(w1);
+  ExplorationMemory memory(nodes.size());
+  ASSERT_TRUE(nodes.RemoveConnection(c, e1));
+  memory.NoteBlocked(c, e1, explore.link_tries);
+  ASSERT_TRUE(nodes.RemoveConnection(w1, w2));
+  memory.NoteBlocked(w1, w2, explore.link_tries);
+  const SonarOptions sonar;
+  const SweepSpec sweep;
+  const PlanInputs plan{nodes, map, c, 0.0, explore, sonar, sweep};
+  // Five nodes lie behind the two links: the nearer is driven, the other stays set aside.
+  EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{e1});
+  EXPECT_TRUE(nodes.Connected(c, e1));
+  EXPECT_FALSE(nodes.Connected(w1, w2));
+
+  // Only two nodes behind a link (w2, w3), fewer than retry_min_nodes: no retry.
+  for (int col = 1; col <= 3; ++col) nodes.MarkExplored(*nodes.Find(col, 0));
+  EXPECT_TRUE(memory.Route(nodes, plan).empty());
+  EXPECT_FALSE(nodes.Connected(w1, w2));
+  // With retry_min_nodes 2 it is tried.
+  explore.retry_min_nodes = 2;
+  EXPECT_EQ(memory.Route(nodes, plan), (std::vector<NodeId>{w1, w2}));
+  EXPECT_TRUE(nodes.Connected(w1, w2));
 }
 
 TEST(ExplorationMemoryTest, ANodeIsSweptAgainOnlyWhenTheMapThereLostWhatItsSweepGave) {

@@ -105,18 +105,25 @@ UnexploredCounts CountUnexplored(const PlanInputs& in) {
   }
   const std::vector<bool> reached = ReachableNodes(in.nodes, in.current, passable);
   UnexploredCounts c;
+  c.per_node.assign(static_cast<std::size_t>(in.nodes.size()), NodeLeft::kExplored);
   for (NodeId id = 0; id < in.nodes.size(); ++id) {
     if (in.nodes.IsExplored(id) || id == in.current) continue;
     const std::size_t i = static_cast<std::size_t>(id);
+    NodeLeft& left = c.per_node[i];
     if (!seed && ground[i] == NodeGround::kOccupied) {
+      left = NodeLeft::kInsideObstacle;
       ++c.inside_obstacle;
     } else if (in.nodes.ConnectedNodes(id).empty()) {
+      left = NodeLeft::kEveryLinkBlocked;
       ++c.every_link_blocked;
     } else if (frontier && ground[i] == NodeGround::kUnknown) {
+      left = NodeLeft::kNeverSeen;
       ++c.never_seen;
     } else if (frontier && reached[i]) {
+      left = NodeLeft::kKnownUnvisited;
       ++c.known_unvisited;
     } else {
+      left = NodeLeft::kCutOff;
       ++c.cut_off;
     }
   }

@@ -69,6 +69,12 @@ TEST(ExplorationPlanTest, UnexploredNodesAreCountedByWhyTheyWereLeft) {
   const UnexploredCounts left = CountUnexplored(w.In(c));
   EXPECT_EQ(left.every_link_blocked, 2);
   EXPECT_EQ(left.cut_off, 0);
+  // Each node's own state, for metrics.json's nodes[].left.
+  ASSERT_EQ(left.per_node.size(), static_cast<std::size_t>(w.nodes.size()));
+  EXPECT_EQ(left.per_node[static_cast<std::size_t>(ne)], NodeLeft::kEveryLinkBlocked);
+  EXPECT_EQ(left.per_node[static_cast<std::size_t>(sw)], NodeLeft::kEveryLinkBlocked);
+  EXPECT_EQ(left.per_node[static_cast<std::size_t>(c)], NodeLeft::kExplored);
+  EXPECT_STREQ(ToString(NodeLeft::kKnownUnvisited), "known_unvisited");
 }
 
 TEST(ExplorationPlanTest, AFrontierTargetIsKnownFreeAndStillWorthASweep) {

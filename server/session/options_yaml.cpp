@@ -188,7 +188,8 @@ E GetChoice(const ConfigReader& r, const char* key, E fallback, std::initializer
 
 ExploreOptions ReadExploreOptions(const ConfigReader& r, const ExploreOptions& base) {
   r.RejectUnknownKeys({"area", "border_m", "spacing_m", "strategy", "route_order", "sweeps",
-                       "min_reading_gain_m2", "turn_cost_m_per_rad", "clearance_m", "link_tries"});
+                       "min_reading_gain_m2", "turn_cost_m_per_rad", "clearance_m", "link_tries",
+                       "retry_min_nodes"});
   ExploreOptions o = base;
   if (r.Has("area") && r.node()["area"].IsScalar()) {
     // explore.area: auto, short for {auto: true}: the whole mapping grid (ReadSessionOptions
@@ -223,6 +224,7 @@ ExploreOptions ReadExploreOptions(const ConfigReader& r, const ExploreOptions& b
       r.Get<double>("turn_cost_m_per_rad", o.turn_cost_m_per_rad, NonNegativeFinite());
   o.clearance_m = r.Get<double>("clearance_m", o.clearance_m, NonNegativeFinite());
   o.link_tries = r.Get<int>("link_tries", o.link_tries, InRange<int>(1, kMaxLinkTries));
+  o.retry_min_nodes = r.Get<int>("retry_min_nodes", o.retry_min_nodes, InRange<int>(0, 1000000));
   if (o.auto_area && o.strategy != ExploreStrategy::kFrontier) {
     // Every node of the whole grid in turn would drive the robot at every wall.
     r.Fail("area", "auto needs explore.strategy: frontier (the nodes the sensor finds free)");
@@ -380,7 +382,8 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "  min_reading_gain_m2: " << NumberText(e.min_reading_gain_m2) << "\n"
     << "  turn_cost_m_per_rad: " << NumberText(e.turn_cost_m_per_rad) << "\n"
     << "  clearance_m: " << NumberText(e.clearance_m) << "\n"
-    << "  link_tries: " << e.link_tries << "\n";
+    << "  link_tries: " << e.link_tries << "\n"
+    << "  retry_min_nodes: " << e.retry_min_nodes << "\n";
   y << "session:\n"
     << "  seed: " << o.seed << "\n"
     << "  sweep:\n"

@@ -2,14 +2,29 @@
 // Why the nodes an exploration left unexplored were left (docs/algorithms.md "Reaching every
 // node"): counted by CountUnexplored (exploration_plan.h) when no route is left.
 
+#include <vector>
+
 namespace nxtmap {
 
+// One node's state at the end of an exploration.
+enum class NodeLeft {
+  kExplored,          // the robot was there (or it is the node the robot ended at)
+  kEveryLinkBlocked,  // all its connections removed by blocked moves
+  kCutOff,            // connections left, but no route to it
+  kInsideObstacle,    // the map shows it occupied
+  kKnownUnvisited,    // frontier: its sweep would add nothing, no visit needed
+  kNeverSeen,         // frontier: the sensor never showed it free (outside the room)
+};
+
+const char* ToString(NodeLeft left);
+
 struct UnexploredCounts {
-  int every_link_blocked = 0;  // all its connections removed by blocked moves
-  int cut_off = 0;             // connections left, but no route to it
-  int inside_obstacle = 0;     // the map shows it occupied
-  int known_unvisited = 0;     // frontier: its sweep would add nothing, no visit needed
-  int never_seen = 0;          // frontier: the sensor never showed it free (outside the room)
+  int every_link_blocked = 0;
+  int cut_off = 0;
+  int inside_obstacle = 0;
+  int known_unvisited = 0;
+  int never_seen = 0;
+  std::vector<NodeLeft> per_node;  // by node id; empty until the exploration ends
   int Unreachable() const { return every_link_blocked + cut_off + inside_obstacle; }
 };
 

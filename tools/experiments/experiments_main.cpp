@@ -30,13 +30,17 @@ namespace {
 constexpr double kRobotRadiusM = 0.08;
 
 // Adds to `m` how many of its search nodes a disc of `radius_m` can reach in `world` from
-// the start (reachable_nodes.h) and how many of those were explored.
+// the start (reachable_nodes.h), how many of those the robot explored, and how many more the
+// frontier left "known without a visit" (its map knows their surroundings: a sweep there
+// would add nothing; metrics.json nodes[].left).
 void AddReachable(const nxtmap::world::World& world, double radius_m, nlohmann::json& m) {
   std::vector<nxtmap::Vec2> positions;
   std::vector<bool> explored;
+  std::vector<bool> known;
   for (const auto& n : m.value("nodes", nlohmann::json::array())) {
     positions.push_back({n.at("x").get<double>(), n.at("y").get<double>()});
     explored.push_back(n.at("explored").get<bool>());
+    known.push_back(n.value("left", "") == "known_unvisited");
   }
   // The grid's spacing: the least distance between two nodes.
   double spacing = 0.0;
@@ -46,13 +50,15 @@ void AddReachable(const nxtmap::world::World& world, double radius_m, nlohmann::
   }
   const std::vector<bool> reachable =
       nxtmap::experiments::ReachableNodes(world, positions, spacing, radius_m);
-  int count = 0, both = 0;
+  int count = 0, both = 0, seen = 0;
   for (std::size_t i = 0; i < reachable.size(); ++i) {
     count += reachable[i] ? 1 : 0;
     both += reachable[i] && explored[i] ? 1 : 0;
+    seen += reachable[i] && known[i] ? 1 : 0;
   }
   m["nodes_reachable"] = count;
   m["reachable_explored"] = both;
+  m["reachable_known"] = seen;
 }
 
 struct Stat {
@@ -97,6 +103,7 @@ const std::vector<std::pair<std::string, std::string>> kColumns = {
     {"nodes explored", "/nodes_explored"},
     {"nodes reachable", "/nodes_reachable"},
     {"reachable explored", "/reachable_explored"},
+    {"reachable known without a visit", "/reachable_known"},
     {"sweeps", "/sweeps"},
     {"revisit sweeps", "/revisit_sweeps"},
     {"partial sweeps", "/partial_sweeps"},

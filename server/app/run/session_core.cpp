@@ -35,10 +35,16 @@ class SnapshotForwarder final : public SessionObserver {
   RunObserver* observer_;
 };
 
-nlohmann::json NodesJson(const SearchNodes& nodes) {
+// Each node's position and state; at an exploration's end also why it was left ("left":
+// exploration_plan.h CountUnexplored).
+nlohmann::json NodesJson(const SearchNodes& nodes, const UnexploredCounts& unexplored) {
   nlohmann::json list = nlohmann::json::array();
-  for (const SearchNode& n : nodes.nodes()) {
-    list.push_back({{"x", n.position.x}, {"y", n.position.y}, {"explored", n.explored}});
+  for (NodeId id = 0; id < nodes.size(); ++id) {
+    const SearchNode& n = nodes.node(id);
+    nlohmann::json node = {{"x", n.position.x}, {"y", n.position.y}, {"explored", n.explored}};
+    const std::size_t i = static_cast<std::size_t>(id);
+    if (i < unexplored.per_node.size()) node["left"] = ToString(unexplored.per_node[i]);
+    list.push_back(std::move(node));
   }
   return list;
 }
@@ -204,7 +210,7 @@ nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const R
   m["session_cpu_time_s"] = summary.session_cpu_time_s;
   m["wall_time_per_sweep_s"] = sweeps > 0 ? summary.wall_time_s / sweeps : 0.0;
   m["cpu_time_per_sweep_s"] = sweeps > 0 ? summary.cpu_time_s / sweeps : 0.0;
-  m["nodes"] = NodesJson(last.nodes);
+  m["nodes"] = NodesJson(last.nodes, last.counters.unexplored);
   m["scores"] = scores ? outputs.Scores() : nlohmann::json(nullptr);
   m["filter"] = outputs.FilterDiagnostics();
   m["outputs"] = {{"map_yaml", in.paths.map_yaml},
