@@ -7,10 +7,8 @@ SessionOptions PresetOptions(Preset preset) {
   o.preset = preset;
   if (preset == Preset::kSeed) {
     // The seed's exploration (seed 3.3): breadth-first nodes in BFS order, every node swept
-    // in full when reached.
-    o.explore.strategy = ExploreStrategy::kSeedBfs;
-    o.explore.route_order = RouteOrder::kBfs;
-    o.explore.sweeps = SweepPolicy::kFull;
+    // in full when reached, a blocked link removed at once, every link driven.
+    o.explore = SeedExploration(o.explore);
     return o;
   }
   ParticleSetOptions& m = o.mapping;

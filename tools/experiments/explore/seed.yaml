@@ -5,3 +5,4 @@ explore:
   strategy: seed_bfs
   route_order: bfs
   sweeps: full
+  link_tries: 1

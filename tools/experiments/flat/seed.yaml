@@ -8,3 +8,4 @@ explore:
   strategy: seed_bfs
   route_order: bfs
   sweeps: full
+  link_tries: 1
