@@ -8,6 +8,7 @@ add_library(nxtmap_formats
   rgb_image.cpp
   ros_map.cpp
   session_log.cpp
+  session_log_reader.cpp
   trajectory_csv.cpp
 )
 target_link_libraries(nxtmap_formats
