@@ -18,6 +18,7 @@ target_link_libraries(nxtmap_formats
 if(BUILD_TESTING)
   nxtmap_add_test(NAME formats_test
     SOURCES png_writer_test.cpp rgb_image_test.cpp ros_map_test.cpp session_log_test.cpp
+            session_log_continue_test.cpp
             trajectory_csv_test.cpp
     LIBS nxtmap_formats PNG::PNG)
 endif()

@@ -3,8 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace nxtmap::app {
@@ -103,7 +105,7 @@ void SessionLogWriter::WriteLine(const std::string& json_line) {
 void SessionLogWriter::WriteHeader(const SessionLogHeader& header) {
   WriteLine(json{{"type", "header"},
                  {"format", kSessionLogFormat},
-                 {"version", kSessionLogVersion},
+                 {"version", header.version},
                  {"program", header.program},
                  {"robot", header.robot},
                  {"started_utc", header.started_utc}}
@@ -149,6 +151,41 @@ void SessionLogWriter::WriteEnd(const std::string& reason, const std::string& me
       {"reason", reason},
       {"message",
        message}}.dump());
+}
+
+namespace {
+
+json PoseOrNull(const std::optional<Pose2>& pose) {
+  return pose ? json{pose->x, pose->y, pose->theta} : json(nullptr);
+}
+
+}  // namespace
+
+Status SessionLogWriter::WriteContinuation(const std::string& earlier_path, const SessionLog& earlier,
+                                           const ContinueRecord& record) {
+  std::ifstream in(earlier_path);
+  if (!in) return MakeError(ErrorCode::kNotFound, earlier_path + ": cannot open the session log");
+  // Line 1 is the header (the reader insists); a cut-short last line is left out.
+  int line = 0;
+  for (std::string text; line < earlier.lines && std::getline(in, text);) {
+    ++line;
+    if (line != 1 && line != earlier.config_line) WriteLine(text);
+  }
+  if (line != earlier.lines) {
+    return MakeError(ErrorCode::kIo, earlier_path + ": changed while it was being read (" +
+                                         std::to_string(line) + " of " +
+                                         std::to_string(earlier.lines) + " lines)");
+  }
+  start_ = clock_.Now() - std::chrono::nanoseconds(earlier.last_t_ns);
+  connection_ = std::max(connection_, earlier.last_connection);
+  WriteLine(json{{"type", "continue"},
+                 {"t_ns", SinceStartNs(clock_.Now())},
+                 {"from", record.from},
+                 {"earlier_end", record.earlier_end},
+                 {"alignment", PoseOrNull(record.alignment)},
+                 {"sim_start", PoseOrNull(record.sim_start)}}
+                .dump());
+  return status_;
 }
 
 protocol::Connection::FrameTap SessionLogWriter::Tap() {

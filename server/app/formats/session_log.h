@@ -21,12 +21,18 @@
 namespace nxtmap::app {
 
 inline constexpr const char* kSessionLogFormat = "nxtmap-session-log";
+// The header's version: 1 for a session from its first command; 2 for a continued session,
+// whose log carries an earlier session's records before a `continue` record. The reader
+// reads both; a reader that knows only 1 refuses a continued log at its header, rather than
+// replaying it wrongly.
 inline constexpr int kSessionLogVersion = 1;
+inline constexpr int kContinuedSessionLogVersion = 2;
 
 struct SessionLogHeader {
   std::string program;      // "nxtmap-server 0.1.0"
   std::string robot;        // the endpoint URI as given
   std::string started_utc;  // ISO 8601
+  int version = kSessionLogVersion;
 };
 
 struct LoggedFrame {
@@ -43,6 +49,24 @@ struct SweepNote {
   int index = 0;               // 0 = the start node's sweep
   double robot_time_s = 0.0;   // the robot's clock (the simulator's) or wall time
   std::optional<Pose2> truth;  // the simulator's true pose, when known
+  int line = 0;                // in the file, from 1 (0: not read from a file)
+};
+
+// A continued session's own records begin here (--continue): the records before it are the
+// earlier session's, carried over unchanged, and the link's frames after it are the new
+// robot's, whose command numbers start again.
+struct ContinueRecord {
+  std::int64_t t_ns = 0;
+  std::string from;         // the earlier session.log, as given
+  std::string earlier_end;  // its end record's reason, "none (crashed)" without one
+  // The SET_POSE the continued session sends the live robot before its first request (the
+  // odometry pose the earlier log last reported), which a replay passes over; none when
+  // the earlier log reported no pose.
+  std::optional<Pose2> alignment;
+  std::optional<Pose2> sim_start;  // in simulation: where the simulated robot was placed
+  // Read: the index in SessionLog::frames of the first frame after the record.
+  std::size_t first_frame = 0;
+  int line = 0;
 };
 
 struct SessionEnd {
@@ -50,6 +74,8 @@ struct SessionEnd {
   std::string reason;  // "finished", "stopped", "link-lost", "error"
   std::string message;
 };
+
+struct SessionLog;
 
 // Writes session.log. One thread at a time (the session's); every record is flushed.
 class SessionLogWriter {
@@ -72,6 +98,12 @@ class SessionLogWriter {
                   std::span<const std::uint8_t> bytes);
   void WriteSweep(const SweepNote& note);
   void WriteEnd(const std::string& reason, const std::string& message);
+  // A continued session's log, after its header and config: every record of `earlier` (read
+  // from `earlier_path`) but its header and config, unchanged, then `record`. From here on
+  // times run on from the earlier log's last and connections are numbered after its last, so
+  // the whole log reads as one session.
+  Status WriteContinuation(const std::string& earlier_path, const SessionLog& earlier,
+                           const ContinueRecord& record);
 
   // A FrameTap for Connection::SetFrameTap that writes every frame here.
   protocol::Connection::FrameTap Tap();
@@ -102,11 +134,17 @@ struct SessionLog {
   SessionLogHeader header;
   std::optional<std::uint64_t> seed;
   std::string config_yaml;
+  int config_line = 0;  // the config record's line (there is one at most)
   std::vector<LoggedFrame> frames;
   std::vector<SweepNote> sweeps;
-  std::optional<SessionEnd> end;  // absent when the session crashed
-  bool truncated = false;         // the last line was cut short (a crash mid-write)
-  int lines = 0;                  // complete records read
+  std::vector<ContinueRecord> continues;  // in order; a continued session's log has them
+  // The last session's end: absent when it crashed (an end record before the last continue
+  // record is the earlier session's).
+  std::optional<SessionEnd> end;
+  bool truncated = false;  // the last line was cut short (a crash mid-write)
+  int lines = 0;           // complete records read
+  int last_connection = -1;      // the last connect record's number (-1: none)
+  std::int64_t last_t_ns = 0;    // the latest time of any record
 };
 
 // One sentence on where and why `log` is cut short (no end record, a last line cut in the

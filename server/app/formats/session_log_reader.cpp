@@ -2,12 +2,23 @@
 // "session.log"): every record of a log, in order, each checked as it is read.
 #include "server/app/formats/session_log.h"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace nxtmap::app {
 
 using nlohmann::json;
+
+namespace {
+
+// [x, y, theta], or null; anything else throws json's error (a bad record).
+std::optional<Pose2> PoseOrNull(const json& j) {
+  if (j.is_null()) return std::nullopt;
+  return Pose2{j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
+
+}  // namespace
 
 Result<SessionLog> ReadSessionLog(const std::string& path) {
   std::ifstream in(path);
@@ -46,21 +57,31 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
         if (j.at("format").get<std::string>() != kSessionLogFormat) {
           return MakeError(ErrorCode::kInvalidArgument, where + "not an nxtmap session log");
         }
-        if (j.at("version").get<int>() != kSessionLogVersion) {
+        const int version = j.at("version").get<int>();
+        if (version != kSessionLogVersion && version != kContinuedSessionLogVersion) {
           return MakeError(ErrorCode::kInvalidArgument,
                            where + "unsupported version " + j.at("version").dump());
         }
         seen_header = true;
         log.header = {j.at("program").get<std::string>(), j.at("robot").get<std::string>(),
-                      j.at("started_utc").get<std::string>()};
+                      j.at("started_utc").get<std::string>(), version};
       } else if (type == "config") {
+        if (log.config_line != 0) {
+          return MakeError(ErrorCode::kInvalidArgument,
+                           where + "a second config record (the first is line " +
+                               std::to_string(log.config_line) + ")");
+        }
         log.seed = j.at("seed").get<std::uint64_t>();
         log.config_yaml = j.at("yaml").get<std::string>();
+        log.config_line = static_cast<int>(i + 1);
       } else if (type == "connect") {
         connection = j.at("connection").get<int>();
+        log.last_connection = connection;
+        log.last_t_ns = std::max(log.last_t_ns, j.at("t_ns").get<std::int64_t>());
       } else if (type == "frame") {
         LoggedFrame f;
         f.t_ns = j.at("t_ns").get<std::int64_t>();
+        log.last_t_ns = std::max(log.last_t_ns, f.t_ns);
         const std::string dir = j.at("dir").get<std::string>();
         if (dir != "in" && dir != "out") {
           return MakeError(ErrorCode::kInvalidArgument, where + "dir must be in or out");
@@ -77,17 +98,34 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
       } else if (type == "sweep") {
         SweepNote n;
         n.t_ns = j.at("t_ns").get<std::int64_t>();
+        n.line = static_cast<int>(i + 1);
+        log.last_t_ns = std::max(log.last_t_ns, n.t_ns);
         n.index = j.at("index").get<int>();
         n.robot_time_s = j.at("robot_time_s").get<double>();
-        const json& truth = j.at("truth");
-        if (!truth.is_null()) {
-          n.truth = Pose2{truth.at(0).get<double>(), truth.at(1).get<double>(),
-                          truth.at(2).get<double>()};
-        }
+        n.truth = PoseOrNull(j.at("truth"));
         log.sweeps.push_back(n);
       } else if (type == "end") {
         log.end = SessionEnd{j.at("t_ns").get<std::int64_t>(), j.at("reason").get<std::string>(),
                              j.at("message").get<std::string>()};
+        log.last_t_ns = std::max(log.last_t_ns, log.end->t_ns);
+      } else if (type == "continue") {
+        if (log.header.version < kContinuedSessionLogVersion) {
+          return MakeError(ErrorCode::kInvalidArgument,
+                           where + "a continue record in a version " +
+                               std::to_string(log.header.version) + " log (continued logs are version " +
+                               std::to_string(kContinuedSessionLogVersion) + ")");
+        }
+        ContinueRecord c;
+        c.t_ns = j.at("t_ns").get<std::int64_t>();
+        c.from = j.at("from").get<std::string>();
+        c.earlier_end = j.at("earlier_end").get<std::string>();
+        c.alignment = PoseOrNull(j.at("alignment"));
+        c.sim_start = PoseOrNull(j.at("sim_start"));
+        c.first_frame = log.frames.size();
+        c.line = static_cast<int>(i + 1);
+        log.continues.push_back(std::move(c));
+        log.last_t_ns = std::max(log.last_t_ns, log.continues.back().t_ns);
+        log.end.reset();  // the earlier session's end is not this one's
       } else {
         return MakeError(ErrorCode::kInvalidArgument, where + "unknown record type '" + type + "'");
       }
