@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <variant>
 
 #include "protocol/codec.h"
@@ -36,7 +37,14 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
     std::optional<std::uint8_t> last_reliable_seq;
   };
   std::array<Seen, 2> seen;
+  std::vector<Segment> segments{{0, std::nullopt}};
+  auto next_continue = log.continues.begin();
   for (std::size_t i = 0; i < log.frames.size(); ++i) {
+    // A continued session's link begins: its own numbering and its own duplicates.
+    for (; next_continue != log.continues.end() && next_continue->first_frame <= i; ++next_continue) {
+      segments.push_back({events.size(), next_continue->alignment});
+      seen = {};
+    }
     const LoggedFrame& f = log.frames[i];
     const bool outgoing = f.direction == protocol::FrameDirection::kOutgoing;
     const auto bad = [&](const std::string& why) {
@@ -63,41 +71,88 @@ Result<ReplayRobot> ReplayRobot::FromLog(const SessionLog& log) {
     if (IsLinkHousekeeping(*message)) continue;
     events.push_back({outgoing, std::move(message).value(), f.line});
   }
-  return ReplayRobot(std::move(events));
+  for (; next_continue != log.continues.end(); ++next_continue) {
+    segments.push_back({events.size(), next_continue->alignment});
+  }
+  return ReplayRobot(std::move(events), std::move(segments));
+}
+
+std::size_t ReplayRobot::SegmentEnd() const {
+  return segment_ + 1 < segments_.size() ? segments_[segment_ + 1].first : events_.size();
+}
+
+Result<bool> ReplayRobot::EnterNextSegment() {
+  std::optional<Error> unanswered;  // the last alignment passed over, which got no reply
+  while (segment_ + 1 < segments_.size()) {
+    ++segment_;
+    cursor_ = segments_[segment_].first;
+    last_number_ = 0;
+    crossed_ = true;
+    unanswered.reset();
+    const std::optional<Pose2>& alignment = segments_[segment_].alignment;
+    if (!alignment) return true;
+    const std::size_t end = SegmentEnd();
+    std::size_t at = cursor_;
+    while (at < end && !(events_[at].outgoing && IsCommand(events_[at].message))) ++at;
+    const protocol::Message set_pose = protocol::SetPose{*alignment};
+    // Not sent: the continued session was stopped before it went live.
+    if (at == end || !(protocol::WithCommand(events_[at].message, 0) == WireForm(set_pose))) return true;
+    cursor_ = at + 1;
+    last_number_ = protocol::CommandOf(events_[at].message);
+    const std::vector<protocol::Message> answers = AnswersOf(at);
+    if (answers.empty()) {
+      unanswered = NoReply(at, set_pose);  // the link went at once; a later segment may go on
+      continue;
+    }
+    if (const auto* e = std::get_if<protocol::ErrorMessage>(&answers.front())) {
+      return MakeError(ErrorCode::kDevice, DescribeCommand(set_pose) + ": robot refused it: " + e->text);
+    }
+    return true;
+  }
+  if (unanswered) {
+    at_end_ = true;
+    return *unanswered;
+  }
+  return false;
 }
 
 Result<std::size_t> ReplayRobot::ExpectCommand(const protocol::Message& command) {
-  // Passed over: replies (those of this number come later, in AnswersOf), and commands sent
-  // again under the last number (after a reconnect).
-  while (cursor_ < events_.size() &&
-         !(events_[cursor_].outgoing && IsCommand(events_[cursor_].message) &&
-           protocol::CommandOf(events_[cursor_].message) != last_number_)) {
-    ++cursor_;
-  }
-  if (cursor_ == events_.size()) {
-    return MakeError(ErrorCode::kCancelled,
-                     "the session log ends before " + DescribeCommand(command));
-  }
-  const Event& e = events_[cursor_];
-  if (!(protocol::WithCommand(e.message, 0) == WireForm(command))) {
-    if (std::holds_alternative<protocol::Stop>(e.message)) {
-      return MakeError(ErrorCode::kCancelled, "the live session was stopped here (log line " +
-                                                  std::to_string(e.line) + ")");
+  for (;;) {
+    // Passed over: replies (those of this number come later, in AnswersOf), and commands
+    // sent again under the last number (after a reconnect).
+    const std::size_t end = SegmentEnd();
+    while (cursor_ < end && !(events_[cursor_].outgoing && IsCommand(events_[cursor_].message) &&
+                              protocol::CommandOf(events_[cursor_].message) != last_number_)) {
+      ++cursor_;
     }
-    return MakeError(ErrorCode::kInternal, "replay diverged at log line " + std::to_string(e.line) +
-                                               ": the session asks for " +
-                                               DescribeCommand(command) + ", the log has " +
-                                               DescribeCommand(e.message));
+    const bool stopped = cursor_ < end && std::holds_alternative<protocol::Stop>(events_[cursor_].message);
+    if (cursor_ == end || stopped) {
+      Result<bool> entered = EnterNextSegment();
+      if (!entered.ok()) return entered.error();
+      if (*entered) continue;
+      at_end_ = true;
+      if (stopped) {
+        return MakeError(ErrorCode::kCancelled, "the live session was stopped here (log line " +
+                                                    std::to_string(events_[cursor_].line) + ")");
+      }
+      return MakeError(ErrorCode::kCancelled, "the session log ends before " + DescribeCommand(command));
+    }
+    const Event& e = events_[cursor_];
+    if (!(protocol::WithCommand(e.message, 0) == WireForm(command))) {
+      return MakeError(ErrorCode::kInternal, "replay diverged at log line " + std::to_string(e.line) +
+                                                 ": the session asks for " + DescribeCommand(command) +
+                                                 ", the log has " + DescribeCommand(e.message));
+    }
+    last_number_ = protocol::CommandOf(e.message);
+    return cursor_++;
   }
-  last_number_ = protocol::CommandOf(e.message);
-  return cursor_++;
 }
 
 std::vector<protocol::Message> ReplayRobot::AnswersOf(std::size_t at) const {
   const protocol::MessageType type = protocol::TypeOf(events_[at].message);
   const protocol::CommandId id = protocol::CommandOf(events_[at].message);
   std::vector<protocol::Message> answers;
-  for (std::size_t i = at + 1; i < events_.size(); ++i) {
+  for (std::size_t i = at + 1; i < SegmentEnd(); ++i) {
     const Event& e = events_[i];
     if (e.outgoing) {
       // The live session waited for these answers until it sent its next command.
@@ -111,7 +166,7 @@ std::vector<protocol::Message> ReplayRobot::AnswersOf(std::size_t at) const {
 
 Error ReplayRobot::NoReply(std::size_t at, const protocol::Message& command) const {
   const protocol::CommandId id = protocol::CommandOf(events_[at].message);
-  for (std::size_t i = at + 1; i < events_.size(); ++i) {
+  for (std::size_t i = at + 1; i < SegmentEnd(); ++i) {
     const Event& e = events_[i];
     if (!e.outgoing || !IsCommand(e.message) || protocol::CommandOf(e.message) == id) continue;
     const bool stopped = std::holds_alternative<protocol::Stop>(e.message);
@@ -126,11 +181,17 @@ Error ReplayRobot::NoReply(std::size_t at, const protocol::Message& command) con
 }
 
 Result<protocol::Message> ReplayRobot::Exchange(const protocol::Message& command) {
-  Result<std::size_t> at = ExpectCommand(command);
-  if (!at.ok()) return at.error();
-  const std::vector<protocol::Message> answers = AnswersOf(*at);
-  if (answers.empty()) return NoReply(*at, command);
-  return answers.front();  // the live Request took the first
+  for (;;) {
+    Result<std::size_t> at = ExpectCommand(command);
+    if (!at.ok()) return at.error();
+    const std::vector<protocol::Message> answers = AnswersOf(*at);
+    if (!answers.empty()) return answers.front();  // the live Request took the first
+    Result<bool> entered = EnterNextSegment();
+    if (!entered.ok()) return entered.error();
+    if (*entered) continue;
+    at_end_ = true;
+    return NoReply(*at, command);
+  }
 }
 
 namespace {
@@ -153,6 +214,7 @@ Result<RobotMoveResult> ReplayRobot::MoveTo(const Pose2& target) {
   const protocol::Message command = protocol::MoveTo{target};
   for (int attempt = 0;; ++attempt) {
     Result<protocol::MoveResult> r = As<protocol::MoveResult>(command, Exchange(command));
+    if (std::exchange(crossed_, false)) attempt = 0;  // the continued session's first, live
     if (!r.ok()) return r.error();
     if (AskAgainAfterMove(*r, attempt)) continue;
     return ToRobotMoveResult(*r);
@@ -177,6 +239,7 @@ Result<std::vector<SonarReading>> ReplayRobot::Sweep(const SweepSpec& spec) {
   const protocol::Message command = protocol::SweepRequest{spec.count, spec.step_rad};
   for (int attempt = 0;; ++attempt) {
     Result<std::size_t> at = ExpectCommand(command);
+    if (std::exchange(crossed_, false)) attempt = 0;  // the continued session's first, live
     if (!at.ok()) return at.error();
     // As protocol::RequestSweep: the total of the first frame; the first copy of a reading.
     std::vector<std::optional<SonarReading>> slots;
@@ -197,7 +260,17 @@ Result<std::vector<SonarReading>> ReplayRobot::Sweep(const SweepSpec& spec) {
       }
       if (filled == slots.size()) break;
     }
-    if (!total || filled < slots.size()) return NoReply(*at, command);
+    if (!total || filled < slots.size()) {
+      Result<bool> entered = EnterNextSegment();
+      if (!entered.ok()) return entered.error();
+      if (*entered) {  // the whole sweep again, as the continued session asked its live robot
+        crossed_ = false;
+        attempt = -1;
+        continue;
+      }
+      at_end_ = true;
+      return NoReply(*at, command);
+    }
     std::vector<SonarReading> readings;
     for (const auto& slot : slots) readings.push_back(*slot);
     if (static_cast<int>(readings.size()) == spec.count ||
@@ -218,7 +291,11 @@ bool ReplayRobot::IsSessionStep(protocol::MessageType type) {
 int ReplayRobot::RemainingCommands() const {
   int n = 0;
   protocol::CommandId last = last_number_;
+  std::size_t next_segment = segment_ + 1;
   for (std::size_t i = cursor_; i < events_.size(); ++i) {
+    for (; next_segment < segments_.size() && segments_[next_segment].first <= i; ++next_segment) {
+      last = 0;  // a continued session's numbering starts again
+    }
     const Event& e = events_[i];
     if (!e.outgoing || !IsCommand(e.message)) continue;
     const protocol::CommandId id = protocol::CommandOf(e.message);

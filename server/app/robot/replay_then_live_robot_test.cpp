@@ -1,0 +1,161 @@
+#include "server/app/robot/replay_then_live_robot.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "server/app/robot/log_end_pose.h"
+#include "server/app/robot/testing/recorded_link.h"
+
+namespace nxtmap::app {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The live robot: it notes every request and answers at once.
+class NotingRobot final : public Robot {
+ public:
+  Result<RobotMoveResult> MoveTo(const Pose2& target) override {
+    requests.push_back("MoveTo");
+    return RobotMoveResult{MoveOutcome::kArrived, target};
+  }
+  Result<Pose2> GetPose() override {
+    requests.push_back("GetPose");
+    return pose;
+  }
+  Status SetPose(const Pose2& p) override {
+    requests.push_back("SetPose");
+    set_poses.push_back(p);
+    pose = p;
+    return Status::Ok();
+  }
+  Result<std::vector<SonarReading>> Sweep(const SweepSpec&) override {
+    requests.push_back("Sweep");
+    return std::vector<SonarReading>{};
+  }
+  std::vector<std::string> requests;
+  std::vector<Pose2> set_poses;
+  Pose2 pose;
+};
+
+constexpr Pose2 kStart{0.8, 0.8, 0.0};
+constexpr Pose2 kTarget{0.5, 0.8, 0.0};
+
+// A live session's log: SET_POSE, a sweep, a move; then, with `lost_at_get_pose`, a GET_POSE
+// that never got its reply (the link was lost). The log ends there.
+SessionLog RecordEarlier(const std::string& name, bool lost_at_get_pose) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".log";
+  SteadyClock clock;
+  {
+    auto log = SessionLogWriter::Open(path, clock);
+    EXPECT_TRUE(log.ok());
+    (*log)->WriteHeader({"test", "memory", "now"});
+    (*log)->WriteConfig(1, "");
+    ProtocolRobotOptions options;
+    options.reply_timeout = 100ms;
+    testing::RecordedLink link(**log, testing::AnswerAllButGetPose, options);
+    EXPECT_TRUE(link.robot().SetPose(kStart).ok());
+    EXPECT_TRUE(link.robot().Sweep({6, 0.26}).ok());
+    EXPECT_TRUE(link.robot().MoveTo(kTarget).ok());
+    if (lost_at_get_pose) {
+      EXPECT_FALSE(link.robot().GetPose().ok());
+    }
+  }
+  Result<SessionLog> log = ReadSessionLog(path);
+  EXPECT_TRUE(log.ok());
+  std::filesystem::remove(path);
+  return log.ok() ? *log : SessionLog{};
+}
+
+TEST(ReplayThenLiveRobotTest, TheLogAnswersUntilItEndsThenTheLiveRobotIsAlignedAndAsked) {
+  const SessionLog log = RecordEarlier("replay_then_live_ends", false);
+  Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
+  ASSERT_TRUE(replay.ok()) << replay.error().ToString();
+  const LogEndPose end = FindLogEndPose(replay->events(), log.sweeps);
+  ASSERT_TRUE(end.odometry.has_value());
+  EXPECT_EQ(*end.odometry, kTarget);  // the move's result: the last pose the log reported
+  NotingRobot live;
+  int switches = 0;
+  int replayed = 0;
+  ReplayThenLiveRobot robot(*replay, live, end.odometry, nullptr,
+                            {[&] { ++replayed; }, [&] { ++switches; }});
+
+  ASSERT_TRUE(robot.SetPose(kStart).ok());
+  ASSERT_TRUE(robot.Sweep({6, 0.26}).ok());
+  Result<RobotMoveResult> moved = robot.MoveTo(kTarget);
+  ASSERT_TRUE(moved.ok()) << moved.error().ToString();
+  EXPECT_TRUE(live.requests.empty());
+  EXPECT_FALSE(robot.live());
+  EXPECT_EQ(replayed, 3);
+
+  // The log has no fourth command: the live robot learns the log's odometry, then is asked.
+  live.pose = {9.0, 9.0, 0.0};  // a robot client started afresh would say (0, 0, 0)
+  Result<Pose2> pose = robot.GetPose();
+  ASSERT_TRUE(pose.ok()) << pose.error().ToString();
+  EXPECT_EQ(*pose, kTarget);
+  EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose"}));
+  EXPECT_EQ(live.set_poses, std::vector<Pose2>{kTarget});
+  EXPECT_TRUE(robot.live());
+  EXPECT_EQ(switches, 1);
+
+  // From then on every request goes to the live robot, with no second alignment.
+  ASSERT_TRUE(robot.MoveTo({0.2, 0.8, 0.0}).ok());
+  EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose", "MoveTo"}));
+  EXPECT_EQ(switches, 1);
+  EXPECT_EQ(replayed, 4);  // the request that met the log's end was tried there first
+}
+
+TEST(ReplayThenLiveRobotTest, ACommandTheLogNeverAnsweredGoesToTheLiveRobot) {
+  const SessionLog log = RecordEarlier("replay_then_live_lost", true);
+  Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
+  ASSERT_TRUE(replay.ok());
+  NotingRobot live;
+  ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
+  ASSERT_TRUE(robot.SetPose(kStart).ok());
+  ASSERT_TRUE(robot.Sweep({6, 0.26}).ok());
+  ASSERT_TRUE(robot.MoveTo(kTarget).ok());
+  ASSERT_TRUE(robot.GetPose().ok());  // the logged GET_POSE has no reply
+  EXPECT_TRUE(replay->AtEnd());
+  EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose"}));
+}
+
+TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSent) {
+  const SessionLog log = RecordEarlier("replay_then_live_stop", false);
+  Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
+  ASSERT_TRUE(replay.ok());
+  NotingRobot live;
+  std::atomic<bool> stop{true};
+  int switches = 0;
+  ReplayThenLiveRobot robot(*replay, live, kTarget, &stop, {{}, [&] { ++switches; }});
+  EXPECT_TRUE(robot.SetPose(kStart).ok());  // replayed, stop or not
+  EXPECT_TRUE(robot.Sweep({6, 0.26}).ok());
+  EXPECT_TRUE(robot.MoveTo(kTarget).ok());
+  Result<Pose2> pose = robot.GetPose();
+  ASSERT_FALSE(pose.ok());
+  EXPECT_EQ(pose.error().code, ErrorCode::kCancelled);
+  EXPECT_EQ(switches, 1);
+  EXPECT_TRUE(live.requests.empty());
+  stop = false;
+  EXPECT_TRUE(robot.Sweep({6, 0.26}).ok());
+  stop = true;
+  EXPECT_FALSE(robot.Sweep({6, 0.26}).ok());
+  EXPECT_EQ(live.requests, std::vector<std::string>{"Sweep"});
+}
+
+TEST(ReplayThenLiveRobotTest, ADivergenceIsAnErrorNotTheLogsEnd) {
+  const SessionLog log = RecordEarlier("replay_then_live_diverged", false);
+  Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
+  ASSERT_TRUE(replay.ok());
+  NotingRobot live;
+  ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
+  const Status s = robot.SetPose({0.1, 0.1, 0.0});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kInternal) << s.error().ToString();
+  EXPECT_FALSE(robot.live());
+  EXPECT_TRUE(live.requests.empty());
+}
+
+}  // namespace
+}  // namespace nxtmap::app
