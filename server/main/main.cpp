@@ -18,6 +18,7 @@
 #include "common/world/arenas.h"
 #include "common/world/world.h"
 #include "server/app/run/app_config.h"
+#include "server/app/run/continuation.h"
 #include "server/app/run/progress_printer.h"
 #include "server/app/run/session_runner.h"
 #ifdef NXTMAP_WITH_GUI
@@ -112,6 +113,15 @@ int main(int argc, char** argv) {
   app.add_option(
       "--connect-timeout", connect_timeout_s,
       "Seconds to open the link and handshake (default: the config's app.connect_timeout_s, 5)");
+  app.add_option("--continue", options.continue_log,
+                 "Continue the session recorded in this session.log: it is replayed to its end "
+                 "(its config and seed, so no --config, --seed or --particles), then --robot goes on "
+                 "from where it was left, writing a new folder (--out, never the earlier one's)");
+  int stop_after_sweeps = 0;
+  app.add_option("--stop-after-sweeps", stop_after_sweeps,
+                 "With --headless: stop the session (as Ctrl-C, but exit 0) once this many sweeps "
+                 "are done; go on later with --continue")
+      ->check(CLI::Range(1, 1'000'000));
   int memory_limit_mb = 0;
   app.add_option("--memory-limit-mb", memory_limit_mb,
                  "The most memory the map set may need, in MiB, estimated from the maps and the "
@@ -132,6 +142,17 @@ int main(int argc, char** argv) {
   if (app.count("--seed") > 0) options.seed = seed;
   if (app.count("--particles") > 0) options.particles = particles;
   if (app.count("--memory-limit-mb") > 0) options.memory_limit_mb = memory_limit_mb;
+  if (app.count("--stop-after-sweeps") > 0) {
+    if (!headless) {
+      std::cerr << "nxtmap-server: --stop-after-sweeps needs --headless (in the window, Stop ends a session)\n";
+      return nxtmap::exit_code::kBadInput;
+    }
+    options.stop_after_sweeps = stop_after_sweeps;
+  }
+  if (nxtmap::Status s = nxtmap::app::CheckContinueOptions(options); !s.ok()) {
+    std::cerr << "nxtmap-server: " << s.error().message << "\n";
+    return nxtmap::exit_code::kBadInput;
+  }
   if (app.count("--connect-timeout") > 0) {
     if (!(connect_timeout_s > 0.0 && connect_timeout_s <= nxtmap::app::kMaxAppSeconds)) {
       std::cerr << "nxtmap-server: --connect-timeout: must be in (0, 86400] s\n";

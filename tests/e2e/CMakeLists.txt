@@ -3,8 +3,8 @@
 if(BUILD_TESTING)
   nxtmap_add_test(NAME e2e_test
     SOURCES e2e_small_session_test.cpp e2e_session_test.cpp e2e_bad_input_test.cpp
-            e2e_outputs_test.cpp e2e_seed_preset_test.cpp
-    LIBS nxtmap_sim nlohmann_json::nlohmann_json yaml-cpp
+            e2e_outputs_test.cpp e2e_seed_preset_test.cpp e2e_continue_test.cpp
+    LIBS nxtmap_sim nxtmap_app_robot nlohmann_json::nlohmann_json yaml-cpp
     LABELS e2e
     TIMEOUT 120)
   target_compile_definitions(e2e_test PRIVATE

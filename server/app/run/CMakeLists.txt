@@ -2,7 +2,9 @@
 # the robot, the session core shared by live runs and replay, the outputs, progress.
 add_library(nxtmap_run
   app_config.cpp
+  continuation.cpp
   live_robot.cpp
+  logged_config.cpp
   output_folder.cpp
   progress_printer.cpp
   replay.cpp

@@ -47,6 +47,19 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   std::unique_ptr<LiveRobot> live(new LiveRobot());
   live->robot_uri_ = options.robot;
   live->program_ = std::move(program);
+  live->info_ = hooks.info;
+  if (!options.continue_log.empty()) {
+    if (Status s = CheckContinueOptions(options); !s.ok()) return failed(StartFailure::kBadInput, s.error());
+    Result<std::unique_ptr<Continuation>> c = Continuation::Load(options.continue_log);
+    if (!c.ok()) return failed(StartFailure::kBadInput, c.error());
+    live->continuation_ = std::move(c).value();
+    if (Status s = live->continuation_->CheckOutDir(options.out_dir); !s.ok()) {
+      return failed(StartFailure::kBadInput, s.error());
+    }
+    if (const std::string note = live->continuation_->EarlierEndNote(); !note.empty() && hooks.info) {
+      hooks.info(note);
+    }
+  }
   if (Status s = live->LoadConfig(options); !s.ok()) {
     return failed(StartFailure::kBadInput, s.error());
   }
@@ -81,10 +94,15 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   return live;
 }
 
-// 1. The config: the file, then the command line on top.
+// 1. The config: the file, then the command line on top; a continued session's is its
+// earlier log's, with only the link's settings on top.
 Status LiveRobot::LoadConfig(const RunOptions& options) {
   try {
-    if (!options.config_path.empty()) config_ = LoadAppConfigFile(options.config_path);
+    if (continuation_) {
+      config_ = continuation_->config();
+    } else if (!options.config_path.empty()) {
+      config_ = LoadAppConfigFile(options.config_path);
+    }
   } catch (const ConfigError& e) {
     return MakeError(ErrorCode::kInvalidArgument, e.what());
   }
@@ -110,8 +128,10 @@ Result<transport::EndpointUri> LiveRobot::ResolveRobot(const RunOptions& options
     if (!w.ok())
       return MakeError(w.error().code, "--robot " + options.robot + ": " + w.error().message);
     world_ = std::make_shared<const world::World>(std::move(w).value());
-    config_.session.explore.area.centre = world_->start.Position();
-    config_.session.start_heading_rad = NormaliseAngle(world_->start.theta);
+    if (!continuation_) {  // a continued session's frame is its earlier one's, as logged
+      config_.session.explore.area.centre = world_->start.Position();
+      config_.session.start_heading_rad = NormaliseAngle(world_->start.theta);
+    }
   } else if (uri->kind == transport::EndpointKind::kTcpListen) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "--robot: " + options.robot +
@@ -123,6 +143,8 @@ Result<transport::EndpointUri> LiveRobot::ResolveRobot(const RunOptions& options
 // The config written out and read back, so the session runs on exactly the options its
 // log records (a replay reads the same text); returns that text.
 Result<std::string> LiveRobot::FixConfig() {
+  // A continued session runs the text its earlier log records, read by LoggedConfig.
+  if (continuation_) return continuation_->log().config_yaml;
   std::string effective_yaml = AppConfigToYaml(config_);
   const SonarKeysSet keys = config_.sonar_keys;
   try {
@@ -138,6 +160,13 @@ Result<std::string> LiveRobot::FixConfig() {
 // config nor the seed preset sets them; the config is fixed again, and the log's record of
 // it says where each sonar value came from.
 void LiveRobot::ApplyRobotSensorDescription(const RobotLink::Info& info) {
+  if (continuation_) {  // the earlier session's values stay (its log's config sets them all)
+    SessionOptions unchanged = config_.session;
+    sonar_ = ApplyRobotSensor(unchanged, {true, true}, robot_->hello().capabilities);
+    effective_yaml_ = *FixConfig();
+    if (info) info("continuing with the earlier session's " + sonar_.Describe(config_.session));
+    return;
+  }
   sonar_ = ApplyRobotSensor(config_.session, config_.sonar_keys, robot_->hello().capabilities);
   Result<std::string> fixed = FixConfig();
   // The values were read from a valid config and a checked description: this holds.
@@ -155,8 +184,12 @@ Status LiveRobot::ClaimOutputs(const RunOptions& options) {
   folder_ = std::move(folder).value();
   paths_ = OutputPaths::In(folder_.dir());
   log_ = SessionLogWriter::Held(clock_);
-  log_->WriteHeader({program_, options.robot, UtcNow()});
-  return Status::Ok();
+  if (!continuation_) {
+    log_->WriteHeader({program_, options.robot, UtcNow()});
+    return Status::Ok();
+  }
+  log_->WriteHeader({program_, options.robot, UtcNow(), kContinuedSessionLogVersion});
+  return continuation_->WriteLogStart(*log_, world_ ? continuation_->SimStart() : std::nullopt);
 }
 
 // How the link opens a stream: the simulated robot's stream once (started here), or the
@@ -174,8 +207,11 @@ Result<RobotLink::Opener> LiveRobot::MakeOpener(const RunOptions& options,
       return wrap(std::move(stream).value());
     });
   }
+  // A continued session's simulated robot stands where the earlier log left its robot.
+  world::World placed = *world_;
+  if (continuation_ && continuation_->SimStart()) placed.start = *continuation_->SimStart();
   Result<std::unique_ptr<SimHost>> host =
-      SimHost::Start(*world_, {config_.session.seed, options.realtime_sim, config_.sim});
+      SimHost::Start(placed, {config_.session.seed, options.realtime_sim, config_.sim});
   if (!host.ok()) return host.error();
   sim_host_ = std::move(host).value();
   return RobotLink::Opener(
@@ -213,7 +249,7 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
 // 5. The robot answered: the earlier session's outputs go (--overwrite), the held log is
 // written to the folder (a new file: never over another's), and metrics.json starts.
 Status LiveRobot::WriteOutputs() {
-  log_->WriteConfig(config_.session.seed, effective_yaml_);
+  if (!continuation_) log_->WriteConfig(config_.session.seed, effective_yaml_);  // else written at the claim
   if (Status s = folder_.ClearEarlierOutputs(); !s.ok()) return s;
   if (Status s = log_->Commit(paths_.session_log); !s.ok()) {
     return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
@@ -268,6 +304,14 @@ CoreInputs LiveRobot::SessionInputs(const std::atomic<bool>* stop) {
   in.stop = stop;
   in.metrics_base = MetricsBase();
   in.add_metrics = [this](nlohmann::json& metrics) { AddLinkMetrics(metrics); };
+  if (continuation_) {
+    continuation_->Continue(
+        in, [this] { (void)robot_->Poll(); },
+        [this] {
+          StartSessionClock();
+          if (info_) info_("the earlier session's log is replayed to its end: going on with the robot at " + robot_uri_);
+        });
+  }
   return in;
 }
 
@@ -289,7 +333,18 @@ nlohmann::json LiveRobot::MetricsBeforeSession(const std::string& end,
   return m;
 }
 
+void LiveRobot::NoteContinuation(RunSummary& summary) const {
+  if (!continuation_ || continuation_->went_live()) return;
+  summary.message += summary.end == RunEnd::kFinished
+                         ? "; the earlier session (" + continuation_->log_path() +
+                               ") had explored every reachable node already: the robot was not asked to move"
+                         : "; it ended while the earlier session's log was replayed, before the robot was asked "
+                           "anything";
+  if (summary.metrics.is_object()) summary.metrics["message"] = summary.message;
+}
+
 void LiveRobot::Finish(RunSummary& summary, const RobotLink::Info& info) {
+  NoteContinuation(summary);
   if (summary.end != RunEnd::kLinkLost) {
     if (Result<Pose2> stopped = robot_->Stop(); !stopped.ok()) {
       if (info) info("warning: could not stop the robot: " + stopped.error().ToString());

@@ -7,7 +7,10 @@
 // written to the folder and metrics.json started. A run that fails before the robot
 // answered leaves the folder as it was. The headless runner opens one and runs the session
 // at once; the GUI opens one on Connect and keeps it alive (RobotLink::Poll) until Start.
-// Used by one thread at a time.
+// With RunOptions::continue_log it opens a continued session (continuation.h): the earlier
+// log's config and seed, its records carried into the new log, a simulated robot placed
+// where the earlier one was left, and a session that replays that log before the robot goes
+// on. Used by one thread at a time.
 
 #include <atomic>
 #include <functional>
@@ -24,6 +27,7 @@
 #include "server/app/robot/robot_link.h"
 #include "server/app/robot/sim_host.h"
 #include "server/app/run/app_config.h"
+#include "server/app/run/continuation.h"
 #include "server/app/run/output_folder.h"
 #include "server/app/run/session_core.h"
 #include "server/app/run/session_outputs.h"
@@ -69,7 +73,8 @@ class LiveRobot {
   nlohmann::json MetricsBase() const;
   // Adds the link's statistics (frame counters, RTT, reconnects, battery) to `metrics`.
   void AddLinkMetrics(nlohmann::json& metrics) const;
-  // CoreInputs for a session on this robot; `stop` ends it before a robot request.
+  // CoreInputs for a session on this robot; `stop` ends it before a robot request (a
+  // continued session's, once its replay reached the earlier log's end).
   CoreInputs SessionInputs(const std::atomic<bool>* stop);
   // After the session: stops the robot unless the link is lost (a failure goes to `info`),
   // adds the link's statistics to summary.metrics and writes metrics.json again.
@@ -90,6 +95,8 @@ class LiveRobot {
   Status ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,
                      const std::atomic<bool>* stop, const LiveRobotHooks& hooks);
   Status WriteOutputs();
+  // A continued session's summary says when the live robot was never asked anything.
+  void NoteContinuation(RunSummary& summary) const;
   void ApplyRobotSensorDescription(const RobotLink::Info& info);
   // metrics.json before the session: the base, the config's maps and seed, the link.
   nlohmann::json MetricsBeforeSession(const std::string& end, const std::string& message) const;
@@ -103,8 +110,10 @@ class LiveRobot {
   OutputPaths paths_;
   std::string robot_uri_;
   std::string program_;
+  RobotLink::Info info_;  // the hooks' info lines
   SteadyClock clock_;
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
+  std::unique_ptr<Continuation> continuation_;  // --continue, else null
   // Destroyed in reverse order: the link (its connection and stream), the simulator, the log.
   std::unique_ptr<SessionLogWriter> log_;
   std::unique_ptr<SimHost> sim_host_;

@@ -9,6 +9,7 @@
 #include "protocol/messages.h"
 #include "protocol/transport/endpoint_uri.h"
 #include "server/app/robot/replay_robot.h"
+#include "server/app/run/logged_config.h"
 #include "server/app/run/session_core.h"
 
 namespace nxtmap::app {
@@ -91,22 +92,9 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   RunObserver* observer = options.observer;
   Result<SessionLog> log = ReadSessionLog(log_path);
   if (!log.ok()) return log.error();
-  if (!log->seed || log->config_yaml.empty()) {
-    return MakeError(ErrorCode::kInvalidArgument, log_path + ": no config record");
-  }
-  AppConfig config;
-  try {
-    config = ParseAppConfigText(log->config_yaml, log_path + " (config record)");
-  } catch (const ConfigError& e) {
-    return MakeError(ErrorCode::kInvalidArgument, e.what());
-  }
-  if (config.session.seed != *log->seed) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     log_path + ": the config's seed and the log's differ");
-  }
-  if (Status s = CheckMemory(config); !s.ok()) {
-    return MakeError(s.error().code, log_path + " (config record): " + s.error().message);
-  }
+  Result<AppConfig> logged = LoggedConfig(*log, log_path);
+  if (!logged.ok()) return logged.error();
+  const AppConfig& config = *logged;
   Result<ReplayRobot> robot = ReplayRobot::FromLog(*log);
   if (!robot.ok()) return MakeError(robot.error().code, log_path + ": " + robot.error().message);
   if (const std::string cut = DescribeCut(*log, log_path); !cut.empty() && observer != nullptr) {

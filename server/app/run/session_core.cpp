@@ -269,7 +269,7 @@ RunSummary RunSessionCore(const CoreInputs& in) {
       *in.robot, geometry, options.mapping.sonar, [&](int index, const std::vector<SonarReading>&) {
         SweepNote note = in.note_for_sweep ? in.note_for_sweep(index) : SweepNote{};
         note.index = index;
-        if (in.log != nullptr) in.log->WriteSweep(note);
+        if (in.log != nullptr && (!in.log_sweep_note || in.log_sweep_note(index))) in.log->WriteSweep(note);
         if (outputs) outputs->NoteSweep(note);
       });
   Result<std::unique_ptr<SessionOutputs>> opened =

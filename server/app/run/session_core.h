@@ -28,6 +28,9 @@ struct CoreInputs {
   SessionLogWriter* log = nullptr;  // live runs: sweep notes and the end record
   // The robot's time and, in simulation, the truth after sweep `index`.
   std::function<SweepNote(int index)> note_for_sweep;
+  // Optional: false for a sweep whose note `log` holds already (a continued session's log
+  // carries the notes of the sweeps it replays). Default: every note is written.
+  std::function<bool(int index)> log_sweep_note;
   // The robot's time now (progress lines).
   std::function<double()> robot_time_s;
   const std::atomic<bool>* stop = nullptr;

@@ -9,6 +9,31 @@ namespace {
 
 constexpr const char* kProgram = "nxtmap-server 0.1.0";
 
+// The run's observer, which also asks for a stop once `sweeps` sweeps are done
+// (RunOptions::stop_after_sweeps): the session ends as a stopped one, everything saved.
+class StopAfterSweeps final : public RunObserver {
+ public:
+  StopAfterSweeps(RunObserver* inner, std::optional<int> sweeps, std::atomic<bool>& stop)
+      : inner_(inner), sweeps_(sweeps), stop_(stop) {}
+  void OnInfo(const std::string& line) override {
+    if (inner_ != nullptr) inner_->OnInfo(line);
+  }
+  void OnProgress(const RunProgress& progress) override {
+    if (sweeps_ && progress.counters.sweeps >= *sweeps_ && !stop_.exchange(true)) fired_ = true;
+    if (inner_ != nullptr) inner_->OnProgress(progress);
+  }
+  void OnSnapshot(const std::shared_ptr<const SessionSnapshot>& snapshot) override {
+    if (inner_ != nullptr) inner_->OnSnapshot(snapshot);
+  }
+  bool fired() const { return fired_; }
+
+ private:
+  RunObserver* inner_;
+  std::optional<int> sweeps_;
+  std::atomic<bool>& stop_;
+  bool fired_ = false;
+};
+
 }  // namespace
 
 const char* ToString(RunEnd end) {
@@ -65,9 +90,15 @@ Result<RunSummary> SessionRunner::Run() {
 
   // 5. The session; 6. stop the robot (the session is over however it ended) unless the
   // link is gone, and add the link's statistics to metrics.json.
+  StopAfterSweeps observer(observer_, options_.stop_after_sweeps, stop_);
   CoreInputs in = live.SessionInputs(&stop_);
-  in.observer = observer_;
+  in.observer = &observer;
   RunSummary summary = RunSessionCore(in);
+  if (observer.fired() && summary.end == RunEnd::kStopped) {
+    summary.message = "stopped after " + std::to_string(*options_.stop_after_sweeps) +
+                      " sweeps (--stop-after-sweeps); go on with --continue " + live.paths().session_log;
+    summary.metrics["message"] = summary.message;
+  }
   live.Finish(summary, info);
   return summary;
 }

@@ -37,6 +37,13 @@ struct RunOptions {
   // The shared token's file (protocol/README.md "Shared token"): the HELLO proves it and
   // the robot must prove it back. Empty: none.
   std::string token_file;
+  // An earlier session's session.log to continue (continuation.h): its config and seed are
+  // the session's (config_path, seed and particles must be unset), it is replayed to its
+  // end, and the robot goes on from there. Empty: a new session.
+  std::string continue_log;
+  // Stops the session (as a stop request) once this many sweeps are done, to continue it
+  // later (--stop-after-sweeps). None: it runs to its end.
+  std::optional<int> stop_after_sweeps;
 };
 
 // How a session ended, and the program's exit code for it (common/exit_codes.h).
