@@ -39,7 +39,7 @@ if(BUILD_TESTING)
             link_label_test.cpp robot_panel_test.cpp filter_charts_test.cpp map_decorations_test.cpp
             main_window_estop_test.cpp main_window_quit_test.cpp main_window_config_test.cpp
             main_window_reports_test.cpp main_window_menus_test.cpp main_window_files_test.cpp
-            main_window_checks_test.cpp
+            main_window_checks_test.cpp main_window_continue_test.cpp
     LIBS nxtmap_gui nxtmap_qt_test_main Qt5::Test Qt5::Charts
     TIMEOUT 120)
 endif()

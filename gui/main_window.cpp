@@ -138,14 +138,14 @@ app::RunOptions MainWindow::CurrentOptions() const {
   o.seed = seed_->value() > 0 ? std::optional<std::uint64_t>(seed_->value()) : std::nullopt;
   o.out_dir = out_dir_->text().trimmed().toStdString();
   o.realtime_sim = realtime_->isChecked();
+  o.continue_log.clear();  // ContinueSession's alone
   return o;
 }
 
-bool MainWindow::ConnectRobot() {
-  if (phase_ != host::HostPhase::kIdle) return false;
+std::optional<app::RunOptions> MainWindow::NewSessionOptions(const QString& refusal) {
   if (const QString problem = robot_->Problem(); !problem.isEmpty()) {
-    AppendLog(tr("cannot connect: %1").arg(problem), true);
-    return false;
+    AppendLog(tr("%1: %2").arg(refusal, problem), true);
+    return std::nullopt;
   }
   app::RunOptions o = CurrentOptions();
   if (o.out_dir.empty()) o.out_dir = app::DefaultOutDir();
@@ -153,16 +153,22 @@ bool MainWindow::ConnectRobot() {
   // window never replaces an earlier one's outputs.
   if (const std::vector<std::string> earlier = app::EarlierSessionFiles(o.out_dir);
       !earlier.empty() && !o.overwrite) {
-    AppendLog(tr("cannot connect: the output folder %1 holds an earlier session (%2); clear the Output folder box "
+    AppendLog(tr("%1: the output folder %2 holds an earlier session (%3); clear the Output folder box "
                  "for a fresh folder or type another")
-                  .arg(Q(o.out_dir), Q(earlier.front())),
+                  .arg(refusal, Q(o.out_dir), Q(earlier.front())),
               true);
-    return false;
+    return std::nullopt;
   }
-  if (!host_.Connect(o)) return false;
+  return o;
+}
+
+bool MainWindow::ConnectRobot() {
+  if (phase_ != host::HostPhase::kIdle) return false;
+  const std::optional<app::RunOptions> o = NewSessionOptions(tr("cannot connect"));
+  if (!o || !host_.Connect(*o)) return false;
   defaults_.overwrite = false;
   ClearSessionViews();
-  last_out_dir_ = o.out_dir;
+  last_out_dir_ = o->out_dir;
   last_replay_.reset();
   OnPhase(host_.phase());
   return true;

@@ -63,6 +63,11 @@ class MainWindow : public QMainWindow {
   bool ConnectRobot();
   bool StartSession();
   void EmergencyStop();
+  // Continues the session recorded in `log_path` (File > Continue session...) with the robot
+  // the chooser names, into the Output folder box's folder (or a fresh one): the earlier
+  // session's config and seed, its log replayed to its end, then the robot goes on. False
+  // when a session or replay runs, or the robot or the folder is refused (with a log line).
+  bool ContinueSession(const QString& log_path);
   // Replays `log_path` into `out_dir`, or when that is empty into a fresh folder under the
   // system's temporary folder (never the working folder).
   // With `paused_at`, the replay starts paused and seeking that step.
@@ -122,6 +127,11 @@ class MainWindow : public QMainWindow {
   void SaveMapPictureAs();
   void SaveSessionLogAs();
   void OpenSessionLog();
+  void ChooseSessionToContinue();
+  // main_window.cpp: the dock's options for a session into a new folder (the default
+  // folder when the box is empty), or none when the robot or the folder is refused, with a
+  // log line starting `refusal`.
+  std::optional<app::RunOptions> NewSessionOptions(const QString& refusal);
   // main_window_reports.cpp: the host's reports and what the window shows of them.
   void OnReplayProgress(const host::ReplayProgress& progress);
   void OnSnapshot(std::shared_ptr<const host::ViewSnapshot> snapshot);
@@ -170,6 +180,7 @@ class MainWindow : public QMainWindow {
   QPushButton *connect_ = nullptr, *disconnect_ = nullptr, *start_ = nullptr, *pause_ = nullptr,
               *resume_ = nullptr, *stop_ = nullptr, *estop_ = nullptr, *load_config_ = nullptr;
   ReplayBar* replay_bar_ = nullptr;
+  QAction* continue_session_ = nullptr;  // File > Continue session..., only while idle
   QAction *pause_resume_ = nullptr, *seed_palette_ = nullptr, *show_particles_ = nullptr, *show_paths_ = nullptr,
           *follow_robot_ = nullptr, *show_grid_ = nullptr;
   QPlainTextEdit* log_ = nullptr;

@@ -1,5 +1,5 @@
-// MainWindow's file actions: opening a session log to replay, and saving the shown map (ROS
-// map, or the picture as the view shows it) and the session log. Every dialog is non-modal
+// MainWindow's file actions: opening a session log to replay or to continue, and saving the
+// shown map (ROS map, or the picture as the view shows it) and the session log. Every dialog is non-modal
 // (docs/gui.md 4.6 item 7: nothing may stand between the user and the emergency stop) and
 // never overwrites silently. The ROS map and the log are written by the host's writers
 // (server/app/host/map_files.h).
@@ -115,6 +115,39 @@ void MainWindow::OpenSessionLog() {
                RememberFolder(*settings_, FolderKind::kSessionLog, path);
                if (!ReplayLog(path)) AppendLog(tr("a session is running: stop it before replaying"), true);
              });
+}
+
+void MainWindow::ChooseSessionToContinue() {
+  AskForFile(false, tr("Continue session from its log"), LastFolder(*settings_, FolderKind::kSessionLog),
+             tr("Session logs (*.log);;All files (*)"), [this](const QString& path) {
+               RememberFolder(*settings_, FolderKind::kSessionLog, path);
+               if (phase_ != host::HostPhase::kIdle) {
+                 AppendLog(tr("a session is running: stop it before continuing another"), true);
+                 return;
+               }
+               ContinueSession(path);
+             });
+}
+
+bool MainWindow::ContinueSession(const QString& log_path) {
+  if (phase_ != host::HostPhase::kIdle) return false;
+  std::optional<app::RunOptions> o = NewSessionOptions(tr("cannot continue %1").arg(log_path));
+  if (!o) return false;
+  // The earlier session's config and seed, as its log records them, or its replay diverges.
+  o->config_path.clear();
+  o->particles.reset();
+  o->seed.reset();
+  o->continue_log = log_path.toStdString();
+  if (!host_.Continue(*o)) return false;
+  defaults_.overwrite = false;
+  ClearSessionViews();
+  last_out_dir_ = o->out_dir;
+  last_replay_.reset();
+  AppendLog(tr("continuing %1 with its own config and seed: it is replayed, then %2 goes on; writing to %3")
+                .arg(log_path, Q(o->robot), Q(o->out_dir)),
+            false);
+  OnPhase(host_.phase());
+  return true;
 }
 
 }  // namespace nxtmap::gui

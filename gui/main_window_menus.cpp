@@ -84,6 +84,10 @@ void MainWindow::BuildMenus() {
   file->addAction(tr("Load &config..."), this, [this] { load_config_->click(); });
   file->addAction(tr("&Open session log (replay)..."), this, &MainWindow::OpenSessionLog, QKeySequence::Open)
       ->setObjectName("open_session_log");
+  continue_session_ = file->addAction(tr("Con&tinue session..."), this, &MainWindow::ChooseSessionToContinue);
+  continue_session_->setObjectName("continue_session");
+  continue_session_->setToolTip(
+      tr("Replay a saved session.log to its end, then go on mapping with the robot chosen in the Session dock"));
   file->addSeparator();
   file->addAction(tr("&Save map as (PGM + YAML)..."), this, &MainWindow::SaveMapAs, QKeySequence::SaveAs)
       ->setObjectName("save_map_as");

@@ -130,6 +130,7 @@ void MainWindow::UpdateButtons() {
   realtime_->setEnabled(editable);
   load_config_->setEnabled(editable);
   for (const auto& [action, button] : session_actions_) action->setEnabled(button->isEnabled());
+  if (continue_session_ != nullptr) continue_session_->setEnabled(p == host::HostPhase::kIdle);
   // Checking the robot is for before mapping, one check at a time.
   if (p != host::HostPhase::kConnected) checking_ = false;
   robot_panel_->SetChecksEnabled(p == host::HostPhase::kConnected && !checking_);

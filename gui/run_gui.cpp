@@ -9,8 +9,11 @@ namespace nxtmap::gui {
 int RunGui(int argc, char** argv, const app::RunOptions& options) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("nxtmap-server");
-  MainWindow window(options);
+  app::RunOptions dock = options;
+  dock.continue_log.clear();  // once, now: not for every later Connect
+  MainWindow window(dock);
   window.show();
+  if (!options.continue_log.empty()) window.ContinueSession(QString::fromStdString(options.continue_log));
   return QApplication::exec();
 }
 

@@ -23,6 +23,7 @@ target_link_libraries(nxtmap_host
 if(BUILD_TESTING)
   nxtmap_add_test(NAME host_test
     SOURCES replay_pacer_test.cpp replay_gate_test.cpp session_host_test.cpp map_files_test.cpp sweep_stats_test.cpp
+            session_host_continue_test.cpp
             stop_at_once_test.cpp robot_check_test.cpp
     LIBS nxtmap_host
     TIMEOUT 120)

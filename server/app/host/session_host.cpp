@@ -63,6 +63,17 @@ bool SessionHost::Connect(app::RunOptions options) {
   return true;
 }
 
+bool SessionHost::Continue(app::RunOptions options) {
+  if (options.continue_log.empty() || !BeginThread(HostPhase::kConnecting)) return false;
+  {
+    std::lock_guard lock(state_.mu);
+    state_.start_requested = true;  // the session starts as soon as the link is up
+  }
+  sink_.OnPhase(HostPhase::kConnecting);
+  StartThread([this, options = std::move(options)]() mutable { RunLiveConnection(std::move(options), state_, sink_); });
+  return true;
+}
+
 bool SessionHost::Replay(std::string log_path, std::string out_dir, std::optional<int> paused_at) {
   if (!BeginThread(HostPhase::kReplaying)) return false;
   if (paused_at) {

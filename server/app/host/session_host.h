@@ -1,8 +1,8 @@
 #pragma once
 // The Qt-free session host an interactive front end drives (docs/gui.md 3.1): the front end
-// asks (Connect, Start, Pause, Resume, Stop, EmergencyStop, Disconnect, Replay and the
-// replay's controls) and never waits; the host runs the link, the session or the replay on
-// its own thread and reports through a HostSink (host_sink.h). One link or replay at a time:
+// asks (Connect, Continue, Start, Pause, Resume, Stop, EmergencyStop, Disconnect, Replay and
+// the replay's controls) and never waits; the host runs the link, the session or the replay
+// on its own thread and reports through a HostSink (host_sink.h). One link or replay at a time:
 // the live connection is live_connection.h, the replay replay_run.h with its controls in a
 // ReplayGate (replay_gate.h); this class is the phase machine between them (host_phase.h).
 
@@ -29,6 +29,10 @@ class SessionHost {
 
   // Each returns false, doing nothing, when the host is in no phase to do it.
   bool Connect(app::RunOptions options);  // kIdle
+  // kIdle, options.continue_log set: connects as Connect does and starts the continued
+  // session at once (server/app/run/continuation.h): it replays the earlier session's log
+  // to its end, reported as a running session, then the robot goes on from there.
+  bool Continue(app::RunOptions options);
   bool Start();                           // kConnected
   // kRunning (or kConnected once Start was asked), or kReplaying not paused: the session
   // pauses after the robot's current command, the replay before its next step.
