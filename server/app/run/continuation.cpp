@@ -39,6 +39,16 @@ Result<std::unique_ptr<Continuation>> Continuation::Load(const std::string& log_
   return c;
 }
 
+Result<std::unique_ptr<Continuation>> Continuation::ForRun(const RunOptions& options,
+                                                           const std::function<void(const std::string&)>& info) {
+  if (Status s = CheckContinueOptions(options); !s.ok()) return s.error();
+  Result<std::unique_ptr<Continuation>> c = Load(options.continue_log);
+  if (!c.ok()) return c.error();
+  if (Status s = (*c)->CheckOutDir(options.out_dir); !s.ok()) return s.error();
+  if (const std::string note = (*c)->EarlierEndNote(); !note.empty() && info) info(note);
+  return c;
+}
+
 std::string Continuation::EarlierEnd() const { return log_.end ? log_.end->reason : "none (crashed)"; }
 
 std::string Continuation::EarlierEndNote() const {
@@ -121,6 +131,16 @@ void Continuation::Continue(CoreInputs& in, std::function<void()> keep_alive, st
   if (!in.metrics_base.is_object()) in.metrics_base = nlohmann::json::object();
   in.metrics_base["continued_from"] = log_path_;
   in.metrics_base["earlier_end"] = EarlierEnd();
+}
+
+void Continuation::NoteInSummary(RunSummary& summary) const {
+  if (went_live()) return;
+  summary.message += summary.end == RunEnd::kFinished
+                         ? "; the earlier session (" + log_path_ +
+                               ") had explored every reachable node already: the robot was not asked to move"
+                         : "; it ended while the earlier session's log was replayed, before the robot was asked "
+                           "anything";
+  if (summary.metrics.is_object()) summary.metrics["message"] = summary.message;
 }
 
 }  // namespace nxtmap::app

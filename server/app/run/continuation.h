@@ -35,6 +35,11 @@ class Continuation {
   // Reads `log_path` and checks it as a replay would: its config record and its frames. An
   // error names the file (and the line, for a bad record).
   static Result<std::unique_ptr<Continuation>> Load(const std::string& log_path);
+  // For a run with options.continue_log: the options checked (CheckContinueOptions, and an
+  // --out that is not the earlier session's folder: CheckOutDir), the log loaded, and a line
+  // to `info` (may be empty) when the earlier session had finished (EarlierEndNote).
+  static Result<std::unique_ptr<Continuation>> ForRun(const RunOptions& options,
+                                                      const std::function<void(const std::string&)>& info);
 
   const std::string& log_path() const { return log_path_; }
   const SessionLog& log() const { return log_; }
@@ -64,6 +69,9 @@ class Continuation {
   void Continue(CoreInputs& in, std::function<void()> keep_alive, std::function<void()> on_switch);
   // After the session: whether it went on with the live robot.
   bool went_live() const { return robot_ != nullptr && robot_->live(); }
+  // After the session: when it never went live, its summary's message (and metrics' message)
+  // says so: the earlier session had finished, or this one ended while replaying.
+  void NoteInSummary(RunSummary& summary) const;
 
  private:
   Continuation() = default;

@@ -49,16 +49,9 @@ Result<std::unique_ptr<LiveRobot>> LiveRobot::Open(const RunOptions& options, st
   live->program_ = std::move(program);
   live->info_ = hooks.info;
   if (!options.continue_log.empty()) {
-    if (Status s = CheckContinueOptions(options); !s.ok()) return failed(StartFailure::kBadInput, s.error());
-    Result<std::unique_ptr<Continuation>> c = Continuation::Load(options.continue_log);
+    Result<std::unique_ptr<Continuation>> c = Continuation::ForRun(options, hooks.info);
     if (!c.ok()) return failed(StartFailure::kBadInput, c.error());
     live->continuation_ = std::move(c).value();
-    if (Status s = live->continuation_->CheckOutDir(options.out_dir); !s.ok()) {
-      return failed(StartFailure::kBadInput, s.error());
-    }
-    if (const std::string note = live->continuation_->EarlierEndNote(); !note.empty() && hooks.info) {
-      hooks.info(note);
-    }
   }
   if (Status s = live->LoadConfig(options); !s.ok()) {
     return failed(StartFailure::kBadInput, s.error());
@@ -249,7 +242,8 @@ Status LiveRobot::ConnectLink(const RunOptions& options, const transport::Endpoi
 // 5. The robot answered: the earlier session's outputs go (--overwrite), the held log is
 // written to the folder (a new file: never over another's), and metrics.json starts.
 Status LiveRobot::WriteOutputs() {
-  if (!continuation_) log_->WriteConfig(config_.session.seed, effective_yaml_);  // else written at the claim
+  // A continued session's config record went in at the claim, before the earlier records.
+  if (!continuation_) log_->WriteConfig(config_.session.seed, effective_yaml_);
   if (Status s = folder_.ClearEarlierOutputs(); !s.ok()) return s;
   if (Status s = log_->Commit(paths_.session_log); !s.ok()) {
     return MakeError(s.error().code, "--out " + paths_.dir + ": " + s.error().message);
@@ -309,7 +303,9 @@ CoreInputs LiveRobot::SessionInputs(const std::atomic<bool>* stop) {
         in, [this] { (void)robot_->Poll(); },
         [this] {
           StartSessionClock();
-          if (info_) info_("the earlier session's log is replayed to its end: going on with the robot at " + robot_uri_);
+          if (info_) {
+            info_("the earlier session's log is replayed to its end: going on with the robot at " + robot_uri_);
+          }
         });
   }
   return in;
@@ -333,18 +329,8 @@ nlohmann::json LiveRobot::MetricsBeforeSession(const std::string& end,
   return m;
 }
 
-void LiveRobot::NoteContinuation(RunSummary& summary) const {
-  if (!continuation_ || continuation_->went_live()) return;
-  summary.message += summary.end == RunEnd::kFinished
-                         ? "; the earlier session (" + continuation_->log_path() +
-                               ") had explored every reachable node already: the robot was not asked to move"
-                         : "; it ended while the earlier session's log was replayed, before the robot was asked "
-                           "anything";
-  if (summary.metrics.is_object()) summary.metrics["message"] = summary.message;
-}
-
 void LiveRobot::Finish(RunSummary& summary, const RobotLink::Info& info) {
-  NoteContinuation(summary);
+  if (continuation_) continuation_->NoteInSummary(summary);
   if (summary.end != RunEnd::kLinkLost) {
     if (Result<Pose2> stopped = robot_->Stop(); !stopped.ok()) {
       if (info) info("warning: could not stop the robot: " + stopped.error().ToString());

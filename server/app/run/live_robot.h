@@ -95,8 +95,6 @@ class LiveRobot {
   Status ConnectLink(const RunOptions& options, const transport::EndpointUri& uri,
                      const std::atomic<bool>* stop, const LiveRobotHooks& hooks);
   Status WriteOutputs();
-  // A continued session's summary says when the live robot was never asked anything.
-  void NoteContinuation(RunSummary& summary) const;
   void ApplyRobotSensorDescription(const RobotLink::Info& info);
   // metrics.json before the session: the base, the config's maps and seed, the link.
   nlohmann::json MetricsBeforeSession(const std::string& end, const std::string& message) const;
