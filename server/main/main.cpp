@@ -1,11 +1,11 @@
 // nxtmap-server: the mapping server. With --headless it runs one whole mapping session
 // against a robot endpoint and saves the maps (server/app/README.md); without it, the GUI.
 // Exit codes (common/exit_codes.h, docs/exit_codes.md): 0 finished; 2 bad command line,
-// config or --out (nothing run); 3 robot unreachable or no handshake; 4 link lost for good;
-// 5 the session failed (a robot error, an output that could not be written); 128 + N
-// stopped by signal N (SIGINT 130, SIGTERM 143), everything saved. This is the program's
-// composition root: the only file outside
-// gui/ and tools/ that includes gui/ (docs/layering.md), and only when built with Qt.
+// config, --continue log or --out (nothing run); 3 robot unreachable or no handshake; 4
+// link lost for good; 5 the session failed (a robot error, an output that could not be
+// written); 128 + N stopped by signal N (SIGINT 130, SIGTERM 143), everything saved. This
+// is the program's composition root: the only file outside gui/ and tools/ that includes
+// gui/ (docs/layering.md), and only when built with Qt.
 
 #include <unistd.h>
 
@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
       nxtmap::exit_code::ExitCodesHelp(
           {{"0", "exploration finished (every reachable node explored); everything saved"},
            {"2",
-            "bad command line, config value, world file or --out (e.g. a folder holding "
-            "an earlier session, or maps over app.memory_limit_mb); nothing ran"},
+            "bad command line, config value, world file, --continue log or --out (e.g. a "
+            "folder holding an earlier session, or maps over app.memory_limit_mb); nothing ran"},
            {"3", "the robot could not be reached, or did not complete the handshake, in time"},
            {"4",
             "the link was lost for good (no new link within app.reconnect_for_s); "
