@@ -1,6 +1,6 @@
 // End to end: a session continued from a saved session.log (--continue). A session stopped
-// part-way (--stop-after-sweeps) and one whose log was cut as by a crash are continued on the
-// same simulated world to the end: the continued session explores nodes the first did not,
+// part-way (--stop-after-sweeps), a continued one stopped again, and one whose log was cut as
+// by a crash are continued on the same simulated world to the end: the continued session explores nodes the first did not,
 // its metrics hold, the earlier folder is untouched, and nxtmap-replay of the new log gives
 // its map.pgm and trajectory.csv byte for byte. A finished session continues to an immediate
 // finish that says so; --config, --seed, --particles, the earlier folder and a bad log are
@@ -61,7 +61,8 @@ std::vector<std::string> Lines(const fs::path& path) {
 // then checks what every continuation must give: the end, nodes the earlier session had not
 // explored, sane metrics, the earlier folder as it was, and a new log that replays to the
 // same map and trajectory.
-void ContinueAndCheck(const fs::path& earlier, const nlohmann::json& before, const fs::path& out) {
+void ContinueAndCheck(const fs::path& earlier, const nlohmann::json& before, const fs::path& out,
+                      std::size_t continue_records = 1) {
   const auto earlier_files = Files(earlier);
   const ProcessRun run = Shell(kServer + kWorld + " --continue " + (earlier / "session.log").string() +
                                " --out " + out.string());
@@ -94,14 +95,14 @@ void ContinueAndCheck(const fs::path& earlier, const nlohmann::json& before, con
   const std::vector<std::string> log = Lines(out / "session.log");
   ASSERT_FALSE(log.empty());
   EXPECT_NE(log[0].find("\"version\":2"), std::string::npos) << log[0];
-  int continues = 0;
+  std::size_t continues = 0;
   for (const std::string& line : log) continues += line.find("\"type\":\"continue\"") != std::string::npos;
-  EXPECT_EQ(continues, 1);
+  EXPECT_EQ(continues, continue_records);
   // The live robot's first command aligns its odometry with the session's.
   const nxtmap::Result<nxtmap::app::SessionLog> parsed = nxtmap::app::ReadSessionLog((out / "session.log").string());
   ASSERT_TRUE(parsed.ok()) << parsed.error().ToString();
-  ASSERT_EQ(parsed->continues.size(), 1u);
-  const nxtmap::app::ContinueRecord& record = parsed->continues[0];
+  ASSERT_EQ(parsed->continues.size(), continue_records);
+  const nxtmap::app::ContinueRecord& record = parsed->continues.back();
   ASSERT_TRUE(record.alignment.has_value());
   const nxtmap::Result<nxtmap::app::ReplayRobot> events = nxtmap::app::ReplayRobot::FromLog(*parsed);
   ASSERT_TRUE(events.ok());
@@ -141,6 +142,23 @@ TEST(ContinueTest, ASessionStoppedPartWayGoesOnToTheEndAndItsLogReplays) {
   ContinueAndCheck(earlier, m, out);
   fs::remove_all(earlier);
   fs::remove_all(out);
+}
+
+// A continued session stopped part-way is continued again: its log holds both sessions'
+// records, and the third session's log replays through all three.
+TEST(ContinueTest, AContinuedSessionContinuesAgain) {
+  const fs::path first = FreshDir("continue_chain_1");
+  ASSERT_EQ(Shell(kServer + kSmallRun + " --stop-after-sweeps 2 --out " + first.string()).exit_code, 0);
+  const fs::path second = FreshDir("continue_chain_2");
+  const ProcessRun r = Shell(kServer + kWorld + " --continue " + (first / "session.log").string() +
+                             " --stop-after-sweeps 4 --out " + second.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json m = Metrics(second);
+  EXPECT_EQ(m["end"], "stopped");
+  EXPECT_EQ(m["sweeps"], 4);
+  const fs::path third = FreshDir("continue_chain_3");
+  ContinueAndCheck(second, m, third, 2);
+  for (const fs::path& dir : {first, second, third}) fs::remove_all(dir);
 }
 
 // A log cut short after its second sweep's note, as a killed server leaves it: the replay
