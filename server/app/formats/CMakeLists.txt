@@ -8,6 +8,7 @@ add_library(nxtmap_formats
   rgb_image.cpp
   ros_map.cpp
   session_log.cpp
+  session_log_reader.cpp
   trajectory_csv.cpp
 )
 target_link_libraries(nxtmap_formats
@@ -17,6 +18,7 @@ target_link_libraries(nxtmap_formats
 if(BUILD_TESTING)
   nxtmap_add_test(NAME formats_test
     SOURCES png_writer_test.cpp rgb_image_test.cpp ros_map_test.cpp session_log_test.cpp
+            session_log_continue_test.cpp
             trajectory_csv_test.cpp
     LIBS nxtmap_formats PNG::PNG)
 endif()
