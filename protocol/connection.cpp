@@ -145,6 +145,12 @@ struct Connection::Impl {
   // If the stream returns early with nothing, the clock is advanced by the rest of
   // `wait`, so a fake clock moves on as a real one would.
   Status Pump(Duration wait) {
+    Status s = PumpOnce(wait);
+    NoteState();
+    return s;
+  }
+
+  Status PumpOnce(Duration wait) {
     wait = std::max(wait, Duration::zero());
     const TimePoint before = clock.Now();
     Result<std::size_t> n = stream.ReadSome(read_buffer, wait);
@@ -178,7 +184,22 @@ struct Connection::Impl {
     return first_error;
   }
 
-  Duration UntilHeartbeat() const { return monitor.NextHeartbeat() - clock.Now(); }
+  // Until the next heartbeat is due or the link's state changes by silence, whichever is
+  // first.
+  Duration UntilHeartbeat() const {
+    const TimePoint now = clock.Now();
+    const TimePoint change = monitor.NextChange(now);
+    const TimePoint next = state_handler && change < monitor.NextHeartbeat() ? change : monitor.NextHeartbeat();
+    return next - now;
+  }
+
+  void NoteState() {
+    if (!state_handler) return;
+    const LinkState s = monitor.State(clock.Now());
+    if (reported_state && *reported_state == s) return;
+    reported_state = s;
+    state_handler(s);
+  }
 
   bool Answered(const SendOptions& o) const {
     if (!o.answered) return false;
@@ -293,6 +314,8 @@ struct Connection::Impl {
   bool resend_now = false;
   bool peer_saw_damage = false;
   TimePoint last_damage_report{};
+  std::function<void(LinkState)> state_handler;
+  std::optional<LinkState> reported_state;  // the last state told to state_handler
   std::deque<Message> inbox;
   LinkStats stats;
   FrameTap tap;
@@ -354,6 +377,12 @@ LinkState Connection::state() const { return impl_->monitor.State(impl_->clock.N
 const LinkStats& Connection::stats() const { return impl_->stats; }
 
 void Connection::SetFrameTap(FrameTap tap) { impl_->tap = std::move(tap); }
+
+void Connection::SetStateHandler(std::function<void(LinkState)> handler) {
+  impl_->state_handler = std::move(handler);
+  impl_->reported_state.reset();
+  impl_->NoteState();
+}
 
 void Connection::SetStatusHandler(std::function<void(const Message&)> handler) {
   impl_->status_handler = std::move(handler);

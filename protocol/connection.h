@@ -119,6 +119,12 @@ class Connection {
   LinkState state() const;
   const LinkStats& stats() const;
 
+  // Called with the link's state each time it changes (connecting, connected, stale, lost:
+  // link_monitor.h), as Receive, Poll and the sends notice it; a wait ends at the moment a
+  // silence makes the link stale or lost, so the change is told when it happens, not at the
+  // caller's next look.
+  void SetStateHandler(std::function<void(LinkState)> handler);
+
   // Called with every encoded frame written or read (before COBS decoding, delimiters
   // included), for session logs.
   using FrameTap = std::function<void(FrameDirection, TimePoint, std::span<const std::uint8_t>)>;

@@ -310,6 +310,38 @@ TEST(ConnectionTest, StaleThenLostAfterThePeerFallsSilent) {
   EXPECT_EQ(c.state(), LinkState::kConnected);
 }
 
+// The state handler hears each change once, when it happens: a Receive that waits through
+// a silence ends its waits at the moments the link turns stale and lost, not at its end.
+TEST(ConnectionTest, TheStateHandlerHearsEachChangeAsItHappens) {
+  auto [a, b] = MakeMemoryStreamPair("pipe");
+  FakeClock clock;
+  Connection c(*a, clock);
+  std::vector<std::pair<LinkState, TimePoint>> heard;
+  c.SetStateHandler([&](LinkState s) { heard.push_back({s, clock.Now()}); });
+  ASSERT_EQ(heard.size(), 1u);
+  EXPECT_EQ(heard[0].first, LinkState::kConnecting);
+  const Bytes hb = EncodeFrame({kProtocolMajor, static_cast<std::uint8_t>(MessageType::kHeartbeat), 0, 0, 0},
+                               Encode(Heartbeat{1}));
+  ASSERT_TRUE(b->WriteAll(hb, milliseconds(100)).ok());
+  ASSERT_TRUE(c.Poll().ok());
+  ASSERT_EQ(heard.size(), 2u);
+  EXPECT_EQ(heard[1].first, LinkState::kConnected);
+  ASSERT_TRUE(c.Receive(milliseconds(0))->has_value());  // the heartbeat itself
+  const auto proof = clock.Now();
+  // Silence for 6 s inside one Receive (its heartbeats go out; nothing comes back).
+  Result<std::optional<Message>> r = c.Receive(milliseconds(6000));
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->has_value());
+  ASSERT_EQ(heard.size(), 4u);
+  EXPECT_EQ(heard[2].first, LinkState::kStale);
+  EXPECT_EQ(heard[2].second - proof, milliseconds(2000));
+  EXPECT_EQ(heard[3].first, LinkState::kLost);
+  EXPECT_EQ(heard[3].second - proof, milliseconds(5000));
+  // Polling again with nothing new tells nothing.
+  ASSERT_TRUE(c.Poll().ok());
+  EXPECT_EQ(heard.size(), 4u);
+}
+
 TEST(ConnectionTest, FrameTapSeesBothDirections) {
   auto [a, b] = MakeMemoryStreamPair("pipe");
   SteadyClock clock;

@@ -35,4 +35,11 @@ LinkState LinkMonitor::State(TimePoint now) const {
   return LinkState::kConnected;
 }
 
+TimePoint LinkMonitor::NextChange(TimePoint now) const {
+  if (!received_) return now - start_ >= lost_after_ ? TimePoint::max() : start_ + lost_after_;
+  if (now - last_received_ < stale_after_) return last_received_ + stale_after_;
+  if (now - last_received_ < lost_after_) return last_received_ + lost_after_;
+  return TimePoint::max();
+}
+
 }  // namespace nxtmap::protocol

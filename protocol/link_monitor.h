@@ -20,6 +20,9 @@ class LinkMonitor {
   void OnSent(TimePoint now);
 
   LinkState State(TimePoint now) const;
+  // When State will next change if no frame comes (stale, then lost); TimePoint::max() once
+  // lost.
+  TimePoint NextChange(TimePoint now) const;
   TimePoint NextHeartbeat() const { return last_sent_ + heartbeat_interval_; }
   bool HeartbeatDue(TimePoint now) const { return now >= NextHeartbeat(); }
 

@@ -136,12 +136,15 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
   bool lost_for_good = false;
   app::LiveRobotHooks live_hooks;
   live_hooks.link_changed = [&](const app::LinkChange& c) {
-    reconnect_deadline.reset();
-    if (c.kind == app::LinkChange::Kind::kReconnecting) {
-      reconnect_deadline = std::chrono::steady_clock::now() +
-                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(c.left);
+    // A connection's own state change is reported as it is; the reconnect's state stays.
+    if (c.kind != app::LinkChange::Kind::kState) {
+      reconnect_deadline.reset();
+      if (c.kind == app::LinkChange::Kind::kReconnecting) {
+        reconnect_deadline = std::chrono::steady_clock::now() +
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(c.left);
+      }
+      lost_for_good = c.kind == app::LinkChange::Kind::kLostForGood;
     }
-    lost_for_good = c.kind == app::LinkChange::Kind::kLostForGood;
     if (report_link) report_link();
   };
   live_hooks.info = [&](const std::string& line) { sink.OnLog(line, false); };

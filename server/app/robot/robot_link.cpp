@@ -119,6 +119,9 @@ Status RobotLink::Open(Duration timeout) {
   old_stream.reset();
   if (logging_) connection_->SetFrameTap(log_.Tap());
   connection_->SetStatusHandler([this](const protocol::Message& m) { NoteStatus(m); });
+  connection_->SetStateHandler([this](protocol::LinkState s) {
+    if (options_.on_change) options_.on_change({LinkChange::Kind::kState, {}, s});
+  });
   log_.WriteConnect(stream_->Describe());
   protocol::Hello hello;
   hello.name = kServerName;

@@ -30,12 +30,14 @@ namespace nxtmap::app {
 inline constexpr double kLowBatteryV = 6.5;
 
 // What the link itself says about its connection as it changes, for a front end that must
-// show the truth at every moment: a lost link being reopened (with the time left before it
-// is given up), a new link up again, a link lost for good.
+// show the truth at every moment: the connection's own state (connecting, connected, stale,
+// lost: protocol::Connection::SetStateHandler), a lost link being reopened (with the time
+// left before it is given up), a new link up again, a link lost for good.
 struct LinkChange {
-  enum class Kind { kReconnecting, kReconnected, kLostForGood };
+  enum class Kind { kState, kReconnecting, kReconnected, kLostForGood };
   Kind kind = Kind::kReconnecting;
   Duration left{};  // kReconnecting: the reconnect time still left
+  protocol::LinkState state = protocol::LinkState::kConnecting;  // kState: the new state
 };
 
 struct RobotLinkOptions {

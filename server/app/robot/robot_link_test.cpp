@@ -78,22 +78,36 @@ TEST(RobotLinkTest, TellsItsChangesAsTheyHappen) {
   auto log = SessionLogWriter::Open(::testing::TempDir() + "/robot_link_test3.log", clock);
   ASSERT_TRUE(log.ok());
   DroppingRobots robots(1);
-  std::vector<LinkChange> changes;
+  std::vector<LinkChange> changes;  // the reconnect's
+  std::vector<protocol::LinkState> states;  // each connection's own
   RobotLinkOptions options;
   options.connect_timeout = 2s;
   options.reconnect_for = 5s;
   options.robot.move_timeout = 2s;
-  options.on_change = [&](const LinkChange& c) { changes.push_back(c); };
+  options.on_change = [&](const LinkChange& c) {
+    if (c.kind == LinkChange::Kind::kState) {
+      states.push_back(c.state);
+    } else {
+      changes.push_back(c);
+    }
+  };
   Result<std::unique_ptr<RobotLink>> link =
       RobotLink::Connect(robots.Opener(), options, **log, clock, nullptr, {});
   ASSERT_TRUE(link.ok()) << link.error().ToString();
   EXPECT_TRUE(changes.empty());
+  // The first connection told its own states: connecting, then connected by the handshake.
+  ASSERT_EQ(states, (std::vector<protocol::LinkState>{protocol::LinkState::kConnecting,
+                                                      protocol::LinkState::kConnected}));
   ASSERT_TRUE((*link)->MoveTo({0.3, 0.0, 0.0}).ok());
   ASSERT_EQ(changes.size(), 2u);
   EXPECT_EQ(changes[0].kind, LinkChange::Kind::kReconnecting);
   EXPECT_GT(changes[0].left, 4s);
   EXPECT_LE(changes[0].left, 5s);
   EXPECT_EQ(changes[1].kind, LinkChange::Kind::kReconnected);
+  // The new connection told its own from connecting to connected.
+  ASSERT_GE(states.size(), 4u);
+  EXPECT_EQ(states[states.size() - 2], protocol::LinkState::kConnecting);
+  EXPECT_EQ(states.back(), protocol::LinkState::kConnected);
 }
 
 TEST(RobotLinkTest, NoReconnectTimeMeansTheLinkIsLostForGood) {
