@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
 
   CLI::App app{
       "nxtmap-server: maps a room with a LEGO NXT robot's sonar (a particle set of occupancy "
-      "grids, breadth-first exploration). With --headless it runs one mapping session to the "
+      "grids, frontier exploration; the seed's cone model and breadth-first nodes with "
+      "'preset: seed' in --config). With --headless it runs one mapping session to the "
       "end and writes map.pgm/map.yaml (ROS map_server format), map.png, trajectory.csv, "
       "session.log and metrics.json to --out.\n\n" +
       nxtmap::exit_code::ExitCodesHelp(
