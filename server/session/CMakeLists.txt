@@ -2,6 +2,7 @@
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
+  corridor_view.cpp
   exploration_memory.cpp
   exploration_plan.cpp
   informative_sweep.cpp

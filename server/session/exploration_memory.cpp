@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "server/explore/nearest_route.h"
+#include "server/session/corridor_view.h"
 #include "server/session/informative_sweep.h"
 
 namespace nxtmap {
@@ -43,13 +44,15 @@ void ExplorationMemory::NoteBlocked(NodeId a, NodeId b, int link_tries) {
 
 namespace {
 
-// How many unexplored nodes the map does not show occupied a route could reach from `from`.
+// How many unexplored nodes the map shows free a route over free or explored nodes could
+// reach from plan.current. Unknown ground does not count: beyond an outer wall everything
+// is unknown, and that is not a room worth a second try.
 int OpenUnexplored(const SearchNodes& nodes, const PlanInputs& plan,
                    const std::vector<NodeGround>& ground) {
   std::vector<bool> passable(static_cast<std::size_t>(nodes.size()));
   for (NodeId id = 0; id < nodes.size(); ++id) {
     const std::size_t i = static_cast<std::size_t>(id);
-    passable[i] = nodes.IsExplored(id) || ground[i] != NodeGround::kOccupied;
+    passable[i] = nodes.IsExplored(id) || ground[i] == NodeGround::kFree;
   }
   const std::vector<bool> reached = ReachableNodes(nodes, plan.current, passable);
   int count = 0;
@@ -66,12 +69,18 @@ std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInput
   std::vector<NodeId> route = NextRoute(plan);
   if (!route.empty() || set_aside_.empty()) return route;
   // docs/algorithms.md "Reaching every node": nothing is left to reach without the links set
-  // aside, so they are tried again when they lead on to a part of the area (a room behind a
-  // doorway), not to a node or two in a corner; and only those the new route drives, so
-  // that a retry costs one trip, not a tour of every link blocked.
+  // aside, so they are tried again when they lead on to a part of the area the map shows
+  // free (a room behind a doorway), not to a node or two in a corner; and only those the
+  // new route drives, so that a retry costs one trip, not a tour of every link blocked.
   const std::vector<NodeGround> ground = GroundAtNodes(nodes, plan.map, plan.explore.clearance_m);
   const int before = OpenUnexplored(nodes, plan, ground);
-  for (const auto& [a, b] : set_aside_) nodes.RestoreConnection(a, b);
+  // A link the map now shows a wall across (a node beyond an outer wall the sonar's missed
+  // echoes made look free) is not tried again; a doorway grazed at a jamb is.
+  for (const auto& [a, b] : set_aside_) {
+    const CorridorView across = ViewCorridor(plan.map, nodes.node(a).position,
+                                             nodes.node(b).position, plan.explore.clearance_m);
+    if (across.occupied == 0) nodes.RestoreConnection(a, b);
+  }
   const bool worth_it = OpenUnexplored(nodes, plan, ground) - before >= plan.explore.retry_min_nodes;
   if (worth_it) route = NextRoute(plan);
   std::vector<std::pair<NodeId, NodeId>> driven;

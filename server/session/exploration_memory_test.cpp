@@ -12,13 +12,21 @@ using testing::NodeGrid;
 
 OccupancyGrid Map() { return OccupancyGrid(GridGeometry::Centred({0.0, 0.0}, GridOptions{0.02, 1.6, 1.6})); }
 
+// A map that shows everything free: the nodes a retry would open count (only free ground
+// makes a room worth a second try).
+OccupancyGrid FreeMap() {
+  OccupancyGrid map(GridGeometry::Centred({0.0, 0.0}, GridOptions{0.02, 2.4, 2.4}));
+  testing::PaintDisc(map, {0.0, 0.0}, 2.0, -3.0);
+  return map;
+}
+
 TEST(ExplorationMemoryTest, ABlockedLinkIsTriedAgainOnlyWhenNothingElseIsLeft) {
   for (const int tries : {1, 2}) {
     ExploreOptions explore = SeedExploration(NodeGrid(3, 1));  // west, centre, east
     explore.route_order = RouteOrder::kNearest;
     explore.retry_min_nodes = 1;  // the one node behind the link is worth a retry
     SearchNodes nodes{explore};
-    const OccupancyGrid map = Map();
+    const OccupancyGrid map = FreeMap();
     const NodeId c = nodes.CentreNode();
     const NodeId east = *nodes.Find(1, 0);
     const NodeId west = *nodes.Find(-1, 0);
@@ -55,7 +63,7 @@ TEST(ExplorationMemoryTest, ARetryDrivesOnlyTheLinksToARoomNotEveryLinkOrACorner
   explore.link_tries = 2;
   explore.retry_min_nodes = 3;
   SearchNodes nodes{explore};
-  const OccupancyGrid map = Map();
+  OccupancyGrid map = FreeMap();
   const NodeId c = nodes.CentreNode();
   const NodeId e1 = *nodes.Find(1, 0);
   const NodeId w1 = *nodes.Find(-1, 0);
@@ -79,8 +87,20 @@ TEST(ExplorationMemoryTest, ARetryDrivesOnlyTheLinksToARoomNotEveryLinkOrACorner
   for (int col = 1; col <= 3; ++col) nodes.MarkExplored(*nodes.Find(col, 0));
   EXPECT_TRUE(memory.Route(nodes, plan).empty());
   EXPECT_FALSE(nodes.Connected(w1, w2));
-  // With retry_min_nodes 2 it is tried.
+  // With retry_min_nodes 2 it would be tried, but not while the map shows a wall across it.
   explore.retry_min_nodes = 2;
+  const Vec2 between = (nodes.node(w1).position + nodes.node(w2).position) * 0.5;
+  testing::PaintDisc(map, between, 0.03, 3.0);
+  EXPECT_TRUE(memory.Route(nodes, plan).empty());
+  EXPECT_FALSE(nodes.Connected(w1, w2));
+  // Nor when what lies behind is unknown rather than free (beyond an outer wall).
+  testing::PaintDisc(map, between, 0.03, -3.0);
+  testing::PaintDisc(map, nodes.node(*nodes.Find(-3, 0)).position, 0.1, 0.0);
+  testing::PaintDisc(map, nodes.node(w2).position, 0.1, 0.0);
+  EXPECT_TRUE(memory.Route(nodes, plan).empty());
+  // Free again: tried.
+  testing::PaintDisc(map, nodes.node(w2).position, 0.1, -3.0);
+  testing::PaintDisc(map, nodes.node(*nodes.Find(-3, 0)).position, 0.1, -3.0);
   EXPECT_EQ(memory.Route(nodes, plan), (std::vector<NodeId>{w1, w2}));
   EXPECT_TRUE(nodes.Connected(w1, w2));
 }
