@@ -8,7 +8,7 @@
 #include <string>
 
 #include "server/app/robot/replay_robot.h"
-#include "server/app/robot/testing/recorded_link.h"
+#include "server/app/robot/testing/earlier_session.h"
 
 namespace nxtmap::app {
 namespace {
@@ -28,29 +28,10 @@ void ExpectAnswered(const Pose2& p) {
 
 std::string TempLog(const std::string& name) { return ::testing::TempDir() + "/" + name + ".log"; }
 
-// The earlier session: SET_POSE, a sweep, a move, then a GET_POSE that got no reply (the
-// link was lost) and, with `stopped`, the run's STOP after it.
+// The earlier session (testing::EarlierSession): its GET_POSE got no reply (the link was
+// lost) and, with `stopped`, the run's STOP came after it.
 SessionLog RecordEarlier(const std::string& path, bool stopped) {
-  SteadyClock clock;
-  {
-    auto log = SessionLogWriter::Open(path, clock);
-    EXPECT_TRUE(log.ok());
-    (*log)->WriteHeader({"test", "memory", "now"});
-    (*log)->WriteConfig(1, "");
-    ProtocolRobotOptions options;
-    options.reply_timeout = 100ms;
-    testing::RecordedLink link(**log, testing::AnswerAllButGetPose, options);
-    EXPECT_TRUE(link.robot().SetPose(kStart).ok());
-    EXPECT_TRUE(link.robot().Sweep({6, 0.26}).ok());
-    EXPECT_TRUE(link.robot().MoveTo(kTarget).ok());
-    EXPECT_FALSE(link.robot().GetPose().ok());
-    if (stopped) {
-      EXPECT_TRUE(link.robot().Stop().ok());
-    }
-  }
-  Result<SessionLog> log = ReadSessionLog(path);
-  EXPECT_TRUE(log.ok());
-  return log.ok() ? *log : SessionLog{};
+  return testing::RecordEarlierSession(path, {kStart, kTarget, true, stopped});
 }
 
 // The continued session's log: the earlier records, the continue record, a new link on
@@ -88,9 +69,7 @@ TEST(ReplayRobotContinueTest, TheEarlierRecordsAnswerThenTheContinuedLinkPastIts
     EXPECT_TRUE(live.MoveTo({0.2, 0.8, 0.0}).ok());
   });
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
-  EXPECT_TRUE(replay->SetPose(kStart).ok());
-  EXPECT_TRUE(replay->Sweep({6, 0.26}).ok());
-  EXPECT_TRUE(replay->MoveTo(kTarget).ok());
+  testing::AskAnsweredRequests(*replay, {kStart, kTarget});
   Result<Pose2> pose = replay->GetPose();
   ASSERT_TRUE(pose.ok()) << pose.error().ToString();
   ExpectAnswered(*pose);
@@ -109,9 +88,7 @@ TEST(ReplayRobotContinueTest, TheEarlierSessionsStopIsNoEndOfTheContinuedOne) {
     EXPECT_TRUE(live.GetPose().ok());
   });
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
-  EXPECT_TRUE(replay->SetPose(kStart).ok());
-  EXPECT_TRUE(replay->Sweep({6, 0.26}).ok());
-  EXPECT_TRUE(replay->MoveTo(kTarget).ok());
+  testing::AskAnsweredRequests(*replay, {kStart, kTarget});
   Result<Pose2> pose = replay->GetPose();
   ASSERT_TRUE(pose.ok()) << pose.error().ToString();
   ExpectAnswered(*pose);
@@ -123,9 +100,7 @@ TEST(ReplayRobotContinueTest, AContinuedSessionStoppedBeforeItWentLiveEndsStoppe
   Result<ReplayRobot> replay =
       Continued("continue_stop_at_switch", false, [](ProtocolRobot& live) { EXPECT_TRUE(live.Stop().ok()); });
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
-  EXPECT_TRUE(replay->SetPose(kStart).ok());
-  EXPECT_TRUE(replay->Sweep({6, 0.26}).ok());
-  EXPECT_TRUE(replay->MoveTo(kTarget).ok());
+  testing::AskAnsweredRequests(*replay, {kStart, kTarget});
   Result<Pose2> pose = replay->GetPose();
   ASSERT_FALSE(pose.ok());
   EXPECT_EQ(pose.error().code, ErrorCode::kCancelled) << pose.error().ToString();

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "server/app/robot/log_end_pose.h"
-#include "server/app/robot/testing/recorded_link.h"
+#include "server/app/robot/testing/earlier_session.h"
 
 namespace nxtmap::app {
 namespace {
@@ -43,30 +43,13 @@ class NotingRobot final : public Robot {
 constexpr Pose2 kStart{0.8, 0.8, 0.0};
 constexpr Pose2 kTarget{0.5, 0.8, 0.0};
 
-// A live session's log: SET_POSE, a sweep, a move; then, with `lost_at_get_pose`, a GET_POSE
-// that never got its reply (the link was lost). The log ends there.
+// A live session's log (testing::EarlierSession); with `lost_at_get_pose` its last GET_POSE
+// never got its reply. The log ends there.
 SessionLog RecordEarlier(const std::string& name, bool lost_at_get_pose) {
   const std::string path = ::testing::TempDir() + "/" + name + ".log";
-  SteadyClock clock;
-  {
-    auto log = SessionLogWriter::Open(path, clock);
-    EXPECT_TRUE(log.ok());
-    (*log)->WriteHeader({"test", "memory", "now"});
-    (*log)->WriteConfig(1, "");
-    ProtocolRobotOptions options;
-    options.reply_timeout = 100ms;
-    testing::RecordedLink link(**log, testing::AnswerAllButGetPose, options);
-    EXPECT_TRUE(link.robot().SetPose(kStart).ok());
-    EXPECT_TRUE(link.robot().Sweep({6, 0.26}).ok());
-    EXPECT_TRUE(link.robot().MoveTo(kTarget).ok());
-    if (lost_at_get_pose) {
-      EXPECT_FALSE(link.robot().GetPose().ok());
-    }
-  }
-  Result<SessionLog> log = ReadSessionLog(path);
-  EXPECT_TRUE(log.ok());
+  SessionLog log = testing::RecordEarlierSession(path, {kStart, kTarget, lost_at_get_pose, false});
   std::filesystem::remove(path);
-  return log.ok() ? *log : SessionLog{};
+  return log;
 }
 
 TEST(ReplayThenLiveRobotTest, TheLogAnswersUntilItEndsThenTheLiveRobotIsAlignedAndAsked) {
@@ -113,9 +96,7 @@ TEST(ReplayThenLiveRobotTest, ACommandTheLogNeverAnsweredGoesToTheLiveRobot) {
   ASSERT_TRUE(replay.ok());
   NotingRobot live;
   ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
-  ASSERT_TRUE(robot.SetPose(kStart).ok());
-  ASSERT_TRUE(robot.Sweep({6, 0.26}).ok());
-  ASSERT_TRUE(robot.MoveTo(kTarget).ok());
+  testing::AskAnsweredRequests(robot, {kStart, kTarget});
   ASSERT_TRUE(robot.GetPose().ok());  // the logged GET_POSE has no reply
   EXPECT_TRUE(replay->AtEnd());
   EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose"}));
@@ -129,9 +110,7 @@ TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSent) {
   std::atomic<bool> stop{true};
   int switches = 0;
   ReplayThenLiveRobot robot(*replay, live, kTarget, &stop, {{}, [&] { ++switches; }});
-  EXPECT_TRUE(robot.SetPose(kStart).ok());  // replayed, stop or not
-  EXPECT_TRUE(robot.Sweep({6, 0.26}).ok());
-  EXPECT_TRUE(robot.MoveTo(kTarget).ok());
+  testing::AskAnsweredRequests(robot, {kStart, kTarget});  // replayed, stop or not
   Result<Pose2> pose = robot.GetPose();
   ASSERT_FALSE(pose.ok());
   EXPECT_EQ(pose.error().code, ErrorCode::kCancelled);
