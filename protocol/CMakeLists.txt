@@ -28,7 +28,7 @@ if(BUILD_TESTING)
             frame_parser_test.cpp hello_proof_test.cpp schema_test.cpp
             sequence_tracker_test.cpp duplicate_filter_test.cpp reliable_sender_test.cpp
             link_monitor_test.cpp connection_test.cpp request_test.cpp handshake_test.cpp
-            spec_vectors_test.cpp
+            spec_vectors_test.cpp tacho_report_test.cpp
     LIBS nxtmap_protocol
     LABELS asan)
   nxtmap_add_test(NAME protocol_stress_test

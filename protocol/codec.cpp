@@ -321,6 +321,9 @@ std::vector<std::uint8_t> Encode(const Message& message, std::uint8_t minor) {
           w.Reading(m.reading, more_echoes);
         } else if constexpr (std::is_same_v<T, BatteryReport>) {
           w.U16(Saturate<std::uint16_t>(m.millivolts));
+        } else if constexpr (std::is_same_v<T, TachoReport>) {
+          w.I32(m.left_deg);
+          w.I32(m.right_deg);
         } else if constexpr (std::is_same_v<T, GetPose> || std::is_same_v<T, ReadingRequest> ||
                              std::is_same_v<T, Stop>) {
           w.U16(m.command);
@@ -496,6 +499,13 @@ Result<Message> Decode(MessageType type, std::span<const std::uint8_t> payload) 
     case MessageType::kBatteryReport:
       message = BatteryReport{r.U16()};
       break;
+    case MessageType::kTachoReport: {
+      TachoReport m;
+      m.left_deg = r.I32();
+      m.right_deg = r.I32();
+      message = m;
+      break;
+    }
     default:
       return MakeError(ErrorCode::kProtocol, "unknown message type " +
                                                  std::to_string(static_cast<int>(type)));

@@ -20,6 +20,9 @@ inline constexpr std::size_t kMoreEchoesPerRecord = 4;
 inline constexpr std::size_t kReadingRecordSize = kReadingRecordSizeV20 + kMoreEchoesPerRecord;
 // The first minor whose records carry more echoes.
 inline constexpr std::uint8_t kMoreEchoesMinor = 1;
+// The first minor that knows TACHO_REPORT: a sender sends none to an older peer (its
+// receiver would count and drop an unknown type; README "What 2.2 adds").
+inline constexpr std::uint8_t kTachoReportMinor = 2;
 // Readings per SweepReadings frame: 6 + 2 x 21 = 48 payload bytes, the limit: the record
 // cannot grow again while a frame carries two.
 inline constexpr std::size_t kMaxReadingsPerFrame = 2;

@@ -227,9 +227,9 @@ TEST(MessagesTest, TypesNamesAndReliability) {
     const MessageType t = TypeOf(m);
     EXPECT_EQ(ToMessageType(static_cast<std::uint8_t>(t)), t);
     EXPECT_STRNE(ToString(t), "UNKNOWN");
-    const bool best_effort = t == MessageType::kHeartbeat || t == MessageType::kAck ||
-                             t == MessageType::kBatteryReport;
-    EXPECT_EQ(IsStatusReport(t), t == MessageType::kBatteryReport) << ToString(t);
+    const bool status = t == MessageType::kBatteryReport || t == MessageType::kTachoReport;
+    const bool best_effort = t == MessageType::kHeartbeat || t == MessageType::kAck || status;
+    EXPECT_EQ(IsStatusReport(t), status) << ToString(t);
     EXPECT_EQ(IsReliable(t), !best_effort) << ToString(t);
   }
   EXPECT_FALSE(ToMessageType(0x00));

@@ -73,12 +73,12 @@ TEST_P(VersionRefusalTest, IsRefusedOnBothSidesInThePeersFraming) {
   EXPECT_EQ(versions_seen, std::set<int>{major});
   EXPECT_EQ(refusal->kind, ErrorKind::kVersionMismatch);
   const std::string theirs = std::to_string(major) + ".3";
-  EXPECT_NE(refusal->text.find("2.1"), std::string::npos) << refusal->text;
+  EXPECT_NE(refusal->text.find("2.2"), std::string::npos) << refusal->text;
   EXPECT_NE(refusal->text.find(theirs), std::string::npos) << refusal->text;
   ASSERT_FALSE(robot_result.ok());
   EXPECT_EQ(robot_result.error().code, ErrorCode::kProtocol);
   EXPECT_NE(robot_result.error().message.find(theirs), std::string::npos);
-  EXPECT_NE(robot_result.error().message.find("2.1"), std::string::npos);
+  EXPECT_NE(robot_result.error().message.find("2.2"), std::string::npos);
   EXPECT_EQ(robot_result.error().message.find("not acknowledged"), std::string::npos)
       << robot_result.error().message;
 }
@@ -101,12 +101,12 @@ TEST(ConnectionTest, ServerNamesBothVersionsWhenRefused) {
   robot_thread.join();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kProtocol);
-  EXPECT_NE(r.error().message.find("2.1"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("2.2"), std::string::npos) << r.error().message;
   EXPECT_NE(r.error().message.find("3.1"), std::string::npos) << r.error().message;
 }
 
 // README "Growth": each side encodes for the lower of the two minors once the handshake is
-// done: a 2.0 server gets 2.0's 17-byte reading records from a 2.1 robot.
+// done: a 2.0 server gets 2.0's 17-byte reading records from a 2.2 robot.
 TEST(ConnectionTest, EachSideEncodesForTheLowerMinor) {
   auto [a, b] = MakeMemoryStreamPair("pipe");
   SteadyClock clock;
@@ -122,7 +122,7 @@ TEST(ConnectionTest, EachSideEncodesForTheLowerMinor) {
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   ASSERT_TRUE(robot_result.ok());
   EXPECT_EQ(robot.encode_minor(), 0);
-  EXPECT_EQ(server.encode_minor(), kProtocolMinor);  // the robot's 2.1, capped at its own
+  EXPECT_EQ(server.encode_minor(), kProtocolMinor);  // the robot's 2.2, capped at its own
   SonarReading reading;
   reading.range_m = 0.5;
   reading.more_echoes_m = {0.9};

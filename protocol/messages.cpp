@@ -22,6 +22,7 @@ const char* ToString(MessageType type) {
     case MessageType::kReading: return "READING";
     case MessageType::kStop: return "STOP";
     case MessageType::kBatteryReport: return "BATTERY_REPORT";
+    case MessageType::kTachoReport: return "TACHO_REPORT";
   }
   return "UNKNOWN";
 }
@@ -57,6 +58,7 @@ std::optional<MessageType> ToMessageType(std::uint8_t id) {
     case MessageType::kReading:
     case MessageType::kStop:
     case MessageType::kBatteryReport:
+    case MessageType::kTachoReport:
       return static_cast<MessageType>(id);
   }
   return std::nullopt;
@@ -81,6 +83,7 @@ MessageType TypeOf(const Message& message) {
         else if constexpr (std::is_same_v<T, ReadingRequest>) return MessageType::kReadingRequest;
         else if constexpr (std::is_same_v<T, Reading>) return MessageType::kReading;
         else if constexpr (std::is_same_v<T, BatteryReport>) return MessageType::kBatteryReport;
+        else if constexpr (std::is_same_v<T, TachoReport>) return MessageType::kTachoReport;
         else {
           static_assert(std::is_same_v<T, Stop>, "every Message alternative has a type");
           return MessageType::kStop;
@@ -90,11 +93,12 @@ MessageType TypeOf(const Message& message) {
 }
 
 bool IsReliable(MessageType type) {
-  return type != MessageType::kHeartbeat && type != MessageType::kAck &&
-         type != MessageType::kBatteryReport;
+  return type != MessageType::kHeartbeat && type != MessageType::kAck && !IsStatusReport(type);
 }
 
-bool IsStatusReport(MessageType type) { return type == MessageType::kBatteryReport; }
+bool IsStatusReport(MessageType type) {
+  return type == MessageType::kBatteryReport || type == MessageType::kTachoReport;
+}
 
 const char* ToString(MoveOutcome outcome) {
   switch (outcome) {

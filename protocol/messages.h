@@ -24,8 +24,9 @@
 namespace nxtmap::protocol {
 
 inline constexpr std::uint8_t kProtocolMajor = 2;
-// 2.1: a reading record carries the ping's next echoes (README "What 2.1 adds").
-inline constexpr std::uint8_t kProtocolMinor = 1;
+// 2.1: a reading record carries the ping's next echoes (README "What 2.1 adds"); 2.2: the
+// robot reports its wheels' rotation counts (TACHO_REPORT, README "What 2.2 adds").
+inline constexpr std::uint8_t kProtocolMinor = 2;
 inline constexpr std::size_t kMaxNameLength = 16;        // bytes of a robot/server name
 inline constexpr std::size_t kMaxErrorTextLength = 40;   // bytes of an Error's text
 
@@ -46,6 +47,7 @@ enum class MessageType : std::uint8_t {
   kReading = 0x18,
   kStop = 0x19,
   kBatteryReport = 0x1A,
+  kTachoReport = 0x1B,  // 2.2
 };
 
 // The names used in the spec and in errors: "HELLO", "MOVE_TO", ...
@@ -212,9 +214,21 @@ struct BatteryReport {
   friend bool operator==(const BatteryReport&, const BatteryReport&) = default;
 };
 
+// Robot -> server, unsolicited and best-effort (2.2): the wheel motors' rotation counts in
+// whole degrees (the NXT's RotationCount, which no motor command resets), sent after the
+// handshake and after every move and sweep. Counts, not angles: the wire's integers as
+// they are, positive for the wheel turning the robot forwards. Like BatteryReport, set
+// aside by the status handler; sent only to a peer of minor kTachoReportMinor or later
+// (codec.h), since an older one does not know the type.
+struct TachoReport {
+  std::int32_t left_deg = 0;
+  std::int32_t right_deg = 0;
+  friend bool operator==(const TachoReport&, const TachoReport&) = default;
+};
+
 using Message = std::variant<Hello, HelloAck, Heartbeat, Ack, ErrorMessage, MoveTo, MoveResult,
                              GetPose, PoseReport, SetPose, SweepRequest, SweepReadings,
-                             ReadingRequest, Reading, Stop, BatteryReport>;
+                             ReadingRequest, Reading, Stop, BatteryReport, TachoReport>;
 
 MessageType TypeOf(const Message& message);
 
@@ -222,7 +236,8 @@ MessageType TypeOf(const Message& message);
 // bare acks are not.
 bool IsReliable(MessageType type);
 
-// A status report: news from the robot that answers no command (BATTERY_REPORT).
+// A status report: news from the robot that answers no command (BATTERY_REPORT,
+// TACHO_REPORT).
 bool IsStatusReport(MessageType type);
 
 // A command: what the server asks of the robot (MOVE_TO, GET_POSE, SET_POSE, SWEEP_REQUEST,

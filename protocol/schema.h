@@ -1,5 +1,5 @@
 #pragma once
-// The schema hash of the 2.1 message set (protocol/README.md, "Schema hash"): the CRC-32C
+// The schema hash of the 2.2 message set (protocol/README.md, "Schema hash"): the CRC-32C
 // (crc32c.h) of the bytes of the README's fenced `schema` block, every line of it with its
 // terminating LF and nothing of the fence lines. HELLO and HELLO_ACK carry it; a peer of the
 // same major.minor whose hash differs has another message set and is warned about.
@@ -10,6 +10,6 @@
 
 namespace nxtmap::protocol {
 
-inline constexpr std::uint32_t kSchemaHash = 0xE67717CEu;
+inline constexpr std::uint32_t kSchemaHash = 0x00CBEA33u;
 
 }  // namespace nxtmap::protocol

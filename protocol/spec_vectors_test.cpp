@@ -143,10 +143,10 @@ TEST(SpecVectorsTest, ReadmeStatesThePinnedConstants) {
   EXPECT_NE(readme.find("**21 bytes** (2.0's were 17"), std::string::npos);
   EXPECT_EQ(kReadingRecordSize, 21u);
   EXPECT_EQ(kReadingRecordSizeV20, 17u);
-  EXPECT_NE(readme.find("# The nxtmap link protocol, version 2.1"), std::string::npos);
-  EXPECT_NE(readme.find("schema nxtmap 2.1\n"), std::string::npos);
+  EXPECT_NE(readme.find("# The nxtmap link protocol, version 2.2"), std::string::npos);
+  EXPECT_NE(readme.find("schema nxtmap 2.2\n"), std::string::npos);
   EXPECT_EQ(kProtocolMajor, 2);
-  EXPECT_EQ(kProtocolMinor, 1);
+  EXPECT_EQ(kProtocolMinor, 2);
 }
 
 }  // namespace

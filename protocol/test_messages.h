@@ -84,11 +84,12 @@ inline std::vector<Message> SampleMessages() {
       Reading{WireReading(0, 254, WirePose(10, 20, 30), 70000), 12},
       Stop{14},
       BatteryReport{7940},
+      TachoReport{1234, -56789},
   };
 }
 
 // The version refusal of the README (section "Version refusal"): a 1.1 server's HELLO, the
-// 2.1 robot's ACK of it and its ERROR, all in version-1 framing with version-1 payloads
+// 2.2 robot's ACK of it and its ERROR, all in version-1 framing with version-1 payloads
 // (codec.h EncodeV1). As Decode gives them back.
 inline Hello SampleV1Hello() {
   Hello hello{1, 1, "nxtmap"};
@@ -96,7 +97,7 @@ inline Hello SampleV1Hello() {
   return hello;
 }
 inline ErrorMessage SampleV1Refusal() {
-  return {ErrorKind::kVersionMismatch, "robot speaks 2.1, server sent 1.1", 0};
+  return {ErrorKind::kVersionMismatch, "robot speaks 2.2, server sent 1.1", 0};
 }
 
 }  // namespace nxtmap::protocol::testing

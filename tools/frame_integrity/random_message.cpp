@@ -51,7 +51,7 @@ T Numbered(T m, Rng& rng) {
 }  // namespace
 
 Message RandomMessage(Rng& rng) {
-  switch (rng.UniformIndex(16)) {
+  switch (rng.UniformIndex(std::variant_size_v<Message>)) {
     case 0: {
       Hello m{static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()),
               Text(rng, kMaxNameLength)};
@@ -110,7 +110,9 @@ Message RandomMessage(Rng& rng) {
     case 12: return Numbered(ReadingRequest{}, rng);
     case 13: return Numbered(Reading{RandomReading(rng)}, rng);
     case 14: return Numbered(Stop{}, rng);
-    default: return BatteryReport{static_cast<int>(rng.UniformIndex(65536))};
+    case 15: return BatteryReport{static_cast<int>(rng.UniformIndex(65536))};
+    default:
+      return TachoReport{static_cast<std::int32_t>(rng()), static_cast<std::int32_t>(rng())};
   }
 }
 
