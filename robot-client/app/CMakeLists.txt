@@ -9,6 +9,7 @@ add_library(nxtmap_robot
   serving_stream.cpp
   sonar_reader.cpp
   sweep_executor.cpp
+  tacho_reporter.cpp
 )
 target_link_libraries(nxtmap_robot
   PUBLIC nxtmap_protocol nxtmap_transport nxtmap_robot_hardware nxtmap_common)
@@ -27,7 +28,8 @@ install(TARGETS nxtmap-robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)
   nxtmap_add_test(NAME robot_app_test
-    SOURCES command_loop_test.cpp move_executor_test.cpp sweep_executor_test.cpp
+    SOURCES command_loop_test.cpp command_loop_tacho_test.cpp move_executor_test.cpp
+            sweep_executor_test.cpp
             serving_stream_test.cpp serving_clock_test.cpp
     LIBS nxtmap_robot)
   nxtmap_add_test(NAME move_latency_test

@@ -51,6 +51,7 @@ CommandLoop::CommandLoop(protocol::Connection* connection, RobotHardware hardwar
       reader_(hardware.sensor, hardware.drive, options_.sonar, &hardware.clock),
       move_(hardware.drive, hardware.sensor, options_.move),
       sweep_(hardware.drive, reader_),
+      tacho_(hardware.drive),
       opened_at_(link_clock.Now()),
       last_heard_(link_clock.Now()),
       last_keep_alive_(link_clock.Now()),
@@ -208,6 +209,8 @@ Status CommandLoop::Step() {
   if (status) status = AdvanceMotion();
   if (status) status = CheckWatchdog();
   if (status) status = Flush();
+  // After the replies: the wheels' counts once a motion has ended (not into a silence).
+  if (status && !watchdog_tripped_) status = tacho_.MaybeSend(*connection_);
   if (status) {
     const Duration silent = clock_.Now() - last_heard_;
     if (options_.give_up_after.count() > 0 && silent >= options_.give_up_after) {
@@ -249,6 +252,7 @@ Status CommandLoop::TryHandshake() {
     last_heard_ = clock_.Now();
     watchdog_tripped_ = false;
     next_battery_report_ = clock_.Now();
+    tacho_.Due();
     // README "Sessions and reconnects": what was not acknowledged goes again, first.
     return Flush();
   }
@@ -478,6 +482,7 @@ Status CommandLoop::EndMotion(Ending ending) {
   result.outcome = ending == Ending::kStop ? protocol::MoveOutcome::kStopped
                                            : protocol::MoveOutcome::kWatchdog;
   result.command = id;
+  tacho_.Due();
   return Reply(result);
 }
 
@@ -485,6 +490,7 @@ Status CommandLoop::ReplyMove() {
   NXTMAP_CHECK(move_.result().has_value(), "ReplyMove without a finished move");
   protocol::MoveResult result = *move_.result();
   result.command = motion_command_;
+  tacho_.Due();
   return Reply(result);
 }
 
@@ -508,6 +514,7 @@ Status CommandLoop::ReplySweep() {
   for (const protocol::SweepReadings& frame : protocol::SplitSweep(sweep_.readings())) {
     Queue(protocol::WithCommand(frame, motion_command_));
   }
+  tacho_.Due();
   return Flush();
 }
 

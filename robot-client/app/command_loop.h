@@ -28,6 +28,7 @@
 #include "robot-client/app/move_executor.h"
 #include "robot-client/app/sonar_reader.h"
 #include "robot-client/app/sweep_executor.h"
+#include "robot-client/app/tacho_reporter.h"
 #include "robot-client/hardware/drive.h"
 #include "robot-client/hardware/range_sensor.h"
 
@@ -154,6 +155,8 @@ class CommandLoop {
   int repeats() const { return repeats_; }
   // Replies waiting for the server's acknowledgement.
   std::size_t unacknowledged() const { return outbox_.size(); }
+  // The TACHO_REPORTs: how many were sent, and why the drive gave no counts (for the log).
+  const TachoReporter& tacho() const { return tacho_; }
 
  private:
   // What the robot remembers of a command of this session (README "Sessions").
@@ -213,6 +216,7 @@ class CommandLoop {
   SonarReader reader_;
   MoveExecutor move_;
   SweepExecutor sweep_;
+  TachoReporter tacho_;
   // This connection.
   bool handshaken_ = false;
   std::optional<protocol::Hello> pending_hello_;

@@ -1,10 +1,12 @@
 #pragma once
 // Test doubles of the robot's hardware for the command loop's tests: a drive that moves
-// exactly as commanded, a fixed step per Update(), and a sonar that measures the distance
+// exactly as commanded, a fixed step per Update(), its wheels (56 mm, 0.12 m apart, the
+// default capabilities) counting what it moved, and a sonar that measures the distance
 // to the walls of an empty rectangular room along the heading. Header-only, test use only.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 
@@ -41,7 +43,11 @@ class FakeDrive final : public Drive {
     const double d = std::clamp(remaining_, -step, step);
     if (rotating_) {
       pose_ = MakePose(pose_.x, pose_.y, pose_.theta + d);
+      left_deg_ -= RadToDeg(d * kTrackWidthM / kWheelDiameterM);
+      right_deg_ += RadToDeg(d * kTrackWidthM / kWheelDiameterM);
     } else {
+      left_deg_ += RadToDeg(2.0 * d / kWheelDiameterM);
+      right_deg_ += RadToDeg(2.0 * d / kWheelDiameterM);
       pose_ = MakePose(pose_.x + d * std::cos(pose_.theta), pose_.y + d * std::sin(pose_.theta),
                        pose_.theta);
     }
@@ -59,6 +65,15 @@ class FakeDrive final : public Drive {
     pose_ = pose;
     return Status::Ok();
   }
+  Result<WheelCounts> WheelRotationCounts() override {
+    ++count_reads_;
+    if (!counts_supported_) return Drive::WheelRotationCounts();
+    return WheelCounts{static_cast<std::int32_t>(std::lround(left_deg_)),
+                       static_cast<std::int32_t>(std::lround(right_deg_))};
+  }
+  // A drive without wheel counts (kUnsupported, as Drive's default).
+  void set_counts_supported(bool supported) { counts_supported_ = supported; }
+  int count_reads() const { return count_reads_; }
 
   bool moving() const { return moving_; }
   const Pose2& pose() const { return pose_; }
@@ -74,6 +89,10 @@ class FakeDrive final : public Drive {
   bool rotating_ = false;
   bool moving_ = false;
   int stops_ = 0, travels_ = 0, rotations_ = 0, updates_ = 0;
+  static constexpr double kWheelDiameterM = 0.056, kTrackWidthM = 0.12;
+  double left_deg_ = 0.0, right_deg_ = 0.0;
+  bool counts_supported_ = true;
+  int count_reads_ = 0;
 };
 
 // The distance from the drive's pose along its heading to the walls of the room

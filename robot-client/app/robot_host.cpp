@@ -34,6 +34,13 @@ void LogWatchdog(const CommandLoop& loop, int& seen, const HostLog& log) {
       " after its last frame");
 }
 
+// Once: the drive gives no wheel counts, so no TACHO_REPORT is sent.
+void LogTacho(const CommandLoop& loop, bool& logged, const HostLog& log) {
+  if (!log || logged || !loop.tacho().unavailable()) return;
+  logged = true;
+  log("no TACHO_REPORT: " + loop.tacho().unavailable()->message);
+}
+
 }  // namespace
 
 Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_clock,
@@ -41,6 +48,7 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
                         const HostLog& log) {
   CommandLoop loop(nullptr, hardware, link_clock, options.robot);
   int watchdog_stops = 0;
+  bool tacho_logged = false;
   std::unique_ptr<ByteStream> taken_over;
   std::optional<protocol::Hello> takeover_hello;
   std::optional<protocol::LinkStats> last_stats;  // the last connection's, for its RTT
@@ -122,6 +130,7 @@ Status ServeConnections(LinkSource& source, RobotHardware hardware, Clock& link_
     while (!stop.load() && !taken_over) {
       over = loop.Step();
       LogWatchdog(loop, watchdog_stops, log);
+      LogTacho(loop, tacho_logged, log);
       if (!over) break;
       watch_listener();
     }

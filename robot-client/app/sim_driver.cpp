@@ -43,6 +43,9 @@ void SimDriver::Describe(protocol::Capabilities& capabilities) const {
                                               sonar_options_.max_range_m);
   capabilities.sonar_half_angle_rad = sonar_options_.half_angle_rad;
   capabilities.sonar_error_m = sonar_options_.max_error_m;
+  // The wheels its TACHO_REPORT counts are turned from.
+  capabilities.wheel_diameter_m = drive_.options().wheel_diameter_m;
+  capabilities.track_width_m = drive_.options().track_width_m;
 }
 
 Status SimDriver::Finish() {

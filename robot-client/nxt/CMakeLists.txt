@@ -18,5 +18,6 @@ if(BUILD_TESTING)
             nxt_ultrasonic_single_shot_test.cpp
             nxt_brick_stream_test.cpp nxt_drive_landing_test.cpp nxt_drive_timing_test.cpp
             tacho_limit_moves_test.cpp nxt_drive_rest_test.cpp nxt_drive_queue_test.cpp
+            nxt_drive_counts_test.cpp
     LIBS nxtmap_nxt nxtmap_virtual_nxt nxtmap_nxt_pty nxtmap_transport)
 endif()

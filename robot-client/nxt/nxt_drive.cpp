@@ -329,6 +329,15 @@ Result<Pose2> NxtDrive::OdometryPose() {
   return pose_;
 }
 
+Result<robot::WheelCounts> NxtDrive::WheelRotationCounts() {
+  if (!at_rest_) {
+    if (auto polled = Poll(); !polled) return polled.error();
+  }
+  const std::int32_t sign = config_.reversed ? -1 : 1;
+  return robot::WheelCounts{sign * wheels_[0].state.rotation_count,
+                            sign * wheels_[1].state.rotation_count};
+}
+
 Status NxtDrive::SetOdometryPose(const Pose2& pose) {
   // The counts read now are the new pose's zero: poll first so that wheel motion before
   // this call is not added to the new pose.

@@ -174,6 +174,11 @@ class NxtDrive final : public robot::Drive {
   // Polls both motors, unless the last motion ended at rest and nothing was sent since.
   Result<Pose2> OdometryPose() override;
   Status SetOdometryPose(const Pose2& pose) override;
+  // Each motor's RotationCount (GETOUTPUTSTATE), with `reversed` applied: the count only
+  // RESETMOTORPOSITION with relative=false resets (docs/nxt.md §1.4), which this drive
+  // never sends, so it runs on across moves. Polls both motors, unless the last motion
+  // ended at rest and nothing was sent since.
+  Result<robot::WheelCounts> WheelRotationCounts() override;
 
   const NxtDriveConfig& config() const { return config_; }
   // The last TachoCount read from each motor (raw, before `reversed`).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/angle.h"
 #include "common/check.h"
 
 namespace nxtmap::sim {
@@ -24,6 +25,8 @@ SimDrive::SimDrive(SimRobot& robot, Clock& clock, SimDriveOptions options)
                "SimDrive speeds must be > 0");
   NXTMAP_CHECK(options_.max_step_m > 0.0 && options_.max_step_rad > 0.0,
                "SimDrive steps must be > 0");
+  NXTMAP_CHECK(options_.wheel_diameter_m > 0.0 && options_.track_width_m > 0.0,
+               "SimDrive wheel diameter and track width must be > 0");
   Record();
 }
 
@@ -71,9 +74,16 @@ void SimDrive::AdvanceTo(TimePoint now) {
     const BodyMotion commanded = rotating ? BodyMotion{0.0, amount} : BodyMotion{amount, 0.0};
     const double fraction = robot_.Move(commanded);
     // The odometry counts what the wheels turned: the commanded motion, up to a contact.
+    // A wheel of radius r turns s / r radians over an arc of s metres.
+    const double deg_per_m = RadToDeg(2.0 / options_.wheel_diameter_m);
     if (rotating) {
       odometry_ = MakePose(odometry_.x, odometry_.y, odometry_.theta + fraction * amount);
+      const double arc_m = fraction * amount * 0.5 * options_.track_width_m;
+      left_wheel_deg_ -= arc_m * deg_per_m;
+      right_wheel_deg_ += arc_m * deg_per_m;
     } else {
+      left_wheel_deg_ += fraction * amount * deg_per_m;
+      right_wheel_deg_ += fraction * amount * deg_per_m;
       odometry_ = MakePose(odometry_.x + fraction * amount * std::cos(odometry_.theta),
                            odometry_.y + fraction * amount * std::sin(odometry_.theta),
                            odometry_.theta);
@@ -110,6 +120,12 @@ Status SimDrive::Stop() {
 Result<Pose2> SimDrive::OdometryPose() {
   AdvanceTo(clock_.Now());
   return odometry_;
+}
+
+Result<robot::WheelCounts> SimDrive::WheelRotationCounts() {
+  AdvanceTo(clock_.Now());
+  return robot::WheelCounts{static_cast<std::int32_t>(std::lround(left_wheel_deg_)),
+                            static_cast<std::int32_t>(std::lround(right_wheel_deg_))};
 }
 
 Status SimDrive::SetOdometryPose(const Pose2& pose) {

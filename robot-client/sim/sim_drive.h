@@ -21,6 +21,9 @@ struct SimDriveOptions {
   // Integration steps (the body moves in chords of at most these).
   double max_step_m = 0.005;
   double max_step_rad = DegToRad(1.0);
+  // The wheels the rotation counts are turned from (the protocol's default capabilities).
+  double wheel_diameter_m = 0.056;
+  double track_width_m = 0.12;
 
   friend bool operator==(const SimDriveOptions&, const SimDriveOptions&) = default;
 };
@@ -38,6 +41,11 @@ class SimDrive final : public robot::Drive {
   Status Stop() override;
   Result<Pose2> OdometryPose() override;
   Status SetOdometryPose(const Pose2& pose) override;
+  // What the wheels turned for the commanded motion, up to a contact, as the odometry: a
+  // travel of d turns both by d / (pi x wheel diameter) turns, a rotation of a turns them
+  // by a x track width / 2 that way, the left one backwards for a counter-clockwise turn.
+  // Rounded to whole degrees from the exact angles, so no rounding adds up.
+  Result<robot::WheelCounts> WheelRotationCounts() override;
 
   bool moving() const { return motion_ != Motion::kNone; }
   // True when the last motion ended at a contact (the body hit something).
@@ -46,6 +54,7 @@ class SimDrive final : public robot::Drive {
   // Seconds of robot time since the drive was made.
   double robot_time_s() const;
   const TruthLog& truth_log() const { return log_; }
+  const SimDriveOptions& options() const { return options_; }
   SimRobot& robot() { return robot_; }
 
  private:
@@ -66,6 +75,9 @@ class SimDrive final : public robot::Drive {
   double sign_ = 1.0;
   double done_ = 0.0;    // commanded amount already driven, <= target_
   bool last_blocked_ = false;
+  // The wheels' angles since the drive was made, degrees (exact).
+  double left_wheel_deg_ = 0.0;
+  double right_wheel_deg_ = 0.0;
   TruthLog log_;
 };
 

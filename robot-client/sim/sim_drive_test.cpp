@@ -138,5 +138,53 @@ TEST(SimDriveSpeedTest, SpeedsAreConfigurable) {
   EXPECT_NEAR(drive.OdometryPose()->x, 2.25, 1e-9);
 }
 
+// The wheels turn by the commanded motion: 0.1 m is 0.1 / (pi x 0.056) turns, 204.6 degrees;
+// a quarter turn in place turns each wheel pi/2 x 0.06 m of arc the opposite ways.
+TEST_F(SimDriveTest, WheelCountsFollowTheCommandedMotion) {
+  EXPECT_EQ(*drive_.WheelRotationCounts(), (robot::WheelCounts{0, 0}));
+  ASSERT_TRUE(drive_.StartTravel(0.1).ok());
+  clock_.Advance(FromSeconds(0.5));  // half way
+  robot::WheelCounts half = *drive_.WheelRotationCounts();
+  EXPECT_EQ(half.left_deg, 102);
+  EXPECT_EQ(half.right_deg, 102);
+  clock_.Advance(FromSeconds(1.0));
+  ASSERT_FALSE(*drive_.Update());
+  const double travel_deg = 0.1 / (kPi * 0.056) * 360.0;
+  EXPECT_EQ(drive_.WheelRotationCounts()->left_deg, std::lround(travel_deg));  // 205
+  EXPECT_EQ(drive_.WheelRotationCounts()->right_deg, std::lround(travel_deg));
+  ASSERT_TRUE(drive_.StartRotate(kPi / 2).ok());
+  clock_.Advance(FromSeconds(2.0));
+  ASSERT_FALSE(*drive_.Update());
+  const double turn_deg = (kPi / 2) * 0.06 / (kPi * 0.056) * 360.0;  // 160.7
+  EXPECT_EQ(drive_.WheelRotationCounts()->left_deg, std::lround(travel_deg - turn_deg));
+  EXPECT_EQ(drive_.WheelRotationCounts()->right_deg, std::lround(travel_deg + turn_deg));
+  // Backwards undoes the travel; setting the odometry leaves the counts alone.
+  ASSERT_TRUE(drive_.SetOdometryPose(MakePose(0.0, 0.0, 0.0)).ok());
+  ASSERT_TRUE(drive_.StartTravel(-0.1).ok());
+  clock_.Advance(FromSeconds(2.0));
+  ASSERT_FALSE(*drive_.Update());
+  EXPECT_EQ(drive_.WheelRotationCounts()->left_deg, std::lround(-turn_deg));
+  EXPECT_EQ(drive_.WheelRotationCounts()->right_deg, std::lround(turn_deg));
+}
+
+TEST(SimDriveWheelTest, WheelCountsUseTheConfiguredWheelsAndStopAtAContact) {
+  world::World world = Open();  // the wall 2 m ahead
+  Rng rng(1);
+  SimRobot robot(world, Exact(), rng);
+  FakeClock clock;
+  SimDriveOptions options;
+  options.wheel_diameter_m = 0.1;
+  options.linear_speed_mps = 1.0;
+  SimDrive drive(robot, clock, options);
+  ASSERT_TRUE(drive.StartTravel(5.0).ok());
+  clock.Advance(FromSeconds(10.0));
+  ASSERT_FALSE(*drive.Update());
+  ASSERT_TRUE(drive.last_motion_blocked());
+  const double driven_m = drive.OdometryPose()->x - 2.0;
+  EXPECT_LT(driven_m, 2.0);
+  EXPECT_NEAR(drive.WheelRotationCounts()->left_deg, driven_m / (kPi * 0.1) * 360.0, 0.5);
+  EXPECT_EQ(drive.WheelRotationCounts()->left_deg, drive.WheelRotationCounts()->right_deg);
+}
+
 }  // namespace
 }  // namespace nxtmap::sim

@@ -58,6 +58,10 @@ class LockedDrive final : public robot::Drive {
     std::lock_guard lock(mutex_);
     return inner_.SetOdometryPose(pose);
   }
+  Result<robot::WheelCounts> WheelRotationCounts() override {
+    std::lock_guard lock(mutex_);
+    return inner_.WheelRotationCounts();
+  }
 
  private:
   robot::Drive& inner_;

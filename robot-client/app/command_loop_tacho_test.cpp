@@ -1,0 +1,154 @@
+// The command loop's TACHO_REPORTs (protocol/README.md "What 2.2 adds"): one after the
+// handshake and after every move and sweep, carrying what the drive's wheels turned; none
+// to a server of minor 1; none, and the drive asked once, when the drive cannot count.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "common/angle.h"
+#include "common/fake_clock.h"
+#include "common/memory_stream.h"
+#include "robot-client/app/command_loop.h"
+#include "robot-client/app/fake_hardware.h"
+
+namespace nxtmap::robot {
+namespace {
+
+using namespace std::chrono_literals;
+using protocol::Message;
+using protocol::MessageType;
+using protocol::TachoReport;
+
+constexpr Duration kTimeout = 5s;
+// 0.1 m on the fake drive's 56 mm wheels: 0.1 / (pi x 0.056) x 360 = 204.6 degrees.
+const double kTenCentimetresDeg = 0.1 / (kPi * 0.056) * 360.0;
+constexpr double kToleranceDeg = 1.0;
+
+class CommandLoopTachoTest : public ::testing::Test {
+ protected:
+  void StartRobot(bool counts = true) {
+    drive_.set_counts_supported(counts);
+    robot_thread_ = std::thread([this] {
+      protocol::Connection connection(*pipe_.second, link_clock_);
+      CommandLoop loop(connection, {drive_, sonar_, robot_clock_, {}, {}, {}, {}, {}}, link_clock_,
+                       RobotOptions{});
+      while (!stop_.load()) {
+        if (!loop.Step()) break;
+      }
+      unavailable_ = loop.tacho().unavailable();
+      sent_ = loop.tacho().sent();
+    });
+    server_.SetStatusHandler([this](const Message& m) {
+      if (const auto* t = std::get_if<TachoReport>(&m)) reports_.push_back(*t);
+    });
+    server_.SetFrameTap([this](protocol::FrameDirection d, TimePoint, std::span<const std::uint8_t>) {
+      if (d == protocol::FrameDirection::kIncoming) ++frames_in_;
+    });
+  }
+  void StopRobot() {
+    stop_.store(true);
+    pipe_.first->Close();
+    if (robot_thread_.joinable()) robot_thread_.join();
+  }
+  void TearDown() override { StopRobot(); }
+
+  void Handshake(std::uint8_t minor) {
+    protocol::Hello hello{2, minor, "test"};
+    Result<protocol::HelloAck> ack = protocol::Handshake(server_, hello, kTimeout);
+    ASSERT_TRUE(ack.ok()) << ack.error().ToString();
+  }
+  // Receives until `n` reports are in (or a second passes).
+  void AwaitReports(std::size_t n) {
+    for (int i = 0; i < 50 && reports_.size() < n; ++i) {
+      ASSERT_TRUE(server_.Receive(20ms).ok());
+    }
+  }
+  void Move(const Pose2& target) {
+    Result<Message> got =
+        protocol::Request(server_, protocol::MoveTo{target}, MessageType::kMoveResult, kTimeout);
+    ASSERT_TRUE(got.ok()) << got.error().ToString();
+    EXPECT_EQ(std::get<protocol::MoveResult>(*got).outcome, protocol::MoveOutcome::kArrived);
+  }
+
+  testing::FakeDrive drive_{MakePose(0.8, 0.8, 0.0), 0.01, 0.05};
+  testing::FakeRoomSonar sonar_{drive_, 1.6, 1.6};
+  std::pair<std::unique_ptr<ByteStream>, std::unique_ptr<ByteStream>> pipe_ =
+      MakeMemoryStreamPair("loop");
+  SteadyClock link_clock_;
+  FakeClock robot_clock_;
+  SteadyClock server_clock_;
+  protocol::Connection server_{*pipe_.first, server_clock_};
+  std::atomic<bool> stop_{false};
+  std::thread robot_thread_;
+  std::vector<TachoReport> reports_;
+  int frames_in_ = 0;
+  std::optional<Error> unavailable_;
+  int sent_ = -1;
+};
+
+TEST_F(CommandLoopTachoTest, AfterTheHandshakeAndEveryMoveAndSweep) {
+  StartRobot();
+  Handshake(protocol::kProtocolMinor);
+  AwaitReports(1);
+  ASSERT_EQ(reports_.size(), 1u);
+  EXPECT_EQ(reports_[0], (TachoReport{0, 0}));
+
+  Move(MakePose(0.9, 0.8, 0.0));  // 0.1 m straight ahead
+  AwaitReports(2);
+  ASSERT_EQ(reports_.size(), 2u);
+  EXPECT_NEAR(reports_[1].left_deg, kTenCentimetresDeg, kToleranceDeg);
+  EXPECT_NEAR(reports_[1].right_deg, kTenCentimetresDeg, kToleranceDeg);
+
+  // A sweep of 3 x 15 degrees turns the robot 30 degrees in place: the wheels part.
+  Result<std::vector<SonarReading>> sweep =
+      protocol::RequestSweep(server_, protocol::SweepRequest{3, DegToRad(15)}, kTimeout);
+  ASSERT_TRUE(sweep.ok()) << sweep.error().ToString();
+  AwaitReports(3);
+  ASSERT_EQ(reports_.size(), 3u);
+  const double turn_deg = DegToRad(30) * 0.06 / (kPi * 0.056) * 360.0;  // 32.1
+  EXPECT_NEAR(reports_[2].left_deg, kTenCentimetresDeg - turn_deg, kToleranceDeg);
+  EXPECT_NEAR(reports_[2].right_deg, kTenCentimetresDeg + turn_deg, kToleranceDeg);
+
+  // A command that moves nothing owes none.
+  ASSERT_TRUE(protocol::Request(server_, protocol::GetPose{}, MessageType::kPoseReport, kTimeout).ok());
+  AwaitReports(4);
+  EXPECT_EQ(reports_.size(), 3u);
+  StopRobot();
+  EXPECT_EQ(sent_, 3);
+}
+
+TEST_F(CommandLoopTachoTest, AServerOfMinor1NeverGetsOne) {
+  StartRobot();
+  Handshake(1);
+  Move(MakePose(0.9, 0.8, 0.0));
+  ASSERT_TRUE(protocol::RequestSweep(server_, protocol::SweepRequest{3, DegToRad(15)}, kTimeout).ok());
+  AwaitReports(1);  // a second of listening
+  EXPECT_TRUE(reports_.empty());
+  EXPECT_EQ(server_.stats().unknown_types, 0u);
+  EXPECT_GT(frames_in_, 0);
+  StopRobot();
+  EXPECT_EQ(sent_, 0);
+  EXPECT_EQ(drive_.count_reads(), 0);  // not even asked
+}
+
+TEST_F(CommandLoopTachoTest, ADriveWithoutCountsSendsNoneAndIsAskedOnce) {
+  StartRobot(/*counts=*/false);
+  Handshake(protocol::kProtocolMinor);
+  Move(MakePose(0.9, 0.8, 0.0));
+  Move(MakePose(1.0, 0.8, 0.0));
+  AwaitReports(1);
+  EXPECT_TRUE(reports_.empty());
+  StopRobot();
+  ASSERT_TRUE(unavailable_.has_value());
+  EXPECT_EQ(unavailable_->code, ErrorCode::kUnsupported);
+  EXPECT_EQ(drive_.count_reads(), 1);
+  EXPECT_EQ(sent_, 0);
+}
+
+}  // namespace
+}  // namespace nxtmap::robot
