@@ -48,8 +48,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
   };
   battery_ = make(tr("Battery"), "robot_battery", tr("From the robot's battery report (every 30 s)"));
   range_ = make(tr("Last sonar range"), "robot_range", tr("The last reading of the last sweep"));
-  wheels_ = make(tr("Wheels"), "robot_wheels",
-                 tr("Degrees each wheel turned, as the robot's reported poses imply (left, right)"));
+  wheels_ = make(tr("Wheels"), "robot_wheels", QString());
   rtt_ = make(tr("Link RTT"), "robot_rtt", tr("The link's smoothed round-trip time"));
   auto* buttons = new QHBoxLayout;
   const auto button = [&](const QString& text, const char* name, host::RobotCheck check, const QString& tip) {
@@ -96,10 +95,35 @@ void RobotPanel::Clear() {
   rtt_->setText(tr("-"));
   check_->setText(tr("-"));
   capabilities_ = {};
+  tacho_.reset();
+  from_poses_.reset();
+  ShowWheels();
+}
+
+void RobotPanel::ShowWheels() {
+  if (tacho_) {
+    wheels_->setText(tr("L %1 deg, R %2 deg (tacho)").arg(tacho_->left_deg).arg(tacho_->right_deg));
+    wheels_->setToolTip(tr("The wheel motors' own rotation counts in degrees (left, right), from the "
+                           "robot's last tacho report, sent after each move and sweep"));
+  } else if (from_poses_) {
+    wheels_->setText(tr("L %1 deg, R %2 deg (from poses)")
+                         .arg(from_poses_->left_deg, 0, 'f', 0)
+                         .arg(from_poses_->right_deg, 0, 'f', 0));
+    wheels_->setToolTip(tr("Degrees each wheel turned, as the robot's reported poses imply (left, "
+                           "right): the robot sends no tacho counts of its own"));
+  } else {
+    wheels_->setText(tr("-"));
+    wheels_->setToolTip(tr("Degrees each wheel turned (left, right): the robot's tacho counts, "
+                           "or what its reported poses imply"));
+  }
 }
 
 void RobotPanel::SetLink(const host::LinkReport& r) {
   if (r.capabilities) capabilities_ = *r.capabilities;
+  if (r.tacho) {
+    tacho_ = *r.tacho;
+    ShowWheels();
+  }
   if (r.battery_v) {
     const bool low = *r.battery_v < app::kLowBatteryV;
     battery_->setText(low ? tr("%1 V (low)").arg(*r.battery_v, 0, 'f', 2) : tr("%1 V").arg(*r.battery_v, 0, 'f', 2));
@@ -115,8 +139,8 @@ void RobotPanel::SetSnapshot(const std::shared_ptr<const host::ViewSnapshot>& v)
   if (!v->session->last_readings.empty()) {
     range_->setText(v->last_range_m ? tr("%1 m").arg(*v->last_range_m, 0, 'f', 3) : tr("no echo"));
   }
-  const WheelTurns t = WheelTurnsAlong(v->session->odometry_path, capabilities_);
-  wheels_->setText(tr("L %1 deg, R %2 deg").arg(t.left_deg, 0, 'f', 0).arg(t.right_deg, 0, 'f', 0));
+  from_poses_ = WheelTurnsAlong(v->session->odometry_path, capabilities_);
+  ShowWheels();
 }
 
 }  // namespace nxtmap::gui

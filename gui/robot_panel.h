@@ -1,7 +1,8 @@
 #pragma once
 // The robot's health at a glance (docs/gui.md 4.6 item 6, after leJOS's panels of the last
 // move and the last readings): the battery from the robot's own BATTERY_REPORT, the last
-// sonar range, how far each wheel has turned, and the link's round-trip time; and buttons
+// sonar range, how far each wheel has turned (the robot's own TACHO_REPORT counts when it
+// sends them, else what its reported poses imply, each labelled), and the link's round-trip time; and buttons
 // to check the robot before mapping (ping the sonar once, turn 90 degrees, drive 0.1 m;
 // server/app/host/robot_check.h), enabled only while connected with no session. Fed by
 // the host's link reports, the view's snapshots and the checks' results.
@@ -20,8 +21,8 @@ class QPushButton;
 namespace nxtmap::gui {
 
 // How far each wheel has turned, in degrees, along `odometry_path` driven as
-// rotate-translate-rotate between its poses with the robot's wheels (`capabilities`).
-// The robot reports poses, not tacho counts: these are the counts that path implies.
+// rotate-translate-rotate between its poses with the robot's wheels (`capabilities`):
+// the counts that path implies, shown for a robot that reports no counts of its own.
 struct WheelTurns {
   double left_deg = 0.0;
   double right_deg = 0.0;
@@ -61,6 +62,11 @@ class RobotPanel : public QWidget {
   QLabel* check_ = nullptr;
   QPushButton *ping_ = nullptr, *turn_ = nullptr, *drive_ = nullptr;
   protocol::Capabilities capabilities_;
+  // The robot's last TACHO_REPORT, and the turns its poses imply: the first is shown when
+  // there is one.
+  std::optional<protocol::TachoReport> tacho_;
+  std::optional<WheelTurns> from_poses_;
+  void ShowWheels();
 };
 
 }  // namespace nxtmap::gui

@@ -55,10 +55,40 @@ TEST(RobotPanelTest, ShowsTheLastSonarRangeAndTheWheels) {
   v->last_range_m = 0.42;
   panel.SetSnapshot(v);
   EXPECT_EQ(panel.range_label()->text(), "0.420 m");
-  EXPECT_EQ(panel.wheels_label()->text(), "L 205 deg, R 205 deg");
+  EXPECT_EQ(panel.wheels_label()->text(), "L 205 deg, R 205 deg (from poses)");
+  EXPECT_NE(panel.wheels_label()->toolTip().indexOf("poses imply"), -1);
   v->last_range_m.reset();
   panel.SetSnapshot(v);
   EXPECT_EQ(panel.range_label()->text(), "no echo");
+}
+
+// The robot's own counts win over the poses' figure once a link report carries them, and
+// stay until the panel is cleared.
+TEST(RobotPanelTest, TheWheelsAreTheRobotsTachoCountsWhenItReportsThem) {
+  RobotPanel panel;
+  EXPECT_EQ(panel.wheels_label()->text(), "-");
+  auto v = std::make_shared<host::ViewSnapshot>(*testing::MakeTestSnapshot());
+  auto session = std::make_shared<SessionSnapshot>(*v->session);
+  session->odometry_path = {{0, 0, 0}, {0.1, 0, 0}};
+  v->session = session;
+  panel.SetSnapshot(v);
+  host::LinkReport r;
+  r.open = true;
+  panel.SetLink(r);  // no tacho report yet
+  EXPECT_EQ(panel.wheels_label()->text(), "L 205 deg, R 205 deg (from poses)");
+  r.tacho = protocol::TachoReport{1234, 1190};
+  panel.SetLink(r);
+  EXPECT_EQ(panel.wheels_label()->text(), "L 1234 deg, R 1190 deg (tacho)");
+  EXPECT_NE(panel.wheels_label()->toolTip().indexOf("rotation counts"), -1);
+  panel.SetSnapshot(v);  // a new snapshot does not hide them
+  EXPECT_EQ(panel.wheels_label()->text(), "L 1234 deg, R 1190 deg (tacho)");
+  r.tacho = protocol::TachoReport{-5, 2147483647};
+  panel.SetLink(r);
+  EXPECT_EQ(panel.wheels_label()->text(), "L -5 deg, R 2147483647 deg (tacho)");
+  panel.Clear();
+  EXPECT_EQ(panel.wheels_label()->text(), "-");
+  panel.SetSnapshot(v);
+  EXPECT_EQ(panel.wheels_label()->text(), "L 205 deg, R 205 deg (from poses)");
 }
 
 TEST(RobotPanelTest, TheCheckButtonsAskForTheirCheckAndShowWhatItFound) {

@@ -28,6 +28,8 @@ struct LinkReport {
   // The robot's last battery report (volts) and its wheels, once it answered the handshake.
   std::optional<double> battery_v;
   std::optional<protocol::Capabilities> capabilities;
+  // The robot's last wheel rotation counts (TACHO_REPORT, degrees); nullopt: none came.
+  std::optional<protocol::TachoReport> tacho;
 };
 
 // Where a replay is, reported before each of its steps and when a hold begins.

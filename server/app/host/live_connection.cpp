@@ -174,6 +174,7 @@ void RunLiveConnection(app::RunOptions options, HostState& state, HostSink& sink
     r.lost_for_good = lost_for_good;
     if (lost_for_good) r.state = protocol::LinkState::kLost;
     r.battery_v = robot.battery_v();
+    r.tacho = robot.tacho();
     r.capabilities = robot.hello().capabilities;
     return r;
   };

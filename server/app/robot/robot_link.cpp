@@ -84,6 +84,10 @@ Result<std::unique_ptr<RobotLink>> RobotLink::Connect(Opener open, RobotLinkOpti
 }
 
 void RobotLink::NoteStatus(const protocol::Message& message) {
+  if (const auto* tacho = std::get_if<protocol::TachoReport>(&message)) {
+    tacho_ = *tacho;
+    return;
+  }
   const auto* battery = std::get_if<protocol::BatteryReport>(&message);
   if (battery == nullptr) return;
   battery_v_ = battery->millivolts / 1000.0;

@@ -77,6 +77,9 @@ class RobotLink final : public Robot {
   int reconnects() const { return reconnects_; }
   // The robot's last BATTERY_REPORT in volts; nullopt before the first (or a 1.0 robot).
   std::optional<double> battery_v() const { return battery_v_; }
+  // The robot's last TACHO_REPORT: its wheels' rotation counts in degrees; nullopt before
+  // the first (a robot of minor 1 or a drive without counts sends none).
+  std::optional<protocol::TachoReport> tacho() const { return tacho_; }
   // For a watcher between commands (the GUI, while idle or paused): keeps the link alive
   // (protocol::Connection::Poll: heartbeats, acknowledgements) and reports its state and
   // endpoint. No reconnect here: a dropped link is reopened by the next command.
@@ -114,8 +117,10 @@ class RobotLink final : public Robot {
   std::uint32_t session_id_ = 0;
   int reconnects_ = 0;
   std::optional<double> battery_v_;
+  std::optional<protocol::TachoReport> tacho_;
   bool logging_ = true;
-  // A status report from the robot: the battery, logged, with a warning when it is low.
+  // A status report from the robot: the battery, logged, with a warning when it is low;
+  // the wheels' counts, kept (not logged: one comes after every move and sweep).
   void NoteStatus(const protocol::Message& message);
 };
 

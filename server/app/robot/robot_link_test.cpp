@@ -130,5 +130,45 @@ TEST(RobotLinkTest, NoReconnectTimeMeansTheLinkIsLostForGood) {
   EXPECT_EQ(robots.links.size(), 1u);
 }
 
+// The wheels' counts of the robot's TACHO_REPORTs: none before the first, then the latest,
+// set aside as they come and never taken for a reply; a battery report leaves them.
+TEST(RobotLinkTest, KeepsTheLatestTachoReport) {
+  SteadyClock clock;
+  auto log = SessionLogWriter::Open(::testing::TempDir() + "/robot_link_test4.log", clock);
+  ASSERT_TRUE(log.ok());
+  Link wire;
+  int moves = 0;
+  FakeRobotEnd end(*wire.robot, [&moves](protocol::Connection& c, const protocol::Message& m) {
+    if (std::holds_alternative<protocol::MoveTo>(m)) {
+      ++moves;
+      // Before the reply, so it is in when MoveTo returns.
+      (void)c.SendBestEffort(protocol::TachoReport{100 * moves, -98 * moves});
+      (void)c.SendBestEffort(protocol::BatteryReport{7800});
+    }
+    return AnswerEverything(c, m);
+  });
+  RobotLinkOptions options;
+  options.connect_timeout = 2s;
+  options.robot.move_timeout = 2s;
+  bool opened = false;
+  Result<std::unique_ptr<RobotLink>> link = RobotLink::Connect(
+      [&](Duration) -> Result<std::unique_ptr<ByteStream>> {
+        if (opened) return MakeError(ErrorCode::kDisconnected, "one link only");
+        opened = true;
+        return std::move(wire.server);
+      },
+      options, **log, clock, nullptr, {});
+  ASSERT_TRUE(link.ok()) << link.error().ToString();
+  EXPECT_FALSE((*link)->tacho().has_value());
+  ASSERT_TRUE((*link)->MoveTo({0.3, 0.0, 0.0}).ok());
+  ASSERT_TRUE((*link)->tacho().has_value());
+  EXPECT_EQ(*(*link)->tacho(), (protocol::TachoReport{100, -98}));
+  Result<RobotMoveResult> moved = (*link)->MoveTo({0.5, 0.0, 0.0});
+  ASSERT_TRUE(moved.ok()) << moved.error().ToString();
+  EXPECT_EQ(moved->outcome, MoveOutcome::kArrived);
+  EXPECT_EQ(*(*link)->tacho(), (protocol::TachoReport{200, -196}));
+  EXPECT_EQ((*link)->battery_v(), 7.8);
+}
+
 }  // namespace
 }  // namespace nxtmap::app
