@@ -123,7 +123,10 @@ Result<Pose2> SimDrive::OdometryPose() {
 }
 
 Result<robot::WheelCounts> SimDrive::WheelRotationCounts() {
-  AdvanceTo(clock_.Now());
+  // Only a motion in progress is brought up to date: at rest a read changes nothing, not
+  // even robot_time_s() (the time of the last update), so reporting the counts leaves a
+  // run's recorded times as they were.
+  if (motion_ != Motion::kNone) AdvanceTo(clock_.Now());
   return robot::WheelCounts{static_cast<std::int32_t>(std::lround(left_wheel_deg_)),
                             static_cast<std::int32_t>(std::lround(right_wheel_deg_))};
 }

@@ -167,6 +167,18 @@ TEST_F(SimDriveTest, WheelCountsFollowTheCommandedMotion) {
   EXPECT_EQ(drive_.WheelRotationCounts()->right_deg, std::lround(turn_deg));
 }
 
+// A read at rest changes nothing: robot_time_s() stays the time of the last update, so a
+// run's recorded times are the same with the counts reported as without.
+TEST_F(SimDriveTest, ReadingTheCountsAtRestLeavesTheRobotTime) {
+  ASSERT_TRUE(drive_.StartTravel(0.1).ok());
+  clock_.Advance(FromSeconds(1.5));
+  ASSERT_FALSE(*drive_.Update());
+  const double t = drive_.robot_time_s();
+  clock_.Advance(FromSeconds(0.25));  // a ping's time, say
+  ASSERT_TRUE(drive_.WheelRotationCounts().ok());
+  EXPECT_EQ(drive_.robot_time_s(), t);
+}
+
 TEST(SimDriveWheelTest, WheelCountsUseTheConfiguredWheelsAndStopAtAContact) {
   world::World world = Open();  // the wall 2 m ahead
   Rng rng(1);
