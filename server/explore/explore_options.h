@@ -65,6 +65,10 @@ struct ExploreOptions {
   // at least this many unexplored nodes a route could not reach without them (a room behind
   // a doorway, not a node in a corner).
   int retry_min_nodes = 3;
+  // A move the robot's sonar stopped this close (m) to its node counts as arriving there:
+  // the robot's body is over the node, and the obstacle it stopped for lies beyond it. The
+  // robot's radius (0.08 m). 0, the seed's: any stop short is a blocked move.
+  double arrive_within_m = 0.08;
   // Minimum distance between a search node and the edge of `area` (seed 3.3, Figure 3.7a):
   // the exploration region is `area` shrunk by this on every side (1.6 - 2 * 0.5 = 0.6 m).
   double border_m = 0.5;
@@ -93,6 +97,7 @@ inline ExploreOptions SeedExploration(ExploreOptions o) {
   o.route_order = RouteOrder::kBfs;
   o.sweeps = SweepPolicy::kFull;
   o.link_tries = 1;
+  o.arrive_within_m = 0.0;
   return o;
 }
 

@@ -94,6 +94,7 @@ explore:                   # seed 3.3: search nodes and breadth-first routes
                            # it is set aside and tried again when nothing else is left; 1 to 10
   retry_min_nodes: 3       # link_tries above 1: links set aside are tried again only when they
                            # lead on to this many unexplored nodes (a room, not a corner)
+  arrive_within_m: 0.08    # a move stopped short this near its node arrived there (0: the seed's)
 
 session:                   # seed Figure 4.2
   seed: 1                  # seed of the random generator: same seed, same maps; 0 to 2^64 - 1

@@ -189,7 +189,7 @@ E GetChoice(const ConfigReader& r, const char* key, E fallback, std::initializer
 ExploreOptions ReadExploreOptions(const ConfigReader& r, const ExploreOptions& base) {
   r.RejectUnknownKeys({"area", "border_m", "spacing_m", "strategy", "route_order", "sweeps",
                        "min_reading_gain_m2", "turn_cost_m_per_rad", "clearance_m", "link_tries",
-                       "retry_min_nodes"});
+                       "retry_min_nodes", "arrive_within_m"});
   ExploreOptions o = base;
   if (r.Has("area") && r.node()["area"].IsScalar()) {
     // explore.area: auto, short for {auto: true}: the whole mapping grid (ReadSessionOptions
@@ -225,6 +225,7 @@ ExploreOptions ReadExploreOptions(const ConfigReader& r, const ExploreOptions& b
   o.clearance_m = r.Get<double>("clearance_m", o.clearance_m, NonNegativeFinite());
   o.link_tries = r.Get<int>("link_tries", o.link_tries, InRange<int>(1, kMaxLinkTries));
   o.retry_min_nodes = r.Get<int>("retry_min_nodes", o.retry_min_nodes, InRange<int>(0, 1000000));
+  o.arrive_within_m = r.Get<double>("arrive_within_m", o.arrive_within_m, NonNegativeFinite());
   if (o.auto_area && o.strategy != ExploreStrategy::kFrontier) {
     // Every node of the whole grid in turn would drive the robot at every wall.
     r.Fail("area", "auto needs explore.strategy: frontier (the nodes the sensor finds free)");
@@ -383,7 +384,8 @@ std::string SessionOptionsToYaml(const SessionOptions& o) {
     << "  turn_cost_m_per_rad: " << NumberText(e.turn_cost_m_per_rad) << "\n"
     << "  clearance_m: " << NumberText(e.clearance_m) << "\n"
     << "  link_tries: " << e.link_tries << "\n"
-    << "  retry_min_nodes: " << e.retry_min_nodes << "\n";
+    << "  retry_min_nodes: " << e.retry_min_nodes << "\n"
+    << "  arrive_within_m: " << NumberText(e.arrive_within_m) << "\n";
   y << "session:\n"
     << "  seed: " << o.seed << "\n"
     << "  sweep:\n"

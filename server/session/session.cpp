@@ -197,7 +197,7 @@ void Session::DoMoveToNode() {
   const Result<RobotMoveResult> moved = robot_.MoveTo(TargetFor(target));
   if (!moved.ok()) return Fail(moved.error());
   ApplyMove(moved->odom_pose);
-  if (moved->outcome == MoveOutcome::kArrived) {
+  if (moved->outcome == MoveOutcome::kArrived || StoppedAt(target, moved->odom_pose)) {
     current_node_ = target;
     route_.erase(route_.begin());
     const NodeReachedEvent event{target, moved->odom_pose};
@@ -253,6 +253,12 @@ void Session::SweepOrGoOn() {
   ++counters_.skipped_sweeps;
   nodes_.MarkExplored(current_node_);
   ContinueOrPlan();
+}
+
+// A stop short of `node` close enough to count as arriving (ExploreOptions::arrive_within_m).
+bool Session::StoppedAt(NodeId node, const Pose2& odom_pose) const {
+  const Vec2 to = nodes_.node(node).position;
+  return std::hypot(odom_pose.x - to.x, odom_pose.y - to.y) < options_.explore.arrive_within_m;
 }
 
 Pose2 Session::TargetFor(NodeId node) const {

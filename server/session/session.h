@@ -101,6 +101,7 @@ class Session {
   void SweepOrGoOn();
   // A MoveTo target: the node's position, facing the direction of travel from the robot's
   // last known odometry pose (so the final turn of rotate-translate-rotate is zero).
+  bool StoppedAt(NodeId node, const Pose2& odom_pose) const;
   Pose2 TargetFor(NodeId node) const;
   // Takes in a new odometry pose from the robot: the dead-reckoned path advances by the
   // odometry change.

@@ -102,6 +102,28 @@ TEST(SessionExplorationTest, ABoxedNodeIsTriedFromEveryNeighbourThenReported) {
   EXPECT_EQ(seed.kinds.at(nxtmap::RequestKind::kBackOff), 2);
 }
 
+// A wall 5 cm beyond the east node (0.3, 0): the robot's stop leaves it 5 cm short of the
+// node when it comes from the west.
+std::vector<Segment> RoomWithAWallBeyondTheEastNode() {
+  std::vector<Segment> walls = SquareRoom(1.6);
+  walls.push_back({{0.35, -0.05}, {0.35, 0.05}});
+  return walls;
+}
+
+TEST(SessionExplorationTest, AStopWithinArriveWithinOfTheNodeIsAnArrival) {
+  SessionOptions o = TestOptions();
+  o.explore.arrive_within_m = 0.0;  // the seed's: any stop short is blocked
+  const Outcome seed = RunSession(o, RoomWithAWallBeyondTheEastNode());
+  EXPECT_EQ(seed.last->counters.nodes_explored, 9);  // reached from the north instead
+  EXPECT_GE(seed.last->counters.blocked_moves, 1);
+  o.explore.arrive_within_m = 0.08;
+  const Outcome near = RunSession(o, RoomWithAWallBeyondTheEastNode());
+  EXPECT_EQ(near.last->counters.nodes_explored, 9);
+  EXPECT_EQ(near.last->counters.blocked_moves, 0);
+  EXPECT_EQ(near.kinds.count(nxtmap::RequestKind::kBackOff), 0u);
+  EXPECT_LT(near.last->counters.requests, seed.last->counters.requests);
+}
+
 TEST(SessionExplorationTest, ANodeTheMapShowsInsideAnObstacleIsNotDrivenAt) {
   // With informative sweeps the box's walls are on the map before the robot sets out for
   // the boxed node (4 cm cells put the surface band over it): no blocked move at all.
