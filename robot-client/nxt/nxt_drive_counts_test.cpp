@@ -9,33 +9,16 @@
 
 #include <cmath>
 
-#include "robot-client/virtual_nxt/virtual_nxt_fixture.h"
+#include "robot-client/nxt/nxt_drive_fixture.h"
 
 namespace nxtmap::nxt {
 namespace {
 
-constexpr int kMaxUpdates = 2000;
 constexpr double kLandingToleranceDeg = 2.0;
 // 0.1 m on a 56 mm wheel: 0.1 / (pi x 0.056) x 360 degrees.
 const double kTenCentimetresDeg = 0.1 / (kPi * 0.056) * 360.0;
 
-class NxtDriveCountsTest : public testing::VirtualNxtTest {
- protected:
-  std::unique_ptr<NxtDrive> MakeDrive(NxtDriveConfig config = {}) {
-    auto drive = NxtDrive::Create(brick(), driver_clock_, config);
-    EXPECT_TRUE(drive.ok()) << drive.error().ToString();
-    return drive.ok() ? std::move(*drive) : nullptr;
-  }
-  void RunToEnd(NxtDrive& drive) {
-    for (int i = 0; i < kMaxUpdates; ++i) {
-      auto moving = drive.Update();
-      ASSERT_TRUE(moving.ok()) << moving.error().ToString();
-      if (!*moving) return;
-      driver_clock_.Advance(std::chrono::milliseconds(50));
-    }
-    FAIL() << "motion did not end";
-  }
-};
+using NxtDriveCountsTest = testing::NxtDriveFixture;
 
 TEST_F(NxtDriveCountsTest, TheCountsAreTheMotorsRotationCountsAcrossMoves) {
   StartBrick(testing::EmptyArena("0.5, 0.8, 0.0"));

@@ -11,12 +11,11 @@
 
 #include <cmath>
 
-#include "robot-client/virtual_nxt/virtual_nxt_fixture.h"
+#include "robot-client/nxt/nxt_drive_fixture.h"
 
 namespace nxtmap::nxt {
 namespace {
 
-constexpr int kMaxUpdates = 2000;
 constexpr double kLandingToleranceDeg = 2.0;
 constexpr double kMetresPerDegree = kPi * 0.056 / 360.0;
 // GETOUTPUTSTATE of the right wheel comes a round trip (40 ms here) after the left one's:
@@ -24,24 +23,7 @@ constexpr double kMetresPerDegree = kPi * 0.056 / 360.0;
 // degrees, while cruising, and the path it integrates strays sideways by up to this.
 constexpr double kReadingLagDriftM = 0.015;
 
-class NxtDriveTest : public testing::VirtualNxtTest {
- protected:
-  std::unique_ptr<NxtDrive> MakeDrive(NxtDriveConfig config = {}) {
-    auto drive = NxtDrive::Create(brick(), driver_clock_, config);
-    EXPECT_TRUE(drive.ok()) << drive.error().ToString();
-    return drive.ok() ? std::move(*drive) : nullptr;
-  }
-  // Runs the motion to its end as a command loop would, 50 ms of driver time per poll.
-  void RunToEnd(NxtDrive& drive) {
-    for (int i = 0; i < kMaxUpdates; ++i) {
-      auto moving = drive.Update();
-      ASSERT_TRUE(moving.ok()) << moving.error().ToString();
-      if (!*moving) return;
-      driver_clock_.Advance(std::chrono::milliseconds(50));
-    }
-    FAIL() << "motion did not end";
-  }
-};
+using NxtDriveTest = testing::NxtDriveFixture;
 
 TEST_F(NxtDriveTest, TravelOfThirtyCentimetresGivesExpectedCountsAndOdometry) {
   StartBrick(testing::EmptyArena("0.5, 0.8, 0.0"));
