@@ -37,8 +37,10 @@ class ExplorationMemory {
   // The link a-b was found blocked (and removed from the nodes): set aside to be tried again
   // while it has been blocked fewer than explore.link_tries times.
   void NoteBlocked(NodeId a, NodeId b, int link_tries);
-  // NextRoute(plan); when it is empty, the links set aside are restored in `nodes` (the
-  // nodes `plan` reads) and it is asked again.
+  // NextRoute(plan); when it is empty, the links set aside that the map shows no wall
+  // across are restored in `nodes` (the nodes `plan` reads) and it is asked again if they
+  // open at least explore.retry_min_nodes free unexplored nodes; of them only the links
+  // the new route drives stay restored.
   std::vector<NodeId> Route(SearchNodes& nodes, const PlanInputs& plan);
 
  private:

@@ -112,19 +112,14 @@ UnexploredCounts CountUnexplored(const PlanInputs& in) {
     NodeLeft& left = c.per_node[i];
     if (!seed && ground[i] == NodeGround::kOccupied) {
       left = NodeLeft::kInsideObstacle;
-      ++c.inside_obstacle;
     } else if (in.nodes.ConnectedNodes(id).empty()) {
       left = NodeLeft::kEveryLinkBlocked;
-      ++c.every_link_blocked;
     } else if (frontier && ground[i] == NodeGround::kUnknown) {
       left = NodeLeft::kNeverSeen;
-      ++c.never_seen;
     } else if (frontier && reached[i]) {
       left = NodeLeft::kKnownUnvisited;
-      ++c.known_unvisited;
     } else {
       left = NodeLeft::kCutOff;
-      ++c.cut_off;
     }
   }
   return c;

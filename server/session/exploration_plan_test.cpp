@@ -44,7 +44,7 @@ TEST(ExplorationPlanTest, NodesTheMapShowsOccupiedAreNotTargets) {
   }
   EXPECT_TRUE(NextRoute(w.In(c)).empty());
   const UnexploredCounts left = CountUnexplored(w.In(c));
-  EXPECT_EQ(left.inside_obstacle, 1);
+  EXPECT_EQ(left.Count(NodeLeft::kInsideObstacle), 1);
   EXPECT_EQ(left.Unreachable(), 1);
 }
 
@@ -67,8 +67,8 @@ TEST(ExplorationPlanTest, UnexploredNodesAreCountedByWhyTheyWereLeft) {
   w.nodes.RemoveConnection(sw, s);
   EXPECT_TRUE(NextRoute(w.In(c)).empty());
   const UnexploredCounts left = CountUnexplored(w.In(c));
-  EXPECT_EQ(left.every_link_blocked, 2);
-  EXPECT_EQ(left.cut_off, 0);
+  EXPECT_EQ(left.Count(NodeLeft::kEveryLinkBlocked), 2);
+  EXPECT_EQ(left.Count(NodeLeft::kCutOff), 0);
   // Each node's own state, for metrics.json's nodes[].left.
   ASSERT_EQ(left.per_node.size(), static_cast<std::size_t>(w.nodes.size()));
   EXPECT_EQ(left.per_node[static_cast<std::size_t>(ne)], NodeLeft::kEveryLinkBlocked);
@@ -92,7 +92,7 @@ TEST(ExplorationPlanTest, AFrontierTargetIsKnownFreeAndStillWorthASweep) {
   // Known free everywhere: nothing is worth a sweep, the exploration is done.
   w.Set({0.0, 0.0}, 2.0, -2.0);
   EXPECT_TRUE(NextRoute(w.In(c)).empty());
-  EXPECT_EQ(CountUnexplored(w.In(c)).known_unvisited, 8);
+  EXPECT_EQ(CountUnexplored(w.In(c)).Count(NodeLeft::kKnownUnvisited), 8);
 }
 
 TEST(ExplorationPlanTest, AFrontierNodeNotSeenFreeIsATargetBesideANodeVisited) {
@@ -118,7 +118,7 @@ TEST(ExplorationPlanTest, AFrontierNodeNotSeenFreeIsATargetBesideANodeVisited) {
   // Shown occupied, it is not.
   w.Set(w.nodes.node(ne).position, 0.03, 3.0);
   EXPECT_TRUE(NextRoute(w.In(c)).empty());
-  EXPECT_EQ(CountUnexplored(w.In(c)).inside_obstacle, 1);
+  EXPECT_EQ(CountUnexplored(w.In(c)).Count(NodeLeft::kInsideObstacle), 1);
 }
 
 }  // namespace

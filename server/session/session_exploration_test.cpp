@@ -98,7 +98,7 @@ TEST(SessionExplorationTest, ABoxedNodeIsTriedFromEveryNeighbourThenReported) {
   EXPECT_EQ(c.unexplored.Unreachable(), 1);
   // Tried from both its neighbours before it was given up.
   EXPECT_EQ(c.blocked_moves, 2);
-  EXPECT_EQ(c.unexplored.every_link_blocked, 1);
+  EXPECT_EQ(c.unexplored.Count(NodeLeft::kEveryLinkBlocked), 1);
   EXPECT_EQ(seed.kinds.at(nxtmap::RequestKind::kBackOff), 2);
 }
 
@@ -131,7 +131,7 @@ TEST(SessionExplorationTest, ANodeTheMapShowsInsideAnObstacleIsNotDrivenAt) {
   const SessionCounters& c = run.last->counters;
   EXPECT_EQ(c.nodes_explored, 8);
   EXPECT_EQ(c.unexplored.Unreachable(), 1);
-  EXPECT_EQ(c.unexplored.inside_obstacle, 1);
+  EXPECT_EQ(c.unexplored.Count(NodeLeft::kInsideObstacle), 1);
   EXPECT_EQ(c.blocked_moves, 0);
   EXPECT_EQ(run.kinds.count(nxtmap::RequestKind::kBackOff), 0u);
 }
@@ -153,7 +153,7 @@ TEST(SessionExplorationTest, AFrontierWithAnAutoAreaStaysInTheRoom) {
     EXPECT_LE(std::max(std::abs(n.position.x), std::abs(n.position.y)), 0.45);
   }
   EXPECT_GE(c.nodes_explored, 2);
-  EXPECT_GT(c.unexplored.never_seen, 0);  // the grid beyond the walls
+  EXPECT_GT(c.unexplored.Count(NodeLeft::kNeverSeen), 0);  // the grid beyond the walls
   EXPECT_EQ(c.blocked_moves, 0);     // it never drove at a wall the map showed
 }
 

@@ -1,5 +1,7 @@
 #include "server/session/unexplored_counts.h"
 
+#include <algorithm>
+
 namespace nxtmap {
 
 const char* ToString(NodeLeft left) {
@@ -12,6 +14,10 @@ const char* ToString(NodeLeft left) {
     case NodeLeft::kNeverSeen: return "never_seen";
   }
   return "unknown";
+}
+
+int UnexploredCounts::Count(NodeLeft left) const {
+  return static_cast<int>(std::count(per_node.begin(), per_node.end(), left));
 }
 
 }  // namespace nxtmap

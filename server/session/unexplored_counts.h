@@ -19,13 +19,12 @@ enum class NodeLeft {
 const char* ToString(NodeLeft left);
 
 struct UnexploredCounts {
-  int every_link_blocked = 0;
-  int cut_off = 0;
-  int inside_obstacle = 0;
-  int known_unvisited = 0;
-  int never_seen = 0;
   std::vector<NodeLeft> per_node;  // by node id; empty until the exploration ends
-  int Unreachable() const { return every_link_blocked + cut_off + inside_obstacle; }
+  int Count(NodeLeft left) const;
+  int Unreachable() const {
+    return Count(NodeLeft::kEveryLinkBlocked) + Count(NodeLeft::kCutOff) +
+           Count(NodeLeft::kInsideObstacle);
+  }
 };
 
 }  // namespace nxtmap

@@ -75,19 +75,19 @@ std::string FinishedMessage(const SessionCounters& c) {
   };
   if (c.unexplored.Unreachable() > 0) {
     std::string why;
-    for (const std::string& p : {part(c.unexplored.every_link_blocked, "blocked on every link"),
-                                 part(c.unexplored.cut_off, "cut off by blocked links"),
-                                 part(c.unexplored.inside_obstacle, "inside an obstacle on the map")}) {
+    for (const std::string& p : {part(c.unexplored.Count(NodeLeft::kEveryLinkBlocked), "blocked on every link"),
+                                 part(c.unexplored.Count(NodeLeft::kCutOff), "cut off by blocked links"),
+                                 part(c.unexplored.Count(NodeLeft::kInsideObstacle), "inside an obstacle on the map")}) {
       if (!p.empty()) why += (why.empty() ? "" : ", ") + p;
     }
     m += "; " + std::to_string(c.unexplored.Unreachable()) + " of " + std::to_string(c.nodes_total) +
          " nodes unreachable (" + why + ")";
   }
-  if (c.unexplored.known_unvisited > 0) {
-    m += "; " + std::to_string(c.unexplored.known_unvisited) + " known without a visit";
+  if (c.unexplored.Count(NodeLeft::kKnownUnvisited) > 0) {
+    m += "; " + std::to_string(c.unexplored.Count(NodeLeft::kKnownUnvisited)) + " known without a visit";
   }
-  if (c.unexplored.never_seen > 0) {
-    m += "; " + std::to_string(c.unexplored.never_seen) + " never seen free (outside the room)";
+  if (c.unexplored.Count(NodeLeft::kNeverSeen) > 0) {
+    m += "; " + std::to_string(c.unexplored.Count(NodeLeft::kNeverSeen)) + " never seen free (outside the room)";
   }
   return m;
 }
@@ -196,11 +196,11 @@ nlohmann::json MetricsJson(const CoreInputs& in, const std::string& end, const R
   m["skipped_sweeps"] = summary.counters.skipped_sweeps;
   m["back_offs"] = summary.counters.back_offs;
   m["nodes_unreachable"] = {
-      {"every_link_blocked", summary.counters.unexplored.every_link_blocked},
-      {"cut_off", summary.counters.unexplored.cut_off},
-      {"inside_obstacle", summary.counters.unexplored.inside_obstacle}};
-  m["nodes_known_unvisited"] = summary.counters.unexplored.known_unvisited;
-  m["nodes_never_seen"] = summary.counters.unexplored.never_seen;
+      {"every_link_blocked", summary.counters.unexplored.Count(NodeLeft::kEveryLinkBlocked)},
+      {"cut_off", summary.counters.unexplored.Count(NodeLeft::kCutOff)},
+      {"inside_obstacle", summary.counters.unexplored.Count(NodeLeft::kInsideObstacle)}};
+  m["nodes_known_unvisited"] = summary.counters.unexplored.Count(NodeLeft::kKnownUnvisited);
+  m["nodes_never_seen"] = summary.counters.unexplored.Count(NodeLeft::kNeverSeen);
   m["explore"] = {{"strategy", ToString(options.explore.strategy)},
                   {"route_order", ToString(options.explore.route_order)},
                   {"sweeps", ToString(options.explore.sweeps)},
