@@ -310,25 +310,47 @@ TEST(ConnectionTest, StaleThenLostAfterThePeerFallsSilent) {
   EXPECT_EQ(c.state(), LinkState::kConnected);
 }
 
+// A peer that sends `bytes` once and then falls silent; reads return at once, so only the
+// Connection's own waits move the FakeClock.
+class OnceThenSilentStream final : public ByteStream {
+ public:
+  explicit OnceThenSilentStream(Bytes bytes) : pending_(std::move(bytes)) {}
+  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration) override {
+    const std::size_t n = std::min(out.size(), pending_.size());
+    std::copy_n(pending_.begin(), n, out.begin());
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+    return n;
+  }
+  Status WriteAll(std::span<const std::uint8_t>, Duration) override { return Status::Ok(); }
+  void Close() override {}
+  bool IsOpen() const override { return true; }
+  std::string Describe() const override { return "once"; }
+
+ private:
+  Bytes pending_;
+};
+
 // The state handler hears each change once, when it happens: a Receive that waits through
 // a silence ends its waits at the moments the link turns stale and lost, not at its end.
 TEST(ConnectionTest, TheStateHandlerHearsEachChangeAsItHappens) {
-  auto [a, b] = MakeMemoryStreamPair("pipe");
+  OnceThenSilentStream peer(EncodeFrame(
+      {kProtocolMajor, static_cast<std::uint8_t>(MessageType::kHeartbeat), 0, 0, 0}, Encode(Heartbeat{1})));
   FakeClock clock;
-  Connection c(*a, clock);
+  // Heartbeats far apart, so no heartbeat wakes the wait at the moments of change: only
+  // the state's own deadlines can.
+  ConnectionOptions options;
+  options.heartbeat_interval = std::chrono::milliseconds(10000);
+  Connection c(peer, clock, options);
   std::vector<std::pair<LinkState, TimePoint>> heard;
   c.SetStateHandler([&](LinkState s) { heard.push_back({s, clock.Now()}); });
   ASSERT_EQ(heard.size(), 1u);
   EXPECT_EQ(heard[0].first, LinkState::kConnecting);
-  const Bytes hb = EncodeFrame({kProtocolMajor, static_cast<std::uint8_t>(MessageType::kHeartbeat), 0, 0, 0},
-                               Encode(Heartbeat{1}));
-  ASSERT_TRUE(b->WriteAll(hb, milliseconds(100)).ok());
   ASSERT_TRUE(c.Poll().ok());
   ASSERT_EQ(heard.size(), 2u);
   EXPECT_EQ(heard[1].first, LinkState::kConnected);
   ASSERT_TRUE(c.Receive(milliseconds(0))->has_value());  // the heartbeat itself
   const auto proof = clock.Now();
-  // Silence for 6 s inside one Receive (its heartbeats go out; nothing comes back).
+  // Silence for 6 s inside one Receive.
   Result<std::optional<Message>> r = c.Receive(milliseconds(6000));
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(r->has_value());
