@@ -60,6 +60,8 @@ struct ExploreOptions {
   // blocked link is set aside while the robot can reach a target without it (another
   // neighbour of the node it led to, say) and tried again when nothing else is left: a
   // doorway the robot grazed on its way back out of a room does not end the session there.
+  // A link the robot drove before is rescued as often again once gone for good, each time
+  // after a sweep where the robot stands.
   int link_tries = 2;
   // With link_tries above 1: the links set aside are tried again only when they lead on to
   // at least this many unexplored nodes a route could not reach without them (a room behind

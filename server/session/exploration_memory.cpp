@@ -42,7 +42,17 @@ void ExplorationMemory::NoteBlocked(NodeId a, NodeId b, int link_tries) {
   if (++link_blocks_[link] < link_tries) set_aside_.push_back(link);
 }
 
+void ExplorationMemory::NoteDriven(NodeId a, NodeId b) { driven_.insert(std::minmax(a, b)); }
+
+bool ExplorationMemory::TakeRelocalise() {
+  const bool relocalise = relocalise_;
+  relocalise_ = false;
+  return relocalise;
+}
+
 namespace {
+
+using Link = std::pair<NodeId, NodeId>;  // (lower id, higher id)
 
 // How many unexplored nodes the map shows free a route over free or explored nodes could
 // reach from plan.current. Unknown ground does not count: beyond an outer wall everything
@@ -63,40 +73,77 @@ int OpenUnexplored(const SearchNodes& nodes, const PlanInputs& plan,
   return count;
 }
 
-}  // namespace
+struct Retry {
+  std::vector<NodeId> route;
+  std::vector<Link> driven;  // of the links tried, those the route drives: left restored
+  std::vector<Link> left;    // the others, removed again
+};
 
-std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInputs& plan) {
-  std::vector<NodeId> route = NextRoute(plan);
-  if (!route.empty() || set_aside_.empty()) return route;
-  // docs/algorithms.md "Reaching every node": nothing is left to reach without the links set
-  // aside, so they are tried again when they lead on to a part of the area the map shows
-  // free (a room behind a doorway), not to a node or two in a corner; and only those the
-  // new route drives, so that a retry costs one trip, not a tour of every link blocked.
-  const std::vector<NodeGround> ground = GroundAtNodes(nodes, plan.map, plan.explore.clearance_m);
-  const int before = OpenUnexplored(nodes, plan, ground);
-  // A link the map now shows a wall across (a node beyond an outer wall the sonar's missed
-  // echoes made look free) is not tried again; a doorway grazed at a jamb is.
-  for (const auto& [a, b] : set_aside_) {
+// The links of `links` that the map shows no wall across (a node beyond an outer wall the
+// sonar's missed echoes made look free is not tried again; a doorway grazed at a jamb is)
+// are restored and a route is asked for if they open at least explore.retry_min_nodes free
+// unexplored nodes more than `open_before`; of them only those the route drives stay
+// restored, so that a retry costs one trip, not a tour of every link blocked.
+Retry TryLinks(SearchNodes& nodes, const PlanInputs& plan, const std::vector<NodeGround>& ground,
+               int open_before, const std::vector<Link>& links) {
+  for (const auto& [a, b] : links) {
     const CorridorView across = ViewCorridor(plan.map, nodes.node(a).position,
                                              nodes.node(b).position, plan.explore.clearance_m);
     if (across.occupied == 0) nodes.RestoreConnection(a, b);
   }
-  const bool worth_it = OpenUnexplored(nodes, plan, ground) - before >= plan.explore.retry_min_nodes;
-  if (worth_it) route = NextRoute(plan);
-  std::vector<std::pair<NodeId, NodeId>> driven;
+  Retry retry;
+  if (OpenUnexplored(nodes, plan, ground) - open_before >= plan.explore.retry_min_nodes) {
+    retry.route = NextRoute(plan);
+  }
+  std::vector<Link> on_route;
   NodeId from = plan.current;
-  for (NodeId to : route) {
-    driven.push_back(std::minmax(from, to));
+  for (NodeId to : retry.route) {
+    on_route.push_back(std::minmax(from, to));
     from = to;
   }
-  std::vector<std::pair<NodeId, NodeId>> still_aside;
-  for (const auto& link : set_aside_) {
-    if (std::find(driven.begin(), driven.end(), link) != driven.end()) continue;
-    nodes.RemoveConnection(link.first, link.second);
-    still_aside.push_back(link);
+  for (const Link& link : links) {
+    if (std::find(on_route.begin(), on_route.end(), link) != on_route.end()) {
+      retry.driven.push_back(link);
+    } else {
+      nodes.RemoveConnection(link.first, link.second);
+      retry.left.push_back(link);
+    }
   }
-  set_aside_ = std::move(still_aside);
-  return route;
+  return retry;
+}
+
+}  // namespace
+
+// docs/algorithms.md "Reaching every node".
+std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInputs& plan) {
+  std::vector<NodeId> route = NextRoute(plan);
+  const bool rescues = plan.explore.link_tries > 1 && !driven_.empty();
+  if (!route.empty() || (set_aside_.empty() && !rescues)) return route;
+  const std::vector<NodeGround> ground = GroundAtNodes(nodes, plan.map, plan.explore.clearance_m);
+  const int open_before = OpenUnexplored(nodes, plan, ground);
+  // Nothing is left to reach without the links set aside: they are tried again when they
+  // lead on to a part of the area the map shows free (a room behind a doorway), not to a
+  // node or two in a corner.
+  if (!set_aside_.empty()) {
+    Retry aside = TryLinks(nodes, plan, ground, open_before, set_aside_);
+    set_aside_ = std::move(aside.left);
+    if (!aside.route.empty() || !rescues) return aside.route;
+  }
+  // Then the links the robot drove before and were removed for good since: a doorway it
+  // came through is a known route, and blocks there mean the robot's pose had drifted (a
+  // retry from the same pose is blocked the same way), so the robot sweeps where it stands
+  // before it sets out again. Each is rescued link_tries times at most.
+  std::vector<Link> rescuable;
+  for (const Link& link : driven_) {
+    if (!nodes.Connected(link.first, link.second) && rescues_[link] < plan.explore.link_tries) {
+      rescuable.push_back(link);
+    }
+  }
+  if (rescuable.empty()) return route;
+  Retry rescue = TryLinks(nodes, plan, ground, open_before, rescuable);
+  for (const Link& link : rescue.driven) ++rescues_[link];
+  relocalise_ = !rescue.route.empty();
+  return rescue.route;
 }
 
 }  // namespace nxtmap

@@ -1,10 +1,11 @@
 #pragma once
 // What an exploration remembers between its requests (docs/algorithms.md "Informative
 // sweeps", "Reaching every node"): which nodes were swept and how much the map left unknown
-// around them right after, and which links were found blocked and how often. The session
-// asks it for the sweep to take at a node and for the next route.
+// around them right after, which links the robot drove and which it found blocked and how
+// often. The session asks it for the sweep to take at a node and for the next route.
 
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -37,17 +38,27 @@ class ExplorationMemory {
   // The link a-b was found blocked (and removed from the nodes): set aside to be tried again
   // while it has been blocked fewer than explore.link_tries times.
   void NoteBlocked(NodeId a, NodeId b, int link_tries);
-  // NextRoute(plan); when it is empty, the links set aside that the map shows no wall
-  // across are restored in `nodes` (the nodes `plan` reads) and it is asked again if they
-  // open at least explore.retry_min_nodes free unexplored nodes; of them only the links
-  // the new route drives stay restored.
+  // The robot drove the link a-b to its end.
+  void NoteDriven(NodeId a, NodeId b);
+  // NextRoute(plan); when it is empty and explore.link_tries is above 1, the links set aside
+  // that the map shows no wall across are restored in `nodes` (the nodes `plan` reads) and
+  // it is asked again if they open at least explore.retry_min_nodes free unexplored nodes;
+  // of them only the links the new route drives stay restored. When that is empty too, the
+  // same with the links the robot drove before and were removed for good since, each at
+  // most link_tries times; a route over one of them asks for a relocalising sweep first.
   std::vector<NodeId> Route(SearchNodes& nodes, const PlanInputs& plan);
+  // Whether the route just planned wants a full sweep where the robot stands before it sets
+  // out (and forgets the wish).
+  bool TakeRelocalise();
 
  private:
   std::vector<bool> swept_;
   std::vector<double> unknown_after_sweep_m2_;
   std::map<std::pair<NodeId, NodeId>, int> link_blocks_;  // (lower id, higher id): blocks
   std::vector<std::pair<NodeId, NodeId>> set_aside_;
+  std::set<std::pair<NodeId, NodeId>> driven_;
+  std::map<std::pair<NodeId, NodeId>, int> rescues_;
+  bool relocalise_ = false;
 };
 
 }  // namespace nxtmap

@@ -105,6 +105,54 @@ TEST(ExplorationMemoryTest, ARetryDrivesOnlyTheLinksToARoomNotEveryLinkOrACorner
   EXPECT_TRUE(nodes.Connected(w1, w2));
 }
 
+// A doorway the robot came through and then found blocked link_tries times (its pose had
+// drifted) is a known route: rescued after a relocalising sweep, link_tries times at most.
+TEST(ExplorationMemoryTest, ALinkOnceDrivenIsRescuedAfterARelocalisingSweep) {
+  struct Case {
+    int link_tries;
+    bool driven;
+    int rescues;  // how often the link is planned again after it is gone for good
+  };
+  for (const Case k : {Case{2, true, 2}, Case{3, true, 3}, Case{2, false, 0}, Case{1, true, 0}}) {
+    SCOPED_TRACE(::testing::Message() << "link_tries " << k.link_tries << " driven " << k.driven);
+    ExploreOptions explore = SeedExploration(NodeGrid(7, 1));  // w3 w2 w1 c e1 e2 e3
+    explore.route_order = RouteOrder::kNearest;
+    explore.link_tries = k.link_tries;
+    explore.retry_min_nodes = 3;  // e1, e2 and e3 lie behind the link
+    SearchNodes nodes{explore};
+    const OccupancyGrid map = FreeMap();
+    const NodeId c = nodes.CentreNode();
+    const NodeId e1 = *nodes.Find(1, 0);
+    for (int col = -3; col <= 0; ++col) nodes.MarkExplored(*nodes.Find(col, 0));
+    ExplorationMemory memory(nodes.size());
+    if (k.driven) memory.NoteDriven(e1, c);  // the robot came in from e1
+    const SonarOptions sonar;
+    const SweepSpec sweep;
+    const PlanInputs plan{nodes, map, c, 0.0, explore, sonar, sweep};
+    auto block = [&] {
+      ASSERT_TRUE(nodes.RemoveConnection(c, e1));
+      memory.NoteBlocked(c, e1, explore.link_tries);
+    };
+    // Blocked link_tries times: the retries while it is set aside need no sweep first.
+    for (int i = 1; i < k.link_tries; ++i) {
+      block();
+      EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{e1});
+      EXPECT_FALSE(memory.TakeRelocalise());
+    }
+    block();
+    for (int i = 0; i < k.rescues; ++i) {
+      EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{e1});
+      EXPECT_TRUE(nodes.Connected(c, e1));
+      EXPECT_TRUE(memory.TakeRelocalise());
+      EXPECT_FALSE(memory.TakeRelocalise());  // asked once
+      block();
+    }
+    EXPECT_TRUE(memory.Route(nodes, plan).empty());
+    EXPECT_FALSE(nodes.Connected(c, e1));
+    EXPECT_FALSE(memory.TakeRelocalise());
+  }
+}
+
 TEST(ExplorationMemoryTest, ANodeIsSweptAgainOnlyWhenTheMapThereLostWhatItsSweepGave) {
   ExploreOptions explore = NodeGrid(3, 3);
   explore.sweeps = SweepPolicy::kInformative;

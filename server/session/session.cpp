@@ -187,6 +187,13 @@ void Session::ContinueOrPlan() {
       for (SessionObserver* o : observers_) o->OnFinished(event);
       return;
     }
+    // A rescued link (docs/algorithms.md "Reaching every node"): sweep here first, so the
+    // robot does not set out again from the pose that was blocked there.
+    if (memory_.TakeRelocalise()) {
+      sweep_spec_ = options_.sweep;
+      phase_ = SessionPhase::kSweep;
+      return;
+    }
   }
   phase_ = SessionPhase::kMoveToNode;
 }
@@ -198,6 +205,7 @@ void Session::DoMoveToNode() {
   if (!moved.ok()) return Fail(moved.error());
   ApplyMove(moved->odom_pose);
   if (moved->outcome == MoveOutcome::kArrived || StoppedAt(target, moved->odom_pose)) {
+    memory_.NoteDriven(current_node_, target);
     current_node_ = target;
     route_.erase(route_.begin());
     const NodeReachedEvent event{target, moved->odom_pose};
