@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
 
+#include "server/explore/testing/node_grid.h"
 #include "server/session/scripted_robot.h"
 #include "server/session/session.h"
 #include "server/session/testing/session_fixtures.h"
@@ -155,6 +157,82 @@ TEST(SessionExplorationTest, AFrontierWithAnAutoAreaStaysInTheRoom) {
   EXPECT_GE(c.nodes_explored, 2);
   EXPECT_GT(c.unexplored.Count(NodeLeft::kNeverSeen), 0);  // the grid beyond the walls
   EXPECT_EQ(c.blocked_moves, 0);     // it never drove at a wall the map showed
+}
+
+// A robot whose pose drifts once it has been at the east node (0.3, 0): every move from
+// there back to the centre is blocked (it drives at the door jamb) until it sweeps after
+// two such blocks, the sweep standing for the relocalisation that corrects the pose.
+class DriftingAtEast : public Robot {
+ public:
+  explicit DriftingAtEast(ScriptedRobot& robot) : robot_(robot) {}
+
+  Result<RobotMoveResult> MoveTo(const Pose2& target) override {
+    const Pose2 at = robot_.OdomPose();
+    const bool from_east = std::hypot(at.x - 0.3, at.y) < 0.05;
+    const bool to_centre = std::hypot(target.x, target.y) < 0.05;
+    if (drifted_ && from_east && to_centre) {
+      ++blocks_;
+      log_.push_back("blocked");
+      return RobotMoveResult{MoveOutcome::kBlocked, at};
+    }
+    Result<RobotMoveResult> moved = robot_.MoveTo(target);
+    if (moved.ok() && std::hypot(moved->odom_pose.x - 0.3, moved->odom_pose.y) < 0.05) drifted_ = true;
+    if (moved.ok() && to_centre && from_east) log_.push_back("through");
+    return moved;
+  }
+  Result<Pose2> GetPose() override { return robot_.GetPose(); }
+  Status SetPose(const Pose2& pose) override { return robot_.SetPose(pose); }
+  Result<std::vector<SonarReading>> Sweep(const SweepSpec& spec) override {
+    if (blocks_ >= 2 && drifted_) {
+      drifted_ = false;
+      log_.push_back("relocalised");
+    }
+    return robot_.Sweep(spec);
+  }
+
+  std::string Log() const {
+    std::string out;
+    for (const std::string& s : log_) out += (out.empty() ? "" : " ") + s;
+    return out;
+  }
+
+ private:
+  ScriptedRobot& robot_;
+  bool drifted_ = false;
+  int blocks_ = 0;
+  std::vector<std::string> log_;
+};
+
+TEST(SessionExplorationTest, ALinkOnceDrivenIsRescuedAfterASweepWhereTheRobotStands) {
+  for (const int link_tries : {1, 2}) {
+    SCOPED_TRACE(::testing::Message() << "link_tries " << link_tries);
+    SessionOptions o = Informative(TestOptions());
+    const ExploreOptions grid = testing::NodeGrid(3, 1);  // west, centre, east
+    o.explore.area = grid.area;
+    o.explore.border_m = grid.border_m;
+    o.explore.spacing_m = grid.spacing_m;
+    o.explore.link_tries = link_tries;
+    o.explore.retry_min_nodes = 1;  // the west node behind the link is worth a retry
+    ScriptedRobot scripted(SquareRoom(1.6), MakePose(0.0, 0.0, 0.0));
+    DriftingAtEast robot(scripted);
+    Rng rng(3);
+    Session session(o, robot, rng);
+    while (session.Step()) {
+    }
+    ASSERT_TRUE(session.IsFinished()) << ToString(session.phase());
+    const SessionCounters& c = session.snapshot()->counters;
+    if (link_tries == 1) {
+      // The seed's: the link is gone at its first block, and the west node with it.
+      EXPECT_EQ(robot.Log(), "blocked");
+      EXPECT_EQ(c.nodes_explored, 2);
+      continue;
+    }
+    // Blocked twice (the first try and the retry of the link set aside), gone for good, then
+    // rescued: the robot sweeps where it stands and only then sets out, and gets through.
+    EXPECT_EQ(robot.Log(), "blocked blocked relocalised through");
+    EXPECT_EQ(c.blocked_moves, 2);
+    EXPECT_EQ(c.nodes_explored, 3);
+  }
 }
 
 }  // namespace
