@@ -44,12 +44,6 @@ void ExplorationMemory::NoteBlocked(NodeId a, NodeId b, int link_tries) {
 
 void ExplorationMemory::NoteDriven(NodeId a, NodeId b) { driven_.insert(std::minmax(a, b)); }
 
-bool ExplorationMemory::TakeRelocalise() {
-  const bool relocalise = relocalise_;
-  relocalise_ = false;
-  return relocalise;
-}
-
 namespace {
 
 using Link = std::pair<NodeId, NodeId>;  // (lower id, higher id)
@@ -75,8 +69,8 @@ int OpenUnexplored(const SearchNodes& nodes, const PlanInputs& plan,
 
 struct Retry {
   std::vector<NodeId> route;
-  std::vector<Link> driven;  // of the links tried, those the route drives: left restored
-  std::vector<Link> left;    // the others, removed again
+  std::vector<Link> kept;  // of the links tried, those the route drives: left restored
+  std::vector<Link> left;  // the others, removed again
 };
 
 // The links of `links` that the map shows no wall across (a node beyond an outer wall the
@@ -103,7 +97,7 @@ Retry TryLinks(SearchNodes& nodes, const PlanInputs& plan, const std::vector<Nod
   }
   for (const Link& link : links) {
     if (std::find(on_route.begin(), on_route.end(), link) != on_route.end()) {
-      retry.driven.push_back(link);
+      retry.kept.push_back(link);
     } else {
       nodes.RemoveConnection(link.first, link.second);
       retry.left.push_back(link);
@@ -115,10 +109,10 @@ Retry TryLinks(SearchNodes& nodes, const PlanInputs& plan, const std::vector<Nod
 }  // namespace
 
 // docs/algorithms.md "Reaching every node".
-std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInputs& plan) {
+PlannedRoute ExplorationMemory::Route(SearchNodes& nodes, const PlanInputs& plan) {
   std::vector<NodeId> route = NextRoute(plan);
   const bool rescues = plan.explore.link_tries > 1 && !driven_.empty();
-  if (!route.empty() || (set_aside_.empty() && !rescues)) return route;
+  if (!route.empty() || (set_aside_.empty() && !rescues)) return {route};
   const std::vector<NodeGround> ground = GroundAtNodes(nodes, plan.map, plan.explore.clearance_m);
   const int open_before = OpenUnexplored(nodes, plan, ground);
   // Nothing is left to reach without the links set aside: they are tried again when they
@@ -127,7 +121,7 @@ std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInput
   if (!set_aside_.empty()) {
     Retry aside = TryLinks(nodes, plan, ground, open_before, set_aside_);
     set_aside_ = std::move(aside.left);
-    if (!aside.route.empty() || !rescues) return aside.route;
+    if (!aside.route.empty() || !rescues) return {aside.route};
   }
   // Then the links the robot drove before and were removed for good since: a doorway it
   // came through is a known route, and blocks there mean the robot's pose had drifted (a
@@ -135,15 +129,17 @@ std::vector<NodeId> ExplorationMemory::Route(SearchNodes& nodes, const PlanInput
   // before it sets out again. Each is rescued link_tries times at most.
   std::vector<Link> rescuable;
   for (const Link& link : driven_) {
-    if (!nodes.Connected(link.first, link.second) && rescues_[link] < plan.explore.link_tries) {
+    const auto rescued = rescues_.find(link);
+    const int times = rescued == rescues_.end() ? 0 : rescued->second;
+    if (!nodes.Connected(link.first, link.second) && times < plan.explore.link_tries) {
       rescuable.push_back(link);
     }
   }
-  if (rescuable.empty()) return route;
+  if (rescuable.empty()) return {route};
   Retry rescue = TryLinks(nodes, plan, ground, open_before, rescuable);
-  for (const Link& link : rescue.driven) ++rescues_[link];
-  relocalise_ = !rescue.route.empty();
-  return rescue.route;
+  for (const Link& link : rescue.kept) ++rescues_[link];
+  const bool relocalise = !rescue.route.empty();
+  return {std::move(rescue.route), relocalise};
 }
 
 }  // namespace nxtmap

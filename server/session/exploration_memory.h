@@ -18,6 +18,12 @@
 
 namespace nxtmap {
 
+// A route and whether the robot is to take a full sweep where it stands before it sets out.
+struct PlannedRoute {
+  std::vector<NodeId> nodes;
+  bool relocalise_first = false;
+};
+
 class ExplorationMemory {
  public:
   explicit ExplorationMemory(int node_count);
@@ -46,10 +52,7 @@ class ExplorationMemory {
   // of them only the links the new route drives stay restored. When that is empty too, the
   // same with the links the robot drove before and were removed for good since, each at
   // most link_tries times; a route over one of them asks for a relocalising sweep first.
-  std::vector<NodeId> Route(SearchNodes& nodes, const PlanInputs& plan);
-  // Whether the route just planned wants a full sweep where the robot stands before it sets
-  // out (and forgets the wish).
-  bool TakeRelocalise();
+  PlannedRoute Route(SearchNodes& nodes, const PlanInputs& plan);
 
  private:
   std::vector<bool> swept_;
@@ -58,7 +61,6 @@ class ExplorationMemory {
   std::vector<std::pair<NodeId, NodeId>> set_aside_;
   std::set<std::pair<NodeId, NodeId>> driven_;
   std::map<std::pair<NodeId, NodeId>, int> rescues_;
-  bool relocalise_ = false;
 };
 
 }  // namespace nxtmap

@@ -38,11 +38,11 @@ TEST(ExplorationMemoryTest, ABlockedLinkIsTriedAgainOnlyWhenNothingElseIsLeft) {
     const SweepSpec sweep;
     const PlanInputs plan{nodes, map, c, 0.0, explore, sonar, sweep};
     // The west node is still reachable: the blocked link stays set aside.
-    EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{west});
+    EXPECT_EQ(memory.Route(nodes, plan).nodes, std::vector<NodeId>{west});
     EXPECT_FALSE(nodes.Connected(c, east));
     nodes.MarkExplored(west);
     // Nothing else is left: with two tries the link is restored and the east node planned.
-    const std::vector<NodeId> route = memory.Route(nodes, plan);
+    const std::vector<NodeId> route = memory.Route(nodes, plan).nodes;
     if (tries == 1) {
       EXPECT_TRUE(route.empty());
     } else {
@@ -50,7 +50,7 @@ TEST(ExplorationMemoryTest, ABlockedLinkIsTriedAgainOnlyWhenNothingElseIsLeft) {
       // Blocked a second time, it is gone for good.
       ASSERT_TRUE(nodes.RemoveConnection(c, east));
       memory.NoteBlocked(c, east, tries);
-      EXPECT_TRUE(memory.Route(nodes, plan).empty());
+      EXPECT_TRUE(memory.Route(nodes, plan).nodes.empty());
     }
   }
 }
@@ -79,29 +79,29 @@ TEST(ExplorationMemoryTest, ARetryDrivesOnlyTheLinksToARoomNotEveryLinkOrACorner
   const SweepSpec sweep;
   const PlanInputs plan{nodes, map, c, 0.0, explore, sonar, sweep};
   // Five nodes lie behind the two links: the nearer is driven, the other stays set aside.
-  EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{e1});
+  EXPECT_EQ(memory.Route(nodes, plan).nodes, std::vector<NodeId>{e1});
   EXPECT_TRUE(nodes.Connected(c, e1));
   EXPECT_FALSE(nodes.Connected(w1, w2));
 
   // Only two nodes behind a link (w2, w3), fewer than retry_min_nodes: no retry.
   for (int col = 1; col <= 3; ++col) nodes.MarkExplored(*nodes.Find(col, 0));
-  EXPECT_TRUE(memory.Route(nodes, plan).empty());
+  EXPECT_TRUE(memory.Route(nodes, plan).nodes.empty());
   EXPECT_FALSE(nodes.Connected(w1, w2));
   // With retry_min_nodes 2 it would be tried, but not while the map shows a wall across it.
   explore.retry_min_nodes = 2;
   const Vec2 between = (nodes.node(w1).position + nodes.node(w2).position) * 0.5;
   testing::PaintDisc(map, between, 0.03, 3.0);
-  EXPECT_TRUE(memory.Route(nodes, plan).empty());
+  EXPECT_TRUE(memory.Route(nodes, plan).nodes.empty());
   EXPECT_FALSE(nodes.Connected(w1, w2));
   // Nor when what lies behind is unknown rather than free (beyond an outer wall).
   testing::PaintDisc(map, between, 0.03, -3.0);
   testing::PaintDisc(map, nodes.node(*nodes.Find(-3, 0)).position, 0.1, 0.0);
   testing::PaintDisc(map, nodes.node(w2).position, 0.1, 0.0);
-  EXPECT_TRUE(memory.Route(nodes, plan).empty());
+  EXPECT_TRUE(memory.Route(nodes, plan).nodes.empty());
   // Free again: tried.
   testing::PaintDisc(map, nodes.node(w2).position, 0.1, -3.0);
   testing::PaintDisc(map, nodes.node(*nodes.Find(-3, 0)).position, 0.1, -3.0);
-  EXPECT_EQ(memory.Route(nodes, plan), (std::vector<NodeId>{w1, w2}));
+  EXPECT_EQ(memory.Route(nodes, plan).nodes, (std::vector<NodeId>{w1, w2}));
   EXPECT_TRUE(nodes.Connected(w1, w2));
 }
 
@@ -136,20 +136,22 @@ TEST(ExplorationMemoryTest, ALinkOnceDrivenIsRescuedAfterARelocalisingSweep) {
     // Blocked link_tries times: the retries while it is set aside need no sweep first.
     for (int i = 1; i < k.link_tries; ++i) {
       block();
-      EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{e1});
-      EXPECT_FALSE(memory.TakeRelocalise());
+      const PlannedRoute retry = memory.Route(nodes, plan);
+      EXPECT_EQ(retry.nodes, std::vector<NodeId>{e1});
+      EXPECT_FALSE(retry.relocalise_first);
     }
     block();
     for (int i = 0; i < k.rescues; ++i) {
-      EXPECT_EQ(memory.Route(nodes, plan), std::vector<NodeId>{e1});
+      const PlannedRoute rescue = memory.Route(nodes, plan);
+      EXPECT_EQ(rescue.nodes, std::vector<NodeId>{e1});
       EXPECT_TRUE(nodes.Connected(c, e1));
-      EXPECT_TRUE(memory.TakeRelocalise());
-      EXPECT_FALSE(memory.TakeRelocalise());  // asked once
+      EXPECT_TRUE(rescue.relocalise_first);
       block();
     }
-    EXPECT_TRUE(memory.Route(nodes, plan).empty());
+    const PlannedRoute none = memory.Route(nodes, plan);
+    EXPECT_TRUE(none.nodes.empty());
     EXPECT_FALSE(nodes.Connected(c, e1));
-    EXPECT_FALSE(memory.TakeRelocalise());
+    EXPECT_FALSE(none.relocalise_first);
   }
 }
 

@@ -177,7 +177,8 @@ void Session::ContinueOrPlan() {
     route_broken_ = false;
     const PlanInputs plan{nodes_, maps_.Best().grid, current_node_, robot_odom_.theta,
                           options_.explore, options_.mapping.sonar, options_.sweep};
-    route_ = memory_.Route(nodes_, plan);
+    PlannedRoute planned = memory_.Route(nodes_, plan);
+    route_ = std::move(planned.nodes);
     if (route_.empty()) {
       counters_.unexplored = CountUnexplored(plan);
       phase_ = SessionPhase::kFinished;
@@ -189,7 +190,7 @@ void Session::ContinueOrPlan() {
     }
     // A rescued link (docs/algorithms.md "Reaching every node"): sweep here first, so the
     // robot does not set out again from the pose that was blocked there.
-    if (memory_.TakeRelocalise()) {
+    if (planned.relocalise_first) {
       sweep_spec_ = options_.sweep;
       phase_ = SessionPhase::kSweep;
       return;
