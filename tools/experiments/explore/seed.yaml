@@ -6,3 +6,4 @@ explore:
   route_order: bfs
   sweeps: full
   link_tries: 1
+  arrive_within_m: 0

@@ -9,3 +9,4 @@ explore:
   route_order: bfs
   sweeps: full
   link_tries: 1
+  arrive_within_m: 0
