@@ -54,7 +54,9 @@ Status ValidateExploreOptions(const ExploreOptions& options) {
   }
   if (options.link_tries < 1) return InvalidArgument("link_tries must be >= 1");
   if (options.retry_min_nodes < 0) return InvalidArgument("retry_min_nodes must be >= 0");
-  if (!(options.arrive_within_m >= 0.0)) return InvalidArgument("arrive_within_m must be >= 0");
+  if (!(options.arrive_within_m >= 0.0) || !std::isfinite(options.arrive_within_m)) {
+    return InvalidArgument("arrive_within_m must be >= 0");
+  }
   if (!(options.clearance_m >= 0.0) || !std::isfinite(options.clearance_m)) {
     return InvalidArgument("clearance_m must be >= 0");
   }

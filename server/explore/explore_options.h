@@ -18,6 +18,8 @@ struct AreaRect {
   double MaxX() const { return centre.x + 0.5 * width_m; }
   double MinY() const { return centre.y - 0.5 * height_m; }
   double MaxY() const { return centre.y + 0.5 * height_m; }
+
+  friend bool operator==(const AreaRect&, const AreaRect&) = default;
 };
 
 // Which nodes are targets (docs/algorithms.md "Exploration strategies"): kSeedBfs, every
@@ -78,6 +80,8 @@ struct ExploreOptions {
   // is the move its motion harness sampled (seed 3.2, Figure 3.4) and gives the 3 x 3
   // grid that covers the 0.6 m region edge to edge.
   double spacing_m = 0.3;
+
+  friend bool operator==(const ExploreOptions&, const ExploreOptions&) = default;
 };
 
 // `options.area` shrunk by `options.border_m` on every side; may have a negative size

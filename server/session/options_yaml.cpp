@@ -224,7 +224,7 @@ ExploreOptions ReadExploreOptions(const ConfigReader& r, const ExploreOptions& b
       r.Get<double>("turn_cost_m_per_rad", o.turn_cost_m_per_rad, NonNegativeFinite());
   o.clearance_m = r.Get<double>("clearance_m", o.clearance_m, NonNegativeFinite());
   o.link_tries = r.Get<int>("link_tries", o.link_tries, InRange<int>(1, kMaxLinkTries));
-  o.retry_min_nodes = r.Get<int>("retry_min_nodes", o.retry_min_nodes, InRange<int>(0, 1000000));
+  o.retry_min_nodes = r.Get<int>("retry_min_nodes", o.retry_min_nodes, InRange<int>(0, kMaxSearchNodes));
   o.arrive_within_m = r.Get<double>("arrive_within_m", o.arrive_within_m, NonNegativeFinite());
   if (o.auto_area && o.strategy != ExploreStrategy::kFrontier) {
     // Every node of the whole grid in turn would drive the robot at every wall.

@@ -56,6 +56,9 @@ void ExpectSame(const SessionOptions& a, const SessionOptions& b) {
   EXPECT_EQ(a.explore.turn_cost_m_per_rad, b.explore.turn_cost_m_per_rad);
   EXPECT_EQ(a.explore.clearance_m, b.explore.clearance_m);
   EXPECT_EQ(a.explore.link_tries, b.explore.link_tries);
+  EXPECT_EQ(a.explore.retry_min_nodes, b.explore.retry_min_nodes);
+  EXPECT_EQ(a.explore.arrive_within_m, b.explore.arrive_within_m);
+  EXPECT_TRUE(a.explore == b.explore);  // and any field added later
   EXPECT_EQ(a.sweep.count, b.sweep.count);
   EXPECT_EQ(a.sweep.step_rad, b.sweep.step_rad);
   EXPECT_EQ(a.seed, b.seed);
@@ -78,6 +81,8 @@ TEST(OptionsYamlTest, TheSeedPresetIsTheSeedsAlgorithmsAndKeysApplyOnTop) {
   EXPECT_EQ(seed.explore.strategy, ExploreStrategy::kSeedBfs);
   EXPECT_EQ(seed.explore.route_order, RouteOrder::kBfs);
   EXPECT_EQ(seed.explore.sweeps, SweepPolicy::kFull);
+  EXPECT_EQ(seed.explore.link_tries, 1);        // a blocked link is removed at once
+  EXPECT_EQ(seed.explore.arrive_within_m, 0.0);  // any stop short is a blocked move
   EXPECT_EQ(seed.preset, Preset::kSeed);
   EXPECT_EQ(seed.mapping.sonar_model, SonarModelKind::kSeedCone);
   EXPECT_EQ(seed.mapping.sweep_turn_noise, 0.0);
@@ -243,6 +248,10 @@ TEST(OptionsYamlTest, BadValuesNameTheKeyPath) {
       {"session:\n  start_heading_deg: 400\n",
        "session.start_heading_deg: must be in [-360, 360], got '400'"},
       {"mapping: 3\n", "mapping: expected a mapping of keys to values"},
+      {"explore:\n  link_tries: 0\n", "explore.link_tries: must be in [1, "},
+      {"explore:\n  retry_min_nodes: -1\n", "explore.retry_min_nodes: must be in [0, "},
+      {"explore:\n  arrive_within_m: -0.1\n", "explore.arrive_within_m: must be"},
+      {"explore:\n  clearance_m: .nan\n", "explore.clearance_m: must be"},
   };
   for (const Case& c : cases) {
     const std::string e = LoadError(c.yaml);
