@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/segment.h"
+
 namespace nxtmap::world {
 namespace {
 
@@ -66,14 +68,6 @@ double RayCircle(Vec2 o, Vec2 d, Vec2 c, double r) {
   return t >= 0.0 ? t : kInf;
 }
 
-// The closest point of segment [a, b] to p.
-Vec2 ClosestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 e = b - a;
-  const double len2 = Dot(e, e);
-  const double u = len2 > 0.0 ? std::clamp(Dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-  return a + u * e;
-}
-
 // First contact of a disc of radius r moving from o along unit d with the capsule of
 // [a, b] (the segment inflated by r): 0 when touching and moving in, infinity when never.
 double DiscSegment(Vec2 o, Vec2 d, Vec2 a, Vec2 b, double r) {
@@ -117,7 +111,7 @@ bool InsideSolid(const Obstacle& o, Vec2 p) {
 double BoundaryDistance(const Obstacle& o, Vec2 p) {
   double best = kInf;
   ForEachPrimitive(
-      o, [&](Vec2 a, Vec2 b) { best = std::min(best, Distance(p, ClosestOnSegment(p, a, b))); },
+      o, [&](Vec2 a, Vec2 b) { best = std::min(best, DistanceToSegment(p, a, b)); },
       [&](Vec2 c, double r) { best = std::min(best, std::abs(Distance(p, c) - r)); });
   return best;
 }

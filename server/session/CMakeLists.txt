@@ -2,7 +2,7 @@
 # as a steppable state machine over the abstract Robot, its events and snapshots, and the
 # YAML loading of every options struct. No threads, no I/O.
 add_library(nxtmap_session
-  corridor_view.cpp
+  occupied_near.cpp
   exploration_memory.cpp
   exploration_plan.cpp
   informative_sweep.cpp
@@ -23,6 +23,7 @@ if(BUILD_TESTING)
     LIBS nxtmap_session)
   nxtmap_add_test(NAME exploration_test
     SOURCES informative_sweep_test.cpp exploration_memory_test.cpp exploration_plan_test.cpp robot_time_test.cpp
+            occupied_near_test.cpp
             session_exploration_test.cpp scripted_robot.cpp
     LIBS nxtmap_session)
   nxtmap_add_test(NAME options_yaml_test

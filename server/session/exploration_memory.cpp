@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "server/explore/nearest_route.h"
-#include "server/session/corridor_view.h"
+#include "server/session/occupied_near.h"
 #include "server/session/informative_sweep.h"
 
 namespace nxtmap {
@@ -81,9 +81,10 @@ struct Retry {
 Retry TryLinks(SearchNodes& nodes, const PlanInputs& plan, const std::vector<NodeGround>& ground,
                int open_before, const std::vector<Link>& links) {
   for (const auto& [a, b] : links) {
-    const CorridorView across = ViewCorridor(plan.map, nodes.node(a).position,
-                                             nodes.node(b).position, plan.explore.clearance_m);
-    if (across.occupied == 0) nodes.RestoreConnection(a, b);
+    if (!OccupiedNear(plan.map, nodes.node(a).position, nodes.node(b).position,
+                      plan.explore.clearance_m)) {
+      nodes.RestoreConnection(a, b);
+    }
   }
   Retry retry;
   if (OpenUnexplored(nodes, plan, ground) - open_before >= plan.explore.retry_min_nodes) {

@@ -1,10 +1,9 @@
 #include "server/session/exploration_plan.h"
 
-#include <cmath>
-
 #include "server/explore/nearest_route.h"
 #include "server/explore/route_planner.h"
 #include "server/session/informative_sweep.h"
+#include "server/session/occupied_near.h"
 
 namespace nxtmap {
 namespace {
@@ -14,16 +13,7 @@ NodeGround GroundAt(const OccupancyGrid& map, Vec2 p, double clearance_m) {
   const CellIndex centre = g.WorldToCell(p);
   if (!g.Contains(centre)) return NodeGround::kUnknown;
   // clearance_m 0: the map is not asked whether the node is inside an obstacle.
-  const int reach = clearance_m > 0.0 ? static_cast<int>(std::ceil(clearance_m / g.resolution_m())) : -1;
-  for (int dy = -reach; dy <= reach; ++dy) {
-    for (int dx = -reach; dx <= reach; ++dx) {
-      const CellIndex c{centre.x + dx, centre.y + dy};
-      if (!g.Contains(c)) continue;
-      const Vec2 q = g.CellCentre(c);
-      if (std::hypot(q.x - p.x, q.y - p.y) > clearance_m) continue;
-      if (map.LogOdds(c) > kOccupiedLogOdds) return NodeGround::kOccupied;
-    }
-  }
+  if (clearance_m > 0.0 && OccupiedNear(map, p, p, clearance_m)) return NodeGround::kOccupied;
   return map.LogOdds(centre) < -kKnownLogOdds ? NodeGround::kFree : NodeGround::kUnknown;
 }
 
