@@ -84,6 +84,7 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
   };
   std::vector<Candidate> arc_cells;
   double best = 0.0;
+  double total = 0.0;  // of p_occ * profile
   // The cone test by the cosine of the angle off the axis, and the angle itself only when
   // the prior needs it: no atan2 per cell.
   const double axis_x = std::cos(sensor.theta), axis_y = std::sin(sensor.theta);
@@ -106,13 +107,13 @@ void InsertArc(OccupancyGrid& grid, const Pose2& map_pose, const EvidenceArc& ar
       const double p = grid.Probability({x, y});
       arc_cells.push_back({{x, y}, profile, p});
       best = std::max(best, p * profile);
+      total += p * profile;
     }
   }
   if (arc_cells.empty() || !(best > 0.0)) return;
   double scale = options.occupied_log_odds * arc.weight * RangeReliability(r, options);
   if (options.arc_spread_cells > 0.0) {
-    double equally_likely = 0.0;
-    for (const Candidate& a : arc_cells) equally_likely += a.p_occ * a.profile / best;
+    const double equally_likely = total / best;  // n = sum(q) / q_best
     scale *= std::min(1.0, options.arc_spread_cells / equally_likely);
   }
   for (const Candidate& a : arc_cells) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "server/mapping/testing/room_sweep.h"
 
 namespace nxtmap {
@@ -54,6 +56,41 @@ TEST(EvidenceInserterTest, TheArcModelSparesCellsKnownFree) {
   const double unknown = L(grid, {0.49, -0.07});
   EXPECT_GT(unknown, 0.5 * o.occupied_log_odds);
   EXPECT_LT(known_free, 0.1 * unknown);
+}
+
+// docs/sensor_model.md: an echo says one of the arc's n equally likely cells is occupied, so
+// with arc_spread_cells K each cell gets min(1, K / n) of what it would get undiluted.
+TEST(EvidenceInserterTest, ALongArcOverUnknownCellsIsDilutedByItsEquallyLikelyCells) {
+  for (const double range_m : {0.1, 0.7}) {
+    SCOPED_TRACE(::testing::Message() << "range " << range_m << " m");
+    BeamModelOptions undiluted;
+    undiluted.arc_spread_cells = 0.0;
+    BeamModelOptions diluted = undiluted;
+    diluted.arc_spread_cells = 8.0;
+    OccupancyGrid a = Room(), b = Room();
+    const EvidenceArc arc{{0, 0, 0}, range_m, 1.0};
+    InsertArc(a, {0, 0, 0}, arc, undiluted);
+    InsertArc(b, {0, 0, 0}, arc, diluted);
+    // n from the undiluted arc: every cell's share of the largest (all unknown, P 0.5).
+    double largest = 0.0, sum = 0.0;
+    const GridGeometry& g = a.geometry();
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) {
+        largest = std::max(largest, a.LogOdds({x, y}));
+        sum += a.LogOdds({x, y});
+      }
+    }
+    ASSERT_GT(largest, 0.0);
+    const double n = sum / largest;
+    // The long arc is spread over more than 8 cells, the short one over fewer.
+    EXPECT_EQ(n > 8.0, range_m > 0.5) << "n " << n;
+    const double expected = std::min(1.0, 8.0 / n);
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) {
+        EXPECT_NEAR(b.LogOdds({x, y}), expected * a.LogOdds({x, y}), 1e-4) << x << "," << y;
+      }
+    }
+  }
 }
 
 }  // namespace
