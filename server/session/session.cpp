@@ -264,10 +264,8 @@ void Session::SweepOrGoOn() {
   ContinueOrPlan();
 }
 
-// A stop short of `node` close enough to count as arriving (ExploreOptions::arrive_within_m).
 bool Session::StoppedAt(NodeId node, const Pose2& odom_pose) const {
-  const Vec2 to = nodes_.node(node).position;
-  return std::hypot(odom_pose.x - to.x, odom_pose.y - to.y) < options_.explore.arrive_within_m;
+  return Distance(odom_pose.Position(), nodes_.node(node).position) < options_.explore.arrive_within_m;
 }
 
 Pose2 Session::TargetFor(NodeId node) const {

@@ -99,9 +99,11 @@ class Session {
   // At a node just reached (or where a stuck back-off left the robot): the sweep to take
   // there (phase kSweep), or, when none is worth taking, on to the next node.
   void SweepOrGoOn();
+  // Whether a stop at odom_pose is close enough to `node` to count as arriving there
+  // (ExploreOptions::arrive_within_m).
+  bool StoppedAt(NodeId node, const Pose2& odom_pose) const;
   // A MoveTo target: the node's position, facing the direction of travel from the robot's
   // last known odometry pose (so the final turn of rotate-translate-rotate is zero).
-  bool StoppedAt(NodeId node, const Pose2& odom_pose) const;
   Pose2 TargetFor(NodeId node) const;
   // Takes in a new odometry pose from the robot: the dead-reckoned path advances by the
   // odometry change.

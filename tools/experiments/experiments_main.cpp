@@ -22,6 +22,7 @@
 #include "common/world/arenas.h"
 #include "common/world/world.h"
 #include "server/app/run/session_runner.h"
+#include "server/session/unexplored_counts.h"
 #include "tools/experiments/reachable_nodes.h"
 
 namespace {
@@ -40,7 +41,7 @@ void AddReachable(const nxtmap::world::World& world, double radius_m, nlohmann::
   for (const auto& n : m.value("nodes", nlohmann::json::array())) {
     positions.push_back({n.at("x").get<double>(), n.at("y").get<double>()});
     explored.push_back(n.at("explored").get<bool>());
-    known.push_back(n.value("left", "") == "known_unvisited");
+    known.push_back(n.value("left", "") == nxtmap::ToString(nxtmap::NodeLeft::kKnownUnvisited));
   }
   // The grid's spacing: the least distance between two nodes.
   double spacing = 0.0;
