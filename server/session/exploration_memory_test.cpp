@@ -98,6 +98,7 @@ TEST(ExplorationMemoryTest, ARetryDrivesOnlyTheLinksToARoomNotEveryLinkOrACorner
   testing::PaintDisc(map, nodes.node(*nodes.Find(-3, 0)).position, 0.1, 0.0);
   testing::PaintDisc(map, nodes.node(w2).position, 0.1, 0.0);
   EXPECT_TRUE(memory.Route(nodes, plan).nodes.empty());
+  EXPECT_FALSE(nodes.Connected(w1, w2));
   // Free again: tried.
   testing::PaintDisc(map, nodes.node(w2).position, 0.1, -3.0);
   testing::PaintDisc(map, nodes.node(*nodes.Find(-3, 0)).position, 0.1, -3.0);
