@@ -102,9 +102,11 @@ void Continuation::Continue(CoreInputs& in, std::function<void()> keep_alive, st
 
   ReplayThenLiveRobot::Hooks hooks;
   hooks.while_replaying = std::move(keep_alive);
+  // Read after `on_switch`, which may restart the live clock (LiveRobot restarts a real
+  // robot's wall clock there): the continued time runs on by the live time since the switch.
   hooks.on_switch = [this, now_live_s, on_switch = std::move(on_switch)] {
-    live_time_at_switch_s_ = now_live_s();
     if (on_switch) on_switch();
+    live_time_at_switch_s_ = now_live_s();
   };
   robot_ = std::make_unique<ReplayThenLiveRobot>(*replay_, *in.robot, end_.odometry, in.stop, std::move(hooks));
   in.robot = robot_.get();
