@@ -150,6 +150,12 @@ struct SessionLog {
 // One sentence on where and why `log` is cut short (no end record, a last line cut in the
 // middle), naming the line; empty for a log that ends as a session does.
 std::string DescribeCut(const SessionLog& log, const std::string& path);
+// The reason of `log`'s end record, or "none (crashed)" without one.
+std::string EndReason(const SessionLog& log);
+
+// The note of sweep `index` (the first with that index, as both a replay and a continued
+// session take it), or null when the log has none.
+const SweepNote* FirstSweepNote(const SessionLog& log, int index);
 
 // Reads a whole session.log; a malformed line (other than a cut-short last line) is an
 // error naming its line number.

@@ -151,4 +151,12 @@ std::string DescribeCut(const SessionLog& log, const std::string& path) {
   return {};
 }
 
+std::string EndReason(const SessionLog& log) { return log.end ? log.end->reason : "none (crashed)"; }
+
+const SweepNote* FirstSweepNote(const SessionLog& log, int index) {
+  const auto first = std::find_if(log.sweeps.begin(), log.sweeps.end(),
+                                  [index](const SweepNote& n) { return n.index == index; });
+  return first == log.sweeps.end() ? nullptr : &*first;
+}
+
 }  // namespace nxtmap::app

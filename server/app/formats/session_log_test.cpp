@@ -135,6 +135,18 @@ TEST(SessionLogTest, AMalformedLineInTheMiddleNamesItsLine) {
   EXPECT_NE(log.error().message.find("line 2"), std::string::npos) << log.error().message;
 }
 
+TEST(SessionLogTest, ASweepsNoteIsItsFirstAndALogWithoutAnEndCrashed) {
+  SessionLog log;
+  log.sweeps = {{1, 0, 1.0, std::nullopt}, {2, 1, 2.0, std::nullopt}, {3, 1, 9.0, std::nullopt}};
+  const SweepNote* note = FirstSweepNote(log, 1);
+  ASSERT_NE(note, nullptr);
+  EXPECT_DOUBLE_EQ(note->robot_time_s, 2.0);
+  EXPECT_EQ(FirstSweepNote(log, 2), nullptr);
+  EXPECT_EQ(EndReason(log), "none (crashed)");
+  log.end = SessionEnd{4, "stopped", ""};
+  EXPECT_EQ(EndReason(log), "stopped");
+}
+
 TEST(SessionLogTest, HexRoundTrips) {
   const std::vector<std::uint8_t> bytes = {0x00, 0x01, 0x7f, 0x80, 0xff};
   EXPECT_EQ(ToHex(bytes), "00017f80ff");

@@ -49,8 +49,6 @@ Result<std::unique_ptr<Continuation>> Continuation::ForRun(const RunOptions& opt
   return c;
 }
 
-std::string Continuation::EarlierEnd() const { return log_.end ? log_.end->reason : "none (crashed)"; }
-
 std::string Continuation::EarlierEndNote() const {
   if (!log_.end || log_.end->reason != "finished") return {};
   return "note: " + log_path_ +
@@ -80,17 +78,10 @@ Status Continuation::WriteLogStart(SessionLogWriter& log, std::optional<Pose2> s
   log.WriteConfig(*log_.seed, log_.config_yaml);
   ContinueRecord record;
   record.from = log_path_;
-  record.earlier_end = EarlierEnd();
+  record.earlier_end = EndReason(log_);
   record.alignment = end_.odometry;
   record.sim_start = sim_start;
   return log.WriteContinuation(log_path_, log_, record);
-}
-
-std::optional<SweepNote> Continuation::EarlierNote(int index) const {
-  for (const SweepNote& n : log_.sweeps) {
-    if (n.index == index) return n;  // the first, as the replay takes it
-  }
-  return std::nullopt;
 }
 
 void Continuation::Continue(CoreInputs& in, std::function<void()> keep_alive, std::function<void()> on_switch) {
@@ -114,7 +105,7 @@ void Continuation::Continue(CoreInputs& in, std::function<void()> keep_alive, st
 
   const auto live_s = [this, earlier_s, now_live_s] { return earlier_s + (now_live_s() - live_time_at_switch_s_); };
   in.note_for_sweep = [this, live_note, live_s](int index) {
-    if (std::optional<SweepNote> earlier = EarlierNote(index)) {
+    if (const SweepNote* earlier = FirstSweepNote(log_, index)) {
       replayed_time_s_ = earlier->robot_time_s;
       return *earlier;
     }
@@ -128,11 +119,11 @@ void Continuation::Continue(CoreInputs& in, std::function<void()> keep_alive, st
     }
     return note;
   };
-  in.log_sweep_note = [this](int index) { return !EarlierNote(index).has_value(); };
+  in.log_sweep_note = [this](int index) { return FirstSweepNote(log_, index) == nullptr; };
   in.robot_time_s = [this, live_s] { return robot_->live() ? live_s() : replayed_time_s_; };
   if (!in.metrics_base.is_object()) in.metrics_base = nlohmann::json::object();
   in.metrics_base["continued_from"] = log_path_;
-  in.metrics_base["earlier_end"] = EarlierEnd();
+  in.metrics_base["earlier_end"] = EndReason(log_);
 }
 
 void Continuation::NoteInSummary(RunSummary& summary) const {

@@ -45,8 +45,6 @@ class Continuation {
   const SessionLog& log() const { return log_; }
   // The earlier session's config, as its log records it.
   const AppConfig& config() const { return config_; }
-  // Its end record's reason ("finished", "stopped", ...), or "none (crashed)".
-  std::string EarlierEnd() const;
   // A line for the user when the earlier session had nothing left to do (it finished), else empty.
   std::string EarlierEndNote() const;
   // Where a simulated robot starts: the log's last truth carried on by the odometry after it,
@@ -75,7 +73,6 @@ class Continuation {
 
  private:
   Continuation() = default;
-  std::optional<SweepNote> EarlierNote(int index) const;
 
   std::string log_path_;
   SessionLog log_;

@@ -132,16 +132,12 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
   in.robot = &*robot;
   in.world = world.get();
   in.paths = paths;
-  const std::vector<SweepNote>& notes = log->sweeps;
   double robot_time_s = 0.0;  // the robot's time at the last replayed sweep
-  in.note_for_sweep = [&notes, &robot_time_s](int index) {
-    for (const SweepNote& n : notes) {
-      if (n.index == index) {
-        robot_time_s = n.robot_time_s;
-        return n;
-      }
-    }
-    return SweepNote{};
+  in.note_for_sweep = [&logged = *log, &robot_time_s](int index) {
+    const SweepNote* note = FirstSweepNote(logged, index);
+    if (note == nullptr) return SweepNote{};
+    robot_time_s = note->robot_time_s;
+    return *note;
   };
   in.robot_time_s = [&robot_time_s] { return robot_time_s; };
   in.observer = observer;
@@ -151,7 +147,7 @@ Result<RunSummary> ReplaySessionLog(const std::string& log_path, const std::stri
       {"replay_of", log_path},
       {"robot", log->header.robot},
       {"world", world ? nlohmann::json(world->name) : nlohmann::json(nullptr)},
-      {"live_end", log->end ? nlohmann::json(log->end->reason) : nlohmann::json("none (crashed)")}};
+      {"live_end", EndReason(*log)}};
   if (options.prepare) options.prepare(in, world);
   if (options.before_step) {
     const std::vector<double> times = CommandTimes(*log);
