@@ -77,11 +77,9 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
       } else if (type == "connect") {
         connection = j.at("connection").get<int>();
         log.last_connection = connection;
-        log.last_t_ns = std::max(log.last_t_ns, j.at("t_ns").get<std::int64_t>());
       } else if (type == "frame") {
         LoggedFrame f;
         f.t_ns = j.at("t_ns").get<std::int64_t>();
-        log.last_t_ns = std::max(log.last_t_ns, f.t_ns);
         const std::string dir = j.at("dir").get<std::string>();
         if (dir != "in" && dir != "out") {
           return MakeError(ErrorCode::kInvalidArgument, where + "dir must be in or out");
@@ -99,7 +97,6 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
         SweepNote n;
         n.t_ns = j.at("t_ns").get<std::int64_t>();
         n.line = static_cast<int>(i + 1);
-        log.last_t_ns = std::max(log.last_t_ns, n.t_ns);
         n.index = j.at("index").get<int>();
         n.robot_time_s = j.at("robot_time_s").get<double>();
         n.truth = PoseOrNull(j.at("truth"));
@@ -107,7 +104,6 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
       } else if (type == "end") {
         log.end = SessionEnd{j.at("t_ns").get<std::int64_t>(), j.at("reason").get<std::string>(),
                              j.at("message").get<std::string>()};
-        log.last_t_ns = std::max(log.last_t_ns, log.end->t_ns);
       } else if (type == "continue") {
         if (log.header.version < kContinuedSessionLogVersion) {
           return MakeError(ErrorCode::kInvalidArgument,
@@ -124,10 +120,13 @@ Result<SessionLog> ReadSessionLog(const std::string& path) {
         c.first_frame = log.frames.size();
         c.line = static_cast<int>(i + 1);
         log.continues.push_back(std::move(c));
-        log.last_t_ns = std::max(log.last_t_ns, log.continues.back().t_ns);
         log.end.reset();  // the earlier session's end is not this one's
       } else {
         return MakeError(ErrorCode::kInvalidArgument, where + "unknown record type '" + type + "'");
+      }
+      // Every record but the header and the config has a time; the log keeps the latest.
+      if (type != "header" && type != "config") {
+        log.last_t_ns = std::max(log.last_t_ns, j.at("t_ns").get<std::int64_t>());
       }
     } catch (const json::exception& e) {
       return MakeError(ErrorCode::kInvalidArgument, where + "bad record (" + e.what() + ")");

@@ -55,6 +55,7 @@ TEST(SessionLogTest, RoundTripsEveryRecord) {
   EXPECT_FALSE(log->sweeps[1].truth.has_value());
   ASSERT_TRUE(log->end.has_value());
   EXPECT_EQ(log->end->reason, "finished");
+  EXPECT_EQ(log->last_t_ns, 5'000'000);  // the frames' and the end's; the notes' are earlier
   EXPECT_FALSE(log->truncated);
 }
 
