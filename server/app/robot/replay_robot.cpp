@@ -87,7 +87,6 @@ Result<bool> ReplayRobot::EnterNextSegment() {
     ++segment_;
     cursor_ = segments_[segment_].first;
     last_number_ = 0;
-    crossed_ = true;
     unanswered.reset();
     const std::optional<Pose2>& alignment = segments_[segment_].alignment;
     if (!alignment) return true;
@@ -109,10 +108,8 @@ Result<bool> ReplayRobot::EnterNextSegment() {
     }
     return true;
   }
-  if (unanswered) {
-    at_end_ = true;
-    return *unanswered;
-  }
+  at_end_ = true;
+  if (unanswered) return *unanswered;
   return false;
 }
 
@@ -130,7 +127,6 @@ Result<std::size_t> ReplayRobot::ExpectCommand(const protocol::Message& command)
       Result<bool> entered = EnterNextSegment();
       if (!entered.ok()) return entered.error();
       if (*entered) continue;
-      at_end_ = true;
       if (stopped) {
         return MakeError(ErrorCode::kCancelled, "the live session was stopped here (log line " +
                                                     std::to_string(events_[cursor_].line) + ")");
@@ -189,7 +185,6 @@ Result<protocol::Message> ReplayRobot::Exchange(const protocol::Message& command
     Result<bool> entered = EnterNextSegment();
     if (!entered.ok()) return entered.error();
     if (*entered) continue;
-    at_end_ = true;
     return NoReply(*at, command);
   }
 }
@@ -213,8 +208,9 @@ Result<T> As(const protocol::Message& command, Result<protocol::Message> got) {
 Result<RobotMoveResult> ReplayRobot::MoveTo(const Pose2& target) {
   const protocol::Message command = protocol::MoveTo{target};
   for (int attempt = 0;; ++attempt) {
+    const std::size_t segment = segment_;
     Result<protocol::MoveResult> r = As<protocol::MoveResult>(command, Exchange(command));
-    if (std::exchange(crossed_, false)) attempt = 0;  // the continued session's first, live
+    if (segment_ != segment) attempt = 0;  // the continued session's first, live
     if (!r.ok()) return r.error();
     if (AskAgainAfterMove(*r, attempt)) continue;
     return ToRobotMoveResult(*r);
@@ -238,8 +234,9 @@ Status ReplayRobot::SetPose(const Pose2& pose) {
 Result<std::vector<SonarReading>> ReplayRobot::Sweep(const SweepSpec& spec) {
   const protocol::Message command = protocol::SweepRequest{spec.count, spec.step_rad};
   for (int attempt = 0;; ++attempt) {
+    const std::size_t segment = segment_;
     Result<std::size_t> at = ExpectCommand(command);
-    if (std::exchange(crossed_, false)) attempt = 0;  // the continued session's first, live
+    if (segment_ != segment) attempt = 0;  // the continued session's first, live
     if (!at.ok()) return at.error();
     // As protocol::RequestSweep: the total of the first frame; the first copy of a reading.
     std::vector<std::optional<SonarReading>> slots;
@@ -264,11 +261,9 @@ Result<std::vector<SonarReading>> ReplayRobot::Sweep(const SweepSpec& spec) {
       Result<bool> entered = EnterNextSegment();
       if (!entered.ok()) return entered.error();
       if (*entered) {  // the whole sweep again, as the continued session asked its live robot
-        crossed_ = false;
         attempt = -1;
         continue;
       }
-      at_end_ = true;
       return NoReply(*at, command);
     }
     std::vector<SonarReading> readings;

@@ -70,8 +70,9 @@ class ReplayRobot final : public Robot {
   ReplayRobot(std::vector<Event> events, std::vector<Segment> segments)
       : events_(std::move(events)), segments_(std::move(segments)) {}
   std::size_t SegmentEnd() const;
-  // Moves on to the next segment, past its alignment; false when there is none. An error
-  // is the alignment's, which the continued session met instead of its request's answer.
+  // Moves on to the next segment, past its alignment; false when there is none (the log's
+  // end: AtEnd from then on). An error is the alignment's, which the continued session met
+  // instead of its request's answer.
   Result<bool> EnterNextSegment();
   // Finds the next command of a new number and checks it is `command`'s wire form (the
   // number aside). Returns the index of its event.
@@ -89,7 +90,6 @@ class ReplayRobot final : public Robot {
   std::size_t cursor_ = 0;  // the next event to look at for a command
   protocol::CommandId last_number_ = 0;  // 0: none yet in this segment
   bool at_end_ = false;
-  bool crossed_ = false;  // a request moved into the next segment: its attempts start again
 };
 
 }  // namespace nxtmap::app
