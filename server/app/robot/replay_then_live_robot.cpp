@@ -14,19 +14,24 @@ ReplayThenLiveRobot::ReplayThenLiveRobot(ReplayRobot& replay, Robot& live, std::
     : replay_(replay), live_robot_(live), alignment_(alignment), stop_(stop), hooks_(std::move(hooks)) {}
 
 Status ReplayThenLiveRobot::GoLive() {
-  live_ = true;
-  if (hooks_.on_switch) hooks_.on_switch();
   if (stop_requested()) return StoppedBeforeSending();
-  if (alignment_) return live_robot_.SetPose(*alignment_);
+  if (alignment_) {
+    if (Status s = live_robot_.SetPose(*alignment_); !s.ok()) return s;
+  }
+  live_ = true;
   return Status::Ok();
 }
 
 template <typename R, typename Call>
 R ReplayThenLiveRobot::Forward(Call call) {
-  if (!live_) {
+  if (!switched_) {
     if (hooks_.while_replaying) hooks_.while_replaying();
     R replayed = call(replay_);
     if (replayed.ok() || !replay_.AtEnd()) return replayed;
+    switched_ = true;
+    if (hooks_.on_switch) hooks_.on_switch();
+  }
+  if (!live_) {
     if (Status s = GoLive(); !s.ok()) return s.error();
   } else if (stop_requested()) {
     return StoppedBeforeSending();

@@ -9,10 +9,12 @@
 // pose the log last reported (log_end_pose.h). The request that met the log's end then goes
 // to the live robot whole (a move's or sweep's attempts start again there).
 //
-// A stop (`stop`) is honoured from the switch on, before anything is sent (kCancelled). While
-// the log is replayed a stop waits for the switch: the replay makes no robot move, takes
-// moments, and a session stopped part-way through it could not be replayed from the new log
-// (whose earlier records would answer further than the session went).
+// A stop (`stop`) is honoured from the switch on, before anything is sent (kCancelled). No
+// request goes to the live robot before it took the alignment: an alignment that a stop (or
+// a failed SET_POSE) kept from it is sent first with the next request. While the log is
+// replayed a stop waits for the switch: the replay makes no robot move, takes moments, and a
+// session stopped part-way through it could not be replayed from the new log (whose earlier
+// records would answer further than the session went).
 
 #include <atomic>
 #include <functional>
@@ -41,14 +43,15 @@ class ReplayThenLiveRobot final : public Robot {
   Status SetPose(const Pose2& pose) override;
   Result<std::vector<SonarReading>> Sweep(const SweepSpec& spec) override;
 
-  // True once the log has ended: every request goes to the live robot.
+  // True once the log has ended and the live robot is aligned: every request goes to it.
   bool live() const { return live_; }
 
  private:
   // `call` on the replay until its log ends, then (after the switch) on the live robot.
   template <typename R, typename Call>
   R Forward(Call call);
-  // The switch: the hook, then the alignment; an error is the request's.
+  // After the switch: the alignment, unless a stop came first; an error is the request's,
+  // and the next request tries again.
   Status GoLive();
   bool stop_requested() const { return stop_ != nullptr && stop_->load(); }
 
@@ -57,7 +60,8 @@ class ReplayThenLiveRobot final : public Robot {
   std::optional<Pose2> alignment_;
   const std::atomic<bool>* stop_;
   Hooks hooks_;
-  bool live_ = false;
+  bool switched_ = false;  // the log has ended (on_switch was called)
+  bool live_ = false;      // and the live robot took the alignment
 };
 
 }  // namespace nxtmap::app

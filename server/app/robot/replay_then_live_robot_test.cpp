@@ -14,7 +14,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// The live robot: it notes every request and answers at once.
+// The live robot: it notes every request and answers at once (refusing the first
+// `refused_set_poses` SET_POSEs).
 class NotingRobot final : public Robot {
  public:
   Result<RobotMoveResult> MoveTo(const Pose2& target) override {
@@ -27,6 +28,10 @@ class NotingRobot final : public Robot {
   }
   Status SetPose(const Pose2& p) override {
     requests.push_back("SetPose");
+    if (refused_set_poses > 0) {
+      --refused_set_poses;
+      return MakeError(ErrorCode::kDevice, "refused");
+    }
     set_poses.push_back(p);
     pose = p;
     return Status::Ok();
@@ -36,7 +41,8 @@ class NotingRobot final : public Robot {
     return std::vector<SonarReading>{};
   }
   std::vector<std::string> requests;
-  std::vector<Pose2> set_poses;
+  std::vector<Pose2> set_poses;  // the ones it took
+  int refused_set_poses = 0;      // refused before it takes one
   Pose2 pose;
 };
 
@@ -102,7 +108,7 @@ TEST(ReplayThenLiveRobotTest, ACommandTheLogNeverAnsweredGoesToTheLiveRobot) {
   EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose"}));
 }
 
-TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSent) {
+TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSentUntilTheAlignment) {
   const SessionLog log = RecordEarlier("replay_then_live_stop", false);
   Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
   ASSERT_TRUE(replay.ok());
@@ -116,11 +122,35 @@ TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSent) {
   EXPECT_EQ(pose.error().code, ErrorCode::kCancelled);
   EXPECT_EQ(switches, 1);
   EXPECT_TRUE(live.requests.empty());
+  EXPECT_FALSE(robot.live());
+  // The stop cleared: the alignment it kept from the live robot goes first.
   stop = false;
   EXPECT_TRUE(robot.Sweep({6, 0.26}).ok());
+  EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "Sweep"}));
+  EXPECT_EQ(live.set_poses, std::vector<Pose2>{kTarget});
+  EXPECT_TRUE(robot.live());
+  EXPECT_EQ(switches, 1);
   stop = true;
   EXPECT_FALSE(robot.Sweep({6, 0.26}).ok());
-  EXPECT_EQ(live.requests, std::vector<std::string>{"Sweep"});
+  EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "Sweep"}));
+}
+
+TEST(ReplayThenLiveRobotTest, AFailedAlignmentIsSentAgainBeforeTheNextRequest) {
+  const SessionLog log = RecordEarlier("replay_then_live_refused", false);
+  Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
+  ASSERT_TRUE(replay.ok());
+  NotingRobot live;
+  live.refused_set_poses = 1;
+  ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
+  testing::AskAnsweredRequests(robot, {kStart, kTarget});
+  const Result<Pose2> refused = robot.GetPose();
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code, ErrorCode::kDevice);
+  EXPECT_FALSE(robot.live());
+  EXPECT_EQ(live.requests, std::vector<std::string>{"SetPose"});
+  ASSERT_TRUE(robot.GetPose().ok());
+  EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "SetPose", "GetPose"}));
+  EXPECT_TRUE(robot.live());
 }
 
 TEST(ReplayThenLiveRobotTest, ADivergenceIsAnErrorNotTheLogsEnd) {
