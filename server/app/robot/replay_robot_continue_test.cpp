@@ -15,9 +15,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr Pose2 kStart{0.8, 0.8, 0.0};
-constexpr Pose2 kTarget{0.5, 0.8, 0.0};
-constexpr Pose2 kAnswered{0.1, 0.2, 0.3};  // AnswerEverything's GET_POSE reply
+constexpr testing::EarlierSession kEarlier{};  // its GET_POSE got no reply (the link was lost)
+constexpr Pose2 kAnswered{0.1, 0.2, 0.3};      // AnswerEverything's GET_POSE reply
 
 // The wire carries angles coarser than a double.
 void ExpectAnswered(const Pose2& p) {
@@ -28,19 +27,14 @@ void ExpectAnswered(const Pose2& p) {
 
 std::string TempLog(const std::string& name) { return ::testing::TempDir() + "/" + name + ".log"; }
 
-// The earlier session (testing::EarlierSession): its GET_POSE got no reply (the link was
-// lost) and, with `stopped`, the run's STOP came after it.
-SessionLog RecordEarlier(const std::string& path, bool stopped) {
-  return testing::RecordEarlierSession(path, {kStart, kTarget, true, stopped});
-}
-
-// The continued session's log: the earlier records, the continue record, a new link on
-// which `live` sends what the continued session sent its live robot.
+// The continued session's log: the earlier records (kEarlier's, with `earlier_stopped` the
+// run's STOP after its lost GET_POSE), the continue record, a new link on which `live` sends
+// what the continued session sent its live robot.
 template <typename Live>
 Result<ReplayRobot> Continued(const std::string& name, bool earlier_stopped, Live live) {
   const std::string earlier_path = TempLog(name + "_earlier");
   const std::string path = TempLog(name);
-  const SessionLog earlier = RecordEarlier(earlier_path, earlier_stopped);
+  const SessionLog earlier = testing::RecordEarlierSession(earlier_path, {.stopped = earlier_stopped});
   SteadyClock clock;
   {
     auto log = SessionLogWriter::Open(path, clock);
@@ -50,7 +44,7 @@ Result<ReplayRobot> Continued(const std::string& name, bool earlier_stopped, Liv
     ContinueRecord record;
     record.from = earlier_path;
     record.earlier_end = "link-lost";
-    record.alignment = kTarget;
+    record.alignment = kEarlier.target;
     EXPECT_TRUE((*log)->WriteContinuation(earlier_path, earlier, record).ok());
     testing::RecordedLink link(**log, testing::AnswerEverything);
     live(link.robot());
@@ -64,12 +58,12 @@ Result<ReplayRobot> Continued(const std::string& name, bool earlier_stopped, Liv
 
 TEST(ReplayRobotContinueTest, TheEarlierRecordsAnswerThenTheContinuedLinkPastItsAlignment) {
   Result<ReplayRobot> replay = Continued("continue_lost", false, [](ProtocolRobot& live) {
-    EXPECT_TRUE(live.SetPose(kTarget).ok());  // the alignment
-    EXPECT_TRUE(live.GetPose().ok());         // the request the earlier log never answered
+    EXPECT_TRUE(live.SetPose(kEarlier.target).ok());  // the alignment
+    EXPECT_TRUE(live.GetPose().ok());                 // the request the earlier log never answered
     EXPECT_TRUE(live.MoveTo({0.2, 0.8, 0.0}).ok());
   });
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
-  testing::AskAnsweredRequests(*replay, {kStart, kTarget});
+  testing::AskAnsweredRequests(*replay);
   Result<Pose2> pose = replay->GetPose();
   ASSERT_TRUE(pose.ok()) << pose.error().ToString();
   ExpectAnswered(*pose);
@@ -84,11 +78,11 @@ TEST(ReplayRobotContinueTest, TheEarlierRecordsAnswerThenTheContinuedLinkPastIts
 
 TEST(ReplayRobotContinueTest, TheEarlierSessionsStopIsNoEndOfTheContinuedOne) {
   Result<ReplayRobot> replay = Continued("continue_stopped", true, [](ProtocolRobot& live) {
-    EXPECT_TRUE(live.SetPose(kTarget).ok());
+    EXPECT_TRUE(live.SetPose(kEarlier.target).ok());
     EXPECT_TRUE(live.GetPose().ok());
   });
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
-  testing::AskAnsweredRequests(*replay, {kStart, kTarget});
+  testing::AskAnsweredRequests(*replay);
   Result<Pose2> pose = replay->GetPose();
   ASSERT_TRUE(pose.ok()) << pose.error().ToString();
   ExpectAnswered(*pose);
@@ -100,7 +94,7 @@ TEST(ReplayRobotContinueTest, AContinuedSessionStoppedBeforeItWentLiveEndsStoppe
   Result<ReplayRobot> replay =
       Continued("continue_stop_at_switch", false, [](ProtocolRobot& live) { EXPECT_TRUE(live.Stop().ok()); });
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
-  testing::AskAnsweredRequests(*replay, {kStart, kTarget});
+  testing::AskAnsweredRequests(*replay);
   Result<Pose2> pose = replay->GetPose();
   ASSERT_FALSE(pose.ok());
   EXPECT_EQ(pose.error().code, ErrorCode::kCancelled) << pose.error().ToString();

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -46,34 +45,27 @@ class NotingRobot final : public Robot {
   Pose2 pose;
 };
 
-constexpr Pose2 kStart{0.8, 0.8, 0.0};
-constexpr Pose2 kTarget{0.5, 0.8, 0.0};
-
-// A live session's log (testing::EarlierSession); with `lost_at_get_pose` its last GET_POSE
-// never got its reply. The log ends there.
-SessionLog RecordEarlier(const std::string& name, bool lost_at_get_pose) {
-  const std::string path = ::testing::TempDir() + "/" + name + ".log";
-  SessionLog log = testing::RecordEarlierSession(path, {kStart, kTarget, lost_at_get_pose, false});
-  std::filesystem::remove(path);
-  return log;
-}
+// The earlier sessions (testing::EarlierSession): kEarlier's last GET_POSE got no reply;
+// kAnswered's log ends after the move.
+constexpr testing::EarlierSession kEarlier{};
+constexpr testing::EarlierSession kAnswered{.lost_at_get_pose = false};
 
 TEST(ReplayThenLiveRobotTest, TheLogAnswersUntilItEndsThenTheLiveRobotIsAlignedAndAsked) {
-  const SessionLog log = RecordEarlier("replay_then_live_ends", false);
+  const SessionLog log = testing::EarlierSessionLog("replay_then_live_ends", kAnswered);
   Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
   ASSERT_TRUE(replay.ok()) << replay.error().ToString();
   const LogEndPose end = FindLogEndPose(replay->events(), log.sweeps);
   ASSERT_TRUE(end.odometry.has_value());
-  EXPECT_EQ(*end.odometry, kTarget);  // the move's result: the last pose the log reported
+  EXPECT_EQ(*end.odometry, kEarlier.target);  // the move's result: the last pose the log reported
   NotingRobot live;
   int switches = 0;
   int replayed = 0;
   ReplayThenLiveRobot robot(*replay, live, end.odometry, nullptr,
                             {[&] { ++replayed; }, [&] { ++switches; }});
 
-  ASSERT_TRUE(robot.SetPose(kStart).ok());
+  ASSERT_TRUE(robot.SetPose(kEarlier.start).ok());
   ASSERT_TRUE(robot.Sweep({6, 0.26}).ok());
-  Result<RobotMoveResult> moved = robot.MoveTo(kTarget);
+  Result<RobotMoveResult> moved = robot.MoveTo(kEarlier.target);
   ASSERT_TRUE(moved.ok()) << moved.error().ToString();
   EXPECT_TRUE(live.requests.empty());
   EXPECT_FALSE(robot.live());
@@ -83,9 +75,9 @@ TEST(ReplayThenLiveRobotTest, TheLogAnswersUntilItEndsThenTheLiveRobotIsAlignedA
   live.pose = {9.0, 9.0, 0.0};  // a robot client started afresh would say (0, 0, 0)
   Result<Pose2> pose = robot.GetPose();
   ASSERT_TRUE(pose.ok()) << pose.error().ToString();
-  EXPECT_EQ(*pose, kTarget);
+  EXPECT_EQ(*pose, kEarlier.target);
   EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose"}));
-  EXPECT_EQ(live.set_poses, std::vector<Pose2>{kTarget});
+  EXPECT_EQ(live.set_poses, std::vector<Pose2>{kEarlier.target});
   EXPECT_TRUE(robot.live());
   EXPECT_EQ(switches, 1);
 
@@ -97,26 +89,26 @@ TEST(ReplayThenLiveRobotTest, TheLogAnswersUntilItEndsThenTheLiveRobotIsAlignedA
 }
 
 TEST(ReplayThenLiveRobotTest, ACommandTheLogNeverAnsweredGoesToTheLiveRobot) {
-  const SessionLog log = RecordEarlier("replay_then_live_lost", true);
+  const SessionLog log = testing::EarlierSessionLog("replay_then_live_lost");
   Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
   ASSERT_TRUE(replay.ok());
   NotingRobot live;
-  ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
-  testing::AskAnsweredRequests(robot, {kStart, kTarget});
+  ReplayThenLiveRobot robot(*replay, live, kEarlier.target, nullptr, {});
+  testing::AskAnsweredRequests(robot);
   ASSERT_TRUE(robot.GetPose().ok());  // the logged GET_POSE has no reply
   EXPECT_TRUE(replay->AtEnd());
   EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "GetPose"}));
 }
 
 TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSentUntilTheAlignment) {
-  const SessionLog log = RecordEarlier("replay_then_live_stop", false);
+  const SessionLog log = testing::EarlierSessionLog("replay_then_live_stop", kAnswered);
   Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
   ASSERT_TRUE(replay.ok());
   NotingRobot live;
   std::atomic<bool> stop{true};
   int switches = 0;
-  ReplayThenLiveRobot robot(*replay, live, kTarget, &stop, {{}, [&] { ++switches; }});
-  testing::AskAnsweredRequests(robot, {kStart, kTarget});  // replayed, stop or not
+  ReplayThenLiveRobot robot(*replay, live, kEarlier.target, &stop, {{}, [&] { ++switches; }});
+  testing::AskAnsweredRequests(robot);  // replayed, stop or not
   Result<Pose2> pose = robot.GetPose();
   ASSERT_FALSE(pose.ok());
   EXPECT_EQ(pose.error().code, ErrorCode::kCancelled);
@@ -127,7 +119,7 @@ TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSentUntilTheAl
   stop = false;
   EXPECT_TRUE(robot.Sweep({6, 0.26}).ok());
   EXPECT_EQ(live.requests, (std::vector<std::string>{"SetPose", "Sweep"}));
-  EXPECT_EQ(live.set_poses, std::vector<Pose2>{kTarget});
+  EXPECT_EQ(live.set_poses, std::vector<Pose2>{kEarlier.target});
   EXPECT_TRUE(robot.live());
   EXPECT_EQ(switches, 1);
   stop = true;
@@ -136,13 +128,13 @@ TEST(ReplayThenLiveRobotTest, AStopWaitsForTheLogsEndThenNothingIsSentUntilTheAl
 }
 
 TEST(ReplayThenLiveRobotTest, AFailedAlignmentIsSentAgainBeforeTheNextRequest) {
-  const SessionLog log = RecordEarlier("replay_then_live_refused", false);
+  const SessionLog log = testing::EarlierSessionLog("replay_then_live_refused", kAnswered);
   Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
   ASSERT_TRUE(replay.ok());
   NotingRobot live;
   live.refused_set_poses = 1;
-  ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
-  testing::AskAnsweredRequests(robot, {kStart, kTarget});
+  ReplayThenLiveRobot robot(*replay, live, kEarlier.target, nullptr, {});
+  testing::AskAnsweredRequests(robot);
   const Result<Pose2> refused = robot.GetPose();
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code, ErrorCode::kDevice);
@@ -154,11 +146,11 @@ TEST(ReplayThenLiveRobotTest, AFailedAlignmentIsSentAgainBeforeTheNextRequest) {
 }
 
 TEST(ReplayThenLiveRobotTest, ADivergenceIsAnErrorNotTheLogsEnd) {
-  const SessionLog log = RecordEarlier("replay_then_live_diverged", false);
+  const SessionLog log = testing::EarlierSessionLog("replay_then_live_diverged", kAnswered);
   Result<ReplayRobot> replay = ReplayRobot::FromLog(log);
   ASSERT_TRUE(replay.ok());
   NotingRobot live;
-  ReplayThenLiveRobot robot(*replay, live, kTarget, nullptr, {});
+  ReplayThenLiveRobot robot(*replay, live, kEarlier.target, nullptr, {});
   const Status s = robot.SetPose({0.1, 0.1, 0.0});
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kInternal) << s.error().ToString();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "server/app/formats/session_log.h"
@@ -50,6 +51,14 @@ inline SessionLog RecordEarlierSession(const std::string& path, const EarlierSes
   Result<SessionLog> log = ReadSessionLog(path);
   EXPECT_TRUE(log.ok());
   return log.ok() ? *log : SessionLog{};
+}
+
+// RecordEarlierSession into a temporary file `name`.log, read back; the file is removed.
+inline SessionLog EarlierSessionLog(const std::string& name, const EarlierSession& e = {}) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".log";
+  SessionLog log = RecordEarlierSession(path, e);
+  std::filesystem::remove(path);
+  return log;
 }
 
 }  // namespace nxtmap::app::testing
