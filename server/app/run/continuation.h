@@ -41,7 +41,6 @@ class Continuation {
   static Result<std::unique_ptr<Continuation>> ForRun(const RunOptions& options,
                                                       const std::function<void(const std::string&)>& info);
 
-  const std::string& log_path() const { return log_path_; }
   const SessionLog& log() const { return log_; }
   // The earlier session's config, as its log records it.
   const AppConfig& config() const { return config_; }

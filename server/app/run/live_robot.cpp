@@ -156,7 +156,6 @@ void LiveRobot::ApplyRobotSensorDescription(const RobotLink::Info& info) {
   if (continuation_) {  // the earlier session's values stay (its log's config sets them all)
     SessionOptions unchanged = config_.session;
     sonar_ = ApplyRobotSensor(unchanged, {true, true}, robot_->hello().capabilities);
-    effective_yaml_ = *FixConfig();
     if (info) info("continuing with the earlier session's " + sonar_.Describe(config_.session));
     return;
   }

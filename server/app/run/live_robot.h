@@ -100,7 +100,7 @@ class LiveRobot {
   nlohmann::json MetricsBeforeSession(const std::string& end, const std::string& message) const;
 
   AppConfig config_;
-  std::string effective_yaml_;  // the session log's record of config_
+  std::string effective_yaml_;  // a new session's log record of config_
   SonarSettings sonar_;         // the sonar values in force and their sources
   std::optional<protocol::TokenKey> token_;
   std::shared_ptr<const world::World> world_;
