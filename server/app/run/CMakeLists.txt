@@ -21,6 +21,6 @@ target_link_libraries(nxtmap_run
 if(BUILD_TESTING)
   nxtmap_add_test(NAME run_test
     SOURCES app_config_test.cpp output_folder_test.cpp session_runner_test.cpp
-            robot_sensor_test.cpp continuation_test.cpp
+            robot_sensor_test.cpp continuation_test.cpp session_runner_continue_test.cpp
     LIBS nxtmap_run)
 endif()

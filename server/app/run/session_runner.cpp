@@ -1,5 +1,7 @@
 #include "server/app/run/session_runner.h"
 
+#include <string>
+
 #include "common/exit_codes.h"
 #include "server/app/run/live_robot.h"
 #include "server/app/run/session_core.h"
@@ -33,6 +35,17 @@ class StopAfterSweeps final : public RunObserver {
   std::atomic<bool>& stop_;
   bool fired_ = false;
 };
+
+// The message of a session --stop-after-sweeps `asked` stopped after `done` sweeps: more
+// than asked when they were a continued session's replayed ones, as the earlier log is
+// replayed to its end before a stop is honoured (replay_then_live_robot.h).
+std::string StoppedAfterSweeps(int asked, int done, const std::string& session_log) {
+  const std::string why =
+      done > asked ? " (--stop-after-sweeps " + std::to_string(asked) + ": the earlier session's " +
+                         std::to_string(done) + " sweeps are replayed before a stop)"
+                   : " (--stop-after-sweeps)";
+  return "stopped after " + std::to_string(done) + " sweeps" + why + "; go on with --continue " + session_log;
+}
 
 }  // namespace
 
@@ -95,8 +108,8 @@ Result<RunSummary> SessionRunner::Run() {
   in.observer = &observer;
   RunSummary summary = RunSessionCore(in);
   if (observer.fired() && summary.end == RunEnd::kStopped) {
-    summary.message = "stopped after " + std::to_string(*options_.stop_after_sweeps) +
-                      " sweeps (--stop-after-sweeps); go on with --continue " + live.paths().session_log;
+    summary.message = StoppedAfterSweeps(*options_.stop_after_sweeps, summary.counters.sweeps,
+                                         live.paths().session_log);
     summary.metrics["message"] = summary.message;
   }
   live.Finish(summary, info);
