@@ -4,15 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <thread>
 #include <vector>
 
 #include "common/angle.h"
 #include "common/fake_clock.h"
 #include "common/memory_stream.h"
+#include "protocol/frame_parser.h"
 #include "robot-client/app/command_loop.h"
 #include "robot-client/app/fake_hardware.h"
 
@@ -28,6 +31,25 @@ constexpr Duration kTimeout = 5s;
 // 0.1 m on the fake drive's 56 mm wheels: 0.1 / (pi x 0.056) x 360 = 204.6 degrees.
 const double kTenCentimetresDeg = 0.1 / (kPi * 0.056) * 360.0;
 constexpr double kToleranceDeg = 1.0;
+
+// Frames read by one end, counted by their type byte as it is on the wire, so a frame is
+// seen whether or not that end would decode and deliver it.
+class FrameTypeCount {
+ public:
+  explicit FrameTypeCount(protocol::Connection& connection) {
+    connection.SetFrameTap(
+        [this](protocol::FrameDirection d, TimePoint, std::span<const std::uint8_t> bytes) {
+          if (d != protocol::FrameDirection::kIncoming) return;
+          protocol::FrameParser parser;
+          parser.Feed(bytes);
+          while (std::optional<protocol::Frame> f = parser.Next()) ++counts_[f->header.type];
+        });
+  }
+  int of(MessageType type) const { return counts_[static_cast<std::uint8_t>(type)]; }
+
+ private:
+  std::array<int, 256> counts_{};
+};
 
 class CommandLoopTachoTest : public ::testing::Test {
  protected:
@@ -45,9 +67,6 @@ class CommandLoopTachoTest : public ::testing::Test {
     });
     server_.SetStatusHandler([this](const Message& m) {
       if (const auto* t = std::get_if<TachoReport>(&m)) reports_.push_back(*t);
-    });
-    server_.SetFrameTap([this](protocol::FrameDirection d, TimePoint, std::span<const std::uint8_t>) {
-      if (d == protocol::FrameDirection::kIncoming) ++frames_in_;
     });
   }
   void StopRobot() {
@@ -85,8 +104,8 @@ class CommandLoopTachoTest : public ::testing::Test {
   protocol::Connection server_{*pipe_.first, server_clock_};
   std::atomic<bool> stop_{false};
   std::thread robot_thread_;
+  FrameTypeCount frames_in_{server_};
   std::vector<TachoReport> reports_;
-  int frames_in_ = 0;
   std::optional<Error> unavailable_;
   int sent_ = -1;
 };
@@ -118,6 +137,7 @@ TEST_F(CommandLoopTachoTest, AfterTheHandshakeAndEveryMoveAndSweep) {
   ASSERT_TRUE(protocol::Request(server_, protocol::GetPose{}, MessageType::kPoseReport, kTimeout).ok());
   AwaitReports(4);
   EXPECT_EQ(reports_.size(), 3u);
+  EXPECT_EQ(frames_in_.of(MessageType::kTachoReport), 3);
   StopRobot();
   EXPECT_EQ(sent_, 3);
 }
@@ -129,8 +149,8 @@ TEST_F(CommandLoopTachoTest, AServerOfMinor1NeverGetsOne) {
   ASSERT_TRUE(protocol::RequestSweep(server_, protocol::SweepRequest{3, DegToRad(15)}, kTimeout).ok());
   AwaitReports(1);  // a second of listening
   EXPECT_TRUE(reports_.empty());
-  EXPECT_EQ(server_.stats().unknown_types, 0u);
-  EXPECT_GT(frames_in_, 0);
+  EXPECT_EQ(frames_in_.of(MessageType::kTachoReport), 0);
+  EXPECT_GT(frames_in_.of(MessageType::kMoveResult), 0);  // the tap saw the robot's frames
   StopRobot();
   EXPECT_EQ(sent_, 0);
   EXPECT_EQ(drive_.count_reads(), 0);  // not even asked
