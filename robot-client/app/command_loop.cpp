@@ -146,6 +146,10 @@ bool CommandLoop::Accepts(const protocol::Hello& hello) const {
 }
 
 protocol::Message CommandLoop::AnswerHello(const protocol::Hello& hello) {
+  // The answer and all that follows are encoded for this server's minor. AcceptHandshake
+  // sets it too, but a takeover's HELLO (read by the host) and a HELLO on a link already
+  // handshaken (a restarted server) come past it, on a link set for this side's minor.
+  if (connection_ != nullptr) connection_->set_peer_minor(hello.minor);
   if (options_.check_hello) {
     if (std::optional<protocol::ErrorMessage> refusal = options_.check_hello(hello)) {
       return *refusal;

@@ -1,6 +1,7 @@
 // The command loop's TACHO_REPORTs (protocol/README.md "What 2.2 adds"): one after the
 // handshake and after every move and sweep, carrying what the drive's wheels turned; none
-// to a server of minor 1; none, and the drive asked once, when the drive cannot count.
+// to a server of minor 1, also one that takes a session over; none, and the drive asked
+// once, when the drive cannot count.
 
 #include <gtest/gtest.h>
 
@@ -53,14 +54,21 @@ class FrameTypeCount {
 
 class CommandLoopTachoTest : public ::testing::Test {
  protected:
-  void StartRobot(bool counts = true) {
+  // `takeover`: when the first link ends, the session goes on over a second one whose
+  // HELLO the host has already read (robot_host.h), as in a takeover.
+  void StartRobot(bool counts = true, std::optional<protocol::Hello> takeover = {}) {
     drive_.set_counts_supported(counts);
-    robot_thread_ = std::thread([this] {
-      protocol::Connection connection(*pipe_.second, link_clock_);
-      CommandLoop loop(connection, {drive_, sonar_, robot_clock_, {}, {}, {}, {}, {}}, link_clock_,
+    robot_thread_ = std::thread([this, takeover] {
+      CommandLoop loop(nullptr, {drive_, sonar_, robot_clock_, {}, {}, {}, {}, {}}, link_clock_,
                        RobotOptions{});
-      while (!stop_.load()) {
-        if (!loop.Step()) break;
+      protocol::Connection connection(*pipe_.second, link_clock_);
+      loop.Attach(connection);
+      Serve(loop);
+      if (takeover) {
+        protocol::Connection second(*takeover_pipe_.second, link_clock_);
+        loop.Attach(second, takeover);
+        Serve(loop);
+        loop.Detach();
       }
       unavailable_ = loop.tacho().unavailable();
       sent_ = loop.tacho().sent();
@@ -69,15 +77,22 @@ class CommandLoopTachoTest : public ::testing::Test {
       if (const auto* t = std::get_if<TachoReport>(&m)) reports_.push_back(*t);
     });
   }
+  // Steps until the link ends or the test stops the robot.
+  void Serve(CommandLoop& loop) {
+    while (!stop_.load()) {
+      if (!loop.Step()) break;
+    }
+  }
   void StopRobot() {
     stop_.store(true);
     pipe_.first->Close();
+    takeover_pipe_.first->Close();
     if (robot_thread_.joinable()) robot_thread_.join();
   }
   void TearDown() override { StopRobot(); }
 
-  void Handshake(std::uint8_t minor) {
-    protocol::Hello hello{2, minor, "test"};
+  void Handshake(std::uint8_t minor, std::uint32_t session_id = 0) {
+    protocol::Hello hello{2, minor, "test", session_id};
     Result<protocol::HelloAck> ack = protocol::Handshake(server_, hello, kTimeout);
     ASSERT_TRUE(ack.ok()) << ack.error().ToString();
   }
@@ -87,9 +102,10 @@ class CommandLoopTachoTest : public ::testing::Test {
       ASSERT_TRUE(server_.Receive(20ms).ok());
     }
   }
-  void Move(const Pose2& target) {
+  void Move(const Pose2& target) { Move(server_, target); }
+  void Move(protocol::Connection& server, const Pose2& target) {
     Result<Message> got =
-        protocol::Request(server_, protocol::MoveTo{target}, MessageType::kMoveResult, kTimeout);
+        protocol::Request(server, protocol::MoveTo{target}, MessageType::kMoveResult, kTimeout);
     ASSERT_TRUE(got.ok()) << got.error().ToString();
     EXPECT_EQ(std::get<protocol::MoveResult>(*got).outcome, protocol::MoveOutcome::kArrived);
   }
@@ -98,6 +114,8 @@ class CommandLoopTachoTest : public ::testing::Test {
   testing::FakeRoomSonar sonar_{drive_, 1.6, 1.6};
   std::pair<std::unique_ptr<ByteStream>, std::unique_ptr<ByteStream>> pipe_ =
       MakeMemoryStreamPair("loop");
+  std::pair<std::unique_ptr<ByteStream>, std::unique_ptr<ByteStream>> takeover_pipe_ =
+      MakeMemoryStreamPair("takeover");
   SteadyClock link_clock_;
   FakeClock robot_clock_;
   SteadyClock server_clock_;
@@ -154,6 +172,32 @@ TEST_F(CommandLoopTachoTest, AServerOfMinor1NeverGetsOne) {
   StopRobot();
   EXPECT_EQ(sent_, 0);
   EXPECT_EQ(drive_.count_reads(), 0);  // not even asked
+}
+
+// A takeover by the session's server, now of minor 1, over a new link: the HELLO the host
+// read there sets that link's minor as a handshake's does, so it carries no TACHO_REPORT.
+TEST_F(CommandLoopTachoTest, ATakeoverByAServerOfMinor1GetsNone) {
+  constexpr std::uint32_t kSession = 77;
+  StartRobot(/*counts=*/true, protocol::Hello{2, 1, "test", kSession});
+  Handshake(protocol::kProtocolMinor, kSession);
+  AwaitReports(1);
+  ASSERT_EQ(reports_.size(), 1u);  // to the first server, of minor 2
+  pipe_.first->Close();            // the first link dies
+
+  protocol::Connection server(*takeover_pipe_.first, server_clock_);
+  server.set_peer_minor(1);
+  FrameTypeCount frames_in(server);
+  Result<Message> ack = protocol::NextReply(server, server.now() + kTimeout, "HELLO_ACK");
+  ASSERT_TRUE(ack.ok()) << ack.error().ToString();
+  ASSERT_TRUE(std::holds_alternative<protocol::HelloAck>(*ack));
+  EXPECT_TRUE(std::get<protocol::HelloAck>(*ack).resumed);
+  Move(server, MakePose(0.9, 0.8, 0.0));
+  ASSERT_TRUE(protocol::RequestSweep(server, protocol::SweepRequest{3, DegToRad(15)}, kTimeout).ok());
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(server.Receive(20ms).ok());  // a second of listening
+  EXPECT_EQ(frames_in.of(MessageType::kTachoReport), 0);
+  EXPECT_GT(frames_in.of(MessageType::kMoveResult), 0);
+  StopRobot();
+  EXPECT_EQ(sent_, 1);
 }
 
 TEST_F(CommandLoopTachoTest, ADriveWithoutCountsSendsNoneAndIsAskedOnce) {
