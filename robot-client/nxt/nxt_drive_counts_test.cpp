@@ -64,7 +64,9 @@ TEST_F(NxtDriveCountsTest, ReversedMotorsCountForwardsForAForwardTravel) {
   auto counts = drive->WheelRotationCounts();
   ASSERT_TRUE(counts.ok());
   EXPECT_NEAR(counts->left_deg, kTenCentimetresDeg, kLandingToleranceDeg);
+  EXPECT_NEAR(counts->right_deg, kTenCentimetresDeg, kLandingToleranceDeg);
   EXPECT_EQ(counts->left_deg, -virtual_brick().MotorState(kOutputPortB).rotation_count);
+  EXPECT_EQ(counts->right_deg, -virtual_brick().MotorState(kOutputPortC).rotation_count);
 }
 
 }  // namespace
