@@ -19,6 +19,7 @@
 #include "protocol/frame_parser.h"
 #include "robot-client/app/command_loop.h"
 #include "robot-client/app/fake_hardware.h"
+#include "robot-client/hardware/wheel_degrees.h"
 
 namespace nxtmap::robot {
 namespace {
@@ -29,8 +30,10 @@ using protocol::MessageType;
 using protocol::TachoReport;
 
 constexpr Duration kTimeout = 5s;
-// 0.1 m on the fake drive's 56 mm wheels: 0.1 / (pi x 0.056) x 360 = 204.6 degrees.
-const double kTenCentimetresDeg = 0.1 / (kPi * 0.056) * 360.0;
+// The fake drive's 56 mm wheels, 0.12 m apart.
+constexpr double kWheelDiameterM = 0.056;
+constexpr double kTrackWidthM = 0.12;
+const double kTenCentimetresDeg = WheelDegreesForDistance(0.1, kWheelDiameterM);  // 204.6
 constexpr double kToleranceDeg = 1.0;
 
 // Frames read by one end, counted by their type byte as it is on the wire, so a frame is
@@ -147,7 +150,7 @@ TEST_F(CommandLoopTachoTest, AfterTheHandshakeAndEveryMoveAndSweep) {
   ASSERT_TRUE(sweep.ok()) << sweep.error().ToString();
   AwaitReports(3);
   ASSERT_EQ(reports_.size(), 3u);
-  const double turn_deg = DegToRad(30) * 0.06 / (kPi * 0.056) * 360.0;  // 32.1
+  const double turn_deg = WheelDegreesForTurn(DegToRad(30), kTrackWidthM, kWheelDiameterM);  // 64.3
   EXPECT_NEAR(reports_[2].left_deg, kTenCentimetresDeg - turn_deg, kToleranceDeg);
   EXPECT_NEAR(reports_[2].right_deg, kTenCentimetresDeg + turn_deg, kToleranceDeg);
 

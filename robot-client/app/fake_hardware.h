@@ -10,10 +10,10 @@
 #include <limits>
 #include <optional>
 
-#include "common/angle.h"
 #include "common/pose2.h"
 #include "robot-client/hardware/drive.h"
 #include "robot-client/hardware/range_sensor.h"
+#include "robot-client/hardware/wheel_degrees.h"
 
 namespace nxtmap::robot::testing {
 
@@ -43,11 +43,11 @@ class FakeDrive final : public Drive {
     const double d = std::clamp(remaining_, -step, step);
     if (rotating_) {
       pose_ = MakePose(pose_.x, pose_.y, pose_.theta + d);
-      left_deg_ -= RadToDeg(d * kTrackWidthM / kWheelDiameterM);
-      right_deg_ += RadToDeg(d * kTrackWidthM / kWheelDiameterM);
+      left_deg_ -= WheelDegreesForTurn(d, kTrackWidthM, kWheelDiameterM);
+      right_deg_ += WheelDegreesForTurn(d, kTrackWidthM, kWheelDiameterM);
     } else {
-      left_deg_ += RadToDeg(2.0 * d / kWheelDiameterM);
-      right_deg_ += RadToDeg(2.0 * d / kWheelDiameterM);
+      left_deg_ += WheelDegreesForDistance(d, kWheelDiameterM);
+      right_deg_ += WheelDegreesForDistance(d, kWheelDiameterM);
       pose_ = MakePose(pose_.x + d * std::cos(pose_.theta), pose_.y + d * std::sin(pose_.theta),
                        pose_.theta);
     }

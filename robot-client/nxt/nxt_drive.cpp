@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "robot-client/hardware/wheel_degrees.h"
+
 namespace nxtmap::nxt {
 namespace {
 
@@ -32,10 +34,6 @@ Status ValidateNxtDriveConfig(const NxtDriveConfig& c) {
   if (c.approach_power < 1 || c.approach_power > 100) return InvalidArgument("approach_power must be in [1, 100]");
   if (c.stall_timeout <= Duration::zero()) return InvalidArgument("stall_timeout must be > 0");
   return Status::Ok();
-}
-
-double WheelDegreesForDistance(double distance_m, double wheel_diameter_m) {
-  return distance_m / (kPi * wheel_diameter_m) * kDegreesPerTurn;
 }
 
 Result<std::unique_ptr<NxtDrive>> NxtDrive::Create(NxtBrick& brick, Clock& clock,
@@ -192,15 +190,13 @@ Status NxtDrive::StartMotion(double left_degrees, double right_degrees, int powe
 }
 
 Status NxtDrive::StartRotate(double angle_rad) {
-  // Turning in place: each wheel rolls an arc of angle * track / 2, in opposite senses
-  // (counter-clockwise: the right wheel forwards).
-  const double wheel_m = angle_rad * 0.5 * config_.track_width_m;
-  const double degrees = WheelDegreesForDistance(wheel_m, config_.wheel_diameter_m);
+  const double degrees =
+      robot::WheelDegreesForTurn(angle_rad, config_.track_width_m, config_.wheel_diameter_m);
   return StartMotion(-degrees, degrees, config_.rotate_power);
 }
 
 Status NxtDrive::StartTravel(double distance_m) {
-  const double degrees = WheelDegreesForDistance(distance_m, config_.wheel_diameter_m);
+  const double degrees = robot::WheelDegreesForDistance(distance_m, config_.wheel_diameter_m);
   return StartMotion(degrees, degrees, config_.travel_power);
 }
 

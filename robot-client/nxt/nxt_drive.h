@@ -68,9 +68,6 @@ struct NxtDriveConfig {
 // right_port must differ").
 Status ValidateNxtDriveConfig(const NxtDriveConfig& config);
 
-// Degrees a wheel of `wheel_diameter_m` turns to roll `distance_m`.
-double WheelDegreesForDistance(double distance_m, double wheel_diameter_m);
-
 // What the drive knows of its link and motors: measured by its polls, learned from the
 // wheels' runs and landings. The pure functions below turn it into the drive's timing.
 struct DriveTiming {

@@ -9,14 +9,17 @@
 
 #include <cmath>
 
+#include "robot-client/hardware/wheel_degrees.h"
 #include "robot-client/nxt/nxt_drive_fixture.h"
 
 namespace nxtmap::nxt {
 namespace {
 
 constexpr double kLandingToleranceDeg = 2.0;
-// 0.1 m on a 56 mm wheel: 0.1 / (pi x 0.056) x 360 degrees.
-const double kTenCentimetresDeg = 0.1 / (kPi * 0.056) * 360.0;
+// The fixture's 56 mm wheels, 0.12 m apart.
+constexpr double kWheelDiameterM = 0.056;
+constexpr double kTrackWidthM = 0.12;
+const double kTenCentimetresDeg = robot::WheelDegreesForDistance(0.1, kWheelDiameterM);  // 204.6
 
 using NxtDriveCountsTest = testing::NxtDriveFixture;
 
@@ -48,7 +51,7 @@ TEST_F(NxtDriveCountsTest, TheCountsAreTheMotorsRotationCountsAcrossMoves) {
   RunToEnd(*drive);
   auto turned = drive->WheelRotationCounts();
   ASSERT_TRUE(turned.ok());
-  const double turn_deg = (kPi / 2) * 0.06 / (kPi * 0.056) * 360.0;  // 160.7
+  const double turn_deg = robot::WheelDegreesForTurn(kPi / 2, kTrackWidthM, kWheelDiameterM);  // 192.9
   EXPECT_NEAR(turned->left_deg - second->left_deg, -turn_deg, kLandingToleranceDeg);
   EXPECT_NEAR(turned->right_deg - second->right_deg, turn_deg, kLandingToleranceDeg);
 }

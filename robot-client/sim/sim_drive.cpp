@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/angle.h"
 #include "common/check.h"
+#include "robot-client/hardware/wheel_degrees.h"
 
 namespace nxtmap::sim {
 namespace {
@@ -74,16 +74,17 @@ void SimDrive::AdvanceTo(TimePoint now) {
     const BodyMotion commanded = rotating ? BodyMotion{0.0, amount} : BodyMotion{amount, 0.0};
     const double fraction = robot_.Move(commanded);
     // The odometry counts what the wheels turned: the commanded motion, up to a contact.
-    // A wheel of radius r turns s / r radians over an arc of s metres.
-    const double deg_per_m = RadToDeg(2.0 / options_.wheel_diameter_m);
     if (rotating) {
       odometry_ = MakePose(odometry_.x, odometry_.y, odometry_.theta + fraction * amount);
-      const double arc_m = fraction * amount * 0.5 * options_.track_width_m;
-      left_wheel_deg_ -= arc_m * deg_per_m;
-      right_wheel_deg_ += arc_m * deg_per_m;
+      const double turn_deg = robot::WheelDegreesForTurn(
+          fraction * amount, options_.track_width_m, options_.wheel_diameter_m);
+      left_wheel_deg_ -= turn_deg;
+      right_wheel_deg_ += turn_deg;
     } else {
-      left_wheel_deg_ += fraction * amount * deg_per_m;
-      right_wheel_deg_ += fraction * amount * deg_per_m;
+      const double travel_deg =
+          robot::WheelDegreesForDistance(fraction * amount, options_.wheel_diameter_m);
+      left_wheel_deg_ += travel_deg;
+      right_wheel_deg_ += travel_deg;
       odometry_ = MakePose(odometry_.x + fraction * amount * std::cos(odometry_.theta),
                            odometry_.y + fraction * amount * std::sin(odometry_.theta),
                            odometry_.theta);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/fake_clock.h"
+#include "robot-client/hardware/wheel_degrees.h"
 
 namespace nxtmap::sim {
 namespace {
@@ -139,7 +140,7 @@ TEST(SimDriveSpeedTest, SpeedsAreConfigurable) {
 }
 
 // The wheels turn by the commanded motion: 0.1 m is 0.1 / (pi x 0.056) turns, 204.6 degrees;
-// a quarter turn in place turns each wheel pi/2 x 0.06 m of arc the opposite ways.
+// a quarter turn in place turns each wheel pi/2 x 0.06 m of arc the opposite ways, 192.9.
 TEST_F(SimDriveTest, WheelCountsFollowTheCommandedMotion) {
   EXPECT_EQ(*drive_.WheelRotationCounts(), (robot::WheelCounts{0, 0}));
   ASSERT_TRUE(drive_.StartTravel(0.1).ok());
@@ -149,13 +150,13 @@ TEST_F(SimDriveTest, WheelCountsFollowTheCommandedMotion) {
   EXPECT_EQ(half.right_deg, 102);
   clock_.Advance(FromSeconds(1.0));
   ASSERT_FALSE(*drive_.Update());
-  const double travel_deg = 0.1 / (kPi * 0.056) * 360.0;
+  const double travel_deg = robot::WheelDegreesForDistance(0.1, 0.056);
   EXPECT_EQ(drive_.WheelRotationCounts()->left_deg, std::lround(travel_deg));  // 205
   EXPECT_EQ(drive_.WheelRotationCounts()->right_deg, std::lround(travel_deg));
   ASSERT_TRUE(drive_.StartRotate(kPi / 2).ok());
   clock_.Advance(FromSeconds(2.0));
   ASSERT_FALSE(*drive_.Update());
-  const double turn_deg = (kPi / 2) * 0.06 / (kPi * 0.056) * 360.0;  // 160.7
+  const double turn_deg = robot::WheelDegreesForTurn(kPi / 2, 0.12, 0.056);
   EXPECT_EQ(drive_.WheelRotationCounts()->left_deg, std::lround(travel_deg - turn_deg));
   EXPECT_EQ(drive_.WheelRotationCounts()->right_deg, std::lround(travel_deg + turn_deg));
   // Backwards undoes the travel; setting the odometry leaves the counts alone.
@@ -194,7 +195,8 @@ TEST(SimDriveWheelTest, WheelCountsUseTheConfiguredWheelsAndStopAtAContact) {
   ASSERT_TRUE(drive.last_motion_blocked());
   const double driven_m = drive.OdometryPose()->x - 2.0;
   EXPECT_LT(driven_m, 2.0);
-  EXPECT_NEAR(drive.WheelRotationCounts()->left_deg, driven_m / (kPi * 0.1) * 360.0, 0.5);
+  EXPECT_NEAR(drive.WheelRotationCounts()->left_deg, robot::WheelDegreesForDistance(driven_m, 0.1),
+              0.5);
   EXPECT_EQ(drive.WheelRotationCounts()->left_deg, drive.WheelRotationCounts()->right_deg);
 }
 
