@@ -8,6 +8,7 @@ add_library(nxtmap_robot
   serving_clock.cpp
   serving_stream.cpp
   sonar_reader.cpp
+  status_report.cpp
   sweep_executor.cpp
   tacho_reporter.cpp
 )
@@ -29,7 +30,7 @@ install(TARGETS nxtmap-robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(BUILD_TESTING)
   nxtmap_add_test(NAME robot_app_test
     SOURCES command_loop_test.cpp command_loop_tacho_test.cpp move_executor_test.cpp
-            sweep_executor_test.cpp
+            sweep_executor_test.cpp status_report_test.cpp
             serving_stream_test.cpp serving_clock_test.cpp
     LIBS nxtmap_robot)
   nxtmap_add_test(NAME move_latency_test

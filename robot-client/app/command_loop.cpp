@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "protocol/codec.h"
+#include "robot-client/app/status_report.h"
 
 namespace nxtmap::robot {
 namespace {
@@ -506,10 +507,8 @@ Status CommandLoop::MaybeReportBattery() {
   Result<int> mv = battery_mv_();
   // A battery that cannot be read now is read again next time; the link carries on.
   if (!mv) return Status::Ok();
-  // Best-effort, never queued: a lost report is replaced by the next.
-  const Status sent = connection_->SendBestEffort(protocol::BatteryReport{*mv});
-  if (!sent && sent.error().code == ErrorCode::kDisconnected) return sent;
-  return Status::Ok();
+  const Result<bool> sent = SendStatusReport(*connection_, protocol::BatteryReport{*mv});
+  return sent ? Status::Ok() : Status(sent.error());
 }
 
 Status CommandLoop::ReplySweep() {

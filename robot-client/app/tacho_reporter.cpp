@@ -1,6 +1,7 @@
 #include "robot-client/app/tacho_reporter.h"
 
 #include "protocol/codec.h"
+#include "robot-client/app/status_report.h"
 
 namespace nxtmap::robot {
 
@@ -14,11 +15,11 @@ Status TachoReporter::MaybeSend(protocol::Connection& connection) {
     unavailable_ = counts.error();
     return Status::Ok();
   }
-  // Best-effort, never queued: a lost report is replaced after the next motion.
-  const Status sent =
-      connection.SendBestEffort(protocol::TachoReport{counts->left_deg, counts->right_deg});
-  if (!sent) return sent.error().code == ErrorCode::kDisconnected ? sent : Status::Ok();
-  ++sent_;
+  // A lost report is replaced after the next motion.
+  const Result<bool> sent =
+      SendStatusReport(connection, protocol::TachoReport{counts->left_deg, counts->right_deg});
+  if (!sent) return sent.error();
+  if (*sent) ++sent_;
   return Status::Ok();
 }
 
