@@ -203,6 +203,24 @@ TEST_F(CommandLoopTachoTest, ATakeoverByAServerOfMinor1GetsNone) {
   EXPECT_EQ(sent_, 1);
 }
 
+// A read of the counts that fails for now (kIo) drops that report only: the next
+// one reads them again.
+TEST_F(CommandLoopTachoTest, AFailedReadSkipsOneReportOnly) {
+  drive_.fail_count_reads(1);
+  StartRobot();
+  Handshake(protocol::kProtocolMinor);
+  Move(MakePose(0.9, 0.8, 0.0));
+  AwaitReports(1);
+  ASSERT_EQ(reports_.size(), 1u);  // the move's; the handshake's was dropped
+  EXPECT_NEAR(reports_[0].left_deg, kTenCentimetresDeg, kToleranceDeg);
+  Move(MakePose(1.0, 0.8, 0.0));
+  AwaitReports(2);
+  EXPECT_EQ(reports_.size(), 2u);
+  StopRobot();
+  EXPECT_EQ(drive_.count_reads(), 3);
+  EXPECT_EQ(sent_, 2);
+}
+
 TEST_F(CommandLoopTachoTest, ADriveWithoutCountsSendsNoneAndIsAskedOnce) {
   StartRobot(/*counts=*/false);
   Handshake(protocol::kProtocolMinor);

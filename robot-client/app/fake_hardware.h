@@ -68,11 +68,17 @@ class FakeDrive final : public Drive {
   Result<WheelCounts> WheelRotationCounts() override {
     ++count_reads_;
     if (!counts_supported_) return Drive::WheelRotationCounts();
+    if (count_failures_ > 0) {
+      --count_failures_;
+      return MakeError(ErrorCode::kIo, "fake drive: the counts could not be read");
+    }
     return WheelCounts{static_cast<std::int32_t>(std::lround(left_deg_)),
                        static_cast<std::int32_t>(std::lround(right_deg_))};
   }
   // A drive without wheel counts (kUnsupported, as Drive's default).
   void set_counts_supported(bool supported) { counts_supported_ = supported; }
+  // The next `n` reads of the counts fail for now (kIo), as a brick that did not answer.
+  void fail_count_reads(int n) { count_failures_ = n; }
   int count_reads() const { return count_reads_; }
 
   bool moving() const { return moving_; }
@@ -92,6 +98,7 @@ class FakeDrive final : public Drive {
   static constexpr double kWheelDiameterM = 0.056, kTrackWidthM = 0.12;
   double left_deg_ = 0.0, right_deg_ = 0.0;
   bool counts_supported_ = true;
+  int count_failures_ = 0;
   int count_reads_ = 0;
 };
 
