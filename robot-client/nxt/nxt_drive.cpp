@@ -319,16 +319,15 @@ Status NxtDrive::Stop() {
   return braked ? Poll() : braked;
 }
 
+Status NxtDrive::PollUnlessAtRest() { return at_rest_ ? Status::Ok() : Poll(); }
+
 Result<Pose2> NxtDrive::OdometryPose() {
-  if (at_rest_) return pose_;
-  if (auto polled = Poll(); !polled) return polled.error();
+  if (Status polled = PollUnlessAtRest(); !polled) return polled.error();
   return pose_;
 }
 
 Result<robot::WheelCounts> NxtDrive::WheelRotationCounts() {
-  if (!at_rest_) {
-    if (auto polled = Poll(); !polled) return polled.error();
-  }
+  if (Status polled = PollUnlessAtRest(); !polled) return polled.error();
   const std::int32_t sign = config_.reversed ? -1 : 1;
   return robot::WheelCounts{sign * wheels_[0].state.rotation_count,
                             sign * wheels_[1].state.rotation_count};

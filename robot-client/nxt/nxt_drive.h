@@ -230,6 +230,8 @@ class NxtDrive final : public robot::Drive {
   // Reads both motors and advances the odometry by what the wheels turned since the last
   // read; measures the round trip and the interval between polls.
   Status Poll();
+  // Poll(), unless the wheels are known to be at rest: the last reading is then still true.
+  Status PollUnlessAtRest();
   Status StartMotion(double left_degrees, double right_degrees, int power);
   // Learns from a new reading of `wheel`: its speed per power, a brake's landing.
   void Observe(Wheel& wheel);
