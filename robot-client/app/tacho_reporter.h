@@ -19,7 +19,6 @@ class TachoReporter {
 
   // A report is owed (a handshake, the end of a move or a sweep).
   void Due() { due_ = true; }
-  bool due() const { return due_; }
 
   // Sends the owed report on `connection`, if any and if its peer knows the type. A failed
   // read of the counts is no link error: this report is dropped (the next one reads them
