@@ -19,12 +19,14 @@
 #include "protocol/frame_parser.h"
 #include "protocol/test_messages.h"
 #include "protocol/testing/connection_fixtures.h"
+#include "protocol/testing/scripted_stream.h"
 
 namespace nxtmap::protocol {
 namespace {
 
 using std::chrono::milliseconds;
 using testing::FastOptions;
+using testing::ScriptedStream;
 using testing::ServeRobot;
 using testing::WirePose;
 using Bytes = std::vector<std::uint8_t>;
@@ -63,21 +65,6 @@ class LossyStream final : public ByteStream {
   ByteStream& inner_;
   Rng rng_;
   double drop_, corrupt_;
-};
-
-// A peer that never answers: reads return nothing at once (so a FakeClock is advanced by
-// the Connection), writes are recorded.
-class SilentStream final : public ByteStream {
- public:
-  Result<std::size_t> ReadSome(std::span<std::uint8_t>, Duration) override { return std::size_t{0}; }
-  Status WriteAll(std::span<const std::uint8_t> bytes, Duration) override {
-    written.emplace_back(bytes.begin(), bytes.end());
-    return Status::Ok();
-  }
-  void Close() override {}
-  bool IsOpen() const override { return true; }
-  std::string Describe() const override { return "silent"; }
-  std::vector<Bytes> written;
 };
 
 std::vector<Frame> ParseAll(const std::vector<Bytes>& frames) {
@@ -128,7 +115,7 @@ TEST(ConnectionTest, CommandsGetThroughExactlyOnceOverALossyLink) {
 }
 
 TEST(ConnectionTest, WithATryLimitADeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRto) {
-  SilentStream silent;
+  ScriptedStream silent;
   FakeClock clock;
   ConnectionOptions options;  // 1 s max
   options.initial_rto = milliseconds(300);
@@ -159,7 +146,7 @@ TEST(ConnectionTest, WithATryLimitADeadPeerEndsInTimeoutWithinMaxTriesTimesMaxRt
 // The default: a frame is never given up while the link lives; only a link silent for
 // lost_after ends the send.
 TEST(ConnectionTest, ByDefaultASendIsGivenUpOnlyWhenTheLinkIsLost) {
-  SilentStream silent;
+  ScriptedStream silent;
   FakeClock clock;
   ConnectionOptions options;  // lost after 5 s
   options.initial_rto = milliseconds(300);
@@ -206,7 +193,7 @@ TEST(ConnectionTest, AnAnswerAcknowledgesTheCommandWhenItsAckIsLost) {
 // HELLO is resent for as long as the connect time allows, however many sends are lost,
 // and a HELLO_ACK whose ACK never came still completes the handshake.
 TEST(ConnectionTest, HelloIsRetriedWithinTheConnectTime) {
-  SilentStream silent;
+  ScriptedStream silent;
   FakeClock clock;
   ConnectionOptions options;
   options.initial_rto = milliseconds(300);
@@ -269,7 +256,7 @@ TEST(ConnectionTest, RetransmittedCommandIsAcknowledgedButNotDeliveredTwice) {
 }
 
 TEST(ConnectionTest, HeartbeatsWhenIdleAndLinkStateFromTheLastValidFrame) {
-  SilentStream silent;
+  ScriptedStream silent;
   FakeClock clock;
   ConnectionOptions options;  // stale 2 s, lost 5 s
   options.heartbeat_interval = milliseconds(1000);
@@ -310,30 +297,10 @@ TEST(ConnectionTest, StaleThenLostAfterThePeerFallsSilent) {
   EXPECT_EQ(c.state(), LinkState::kConnected);
 }
 
-// A peer that sends `bytes` once and then falls silent; reads return at once, so only the
-// Connection's own waits move the FakeClock.
-class OnceThenSilentStream final : public ByteStream {
- public:
-  explicit OnceThenSilentStream(Bytes bytes) : pending_(std::move(bytes)) {}
-  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration) override {
-    const std::size_t n = std::min(out.size(), pending_.size());
-    std::copy_n(pending_.begin(), n, out.begin());
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
-    return n;
-  }
-  Status WriteAll(std::span<const std::uint8_t>, Duration) override { return Status::Ok(); }
-  void Close() override {}
-  bool IsOpen() const override { return true; }
-  std::string Describe() const override { return "once"; }
-
- private:
-  Bytes pending_;
-};
-
 // The state handler hears each change once, when it happens: a Receive that waits through
 // a silence ends its waits at the moments the link turns stale and lost, not at its end.
 TEST(ConnectionTest, TheStateHandlerHearsEachChangeAsItHappens) {
-  OnceThenSilentStream peer(EncodeFrame(
+  ScriptedStream peer(EncodeFrame(
       {kProtocolMajor, static_cast<std::uint8_t>(MessageType::kHeartbeat), 0, 0, 0}, Encode(Heartbeat{1})));
   FakeClock clock;
   // Heartbeats far apart, so no heartbeat wakes the wait at the moments of change: only
@@ -386,7 +353,7 @@ TEST(ConnectionTest, FrameTapSeesBothDirections) {
 }
 
 TEST(ConnectionTest, UnencodableMessagesAreRefusedBeforeSending) {
-  SilentStream silent;
+  ScriptedStream silent;
   FakeClock clock;
   Connection c(silent, clock);
   Status s = c.Send(SweepReadings{0, 23, std::vector<SonarReading>(5)});

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -15,12 +14,14 @@
 #include "protocol/frame.h"
 #include "protocol/test_messages.h"
 #include "protocol/testing/connection_fixtures.h"
+#include "protocol/testing/scripted_stream.h"
 
 namespace nxtmap::protocol {
 namespace {
 
 using std::chrono::milliseconds;
 using testing::FastOptions;
+using testing::ScriptedStream;
 using testing::ServeRobot;
 using testing::WirePose;
 using Bytes = std::vector<std::uint8_t>;
@@ -86,35 +87,12 @@ TEST(ConnectionTest, PeerThatAcksButNeverRepliesTimesOut) {
   EXPECT_NE(r.error().message.find("POSE_REPORT"), std::string::npos);
 }
 
-// The robot's frames, all read at once, then nothing, at once (so a FakeClock is advanced
-// by the Connection's waits). Raises `cancel`, when given, once the clock reaches
-// `cancel_at`, as a Ctrl-C would in the middle of a wait.
-class ScriptedPeer final : public ByteStream {
- public:
-  ScriptedPeer(const FakeClock& clock, Bytes script) : clock_(clock), script_(std::move(script)) {}
-  void CancelAt(std::atomic<bool>* cancel, TimePoint at) {
-    cancel_ = cancel;
-    cancel_at_ = at;
-  }
-  Result<std::size_t> ReadSome(std::span<std::uint8_t> out, Duration) override {
-    if (cancel_ != nullptr && clock_.Now() >= cancel_at_) cancel_->store(true);
-    const std::size_t n = std::min(out.size(), script_.size() - read_);
-    std::copy_n(script_.begin() + static_cast<std::ptrdiff_t>(read_), n, out.begin());
-    read_ += n;
-    return n;
-  }
-  Status WriteAll(std::span<const std::uint8_t>, Duration) override { return Status::Ok(); }
-  void Close() override {}
-  bool IsOpen() const override { return true; }
-  std::string Describe() const override { return "scripted"; }
-
- private:
-  const FakeClock& clock_;
-  Bytes script_;
-  std::size_t read_ = 0;
-  std::atomic<bool>* cancel_ = nullptr;
-  TimePoint cancel_at_;
-};
+// Raises `cancel` once `clock` reaches `at`, as a Ctrl-C would in the middle of a wait.
+void CancelAt(ScriptedStream& peer, const FakeClock& clock, std::atomic<bool>* cancel, TimePoint at) {
+  peer.SetReadHook([&clock, cancel, at] {
+    if (clock.Now() >= at) cancel->store(true);
+  });
+}
 
 // What a robot sends: the ack of the server's first command (seq 0), then `replies`.
 Bytes AckThenReplies(const std::vector<Message>& replies) {
@@ -132,10 +110,10 @@ Bytes AckThenReplies(const std::vector<Message>& replies) {
 
 TEST(RequestTest, CancelledWaitEndsWithinOnePollInterval) {
   FakeClock clock;
-  ScriptedPeer peer(clock, AckThenReplies({}));
+  ScriptedStream peer(AckThenReplies({}));
   std::atomic<bool> cancel{false};
   const TimePoint start = clock.Now();
-  peer.CancelAt(&cancel, start + milliseconds(200));
+  CancelAt(peer, clock, &cancel, start + milliseconds(200));
   Connection c(peer, clock);
   Result<Message> r =
       Request(c, MoveTo{WirePose(300, 0, 0)}, MessageType::kMoveResult, std::chrono::seconds(60),
@@ -151,9 +129,9 @@ TEST(RequestTest, CancelledWaitEndsWithinOnePollInterval) {
 TEST(RequestTest, CancelledSweepSaysHowManyReadingsWereIn) {
   FakeClock clock;
   const std::vector<SonarReading> two(2, testing::WireReading(0, 40, WirePose(0, 0, 0)));
-  ScriptedPeer peer(clock, AckThenReplies({SweepReadings{0, 23, two}}));
+  ScriptedStream peer(AckThenReplies({SweepReadings{0, 23, two}}));
   std::atomic<bool> cancel{false};
-  peer.CancelAt(&cancel, clock.Now() + milliseconds(100));
+  CancelAt(peer, clock, &cancel, clock.Now() + milliseconds(100));
   Connection c(peer, clock);
   Result<std::vector<SonarReading>> r =
       RequestSweep(c, SweepRequest{}, std::chrono::seconds(120), &cancel);
@@ -168,7 +146,7 @@ TEST(RequestTest, UnraisedFlagLeavesRepliesAndTimeoutsAsWithout) {
   std::atomic<bool> never{false};
   {
     FakeClock clock;
-    ScriptedPeer peer(clock, AckThenReplies({PoseReport{WirePose(1, 2, 3)}}));
+    ScriptedStream peer(AckThenReplies({PoseReport{WirePose(1, 2, 3)}}));
     Connection c(peer, clock);
     Result<Message> r = Request(c, GetPose{}, MessageType::kPoseReport, milliseconds(700), &never);
     ASSERT_TRUE(r.ok()) << r.error().ToString();
@@ -177,7 +155,7 @@ TEST(RequestTest, UnraisedFlagLeavesRepliesAndTimeoutsAsWithout) {
   for (const std::atomic<bool>* cancel : {static_cast<const std::atomic<bool>*>(nullptr),
                                           static_cast<const std::atomic<bool>*>(&never)}) {
     FakeClock clock;
-    ScriptedPeer peer(clock, AckThenReplies({}));
+    ScriptedStream peer(AckThenReplies({}));
     Connection c(peer, clock);
     const TimePoint start = clock.Now();
     Result<Message> r = Request(c, GetPose{}, MessageType::kPoseReport, milliseconds(700), cancel);
@@ -196,7 +174,7 @@ TEST(RequestTest, AnswersToOtherCommandNumbersArePassedOver) {
   stale.command = 4;
   PoseReport ours{WirePose(1, 2, 3)};
   ours.command = 5;
-  ScriptedPeer peer(clock, AckThenReplies({stale, ours}));
+  ScriptedStream peer(AckThenReplies({stale, ours}));
   Connection c(peer, clock);
   GetPose ask;
   ask.command = 5;
@@ -212,7 +190,7 @@ TEST(RequestTest, SweepFramesSentAgainCountOnceAndAShortTotalEndsTheSweep) {
   const std::vector<SonarReading> two(2, testing::WireReading(0, 40, WirePose(0, 0, 0)));
   std::vector<SonarReading> one(1, testing::WireReading(0, 90, WirePose(0, 0, 0)));
   const SweepReadings first{0, 3, two, 8}, again{0, 3, two, 8}, last{2, 3, one, 8};
-  ScriptedPeer peer(clock, AckThenReplies({first, again, last}));
+  ScriptedStream peer(AckThenReplies({first, again, last}));
   Connection c(peer, clock);
   SweepRequest ask;
   ask.count = 23;
