@@ -111,9 +111,9 @@ class Connection {
   // Processes whatever input is ready without waiting; sends a heartbeat if due.
   Status Poll();
 
-  // Where status reports (IsStatusReport: BATTERY_REPORT) go as they arrive, instead of to
-  // Receive: they answer no command, so a caller waiting for a reply never sees them.
-  // Without a handler they are delivered to Receive like any message.
+  // Where status reports (IsStatusReport: BATTERY_REPORT, TACHO_REPORT) go as they arrive,
+  // instead of to Receive: they answer no command, so a caller waiting for a reply never
+  // sees them. Without a handler they are delivered to Receive like any message.
   void SetStatusHandler(std::function<void(const Message&)> handler);
 
   LinkState state() const;
@@ -122,7 +122,9 @@ class Connection {
   // Called with the link's state each time it changes (connecting, connected, stale, lost:
   // link_monitor.h), as Receive, Poll and the sends notice it; a wait ends at the moment a
   // silence makes the link stale or lost, so the change is told when it happens, not at the
-  // caller's next look.
+  // caller's next look. SetStateHandler itself calls it at once with the state now. It runs
+  // inside the Connection's own calls (a Receive, a send), so it must not call back into
+  // the Connection.
   void SetStateHandler(std::function<void(LinkState)> handler);
 
   // Called with every encoded frame written or read (before COBS decoding, delimiters
