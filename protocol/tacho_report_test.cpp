@@ -23,18 +23,19 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 using std::chrono::milliseconds;
 
+static_assert(static_cast<std::uint8_t>(MessageType::kTachoReport) == 0x1B);
+static_assert(kTachoReportMinor > 1, "2.1 peers do not know TACHO_REPORT");
+static_assert(kTachoReportMinor <= kProtocolMinor);
+
 TEST(TachoReportTest, TwoSignedLittleEndianI32s) {
   EXPECT_EQ(Encode(TachoReport{1234, -2}),
             (Bytes{0xd2, 0x04, 0x00, 0x00, 0xfe, 0xff, 0xff, 0xff}));
-  EXPECT_EQ(static_cast<std::uint8_t>(MessageType::kTachoReport), 0x1B);
   EXPECT_STREQ(ToString(MessageType::kTachoReport), "TACHO_REPORT");
   EXPECT_EQ(ToMessageType(0x1B), MessageType::kTachoReport);
   EXPECT_TRUE(IsStatusReport(MessageType::kTachoReport));
   EXPECT_FALSE(IsReliable(MessageType::kTachoReport));
   EXPECT_FALSE(IsCommand(MessageType::kTachoReport));
   EXPECT_EQ(CommandOf(WithCommand(TachoReport{1, 2}, 77)), 0);  // it carries no number
-  EXPECT_GT(kTachoReportMinor, 1);  // 2.1 peers do not know it
-  EXPECT_LE(kTachoReportMinor, kProtocolMinor);
 }
 
 TEST(TachoReportTest, RoundTripsAtTheEndsOfI32) {
