@@ -219,6 +219,7 @@ TEST_F(CommandLoopTachoTest, AFailedReadSkipsOneReportOnly) {
   StopRobot();
   EXPECT_EQ(drive_.count_reads(), 3);
   EXPECT_EQ(sent_, 2);
+  EXPECT_FALSE(unavailable_.has_value());  // nothing for the log to call permanent
 }
 
 TEST_F(CommandLoopTachoTest, ADriveWithoutCountsSendsNoneAndIsAskedOnce) {

@@ -9,10 +9,11 @@ Status TachoReporter::MaybeSend(protocol::Connection& connection) {
   if (!due_) return Status::Ok();
   due_ = false;
   if (connection.encode_minor() < protocol::kTachoReportMinor) return Status::Ok();
-  if (unavailable_ && unavailable_->code == ErrorCode::kUnsupported) return Status::Ok();
+  if (unavailable_) return Status::Ok();
   Result<WheelCounts> counts = drive_.WheelRotationCounts();
   if (!counts) {
-    unavailable_ = counts.error();
+    // A failed read (an I2C or link error) drops only this report.
+    if (counts.error().code == ErrorCode::kUnsupported) unavailable_ = counts.error();
     return Status::Ok();
   }
   // A lost report is replaced after the next motion.

@@ -26,7 +26,7 @@ class TachoReporter {
   // Errors: only a link that is over (kDisconnected).
   Status MaybeSend(protocol::Connection& connection);
 
-  // Why the drive gave no counts (kUnsupported: never will), once it failed; for the log.
+  // Why the drive will never give counts (kUnsupported), once it said so; for the log.
   const std::optional<Error>& unavailable() const { return unavailable_; }
   int sent() const { return sent_; }
 
