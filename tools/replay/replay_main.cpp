@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "common/exit_codes.h"
+#include "server/app/formats/session_log.h"
 #include "server/app/run/progress_printer.h"
 #include "server/app/run/replay.h"
 
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   const std::string live_end = summary->metrics.value("live_end", std::string());
   const bool same_end =
       live_end == nxtmap::app::ToString(summary->end) ||
-      (live_end == "none (crashed)" && summary->end != nxtmap::app::RunEnd::kFailed);
+      (live_end == nxtmap::app::kNoEndReason && summary->end != nxtmap::app::RunEnd::kFailed);
   if (!same_end) {
     std::cerr << "nxtmap-replay: the replay ended (" << nxtmap::app::ToString(summary->end)
               << ") unlike the live session (" << live_end << "): " << summary->message << "\n";

@@ -58,7 +58,7 @@ struct SweepNote {
 struct ContinueRecord {
   std::int64_t t_ns = 0;
   std::string from;         // the earlier session.log, as given
-  std::string earlier_end;  // its end record's reason, "none (crashed)" without one
+  std::string earlier_end;  // its end record's reason, kNoEndReason without one
   // The SET_POSE the continued session sends the live robot before its first request (the
   // odometry pose the earlier log last reported), which a replay passes over; none when
   // the earlier log reported no pose.
@@ -150,7 +150,9 @@ struct SessionLog {
 // One sentence on where and why `log` is cut short (no end record, a last line cut in the
 // middle), naming the line; empty for a log that ends as a session does.
 std::string DescribeCut(const SessionLog& log, const std::string& path);
-// The reason of `log`'s end record, or "none (crashed)" without one.
+// What EndReason says of a log without an end record (its session was killed or crashed).
+inline constexpr const char* kNoEndReason = "none (crashed)";
+// The reason of `log`'s end record, or kNoEndReason without one.
 std::string EndReason(const SessionLog& log);
 
 // The note of sweep `index` (the first with that index, as both a replay and a continued

@@ -150,7 +150,7 @@ std::string DescribeCut(const SessionLog& log, const std::string& path) {
   return {};
 }
 
-std::string EndReason(const SessionLog& log) { return log.end ? log.end->reason : "none (crashed)"; }
+std::string EndReason(const SessionLog& log) { return log.end ? log.end->reason : kNoEndReason; }
 
 const SweepNote* FirstSweepNote(const SessionLog& log, int index) {
   const auto first = std::find_if(log.sweeps.begin(), log.sweeps.end(),
